@@ -1,0 +1,78 @@
+cmake_minimum_required(VERSION 3.25)
+project(phong VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+option(PHONG_WERROR "Treat warnings as errors" ON)
+option(PHONG_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(PHONG_FUZZ "Build libFuzzer targets (clang only)" OFF)
+option(PHONG_BENCH "Build benchmarks" OFF)
+option(PHONG_TESTS "Build tests" ON)
+
+include(GNUInstallDirs)
+
+add_library(phong_warnings INTERFACE)
+target_compile_options(phong_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+  -Wno-sign-conversion $<$<BOOL:${PHONG_WERROR}>:-Werror>)
+
+if(PHONG_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(PHONG_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(glm REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+
+# Pure parsers: text or bytes in, plain structs and diagnostics out.
+file(GLOB PHONG_FORMATS_SOURCES CONFIGURE_DEPENDS src/formats/*.cpp)
+add_library(phong_formats STATIC ${PHONG_FORMATS_SOURCES})
+target_include_directories(phong_formats PUBLIC src)
+target_link_libraries(phong_formats PUBLIC glm::glm PRIVATE phong_warnings)
+
+# IDs and paths resolved into a Scene; light motion.
+file(GLOB PHONG_SCENE_SOURCES CONFIGURE_DEPENDS src/scene/*.cpp)
+add_library(phong_scene STATIC ${PHONG_SCENE_SOURCES})
+target_link_libraries(phong_scene PUBLIC phong_formats PRIVATE phong_warnings)
+
+file(GLOB PHONG_APP_SOURCES CONFIGURE_DEPENDS src/app/*.cpp)
+add_executable(phong ${PHONG_APP_SOURCES})
+target_link_libraries(phong PRIVATE phong_scene CLI11::CLI11 phong_warnings)
+
+# The engine's shaders and bundled scenes travel beside the binary in the build tree.
+add_custom_target(phong_data ALL
+  COMMAND ${CMAKE_COMMAND} -E copy_directory ${CMAKE_SOURCE_DIR}/shaders ${CMAKE_BINARY_DIR}/shaders
+  COMMAND ${CMAKE_COMMAND} -E copy_directory ${CMAKE_SOURCE_DIR}/scenes ${CMAKE_BINARY_DIR}/scenes
+  COMMENT "Copying shaders and scenes")
+add_dependencies(phong phong_data)
+
+install(TARGETS phong RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY shaders/ DESTINATION ${CMAKE_INSTALL_DATADIR}/phong/shaders)
+install(DIRECTORY scenes/ DESTINATION ${CMAKE_INSTALL_DATADIR}/phong/scenes)
+
+# Generator of the bundled scenes' meshes and textures.
+file(GLOB PHONG_TOOL_SOURCES CONFIGURE_DEPENDS tools/*.cpp)
+if(PHONG_TOOL_SOURCES)
+  add_executable(phong_make_assets ${PHONG_TOOL_SOURCES})
+  target_link_libraries(phong_make_assets PRIVATE phong_formats phong_warnings)
+endif()
+
+if(PHONG_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(PHONG_FUZZ)
+  add_subdirectory(fuzz)
+endif()
+if(PHONG_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# Installs every Debian package phong needs to build, test, fuzz and benchmark.
+# Idempotent: packages already present are left alone; apt-get update runs at most once.
+set -euo pipefail
+
+packages=(
+  build-essential cmake ninja-build pkg-config
+  clang libclang-rt-14-dev            # libFuzzer and sanitizers
+  libgtest-dev libgmock-dev libbenchmark-dev
+  libcli11-dev libglm-dev libstb-dev libtinyobjloader-dev
+  libegl-dev libgles-dev libegl-mesa0 libgl1-mesa-dri libglfw3-dev
+  xvfb xauth
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")
+done
+
+if ((${#missing[@]})); then
+  sudo_cmd=()
+  [[ $(id -u) -eq 0 ]] || sudo_cmd=(sudo)
+  export DEBIAN_FRONTEND=noninteractive
+  "${sudo_cmd[@]}" apt-get update -qq
+  "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi

@@ -1,0 +1,93 @@
+#include "formats/diagnostics.h"
+
+#include <algorithm>
+
+namespace phong {
+
+size_t Diagnostics::errorCount() const {
+  return static_cast<size_t>(std::count_if(items_.begin(), items_.end(), [](const Diagnostic& d) {
+    return d.severity == Severity::Error;
+  }));
+}
+
+size_t Diagnostics::warningCount() const {
+  return static_cast<size_t>(std::count_if(items_.begin(), items_.end(), [](const Diagnostic& d) {
+    return d.severity == Severity::Warning;
+  }));
+}
+
+std::string_view lineOf(std::string_view text, int line) {
+  if (line < 1) return {};
+  size_t pos = 0;
+  for (int i = 1; i < line; ++i) {
+    size_t nl = text.find('\n', pos);
+    if (nl == std::string_view::npos) return {};
+    pos = nl + 1;
+  }
+  size_t end = text.find('\n', pos);
+  std::string_view l = text.substr(pos, end == std::string_view::npos ? text.size() - pos : end - pos);
+  if (!l.empty() && l.back() == '\r') l.remove_suffix(1);
+  return l;
+}
+
+void SourceReporter::report(Severity s, int line, int col, int length, std::string message) {
+  if (s == Severity::Error && tooManyErrors()) return;
+  Diagnostic d;
+  d.severity = s;
+  d.file = file_;
+  d.line = line;
+  d.col = col;
+  d.length = length;
+  d.message = std::move(message);
+  if (line > 0) {
+    std::string_view src = lineOf(text_, line);
+    // Binary garbage makes a useless excerpt: keep it short and printable.
+    std::string clean;
+    for (char c : src.substr(0, 160)) clean += (c == '\t' || (c >= 32 && c < 127)) ? c : '?';
+    d.excerpt = std::move(clean);
+  }
+  sink_.add(std::move(d));
+}
+
+void SourceReporter::error(int line, int col, int length, std::string message) {
+  report(Severity::Error, line, col, length, std::move(message));
+}
+void SourceReporter::warning(int line, int col, int length, std::string message) {
+  report(Severity::Warning, line, col, length, std::move(message));
+}
+void SourceReporter::note(int line, int col, int length, std::string message) {
+  report(Severity::Note, line, col, length, std::move(message));
+}
+
+std::string format(const Diagnostic& d) {
+  static constexpr const char* kNames[] = {"error", "warning", "note"};
+  std::string out = d.file;
+  if (d.line > 0) {
+    out += ':' + std::to_string(d.line);
+    if (d.col > 0) out += ':' + std::to_string(d.col);
+  }
+  out += ": ";
+  out += kNames[static_cast<int>(d.severity)];
+  out += ": " + d.message + '\n';
+  if (d.line > 0 && !d.excerpt.empty()) {
+    std::string num = std::to_string(d.line);
+    out += ' ' + num + " | " + d.excerpt + '\n';
+    if (d.col > 0) {
+      out += ' ' + std::string(num.size(), ' ') + " | ";
+      for (int i = 1; i < d.col && i <= static_cast<int>(d.excerpt.size()); ++i)
+        out += d.excerpt[static_cast<size_t>(i - 1)] == '\t' ? '\t' : ' ';
+      out += '^';
+      if (d.length > 1) out += std::string(static_cast<size_t>(d.length - 1), '~');
+      out += '\n';
+    }
+  }
+  return out;
+}
+
+std::string format(const Diagnostics& ds) {
+  std::string out;
+  for (const Diagnostic& d : ds.items()) out += format(d);
+  return out;
+}
+
+}  // namespace phong

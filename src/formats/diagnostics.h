@@ -1,0 +1,70 @@
+// Compiler-style diagnostics: "file:line:col: error: message", the source line and a caret.
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace phong {
+
+enum class Severity { Error, Warning, Note };
+
+// One message about one place. line 0 means "the file as a whole"; col 0 means "the whole line".
+struct Diagnostic {
+  Severity severity = Severity::Error;
+  std::string file;
+  int line = 0;
+  int col = 0;
+  int length = 1;       // characters the caret underlines
+  std::string message;
+  std::string excerpt;  // the source line, without its line ending
+};
+
+// Every message of a load, in the order found.
+class Diagnostics {
+ public:
+  void add(Diagnostic d) { items_.push_back(std::move(d)); }
+  const std::vector<Diagnostic>& items() const { return items_; }
+  size_t errorCount() const;
+  size_t warningCount() const;
+  bool hasErrors() const { return errorCount() > 0; }
+  // Messages at or past this many are dropped: a garbage file stays readable.
+  static constexpr size_t kMaxErrors = 50;
+
+ private:
+  std::vector<Diagnostic> items_;
+};
+
+// Reports against one text file, filling in its name and source lines.
+class SourceReporter {
+ public:
+  SourceReporter(Diagnostics& sink, std::string file, std::string_view text)
+      : sink_(sink), file_(std::move(file)), text_(text) {}
+
+  void error(int line, int col, int length, std::string message);
+  void warning(int line, int col, int length, std::string message);
+  void note(int line, int col, int length, std::string message);
+  // Without a place: about the file as a whole.
+  void error(std::string message) { error(0, 0, 0, std::move(message)); }
+  void warning(std::string message) { warning(0, 0, 0, std::move(message)); }
+  void note(std::string message) { note(0, 0, 0, std::move(message)); }
+
+  const std::string& file() const { return file_; }
+  Diagnostics& sink() { return sink_; }
+  bool tooManyErrors() const { return sink_.errorCount() >= Diagnostics::kMaxErrors; }
+
+ private:
+  void report(Severity s, int line, int col, int length, std::string message);
+  Diagnostics& sink_;
+  std::string file_;
+  std::string_view text_;
+};
+
+// The text of line `line` (1-based), without its line ending; empty when out of range.
+std::string_view lineOf(std::string_view text, int line);
+
+// "file:line:col: error: message\n  14 | source\n     |    ^~~\n"
+std::string format(const Diagnostic& d);
+std::string format(const Diagnostics& ds);
+
+}  // namespace phong

@@ -1,0 +1,12 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+file(GLOB PHONG_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+add_executable(phong_tests ${PHONG_TEST_SOURCES})
+target_link_libraries(phong_tests PRIVATE phong_scene GTest::gtest GTest::gtest_main phong_warnings)
+target_compile_definitions(phong_tests PRIVATE
+  PHONG_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  PHONG_CORPUS_DIR="${CMAKE_SOURCE_DIR}/../shared/corpus"
+  PHONG_BINARY="$<TARGET_FILE:phong>")
+add_dependencies(phong_tests phong)
+gtest_discover_tests(phong_tests DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 300)
