@@ -46,6 +46,7 @@ target_link_libraries(phong_scene PUBLIC phong_formats PRIVATE phong_warnings)
 
 file(GLOB PHONG_APP_SOURCES CONFIGURE_DEPENDS src/app/*.cpp)
 add_executable(phong ${PHONG_APP_SOURCES})
+target_include_directories(phong PRIVATE src)
 target_link_libraries(phong PRIVATE phong_scene CLI11::CLI11 phong_warnings)
 
 # The engine's shaders and bundled scenes travel beside the binary in the build tree.

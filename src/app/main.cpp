@@ -1,1 +1,81 @@
-int main() { return 0; }
+// phong: load, check and render scenes written as RM.txt + SM.txt.
+#include <cstdio>
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+
+#include "app/engine_paths.h"
+#include "app/summary.h"
+#include "scene/scene.h"
+
+namespace {
+
+enum Exit { kOk = 0, kUsage = 1, kBadInput = 2, kGraphics = 3 };
+
+struct SceneArgs {
+  std::string sm;
+  std::string rm;
+  std::vector<std::string> bases;
+  phong::AngleUnit angles = phong::AngleUnit::Auto;
+};
+
+void addSceneOptions(CLI::App* cmd, SceneArgs& a) {
+  cmd->add_option("scene", a.sm, "the scene's SM.txt (default: the bundled scenes/tarea10)");
+  cmd->add_option("--rm", a.rm, "the resource file (default: RM.txt beside the SM.txt)");
+  cmd->add_option("--base", a.bases, "an extra folder to look for asset paths in (repeatable)");
+  const std::map<std::string, phong::AngleUnit> units = {{"auto", phong::AngleUnit::Auto},
+                                                         {"deg", phong::AngleUnit::Degrees},
+                                                         {"rad", phong::AngleUnit::Radians}};
+  cmd->add_option("--angles", a.angles, "ROTATION units: auto (degrees when any exceeds 2*pi), deg or rad")
+      ->transform(CLI::CheckedTransformer(units, CLI::ignore_case));
+}
+
+phong::LoadOptions loadOptions(const SceneArgs& a) {
+  phong::LoadOptions o;
+  o.sm = a.sm.empty() ? phong::defaultScene() : std::filesystem::path(a.sm);
+  o.rm = a.rm;
+  for (const std::string& b : a.bases) o.bases.emplace_back(b);
+  o.angles = a.angles;
+  o.engineShaders = phong::engineShaderDir();
+  return o;
+}
+
+std::string counts(const phong::Diagnostics& d) {
+  auto plural = [](size_t n, const char* w) {
+    return std::to_string(n) + " " + w + (n == 1 ? "" : "s");
+  };
+  return plural(d.errorCount(), "error") + ", " + plural(d.warningCount(), "warning");
+}
+
+int check(const SceneArgs& args) {
+  phong::Diagnostics diags;
+  std::optional<phong::Scene> scene = phong::loadScene(loadOptions(args), diags);
+  std::cerr << phong::format(diags);
+  if (!scene) {
+    std::cerr << "phong check: the scene is not valid (" << counts(diags) << ")\n";
+    return kBadInput;
+  }
+  std::cout << phong::summarize(*scene);
+  std::cout << "ok: " << counts(diags) << "\n";
+  return kOk;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"phong: a real-time renderer for RM.txt + SM.txt scenes, lit with Phong lighting"};
+  app.require_subcommand(1);
+  SceneArgs checkArgs;
+  CLI::App* checkCmd = app.add_subcommand("check", "load and validate a scene, print a summary");
+  addSceneOptions(checkCmd, checkArgs);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return kUsage;
+  }
+  if (*checkCmd) return check(checkArgs);
+  return kUsage;
+}

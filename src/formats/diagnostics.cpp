@@ -41,9 +41,16 @@ void SourceReporter::report(Severity s, int line, int col, int length, std::stri
   d.message = std::move(message);
   if (line > 0) {
     std::string_view src = lineOf(text_, line);
-    // Binary garbage makes a useless excerpt: keep it short and printable.
-    std::string clean;
-    for (char c : src.substr(0, 160)) clean += (c == '\t' || (c >= 32 && c < 127)) ? c : '?';
+    // Binary garbage makes a useless excerpt: keep it printable. Long lines are cut to a window around the column, marked with "...".
+    constexpr size_t kWidth = 120;
+    size_t from = 0;
+    if (src.size() > kWidth && col > 80) {
+      from = std::min(static_cast<size_t>(col) - 60, src.size() - kWidth + 3);
+    }
+    d.caret = col - static_cast<int>(from) + (from ? 3 : 0);
+    std::string clean = from ? "..." : "";
+    for (char c : src.substr(from, kWidth)) clean += (c == '\t' || (c >= 32 && c < 127)) ? c : '?';
+    if (src.size() > from + kWidth) clean += "...";
     d.excerpt = std::move(clean);
   }
   sink_.add(std::move(d));
@@ -72,9 +79,9 @@ std::string format(const Diagnostic& d) {
   if (d.line > 0 && !d.excerpt.empty()) {
     std::string num = std::to_string(d.line);
     out += ' ' + num + " | " + d.excerpt + '\n';
-    if (d.col > 0) {
+    if (d.caret > 0) {
       out += ' ' + std::string(num.size(), ' ') + " | ";
-      for (int i = 1; i < d.col && i <= static_cast<int>(d.excerpt.size()); ++i)
+      for (int i = 1; i < d.caret && i <= static_cast<int>(d.excerpt.size()); ++i)
         out += d.excerpt[static_cast<size_t>(i - 1)] == '\t' ? '\t' : ' ';
       out += '^';
       if (d.length > 1) out += std::string(static_cast<size_t>(d.length - 1), '~');

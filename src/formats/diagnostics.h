@@ -17,7 +17,8 @@ struct Diagnostic {
   int col = 0;
   int length = 1;       // characters the caret underlines
   std::string message;
-  std::string excerpt;  // the source line, without its line ending
+  std::string excerpt;  // the source line (or a window of a long one), without its line ending
+  int caret = 0;        // column of `col` within the excerpt
 };
 
 // Every message of a load, in the order found.

@@ -240,7 +240,10 @@ class RmParser {
         current_->head.label = std::string(line.span(first, line.tokens.size() - 1));
         return;
       }
-      if (first >= line.tokens.size()) return;
+      if (first >= line.tokens.size()) {
+        current_->head.label = std::string(line.comment);
+        return;
+      }
     } else if (!current_) {
       if (!skipRecord_)
         report_.error(line.number, line.tokens[0].col, line.tokens[0].width(),

@@ -178,7 +178,10 @@ class SmParser {
     head.id = id->id;
     head.place = {line.number, line.tokens[0].col, line.endCol() - line.tokens[0].col};
     head.purpose = purpose_;
-    if (!args.atEnd()) head.label = std::string(line.span(args.position(), line.tokens.size() - 1));
+    if (!args.atEnd())
+      head.label = std::string(line.span(args.position(), line.tokens.size() - 1));
+    else
+      head.label = std::string(line.comment);
     switch (section_) {
       case Section::Objects:
         object_.emplace();
@@ -220,10 +223,11 @@ class SmParser {
 
   std::optional<Count> count(Args& args, const std::string& kw) {
     Place at = args.keywordPlace();
+    if (const Token* t = args.peek()) at = args.placeOf(*t);
     std::optional<long long> n = args.integer("a count");
     if (!n || !args.end()) return std::nullopt;
     if (*n < 0) {
-      report_.error(at.line, args.placeOf(args.keyword()).col + at.length + 1, 1,
+      report_.error(at.line, at.col, at.length,
                     kw + " " + std::to_string(*n) + " is negative: expected a count of 0 or more");
       return std::nullopt;
     }

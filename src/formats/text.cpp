@@ -27,7 +27,7 @@ std::vector<Line> tokenize(std::string_view text, SourceReporter& report) {
       return {};
     }
     if (!raw.empty() && raw.back() == '\r') raw.remove_suffix(1);
-    Line line{number, raw, {}};
+    Line line{number, raw, {}, {}};
     size_t i = 0;
     while (i < raw.size()) {
       char c = raw[i];
@@ -35,7 +35,13 @@ std::vector<Line> tokenize(std::string_view text, SourceReporter& report) {
         ++i;
         continue;
       }
-      if (c == '/' && (line.tokens.empty() || (i + 1 < raw.size() && raw[i + 1] == '/'))) break;
+      if (c == '/' && (line.tokens.empty() || (i + 1 < raw.size() && raw[i + 1] == '/'))) {
+        std::string_view rest = raw.substr(i);
+        size_t from = rest.find_first_not_of("/ \t");
+        size_t to = rest.find_last_not_of(" \t");
+        if (from != std::string_view::npos) line.comment = rest.substr(from, to - from + 1);
+        break;
+      }
       if (c == '"') {
         size_t close = raw.find('"', i + 1);
         if (close == std::string_view::npos) {

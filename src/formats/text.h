@@ -22,6 +22,7 @@ struct Line {
   int number = 0;
   std::string_view raw;       // the whole line, without its line ending
   std::vector<Token> tokens;  // split on blanks and commas; "//" ends the line
+  std::string_view comment;   // the text after "//", trimmed
   int endCol() const;         // the column just past the last token
   // The text from token `first` to the end of token `last`, as written (blanks and commas kept).
   std::string_view span(size_t first, size_t last) const;

@@ -1,0 +1,102 @@
+#include "app/summary.h"
+
+#include <cstdio>
+
+namespace phong {
+namespace {
+
+std::string num(float v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", double(v));
+  return buf;
+}
+
+std::string vec(glm::vec3 v) { return "(" + num(v.x) + ", " + num(v.y) + ", " + num(v.z) + ")"; }
+
+std::string fileName(const std::string& path) {
+  return std::filesystem::path(path).filename().string();
+}
+
+std::string label(const RecordHead& h) {
+  std::string out = std::to_string(h.id);
+  if (h.purpose != Purpose::General) out = std::string(purposeName(h.purpose)) + " " + out;
+  if (!h.label.empty()) out += " \"" + h.label + "\"";
+  return out;
+}
+
+}  // namespace
+
+std::string summarize(const Scene& s) {
+  std::string out = "scene " + s.smPath.string() + " (resources " + s.rmPath.string() + ")\n";
+  out += "resources: " + std::to_string(s.models.size()) + " models, " +
+         std::to_string(s.textures.size()) + " textures, " + std::to_string(s.cubeTextures.size()) +
+         " cube textures, " + std::to_string(s.shaders.size()) + " shaders, " +
+         std::to_string(s.heightMaps.size()) + " height maps\n";
+  out += "objects (" + std::to_string(s.objects.size()) + "):\n";
+  for (const Object& o : s.objects) {
+    const Model& m = s.models[static_cast<size_t>(o.model)];
+    out += "  object " + label(o.head) + (o.type.empty() ? "" : " [" + o.type + "]") + "\n";
+    out += "    model " + label(m.head) + ": " + fileName(m.path) + ", " +
+           std::to_string(m.mesh.vertices.size()) + " vertices, " +
+           std::to_string(m.mesh.indices.size() / 3) + " triangles" +
+           (m.heightMap ? ", height map " + fileName(m.heightMap->path) + " " +
+                              std::to_string(m.heightMap->size) + "x" + std::to_string(m.heightMap->size)
+                        : std::string()) +
+           "\n";
+    for (int t : o.textures) {
+      const Texture& tex = s.textures[static_cast<size_t>(t)];
+      out += "    texture " + label(tex.head) + ": " + fileName(tex.path) + ", " +
+             std::to_string(tex.image.width) + "x" + std::to_string(tex.image.height) + ", " +
+             wrapName(tex.sampler.wrap) + "\n";
+    }
+    for (int c : o.cubeTextures) {
+      const CubeTexture& cube = s.cubeTextures[static_cast<size_t>(c)];
+      const char* layout = cube.layout == CubeLayout::Single ? (cube.folder ? "folder" : "cross image")
+                           : cube.layout == CubeLayout::SixFiles ? "six files"
+                                                                 : "named faces";
+      out += "    cube texture " + label(cube.head) + ": " + layout + ", faces " +
+             std::to_string(cube.faces[0].width) + "x" + std::to_string(cube.faces[0].height) + "\n";
+    }
+    const Shader& sh = s.shaders[static_cast<size_t>(o.shader)];
+    out += "    shader " + label(sh.head) + ": " + fileName(sh.vsPath) + " + " + fileName(sh.fsPath) +
+           " (depth test " + (sh.states.depthTest ? "on" : "off") + ", culling " +
+           (sh.states.culling ? "on" : "off") + ", blending " + (sh.states.blend ? "on" : "off") +
+           ")\n";
+    std::string lights;
+    for (int l : o.lights) lights += (lights.empty() ? "" : ", ") + std::to_string(s.lights[static_cast<size_t>(l)].id);
+    out += "    lights: " + (lights.empty() ? std::string("none (ambient only)") : lights) +
+           "; specular power " + num(o.specularPower) + "\n";
+    out += "    position " + vec(o.position) + ", rotation " + vec(o.rotation) + " rad, scale " +
+           vec(o.scale) + (o.tiling != 1.0f ? ", tiling " + num(o.tiling) : "") +
+           (o.visible ? "" : ", hidden") + "\n";
+    if (o.fog)
+      out += "    fog: colour " + vec(o.fog->color) + ", start " + num(o.fog->start) + ", range " +
+             num(o.fog->range) + "\n";
+  }
+  out += "lights (" + std::to_string(s.lights.size()) + "), ambient colour " + vec(s.ambientColor) +
+         " weight " + num(s.ambientWeight) + ":\n";
+  for (const Light& l : s.lights) {
+    out += "  light " + std::to_string(l.id) + (l.label.empty() ? "" : " \"" + l.label + "\"") + ": " +
+           lightTypeName(l.type) + (l.type == LightType::Directional ? " direction " : " at ") +
+           vec(l.posDir) + ", colour " + vec(l.color);
+    if (l.specularColor != l.color) out += ", specular " + vec(l.specularColor);
+    if (l.type == LightType::Spot)
+      out += ", aimed " + vec(l.spotDirection) + ", cone " + num(l.spotInner) + "-" + num(l.spotOuter) + " deg";
+    if (l.range > 0) out += ", range " + num(l.range);
+    if (l.motion == Motion::Circle)
+      out += ", MOVING CIRCLE radius " + num(l.radius) + " at " + num(l.speed) + " deg/s";
+    out += "\n";
+  }
+  const Camera& c = s.camera;
+  out += "camera: position " + vec(c.position) + ", target " + vec(c.target) + ", up " + vec(c.up) +
+         ", fov " + num(c.fovY) + " rad, near " + num(c.nearPlane) + ", far " + num(c.farPlane) +
+         ", speed " + num(c.speed) + ", turn speed " + num(c.rotationSpeed) + "\n";
+  if (s.fog)
+    out += "fog: colour " + vec(s.fog->color) + ", start " + num(s.fog->start) + ", range " +
+           num(s.fog->range) + "\n";
+  else
+    out += "fog: none\n";
+  return out;
+}
+
+}  // namespace phong

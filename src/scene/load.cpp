@@ -1,0 +1,502 @@
+#include <cmath>
+#include <span>
+
+#include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
+
+#include "formats/text.h"
+#include "scene/cube.h"
+#include "scene/paths.h"
+#include "scene/scene.h"
+
+namespace phong {
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr size_t kMaxTextFile = size_t(64) << 20;
+constexpr size_t kMaxMeshFile = size_t(1) << 30;
+constexpr size_t kMaxImageFile = size_t(256) << 20;
+
+std::span<const uint8_t> bytesOf(const std::string& s) {
+  return {reinterpret_cast<const uint8_t*>(s.data()), s.size()};
+}
+
+std::string quoted(const std::string& s) { return "'" + s + "'"; }
+
+template <class T>
+int findIndex(const std::vector<T>& list, int id, Purpose purpose) {
+  for (size_t i = 0; i < list.size(); ++i)
+    if (list[i].head.id == id && list[i].head.purpose == purpose) return static_cast<int>(i);
+  return -1;
+}
+
+template <class T>
+bool hasPurpose(const std::vector<T>& list, Purpose purpose) {
+  for (const T& t : list)
+    if (t.head.purpose == purpose) return true;
+  return false;
+}
+
+template <class T>
+std::vector<int> idsOf(const std::vector<T>& list, Purpose purpose) {
+  std::vector<int> ids;
+  for (const T& t : list)
+    if (t.head.purpose == purpose) ids.push_back(t.head.id);
+  return ids;
+}
+
+class Loader {
+ public:
+  Loader(const LoadOptions& options, Diagnostics& out) : opt_(options), out_(out) {}
+
+  std::optional<Scene> run() {
+    scene_.smPath = opt_.sm;
+    scene_.rmPath = opt_.rm.empty() ? opt_.sm.parent_path() / "RM.txt" : opt_.rm;
+    std::optional<std::string> smText = readText(scene_.smPath, "scene file (SM.txt)");
+    std::optional<std::string> rmText = readText(scene_.rmPath, "resource file (RM.txt)");
+    if (!smText || !rmText) return std::nullopt;
+    rmText_ = std::move(*rmText);
+    smText_ = std::move(*smText);
+    const std::string rmName = scene_.rmPath.string(), smName = scene_.smPath.string();
+    SourceReporter rmReport(out_, rmName, rmText_);
+    SourceReporter smReport(out_, smName, smText_);
+
+    const size_t before = out_.errorCount();
+    RmFile rm = parseRm(rmText_, rmName, out_);
+    const bool rmOk = out_.errorCount() == before;
+    SmFile sm = parseSm(smText_, smName, out_);
+
+    fs::path rmDir = scene_.rmPath.parent_path();
+    if (rmDir.empty()) rmDir = ".";
+    roots_ = opt_.bases;
+    roots_.push_back(rmDir);
+    roots_.push_back(rmDir / "..");
+    shaderRoots_ = roots_;
+    if (!opt_.engineShaders.empty()) shaderRoots_.push_back(opt_.engineShaders);
+
+    loadResources(rm, rmReport);
+    if (rmOk) resolveObjects(sm, rm, smReport);
+    resolveLights(sm);
+    resolveCamera(sm, smReport);
+    if (sm.fog) scene_.fog = Fog{glm::vec3(sm.fog->color), sm.fog->start, sm.fog->range};
+
+    if (out_.hasErrors()) return std::nullopt;
+    return std::move(scene_);
+  }
+
+ private:
+  std::optional<std::string> readText(const fs::path& p, const char* what) {
+    std::string why;
+    std::optional<std::string> text = readFile(p, kMaxTextFile, why);
+    if (!text) {
+      Diagnostic d;
+      d.file = p.string();
+      d.message = std::string("cannot read the ") + what + ": " + why;
+      out_.add(std::move(d));
+    }
+    return text;
+  }
+
+  // Finds a file named in RM.txt, or reports where it looked.
+  std::optional<fs::path> find(const PathRef& ref, const char* what, SourceReporter& report,
+                               bool shader = false, bool folderOk = false) {
+    std::vector<fs::path> tried;
+    std::optional<Resolved> r = resolvePath(ref.path, shader ? shaderRoots_ : roots_, folderOk, tried);
+    if (!r) {
+      report.error(ref.place.line, ref.place.col, ref.place.length,
+                   std::string("cannot find the ") + what + " " + quoted(ref.path));
+      std::string where;
+      for (const fs::path& t : tried) where += (where.empty() ? "" : ", ") + t.string();
+      report.note(ref.place.line, 0, 0, "looked for " + where + " (and the same ignoring letter case)");
+      return std::nullopt;
+    }
+    if (r->caseMismatch)
+      report.warning(ref.place.line, ref.place.col, ref.place.length,
+                     quoted(ref.path) + " was found only by ignoring letter case, as " +
+                         quoted(r->path.string()) + ": rename it for case-sensitive systems");
+    return r->path;
+  }
+
+  std::optional<std::string> read(const fs::path& p, const PathRef& ref, size_t limit,
+                                  SourceReporter& report) {
+    std::string why;
+    std::optional<std::string> data = readFile(p, limit, why);
+    if (!data)
+      report.error(ref.place.line, ref.place.col, ref.place.length,
+                   "cannot read " + quoted(p.string()) + ": " + why);
+    return data;
+  }
+
+  std::optional<Image> loadImage(const PathRef& ref, const char* what, SourceReporter& report,
+                                 const fs::path* known = nullptr) {
+    std::optional<fs::path> p = known ? std::optional<fs::path>(*known) : find(ref, what, report);
+    if (!p) return std::nullopt;
+    std::optional<std::string> bytes = read(*p, ref, kMaxImageFile, report);
+    if (!bytes) return std::nullopt;
+    Image img = parseTga(bytesOf(*bytes), p->string(), out_);
+    if (img.empty()) {
+      report.note(ref.place.line, ref.place.col, ref.place.length, std::string("the ") + what +
+                                                                       " named here");
+      return std::nullopt;
+    }
+    return img;
+  }
+
+  std::optional<HeightMap> loadRaw(const PathRef& ref, SourceReporter& report) {
+    std::optional<fs::path> p = find(ref, "height map", report);
+    if (!p) return std::nullopt;
+    std::optional<std::string> bytes = read(*p, ref, kMaxImageFile, report);
+    if (!bytes) return std::nullopt;
+    const size_t n = bytes->size();
+    const size_t side = static_cast<size_t>(std::llround(std::sqrt(double(n))));
+    if (n < 4 || side * side != n) {
+      report.error(ref.place.line, ref.place.col, ref.place.length,
+                   "height map " + quoted(p->string()) + " has " + std::to_string(n) +
+                       " bytes: expected a square of 8-bit heights (n x n bytes, n >= 2)");
+      return std::nullopt;
+    }
+    return HeightMap{p->string(), static_cast<int>(side), {bytes->begin(), bytes->end()}};
+  }
+
+  std::optional<HeightMap> heightMapFromImage(const PathRef& ref, SourceReporter& report) {
+    std::optional<fs::path> p = find(ref, "height map", report);
+    if (!p) return std::nullopt;
+    std::string ext = upper(p->extension().string());
+    if (ext != ".TGA") {
+      PathRef raw = ref;
+      return loadRaw(raw, report);
+    }
+    std::optional<Image> img = loadImage(ref, "height map", report, &*p);
+    if (!img) return std::nullopt;
+    if (img->width != img->height) {
+      report.error(ref.place.line, ref.place.col, ref.place.length,
+                   "height map image " + quoted(p->string()) + " is " + std::to_string(img->width) +
+                       "x" + std::to_string(img->height) + ": expected a square image");
+      return std::nullopt;
+    }
+    HeightMap h{p->string(), img->width, {}};
+    h.heights.reserve(static_cast<size_t>(img->width) * static_cast<size_t>(img->height));
+    for (size_t i = 0; i < img->pixels.size(); i += static_cast<size_t>(img->channels))
+      h.heights.push_back(img->pixels[i]);
+    return h;
+  }
+
+  void loadResources(const RmFile& rm, SourceReporter& report) {
+    for (const ModelDesc& m : rm.models) {
+      Model model{m.head, {}, {}, {}};
+      std::optional<fs::path> p = find(m.file, "model", report);
+      if (!p) continue;
+      std::optional<std::string> text = read(*p, m.file, kMaxMeshFile, report);
+      if (!text) continue;
+      model.path = p->string();
+      const size_t before = out_.errorCount();
+      model.mesh = parseNfg(*text, model.path, out_);
+      if (out_.errorCount() != before) {
+        report.note(m.file.place.line, m.file.place.col, m.file.place.length,
+                    "model " + std::to_string(m.head.id) + " is read from here");
+        continue;
+      }
+      if (m.heightMap) model.heightMap = heightMapFromImage(*m.heightMap, report);
+      scene_.models.push_back(std::move(model));
+    }
+    for (const TextureDesc& t : rm.textures) {
+      std::optional<fs::path> p = find(t.file, "texture", report);
+      if (!p) continue;
+      std::optional<Image> img = loadImage(t.file, "texture", report, &*p);
+      if (img) scene_.textures.push_back({t.head, p->string(), std::move(*img), t.sampler});
+    }
+    for (const CubeTextureDesc& c : rm.cubeTextures) loadCube(c, report);
+    for (const ShaderDesc& s : rm.shaders) {
+      std::optional<fs::path> vs = find(s.vs, "vertex shader", report, true);
+      std::optional<fs::path> fs = find(s.fs, "fragment shader", report, true);
+      if (!vs || !fs) continue;
+      std::optional<std::string> vsText = read(*vs, s.vs, kMaxTextFile, report);
+      std::optional<std::string> fsText = read(*fs, s.fs, kMaxTextFile, report);
+      if (!vsText || !fsText) continue;
+      bool ok = true;
+      for (auto [text, ref] : {std::pair{&*vsText, &s.vs}, std::pair{&*fsText, &s.fs}}) {
+        if (text->find('\0') != std::string::npos || text->find_first_not_of(" \t\r\n") == std::string::npos) {
+          report.error(ref->place.line, ref->place.col, ref->place.length,
+                       "shader file " + quoted(ref->path) +
+                           (text->find('\0') != std::string::npos ? " holds binary data"
+                                                                  : " is empty") +
+                           ": expected GLSL source text");
+          ok = false;
+        }
+      }
+      if (ok)
+        scene_.shaders.push_back(
+            {s.head, vs->string(), fs->string(), std::move(*vsText), std::move(*fsText), s.states});
+    }
+    for (const HeightMapDesc& h : rm.heightMaps)
+      if (auto hm = loadRaw(h.file, report)) {
+        heightMapHeads_.push_back(h.head);
+        scene_.heightMaps.push_back(std::move(*hm));
+      }
+  }
+
+  void loadCube(const CubeTextureDesc& c, SourceReporter& report) {
+    CubeTexture cube{c.head, c.layout, false, {}, {}, c.sampler};
+    const std::string id = std::to_string(c.head.id);
+    if (c.layout == CubeLayout::Single) {
+      const PathRef& ref = c.files[0];
+      std::optional<fs::path> p = find(ref, "cube texture", report, false, true);
+      if (!p) return;
+      std::error_code ec;
+      if (fs::is_directory(*p, ec)) {
+        cube.folder = true;
+        for (int f = 0; f < 6; ++f) {
+          PathRef face{(fs::path(ref.path) / (std::to_string(f) + ".tga")).string(), ref.place};
+          std::optional<fs::path> fp = find(face, "cube face", report);
+          if (!fp) return;
+          std::optional<Image> img = loadImage(face, "cube face", report, &*fp);
+          if (!img) return;
+          cube.paths.push_back(fp->string());
+          cube.faces[static_cast<size_t>(f)] = std::move(*img);
+        }
+      } else {
+        std::optional<Image> cross = loadImage(ref, "cube texture", report, &*p);
+        if (!cross) return;
+        std::string why;
+        auto faces = splitCross(*cross, why);
+        if (!faces) {
+          report.error(ref.place.line, ref.place.col, ref.place.length,
+                       "cube texture " + id + ": " + why +
+                           " (expected width / 4 == height / 3), or a folder of six faces");
+          return;
+        }
+        cube.paths.push_back(p->string());
+        cube.faces = std::move(*faces);
+        if (meanLuminance(cube.faces[2]) < meanLuminance(cube.faces[3]))
+          report.warning(ref.place.line, ref.place.col, ref.place.length,
+                         "cube texture " + id +
+                             ": the +Y (top) cell of the cross is darker than the -Y (bottom) "
+                             "cell; if the sky shows upside down, the image stores its rows in "
+                             "the opposite order (flip it vertically)");
+      }
+    } else {
+      for (size_t f = 0; f < 6; ++f) {
+        std::optional<Image> img = loadImage(c.files[f], "cube face", report);
+        if (!img) return;
+        cube.faces[f] = std::move(*img);
+        cube.paths.push_back(c.files[f].path);
+      }
+    }
+    const Image& first = cube.faces[0];
+    for (size_t f = 0; f < 6; ++f) {
+      const Image& face = cube.faces[f];
+      if (face.width != face.height || face.width != first.width) {
+        static constexpr const char* kNames[] = {"+X", "-X", "+Y", "-Y", "+Z", "-Z"};
+        const Place& at = c.files[c.files.size() == 6 ? f : 0].place;
+        report.error(at.line, at.col, at.length,
+                     "cube texture " + id + " face " + kNames[f] + " is " + std::to_string(face.width) +
+                         "x" + std::to_string(face.height) + ": expected square faces of one size (" +
+                         std::to_string(first.width) + "x" + std::to_string(first.width) + ")");
+        return;
+      }
+    }
+    scene_.cubeTextures.push_back(std::move(cube));
+  }
+
+  // The list an object of `purpose` indexes: its own per-purpose list when the RM has one.
+  template <class T>
+  Purpose listFor(const std::vector<T>& list, Purpose purpose) {
+    return purpose != Purpose::General && hasPurpose(list, purpose) ? purpose : Purpose::General;
+  }
+
+  template <class T>
+  int lookup(const std::vector<T>& loaded, const std::vector<int>& declared, const IdRef& ref,
+             Purpose purpose, const char* what, int objectId, SourceReporter& report) {
+    int i = findIndex(loaded, ref.id, purpose);
+    if (i >= 0) return i;
+    bool declaredButFailed = false;
+    for (int d : declared) declaredButFailed |= d == ref.id;
+    if (declaredButFailed) return -1;  // its own error was reported already
+    std::string list = purpose == Purpose::General ? "" : std::string(" (") + purposeName(purpose) + " list)";
+    report.error(ref.place.line, ref.place.col, ref.place.length,
+                 "object " + std::to_string(objectId) + " uses " + what + " " +
+                     std::to_string(ref.id) + ", which RM.txt does not define" + list);
+    report.note(std::string(what) + " IDs defined" + list + ": " + joinIds(declared));
+    return -1;
+  }
+
+  void resolveObjects(const SmFile& sm, const RmFile& rm, SourceReporter& report) {
+    // Degrees or radians: decided once for the whole file.
+    const ObjectDesc* big = nullptr;
+    for (const ObjectDesc& o : sm.objects)
+      for (int k = 0; k < 3; ++k)
+        if (std::fabs(o.rotation[k]) > 2.0f * 3.14159265f && !big) big = &o;
+    bool degrees = opt_.angles == AngleUnit::Degrees;
+    if (opt_.angles == AngleUnit::Auto && big) {
+      degrees = true;
+      report.warning(big->rotationPlace.line, big->rotationPlace.col, big->rotationPlace.length,
+                     "a ROTATION angle exceeds 2*pi: reading every ROTATION in this file as degrees "
+                     "(--angles rad to keep radians)");
+    }
+    scene_.anglesInDegrees = degrees;
+
+    for (const ObjectDesc& d : sm.objects) {
+      Object o;
+      o.head = d.head;
+      o.type = d.type;
+      const Purpose p = d.head.purpose;
+      const int id = d.head.id;
+      bool ok = true;
+      {
+        Purpose lp = listFor(rm.models, p);
+        o.model = lookup(scene_.models, idsOf(rm.models, lp), *d.model, lp, "model", id, report);
+        ok &= o.model >= 0;
+      }
+      {
+        Purpose lp = listFor(rm.shaders, p);
+        o.shader = lookup(scene_.shaders, idsOf(rm.shaders, lp), *d.shader, lp, "shader", id, report);
+        ok &= o.shader >= 0;
+      }
+      std::vector<IdRef> cubes = d.cubeTextures;
+      std::vector<IdRef> textures = d.textures;
+      // A sky box's TEXTURE lines name cube textures in the per-purpose dialect.
+      if (p == Purpose::Skybox && cubes.empty() && !hasPurpose(rm.textures, Purpose::Skybox))
+        std::swap(cubes, textures);
+      {
+        Purpose lp = listFor(rm.textures, p);
+        for (const IdRef& t : textures) {
+          int i = lookup(scene_.textures, idsOf(rm.textures, lp), t, lp, "texture", id, report);
+          ok &= i >= 0;
+          o.textures.push_back(i);
+        }
+      }
+      {
+        Purpose lp = listFor(rm.cubeTextures, p);
+        if (d.impliedCube) {
+          std::vector<int> ids = idsOf(rm.cubeTextures, lp);
+          const Place& at = *d.impliedCube;
+          if (ids.size() == 1) {
+            report.warning(at.line, at.col, at.length,
+                           "object " + std::to_string(id) +
+                               " says it has 1 cube texture but names none (no CUBETEX line): "
+                               "using cube texture " + std::to_string(ids[0]) +
+                               ", the only one in RM.txt");
+            cubes.push_back({ids[0], at});
+          } else {
+            report.error(at.line, at.col, at.length,
+                         "object " + std::to_string(id) +
+                             " says it has 1 cube texture but names none: expected CUBETEX id");
+            report.note("cube texture IDs defined: " + joinIds(ids));
+            ok = false;
+          }
+        }
+        for (const IdRef& c : cubes) {
+          int i = lookup(scene_.cubeTextures, idsOf(rm.cubeTextures, lp), c, lp, "cube texture", id, report);
+          ok &= i >= 0;
+          o.cubeTextures.push_back(i);
+        }
+      }
+      for (const IdRef& l : d.lights) {
+        int found = -1;
+        for (size_t i = 0; i < sm.lights.size(); ++i)
+          if (sm.lights[i].head.id == l.id) found = static_cast<int>(i);
+        if (found < 0) {
+          std::vector<int> ids;
+          for (const LightDesc& ld : sm.lights) ids.push_back(ld.head.id);
+          report.error(l.place.line, l.place.col, l.place.length,
+                       "object " + std::to_string(id) + " uses light " + std::to_string(l.id) +
+                           ", which SM.txt does not define");
+          report.note("light IDs defined: " + joinIds(ids));
+          ok = false;
+        }
+        o.lights.push_back(found);
+      }
+      if (d.heightMap) {
+        for (size_t i = 0; i < heightMapHeads_.size(); ++i)
+          if (heightMapHeads_[i].id == d.heightMap->id) o.heightMap = static_cast<int>(i);
+        if (o.heightMap < 0) {
+          std::vector<int> ids;
+          for (const HeightMapDesc& h : rm.heightMaps) ids.push_back(h.head.id);
+          bool failed = false;
+          for (int x : ids) failed |= x == d.heightMap->id;
+          if (!failed) {
+            report.error(d.heightMap->place.line, d.heightMap->place.col, d.heightMap->place.length,
+                         "object " + std::to_string(id) + " uses height map " +
+                             std::to_string(d.heightMap->id) + ", which RM.txt does not define");
+            report.note("height map IDs defined: " + joinIds(ids));
+          }
+          ok = false;
+        }
+      }
+      o.parameters = d.parameters;
+      o.specularPower = d.specularPower();
+      o.position = d.position;
+      o.rotation = degrees ? glm::radians(d.rotation) : d.rotation;
+      o.scale = d.scale;
+      o.tiling = d.tiling;
+      o.visible = d.visible;
+      if (d.fog) o.fog = Fog{glm::vec3(d.fog->color), d.fog->start, d.fog->range};
+      if (ok) scene_.objects.push_back(std::move(o));
+    }
+  }
+
+  void resolveLights(const SmFile& sm) {
+    scene_.ambientColor = sm.ambientColor;
+    scene_.ambientWeight = sm.ambientWeight;
+    for (const LightDesc& d : sm.lights) {
+      Light l;
+      l.id = d.head.id;
+      l.label = d.head.label;
+      l.type = d.type;
+      l.posDir = d.posDir;
+      l.color = glm::vec3(d.color);
+      l.specularColor = d.specularColor.value_or(glm::vec3(d.color));
+      l.motion = d.motion;
+      l.radius = d.radius;
+      l.speed = d.speed;
+      l.spotDirection = d.spotDirection;
+      l.spotInner = d.spotInner;
+      l.spotOuter = d.spotOuter;
+      l.range = d.range.value_or(0.0f);
+      scene_.lights.push_back(l);
+    }
+  }
+
+  void resolveCamera(const SmFile& sm, SourceReporter& report) {
+    if (sm.cameras.empty()) return;
+    const CameraDesc& c = sm.cameras.front();
+    Camera& cam = scene_.camera;
+    cam.position = c.position;
+    cam.target = c.target;
+    cam.up = c.up;
+    cam.nearPlane = c.nearPlane;
+    cam.farPlane = c.farPlane;
+    cam.fovY = c.fovY;
+    cam.aspect = c.aspect;
+    cam.speed = c.speed;
+    cam.rotationSpeed = c.rotationSpeed;
+    const Place& at = c.place;
+    if (cam.farPlane <= cam.nearPlane)
+      report.error(at.line, at.col, at.length,
+                   "camera FAR (" + std::to_string(cam.farPlane) + ") must be greater than NEAR (" +
+                       std::to_string(cam.nearPlane) + ")");
+    glm::vec3 view = cam.target - cam.position;
+    if (glm::length(view) < 1e-6f)
+      report.error(at.line, at.col, at.length, "camera TARGET equals its POSITION: expected a point to look at");
+    else if (glm::length(glm::cross(glm::normalize(view), cam.up)) < 1e-4f)
+      report.error(at.line, at.col, at.length,
+                   "camera UP is parallel to the view direction (or zero): expected an up vector "
+                   "across it");
+  }
+
+  const LoadOptions& opt_;
+  Diagnostics& out_;
+  Scene scene_;
+  std::string rmText_, smText_;
+  std::vector<fs::path> roots_, shaderRoots_;
+  std::vector<RecordHead> heightMapHeads_;
+};
+
+}  // namespace
+
+std::optional<Scene> loadScene(const LoadOptions& options, Diagnostics& out) {
+  return Loader(options, out).run();
+}
+
+}  // namespace phong

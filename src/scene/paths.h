@@ -1,0 +1,25 @@
+// Finding the files a scene names: search roots, Windows separators, letter case.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace phong {
+
+struct Resolved {
+  std::filesystem::path path;
+  bool caseMismatch = false;  // found only by ignoring letter case
+};
+
+// Tries `written` (quotes stripped, '\' read as '/') under each root in order, then again
+// ignoring letter case. `tried` receives every candidate looked at.
+std::optional<Resolved> resolvePath(const std::string& written,
+                                    const std::vector<std::filesystem::path>& roots, bool wantFolder,
+                                    std::vector<std::filesystem::path>& tried);
+
+// Reads a whole file; nothing when it cannot be opened or is larger than `limit` bytes.
+std::optional<std::string> readFile(const std::filesystem::path& p, size_t limit, std::string& why);
+
+}  // namespace phong
