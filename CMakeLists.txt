@@ -44,10 +44,22 @@ file(GLOB PHONG_SCENE_SOURCES CONFIGURE_DEPENDS src/scene/*.cpp)
 add_library(phong_scene STATIC ${PHONG_SCENE_SOURCES})
 target_link_libraries(phong_scene PUBLIC phong_formats PRIVATE phong_warnings)
 
+# The lighting model in plain C++: the reference the GPU output is tested against.
+file(GLOB PHONG_SHADING_SOURCES CONFIGURE_DEPENDS src/shading/*.cpp)
+add_library(phong_shading STATIC ${PHONG_SHADING_SOURCES})
+target_link_libraries(phong_shading PUBLIC phong_scene PRIVATE phong_warnings)
+
+# Every GL call lives here: EGL/GLFW contexts, RAII handles, the renderer, PNG output.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(PHONG_GL REQUIRED IMPORTED_TARGET egl glesv2 glfw3 stb)
+file(GLOB PHONG_GPU_SOURCES CONFIGURE_DEPENDS src/gpu/*.cpp)
+add_library(phong_gpu STATIC ${PHONG_GPU_SOURCES})
+target_link_libraries(phong_gpu PUBLIC phong_scene PRIVATE PkgConfig::PHONG_GL phong_warnings)
+
 file(GLOB PHONG_APP_SOURCES CONFIGURE_DEPENDS src/app/*.cpp)
 add_executable(phong ${PHONG_APP_SOURCES})
 target_include_directories(phong PRIVATE src)
-target_link_libraries(phong PRIVATE phong_scene CLI11::CLI11 phong_warnings)
+target_link_libraries(phong PRIVATE phong_gpu phong_scene CLI11::CLI11 phong_warnings)
 
 # The engine's shaders and bundled scenes travel beside the binary in the build tree.
 add_custom_target(phong_data ALL

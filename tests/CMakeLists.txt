@@ -3,7 +3,7 @@ include(GoogleTest)
 
 file(GLOB PHONG_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(phong_tests ${PHONG_TEST_SOURCES})
-target_link_libraries(phong_tests PRIVATE phong_scene GTest::gtest GTest::gtest_main phong_warnings)
+target_link_libraries(phong_tests PRIVATE phong_gpu phong_shading phong_scene GTest::gtest GTest::gtest_main phong_warnings)
 target_compile_definitions(phong_tests PRIVATE
   PHONG_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   PHONG_CORPUS_DIR="${CMAKE_SOURCE_DIR}/../shared/corpus"

@@ -1,0 +1,2 @@
+// The GPU backend: filled in by the renderer.
+namespace phong {}
