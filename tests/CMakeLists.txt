@@ -8,5 +8,5 @@ target_compile_definitions(phong_tests PRIVATE
   PHONG_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   PHONG_CORPUS_DIR="${CMAKE_SOURCE_DIR}/../shared/corpus"
   PHONG_BINARY="$<TARGET_FILE:phong>")
-add_dependencies(phong_tests phong)
+add_dependencies(phong_tests phong phong_make_assets)
 gtest_discover_tests(phong_tests DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 300)

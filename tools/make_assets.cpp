@@ -15,13 +15,12 @@
 #include <exception>
 #include <filesystem>
 #include <fstream>
-#include <stdexcept>
-#include <string>
-#include <vector>
-
 #include <glm/geometric.hpp>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
+#include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "formats/writers.h"
 
@@ -116,9 +115,9 @@ NfgMesh box(bool inward) {
     dvec3 n, tgt, binorm;  // outward normal; cross(tgt, binorm) = n
   };
   const Face faces[] = {
-      {{1, 0, 0}, {0, 0, -1}, {0, 1, 0}},  {{-1, 0, 0}, {0, 0, 1}, {0, 1, 0}},
-      {{0, 1, 0}, {1, 0, 0}, {0, 0, -1}},  {{0, -1, 0}, {1, 0, 0}, {0, 0, 1}},
-      {{0, 0, 1}, {1, 0, 0}, {0, 1, 0}},   {{0, 0, -1}, {-1, 0, 0}, {0, 1, 0}},
+      {{1, 0, 0}, {0, 0, -1}, {0, 1, 0}}, {{-1, 0, 0}, {0, 0, 1}, {0, 1, 0}},
+      {{0, 1, 0}, {1, 0, 0}, {0, 0, -1}}, {{0, -1, 0}, {1, 0, 0}, {0, 0, 1}},
+      {{0, 0, 1}, {1, 0, 0}, {0, 1, 0}},  {{0, 0, -1}, {-1, 0, 0}, {0, 1, 0}},
   };
   NfgMesh mesh;
   for (const Face& f : faces) {
@@ -127,8 +126,8 @@ NfgMesh box(bool inward) {
     const uint32_t first = indexOf(mesh);
     const dvec2 corners[] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
     for (dvec2 uv : corners)
-      mesh.vertices.push_back(
-          vertex(f.n + (2.0 * uv.x - 1.0) * tgt + (2.0 * uv.y - 1.0) * f.binorm, n, tgt, f.binorm, uv));
+      mesh.vertices.push_back(vertex(f.n + (2.0 * uv.x - 1.0) * tgt + (2.0 * uv.y - 1.0) * f.binorm,
+                                     n, tgt, f.binorm, uv));
     addTriangle(mesh, first, first + 1, first + 2);
     addTriangle(mesh, first, first + 2, first + 3);
   }
@@ -155,8 +154,10 @@ NfgMesh sphereMesh() {
   addGrid(mesh, 48, 32, [](double u, double v) {
     const double theta = kTwoPi * u, phi = kPi * (v - 0.5);
     const dvec3 p(std::cos(phi) * std::cos(theta), std::sin(phi), -std::cos(phi) * std::sin(theta));
-    const dvec3 tgt(-std::sin(theta), 0.0, -std::cos(theta));  // d p / d theta, defined at the poles too
-    const dvec3 binorm(-std::sin(phi) * std::cos(theta), std::cos(phi), std::sin(phi) * std::sin(theta));
+    // d p / d theta, normalised by hand so that it is defined at the poles too.
+    const dvec3 tgt(-std::sin(theta), 0.0, -std::cos(theta));
+    const dvec3 binorm(-std::sin(phi) * std::cos(theta), std::cos(phi),
+                       std::sin(phi) * std::sin(theta));
     return vertex(p, p, tgt, binorm, dvec2(u, v));
   });
   return mesh;
@@ -282,7 +283,8 @@ Image bricksTexture() {
     if (y % kH < kMortar || xs % kW < kMortar) return rgb(206, 200, 188);
     const int column = (xs / kW) % (kSize / kW);
     const double h = hash01(static_cast<uint32_t>(column), static_cast<uint32_t>(course));
-    const double k = hash01(static_cast<uint32_t>(course) + 17u, static_cast<uint32_t>(column) + 5u);
+    const double k =
+        hash01(static_cast<uint32_t>(course) + 17u, static_cast<uint32_t>(column) + 5u);
     return mix(rgb(150, 66, 44), rgb(128, 72, 52), k) * mix(0.86, 1.08, h);
   });
 }
@@ -334,7 +336,8 @@ void writeImage(const fs::path& dir, const char* name, const Image& image, bool 
 
 int main(int argc, char** argv) {
   if (argc != 2) {
-    std::fprintf(stderr, "usage: %s OUTDIR\n  writes OUTDIR/models/*.nfg and OUTDIR/textures/*.tga\n",
+    std::fprintf(stderr,
+                 "usage: %s OUTDIR\n  writes OUTDIR/models/*.nfg and OUTDIR/textures/*.tga\n",
                  argc > 0 ? argv[0] : "phong_make_assets");
     return 1;
   }

@@ -20,8 +20,12 @@ glm::vec4 shade(const Fragment& f, const Surroundings& s, std::span<const LightS
     } else {
       glm::vec3 toFragment = f.position - light.position;
       l = glm::normalize(toFragment);
-      if (light.type == LightType::Spot)
-        weight *= glm::smoothstep(light.cosOuter, light.cosInner, glm::dot(l, light.spotDirection));
+      if (light.type == LightType::Spot) {
+        const float c = glm::dot(l, light.spotDirection);
+        // A cone with inner == outer has a hard edge (smoothstep needs distinct edges).
+        weight *= light.cosInner > light.cosOuter ? glm::smoothstep(light.cosOuter, light.cosInner, c)
+                                                  : (c >= light.cosOuter ? 1.0f : 0.0f);
+      }
       if (light.range > 0.0f) {
         float x = glm::clamp(1.0f - std::pow(glm::length(toFragment) / light.range, 2.0f), 0.0f, 1.0f);
         weight *= x * x;
