@@ -19,7 +19,9 @@ include(GNUInstallDirs)
 
 add_library(phong_warnings INTERFACE)
 target_compile_options(phong_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
-  -Wno-sign-conversion $<$<BOOL:${PHONG_WERROR}>:-Werror>)
+  -Wno-sign-conversion $<$<BOOL:${PHONG_WERROR}>:-Werror>
+  # GCC 12 reports false -Wrestrict positives inside std::string's operator+ at -O3 (GCC PR 105329).
+  $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 
 if(PHONG_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)

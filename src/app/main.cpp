@@ -5,6 +5,8 @@
 #include <CLI/CLI.hpp>
 
 #include "app/engine_paths.h"
+#include "app/render_cmd.h"
+#include "app/view_cmd.h"
 #include "app/summary.h"
 #include "scene/scene.h"
 
@@ -68,6 +70,16 @@ int main(int argc, char** argv) {
   SceneArgs checkArgs;
   CLI::App* checkCmd = app.add_subcommand("check", "load and validate a scene, print a summary");
   addSceneOptions(checkCmd, checkArgs);
+  SceneArgs renderScene;
+  phong::RenderArgs renderArgs;
+  CLI::App* renderCmd = app.add_subcommand("render", "render a frame (or --frames) headless to PNG");
+  addSceneOptions(renderCmd, renderScene);
+  phong::addRenderOptions(renderCmd, renderArgs);
+  SceneArgs viewScene;
+  phong::ViewArgs viewArgs;
+  CLI::App* viewCmd = app.add_subcommand("view", "show the scene live in a window");
+  addSceneOptions(viewCmd, viewScene);
+  phong::addViewOptions(viewCmd, viewArgs);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -77,5 +89,7 @@ int main(int argc, char** argv) {
     return kUsage;
   }
   if (*checkCmd) return check(checkArgs);
+  if (*renderCmd) return phong::runRender(loadOptions(renderScene), renderArgs);
+  if (*viewCmd) return phong::runView(loadOptions(viewScene), viewArgs);
   return kUsage;
 }

@@ -30,6 +30,36 @@ std::string_view lineOf(std::string_view text, int line) {
   return l;
 }
 
+namespace {
+
+// A garbage token quoted in a message stays readable: a run of more than 120 non-blank
+// characters keeps its first 60, and bytes that are not printable become '?'.
+std::string tidy(std::string_view m) {
+  constexpr size_t kLongRun = 120, kKept = 60;
+  std::string out;
+  size_t i = 0;
+  while (i < m.size()) {
+    size_t j = m.find(' ', i);
+    if (j == std::string_view::npos) j = m.size();
+    std::string_view run = m.substr(i, j - i);
+    if (run.size() > kLongRun) {
+      out += run.substr(0, kKept);
+      out += "...";
+      if (run.back() == '\'') out += '\'';
+      out += " (" + std::to_string(run.size()) + " characters)";
+    } else {
+      out += run;
+    }
+    if (j < m.size()) out += ' ';
+    i = j + 1;
+  }
+  for (char& c : out)
+    if ((c >= 0 && c < 32 && c != '\t') || c == 127) c = '?';
+  return out;
+}
+
+}  // namespace
+
 void SourceReporter::report(Severity s, int line, int col, int length, std::string message) {
   if (s == Severity::Error && tooManyErrors()) return;
   Diagnostic d;
@@ -38,7 +68,7 @@ void SourceReporter::report(Severity s, int line, int col, int length, std::stri
   d.line = line;
   d.col = col;
   d.length = length;
-  d.message = std::move(message);
+  d.message = tidy(message);
   if (line > 0) {
     std::string_view src = lineOf(text_, line);
     // Binary garbage makes a useless excerpt: keep it printable. Long lines are cut to a window around the column, marked with "...".
@@ -54,6 +84,14 @@ void SourceReporter::report(Severity s, int line, int col, int length, std::stri
     d.excerpt = std::move(clean);
   }
   sink_.add(std::move(d));
+  if (s == Severity::Error && tooManyErrors()) {
+    Diagnostic stop;
+    stop.severity = Severity::Note;
+    stop.file = file_;
+    stop.message = "too many errors: stopped after " + std::to_string(Diagnostics::kMaxErrors) +
+                   "; fix these and check again";
+    sink_.add(std::move(stop));
+  }
 }
 
 void SourceReporter::error(int line, int col, int length, std::string message) {
@@ -84,7 +122,10 @@ std::string format(const Diagnostic& d) {
       for (int i = 1; i < d.caret && i <= static_cast<int>(d.excerpt.size()); ++i)
         out += d.excerpt[static_cast<size_t>(i - 1)] == '\t' ? '\t' : ' ';
       out += '^';
-      if (d.length > 1) out += std::string(static_cast<size_t>(d.length - 1), '~');
+      // The underline stops at the end of the excerpt (a long line is cut to a window).
+      const int room = static_cast<int>(d.excerpt.size()) - d.caret;
+      const int tildes = std::min(d.length - 1, room);
+      if (tildes > 0) out += std::string(static_cast<size_t>(tildes), '~');
       out += '\n';
     }
   }

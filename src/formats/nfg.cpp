@@ -42,8 +42,12 @@ constexpr size_t kMinVertexBytes = 40;
 class Parser {
  public:
   Parser(std::string_view text, std::string_view file, Diagnostics& out)
-      : begin_(text.data()), p_(text.data()), end_(text.data() + text.size()), text_(text),
-        file_(file), out_(out) {}
+      : begin_(text.data()),
+        p_(text.data()),
+        end_(text.data() + text.size()),
+        text_(text),
+        file_(file),
+        out_(out) {}
 
   bool parse(NfgMesh& mesh);
 
@@ -147,6 +151,7 @@ int Parser::readFloat(float& v) {
   if (ec == std::errc::invalid_argument) return 1;
   if (ec == std::errc::result_out_of_range) {
     // Too small for a float is zero (or a denormal); too large is infinite.
+    p_ = ptr;
     double d = 0.0;
     auto [dptr, dec] = std::from_chars(s, ptr, d);
     if (dec == std::errc() && dptr == ptr) {
@@ -157,6 +162,7 @@ int Parser::readFloat(float& v) {
       if (e == ptr || e + 1 == ptr || e[1] != '-') return 2;
       v = *s == '-' ? -0.0f : 0.0f;
     }
+    return 0;
   }
   p_ = ptr;
   return std::isfinite(v) ? 0 : 2;
@@ -183,15 +189,15 @@ bool Parser::parseCount(std::string_view keyword, const char* noun, Integer& n) 
   const std::string shown(kw, keyword.size());
   const char* at = p_;
   if (p_ < end_ && *p_ == '-' && p_ + 1 < end_ && isDigit(p_[1]))
-    return fail(at, shown + ": " + found(at) + " is negative: expected a non-negative number of " +
-                        noun);
+    return fail(
+        at, shown + ": " + found(at) + " is negative: expected a non-negative number of " + noun);
   if (p_ == end_ || !isDigit(*p_))
     return fail(at, "expected the number of " + std::string(noun) + " after '" + shown +
                         ":', found " + found(at));
   n = readInteger();
   if (p_ < end_ && !isBlank(*p_) && *p_ != '/')
-    return fail(at, "expected the number of " + std::string(noun) + " (a non-negative integer) after '" +
-                        shown + ":', found " + found(at));
+    return fail(at, "expected the number of " + std::string(noun) +
+                        " (a non-negative integer) after '" + shown + ":', found " + found(at));
   return true;
 }
 
@@ -203,8 +209,8 @@ bool Parser::parseVertex(size_t k, NfgVertex& v) {
                         found(at));
   const Integer id = readInteger();
   if (id.saturated || id.value != k)
-    return fail(at, "vertex record numbered " + std::string(id.text) + ", expected " +
-                        std::to_string(k));
+    return fail(
+        at, "vertex record numbered " + std::string(id.text) + ", expected " + std::to_string(k));
   p_ = skipBlank(p_);
   if (p_ == end_ || *p_ != '.')
     return fail(p_, "expected '.' after vertex record number " + std::to_string(k) + ", found " +
@@ -253,7 +259,9 @@ bool Parser::parseNumbers(size_t k, int field, float* out) {
     if (r == 1)
       return fail(at, vertex() + "expected a number for " + std::string(f.name) + " " + axes[i] +
                           ", found " + found(at));
-    if (p_ < end_ && !isBlank(*p_) && *p_ != ',' && *p_ != ']' && *p_ != '/')
+    // A number run on into letters, digits or signs ("1.0.5", "1e", "2x") is one bad token.
+    if (p_ < end_ &&
+        (isAlpha(*p_) || isDigit(*p_) || *p_ == '.' || *p_ == '+' || *p_ == '-' || *p_ == '_'))
       return fail(at, vertex() + std::string(f.name) + " " + axes[i] + " is not a number, found " +
                           found(at));
     if (r == 2)
@@ -268,16 +276,16 @@ bool Parser::parseNumbers(size_t k, int field, float* out) {
   if (p_ < end_ && (*p_ == ',' || isDigit(*p_) || *p_ == '-' || *p_ == '+' || *p_ == '.'))
     return fail(p_, vertex() + std::string(f.name) + " has more than " + std::to_string(f.count) +
                         " numbers");
-  return fail(p_, vertex() + "expected ']' after " + std::string(f.name) + " " +
-                      axes[f.count - 1] + ", found " + found(p_));
+  return fail(p_, vertex() + "expected ']' after " + std::string(f.name) + " " + axes[f.count - 1] +
+                      ", found " + found(p_));
 }
 
 bool Parser::parseTriangle(size_t t, uint32_t vertexCount, uint32_t* out) {
   const char* at = p_;
   auto ts = [t] { return std::to_string(t); };
   if (!isDigit(*p_))
-    return fail(at, "expected triangle record " + ts() + " ('" + ts() + ". a, b, c') after " + ts() +
-                        " triangle records, found " + found(at));
+    return fail(at, "expected triangle record " + ts() + " ('" + ts() + ". a, b, c') after " +
+                        ts() + " triangle records, found " + found(at));
   const Integer id = readInteger();
   if (id.saturated || id.value != t)
     return fail(at, "triangle record numbered " + std::string(id.text) + ", expected " + ts());
@@ -314,8 +322,8 @@ bool Parser::parse(NfgMesh& mesh) {
   const char* vertexKeyword = p_;
   if (!parseCount("nrvertices", "vertices", vertexCount_)) return false;
   const std::string nv = "NrVertices: " + std::string(vertexCount_.text);
-  const int nvLength = static_cast<int>(vertexCount_.text.data() + vertexCount_.text.size() -
-                                        vertexKeyword);
+  const int nvLength =
+      static_cast<int>(vertexCount_.text.data() + vertexCount_.text.size() - vertexKeyword);
 
   mesh.vertices.reserve(
       static_cast<size_t>(std::min<uint64_t>(vertexCount_.value, text_.size() / kMinVertexBytes)));
@@ -387,8 +395,8 @@ bool Parser::parse(NfgMesh& mesh) {
   }
   if (p_ != end_) {
     if (isDigit(*p_)) {
-      fail(p_, ni + " (" + std::to_string(t) + " triangles) but another triangle record follows, found " +
-                   found(p_));
+      fail(p_, ni + " (" + std::to_string(t) +
+                   " triangles) but another triangle record follows, found " + found(p_));
       note(indexKeyword, niLength, "the index count is given here");
       return false;
     }
@@ -417,10 +425,15 @@ std::string Parser::found(const char* q) const {
   if (q >= end_) return "end of file";
   if (!isPrintable(*q)) {
     char buf[16];
-    std::snprintf(buf, sizeof buf, "byte 0x%02X", static_cast<unsigned>(static_cast<unsigned char>(*q)));
+    std::snprintf(buf, sizeof buf, "byte 0x%02X",
+                  static_cast<unsigned>(static_cast<unsigned char>(*q)));
     return buf;
   }
-  return "'" + std::string(q, static_cast<size_t>(tokenLength(q))) + "'";
+  // Built by appends: g++ 12 -O3 warns falsely (-Wrestrict) on "'" + std::string.
+  std::string s(1, '\'');
+  s.append(q, static_cast<size_t>(tokenLength(q)));
+  s += '\'';
+  return s;
 }
 
 // Errors at the end of the text point just past its last token, on a line that has text.

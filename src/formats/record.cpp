@@ -41,7 +41,7 @@ std::optional<IdRef> Args::id(const char* what) {
   long long v = 0;
   if (!parseInteger(t.text, v) || v < 0 || v > INT_MAX) {
     report_.error(line_.number, t.col, t.width(),
-                  "expected " + std::string(what) + " (a non-negative integer) after " +
+                  "expected " + std::string(what) + " (an integer from 0 to 2147483647) after " +
                       upper(keyword_.text) + ", found '" + std::string(t.text) + "'");
     return std::nullopt;
   }

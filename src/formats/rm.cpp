@@ -224,13 +224,13 @@ class RmParser {
     if (iequals(line.tokens[0].text, "ID")) {
       endRecord();
       Args args(line, 0, report_);
+      ++records_;  // a record, even when its ID is malformed: the count check stays quiet
       std::optional<IdRef> id = args.id();
       if (!id) {
         skipRecord_ = true;
         return;
       }
       skipRecord_ = false;
-      ++records_;
       current_.emplace();
       current_->head.id = id->id;
       current_->head.place = {line.number, line.tokens[0].col, line.endCol() - line.tokens[0].col};
@@ -373,6 +373,8 @@ class RmParser {
         return args.end();
       }
       if (kw == "STATE") {
+        const Token* t = args.peek();
+        ++r.stateLines;  // counted even when malformed, so STATES n is not also reported
         std::optional<std::string_view> w = args.word("a render state (CULLING, DEPTH_TEST, BLEND, ALPHA or ALPHA_TEST)");
         if (!w) return false;
         std::string s = upper(*w);
@@ -381,23 +383,23 @@ class RmParser {
         else if (s == "BLEND" || s == "ALPHA") r.states.blend = true;
         else if (s == "ALPHA_TEST") r.states.alphaTest = true;
         else {
-          Place at = args.placeOf(*(args.peek() ? args.peek() : &args.keyword()));
-          report_.error(args.keywordPlace().line, args.keywordPlace().col + args.keywordPlace().length + 1,
-                        static_cast<int>(w->size()),
+          Place at = args.placeOf(*t);
+          report_.error(at.line, at.col, at.length,
                         "unknown render state '" + std::string(*w) +
                             "': expected CULLING, DEPTH_TEST, BLEND, ALPHA or ALPHA_TEST");
-          (void)at;
           return false;
         }
-        ++r.stateLines;
         r.statesListed = true;
         return args.end();
       }
       if (kw == "GL_CULL_FACE" || kw == "GL_DEPTH_TEST" || kw == "GL_BLEND") {
+        const Token* t = args.peek();
+        ++r.stateLines;  // counted even when malformed, so STATES n is not also reported
         std::optional<long long> on = args.integer("0 or 1");
         if (!on) return false;
         if (*on != 0 && *on != 1) {
-          report_.error(args.keywordPlace().line, args.keywordPlace().col, args.keywordPlace().length,
+          Place at = args.placeOf(*t);
+          report_.error(at.line, at.col, at.length,
                         "expected 0 or 1 after " + kw + ", found " + std::to_string(*on));
           return false;
         }
@@ -417,7 +419,6 @@ class RmParser {
             args.word("");
           }
         }
-        ++r.stateLines;
         r.statesListed = true;
         return args.end();
       }

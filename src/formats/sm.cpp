@@ -72,13 +72,18 @@ struct PendingObject {
   std::optional<Count> textures, cubes, lights, parameters;
   long long parameterLinesLeft = 0;
   int parameterLines = 0;
+  // Lines seen but malformed (already reported): not reported again as missing or miscounted.
+  bool modelLine = false, shaderLine = false;
+  int badTextureLines = 0, badCubeLines = 0, badLightLines = 0;
   std::optional<Place> fogStart, fogRange, fogColor;
 };
 
 struct PendingLight {
   LightDesc desc;
+  // Set by the line's keyword, so a malformed line is not also reported as missing.
   bool hasType = false, hasPos = false, hasColor = false, motionGiven = false;
-  Place motionPlace;
+  bool posRead = false;  // the POS/DIR line parsed
+  Place motionPlace, posPlace;
 };
 
 class SmParser {
@@ -167,13 +172,13 @@ class SmParser {
 
   void startRecord(const Line& line, Args& args) {
     endRecord();
+    ++records_;  // a record, even when its ID is malformed: the count check stays quiet
     std::optional<IdRef> id = args.id();
     if (!id) {
       skipRecord_ = true;
       return;
     }
     skipRecord_ = false;
-    ++records_;
     RecordHead head;
     head.id = id->id;
     head.place = {line.number, line.tokens[0].col, line.endCol() - line.tokens[0].col};
@@ -270,6 +275,7 @@ class SmParser {
       bool known = isOneOf(kw, kParameterNames);
       if (!known && args.peek() && args.position() + 1 == line.tokens.size()) {
         Place at = args.keywordPlace();
+        ++o.parameterLines;
         std::optional<float> v = numberLine(args, "the parameter's value");
         if (!v) return;
         report_.warning(at.line, at.col, at.length,
@@ -277,35 +283,37 @@ class SmParser {
                             "' (known: SPECULAR_POWER, REFLECTIVITY, REFRACTION_INDEX, FIRE_DMAX): "
                             "kept, but nothing reads it");
         d.parameters[kw] = *v;
-        ++o.parameterLines;
         return;
       }
       if (!known) o.parameterLinesLeft = 0;  // the block ended early: the count check reports it
     }
     if (kw == "MODEL") {
+      o.modelLine = true;
       if (auto id = idLine(args)) d.model = id;
     } else if (isOneOf(kw, {"NUM_TEXTURES", "TEXTURES"})) {
       o.textures = count(args, kw);
     } else if (kw == "TEXTURE") {
       if (auto id = idLine(args)) d.textures.push_back(*id);
+      else ++o.badTextureLines;
     } else if (isOneOf(kw, {"NUM_CUBE_TEXTURES", "CUBETEXTURES", "NUM_CUBETEXTURES"})) {
       o.cubes = count(args, kw);
     } else if (isOneOf(kw, {"CUBETEX", "CUBE_TEXTURE", "CUBETEXTURE"})) {
       if (auto id = idLine(args)) d.cubeTextures.push_back(*id);
+      else ++o.badCubeLines;
     } else if (kw == "SHADER") {
+      o.shaderLine = true;
       if (auto id = idLine(args)) d.shader = id;
     } else if (isOneOf(kw, {"NUM_LIGHTS", "LIGHTS"})) {
       o.lights = count(args, kw);
     } else if (kw == "LIGHT") {
       if (auto id = idLine(args)) d.lights.push_back(*id);
+      else ++o.badLightLines;
     } else if (isOneOf(kw, {"NUM_SPECIFIC_PARAMETER", "NUM_SPECIFIC_PARAMETERS"})) {
       o.parameters = count(args, kw);
       if (o.parameters) o.parameterLinesLeft = o.parameters->value;
     } else if (isOneOf(kw, kParameterNames)) {
-      if (auto v = numberLine(args, "a value")) {
-        d.parameters[kw] = *v;
-        ++o.parameterLines;
-      }
+      ++o.parameterLines;
+      if (auto v = numberLine(args, "a value")) d.parameters[kw] = *v;
     } else if (kw == "POSITION") {
       if (auto v = vec3Line(args, "x, y, z")) d.position = *v;
     } else if (kw == "ROTATION") {
@@ -316,8 +324,10 @@ class SmParser {
     } else if (isOneOf(kw, {"TILING_FACTOR", "TILING"})) {
       if (auto v = numberLine(args, "a tiling factor")) d.tiling = *v;
     } else if (kw == "TYPE") {
-      d.type = std::string(line.span(1, line.tokens.size() - 1 < 1 ? 1 : line.tokens.size() - 1));
-      if (line.tokens.size() < 2) args.missing("a word");
+      if (line.tokens.size() < 2)
+        args.missing("a word");
+      else
+        d.type = std::string(line.span(1, line.tokens.size() - 1));
     } else if (isOneOf(kw, {"HEIGHTMAP", "HEIGHT_MAP"})) {
       if (auto id = idLine(args)) d.heightMap = id;
     } else if (kw == "VISIBLE") {
@@ -363,11 +373,12 @@ class SmParser {
       return;
     }
     if (isOneOf(kw, {"AMBIENTWEIGHT", "AMBIENT_WEIGHT"})) {
-      Place at = args.keywordPlace();
+      const Token* t = args.peek();
       if (auto w = numberLine(args, "a weight")) {
+        const Place at = args.placeOf(*t);
         if (*w < 0 || *w > 1)
           report_.error(at.line, at.col, at.length,
-                        "AMBIENTWEIGHT " + std::string(line.tokens[1].text) +
+                        "AMBIENTWEIGHT " + std::string(t->text) +
                             " is out of range: expected a weight from 0 to 1");
         sm_.ambientWeight = *w;
       }
@@ -394,11 +405,14 @@ class SmParser {
     PendingLight& l = *light_;
     LightDesc& d = l.desc;
     if (isOneOf(kw, {"POS/DIR", "POS_DIR", "POSDIR", "POSITION", "DIRECTION", "POS", "DIR"})) {
+      l.hasPos = true;
+      l.posPlace = {line.number, line.tokens[0].col, line.endCol() - line.tokens[0].col};
       if (auto v = vec3Line(args, "x, y, z")) {
         d.posDir = *v;
-        l.hasPos = true;
+        l.posRead = true;
       }
     } else if (kw == "TYPE") {
+      l.hasType = true;
       const Token* t = args.peek();
       std::optional<std::string_view> w = args.word("a light type (DIRECTIONAL, POINT or SPOT)");
       if (!w || !args.end()) return;
@@ -413,12 +427,9 @@ class SmParser {
                           "': expected DIRECTIONAL, POINT or SPOT (or 0, 1, 2)");
         return;
       }
-      l.hasType = true;
     } else if (isOneOf(kw, {"COLOR", "COLOUR", "DIFFUSE_COLOR"})) {
-      if (auto c = colorLine(args)) {
-        d.color = *c;
-        l.hasColor = true;
-      }
+      l.hasColor = true;
+      if (auto c = colorLine(args)) d.color = *c;
     } else if (isOneOf(kw, {"SPECULAR_COLOR", "SPECULAR_COLOUR"})) {
       if (auto c = colorLine(args)) d.specularColor = glm::vec3(*c);
     } else if (isOneOf(kw, {"MOVING", "MOVE", "MOTION"})) {
@@ -476,21 +487,32 @@ class SmParser {
     }
     CameraDesc& c = sm_.cameras.back();
     Place at = args.keywordPlace();
+    // Out-of-range values are reported at the value, as written.
+    const Token* value = args.peek();
+    const Place valueAt = value ? args.placeOf(*value) : at;
+    const std::string written = kw + " " + (value ? std::string(value->text) : "");
     auto positive = [&](const char* what, float& into) {
       if (auto v = numberLine(args, what)) {
-        if (*v <= 0) report_.error(at.line, at.col, at.length, kw + " must be greater than 0");
+        if (*v <= 0)
+          report_.error(valueAt.line, valueAt.col, valueAt.length,
+                        written + " is out of range: expected " + what + " greater than 0");
         into = *v;
       }
     };
     if (isOneOf(kw, {"POSITION", "POS"})) {
+      c.positionPlace = at;
       if (auto v = vec3Line(args, "x, y, z")) c.position = *v;
     } else if (kw == "TARGET") {
+      c.targetPlace = at;
       if (auto v = vec3Line(args, "x, y, z")) c.target = *v;
     } else if (kw == "UP") {
+      c.upPlace = at;
       if (auto v = vec3Line(args, "x, y, z")) c.up = *v;
     } else if (kw == "NEAR") {
+      c.nearPlace = valueAt;
       positive("a distance", c.nearPlane);
     } else if (kw == "FAR") {
+      c.farPlace = valueAt;
       positive("a distance", c.farPlane);
     } else if (isOneOf(kw, {"FOV", "FOVY"})) {
       if (auto v = numberLine(args, "an angle")) {
@@ -499,13 +521,16 @@ class SmParser {
           report_.warning(at.line, at.col, at.length,
                           kw + " " + std::string(line.tokens[1].text) +
                               " is above pi: read as degrees (" +
-                              std::to_string(fov * 3.14159265f / 180.0f).substr(0, 6) + " radians)");
+                              // Rounded, not cut: 45 degrees is 0.7854 radians.
+                              std::to_string(std::round(fov * 3.14159265f / 180.0f * 1e4f) / 1e4f)
+                                  .substr(0, 6) +
+                              " radians)");
           fov = fov * 3.14159265f / 180.0f;
         }
         if (!(fov > 0 && fov < 3.14159265f))
-          report_.error(at.line, at.col, at.length,
-                        kw + " is out of range: expected a vertical field of view between 0 and pi "
-                             "radians");
+          report_.error(valueAt.line, valueAt.col, valueAt.length,
+                        written + " is out of range: expected a vertical field of view between 0 "
+                                  "and pi radians (or, above pi, below 180 degrees)");
         c.fovY = fov;
       }
     } else if (kw == "ASPECT") {
@@ -534,13 +559,15 @@ class SmParser {
     ObjectDesc& d = o.desc;
     const int id = d.head.id;
     if (!d.model) {
-      report_.error(d.head.place.line, d.head.place.col, 2,
-                    "object " + std::to_string(id) + " has no MODEL line: expected MODEL id");
+      if (!o.modelLine)
+        report_.error(d.head.place.line, d.head.place.col, 2,
+                      "object " + std::to_string(id) + " has no MODEL line: expected MODEL id");
       return;
     }
     if (!d.shader) {
-      report_.error(d.head.place.line, d.head.place.col, 2,
-                    "object " + std::to_string(id) + " has no SHADER line: expected SHADER id");
+      if (!o.shaderLine)
+        report_.error(d.head.place.line, d.head.place.col, 2,
+                      "object " + std::to_string(id) + " has no SHADER line: expected SHADER id");
       return;
     }
     // CUBETEXTURES 1, TEXTURES 0, then TEXTURE n: the cube ID given with the 2D keyword.
@@ -558,10 +585,10 @@ class SmParser {
     if (o.cubes && o.cubes->value == 1 && d.cubeTextures.empty()) {
       d.impliedCube = o.cubes->place;
     } else {
-      checkCount(o.cubes, d.cubeTextures.size(), "CUBETEX", id);
+      checkCount(o.cubes, d.cubeTextures.size() + o.badCubeLines, "CUBETEX", id);
     }
-    checkCount(o.textures, d.textures.size(), "TEXTURE", id);
-    checkCount(o.lights, d.lights.size(), "LIGHT", id);
+    checkCount(o.textures, d.textures.size() + o.badTextureLines, "TEXTURE", id);
+    checkCount(o.lights, d.lights.size() + o.badLightLines, "LIGHT", id);
     checkCount(o.parameters, static_cast<size_t>(o.parameterLines), "parameter", id);
     for (const ObjectDesc& other : sm_.objects)
       if (other.head.id == id && other.head.purpose == d.head.purpose) {
@@ -588,8 +615,8 @@ class SmParser {
                                                 : "COLOR line: expected COLOR r, g, b"));
       return;
     }
-    if (d.type == LightType::Directional && d.posDir == glm::vec3(0.0f)) {
-      report_.error(at.line, at.col, 2,
+    if (d.type == LightType::Directional && l.posRead && d.posDir == glm::vec3(0.0f)) {
+      report_.error(l.posPlace.line, l.posPlace.col, l.posPlace.length,
                     "directional light " + id + " has direction 0, 0, 0: expected a direction");
       return;
     }

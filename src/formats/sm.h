@@ -80,6 +80,8 @@ struct CameraDesc {
   float speed = 5.0f;
   float rotationSpeed = 1.0f;
   Place place;
+  // Where each was given (line 0: not given), for messages about the pose and the planes.
+  Place positionPlace, targetPlace, upPlace, nearPlace, farPlace;
 };
 
 struct SmFile {

@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 
 namespace phong {
 namespace {
@@ -21,14 +22,33 @@ std::vector<Line> tokenize(std::string_view text, SourceReporter& report) {
     std::string_view raw = text.substr(pos, end - pos);
     pos = end + 1;
 
+    if (number == 1 && (raw.starts_with("\xFF\xFE") || raw.starts_with("\xFE\xFF"))) {
+      report.error(1, 1, 2,
+                   "found a UTF-16 byte order mark: this file is UTF-16 text, expected ASCII or "
+                   "UTF-8 (save it as UTF-8)");
+      return {};
+    }
     if (size_t nul = raw.find('\0'); nul != std::string_view::npos) {
       report.error(number, static_cast<int>(nul) + 1, 1,
                    "found a NUL byte: this is binary data, expected a text file");
       return {};
     }
+    // Other control bytes never occur in these text files either; a DOS end-of-file mark
+    // (Ctrl-Z) as the very last byte is tolerated.
+    for (size_t k = 0; k < raw.size(); ++k) {
+      const auto b = static_cast<unsigned char>(raw[k]);
+      if ((b >= 32 && b != 127) || isBlank(raw[k])) continue;
+      if (b == 0x1A && pos >= text.size() && k + 1 == raw.size()) continue;
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "0x%02X", static_cast<unsigned>(b));
+      report.error(number, static_cast<int>(k) + 1, 1,
+                   "found control byte " + std::string(hex) +
+                       ": this is binary data, expected a text file");
+      return {};
+    }
     if (!raw.empty() && raw.back() == '\r') raw.remove_suffix(1);
     Line line{number, raw, {}, {}};
-    size_t i = 0;
+    size_t i = number == 1 && raw.starts_with("\xEF\xBB\xBF") ? 3 : 0;  // UTF-8 byte order mark
     while (i < raw.size()) {
       char c = raw[i];
       if (isBlank(c) || c == ',') {
@@ -47,6 +67,9 @@ std::vector<Line> tokenize(std::string_view text, SourceReporter& report) {
         if (close == std::string_view::npos) {
           report.error(number, static_cast<int>(i) + 1, static_cast<int>(raw.size() - i),
                        "unterminated quoted string: expected a closing '\"' on this line");
+          // Read the rest of the line as the string, so the record is not also reported as
+          // lacking it.
+          line.tokens.push_back({raw.substr(i + 1), static_cast<int>(i) + 1, true});
           break;
         }
         line.tokens.push_back({raw.substr(i + 1, close - i - 1), static_cast<int>(i) + 1, true});
@@ -126,11 +149,16 @@ std::optional<SectionHeader> parseHeader(const Line& line, SourceReporter& repor
   words[0].col += 1;
   // The count is what follows a colon, or a bare integer at the end.
   const Token* countTok = nullptr;
-  std::string name;
+  std::string name, shown;  // shown keeps the blanks between words, for messages
+  auto add = [&](std::string_view w) {
+    if (w.empty()) return;
+    name += w;
+    shown += (shown.empty() ? "" : " ") + std::string(w);
+  };
   for (size_t i = 0; i < words.size(); ++i) {
     std::string_view w = words[i].text;
     if (size_t colon = w.find(':'); colon != std::string_view::npos) {
-      name += w.substr(0, colon);
+      add(w.substr(0, colon));
       std::string_view rest = w.substr(colon + 1);
       if (!rest.empty()) {
         words[i].text = rest;
@@ -156,10 +184,10 @@ std::optional<SectionHeader> parseHeader(const Line& line, SourceReporter& repor
       countTok = &words[i];
       break;
     }
-    name += w;
+    add(w);
   }
   h.name = upper(name);
-  h.spelled = "#" + name;
+  h.spelled = "#" + shown;
   if (h.name.empty()) {
     report.error(line.number, line.tokens[0].col, line.tokens[0].width(),
                  "expected a section name after '#'");

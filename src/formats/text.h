@@ -28,7 +28,8 @@ struct Line {
   std::string_view span(size_t first, size_t last) const;
 };
 
-// Splits text into lines of tokens. Reports NUL bytes (binary data) and unterminated quotes.
+// Splits text into lines of tokens. Reports binary data (NUL and control bytes, UTF-16) and
+// unterminated quotes; skips a UTF-8 byte order mark.
 std::vector<Line> tokenize(std::string_view text, SourceReporter& report);
 
 bool iequals(std::string_view a, std::string_view b);

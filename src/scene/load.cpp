@@ -1,4 +1,5 @@
 #include <cmath>
+#include <cstdio>
 #include <span>
 
 #include <glm/geometric.hpp>
@@ -471,18 +472,37 @@ class Loader {
     cam.aspect = c.aspect;
     cam.speed = c.speed;
     cam.rotationSpeed = c.rotationSpeed;
-    const Place& at = c.place;
-    if (cam.farPlane <= cam.nearPlane)
+    // Each error points at the line that made it (the first given of the lines involved).
+    auto given = [&c](std::initializer_list<const Place*> places) {
+      for (const Place* p : places)
+        if (p->line > 0) return *p;
+      return c.place;
+    };
+    auto num = [](float v) {
+      char b[32];
+      std::snprintf(b, sizeof b, "%g", double(v));
+      return std::string(b);
+    };
+    if (cam.farPlane <= cam.nearPlane) {
+      const Place at = given({&c.farPlace, &c.nearPlace});
       report.error(at.line, at.col, at.length,
-                   "camera FAR (" + std::to_string(cam.farPlane) + ") must be greater than NEAR (" +
-                       std::to_string(cam.nearPlane) + ")");
+                   "camera FAR " + num(cam.farPlane) + (c.farPlace.line > 0 ? "" : " (the default)") +
+                       " is not greater than NEAR " + num(cam.nearPlane) +
+                       ": expected the far plane beyond the near plane");
+    }
     glm::vec3 view = cam.target - cam.position;
-    if (glm::length(view) < 1e-6f)
-      report.error(at.line, at.col, at.length, "camera TARGET equals its POSITION: expected a point to look at");
-    else if (glm::length(glm::cross(glm::normalize(view), cam.up)) < 1e-4f)
+    if (glm::length(view) < 1e-6f) {
+      const Place at = given({&c.targetPlace, &c.positionPlace});
+      report.error(at.line, at.col, at.length,
+                   "camera TARGET equals its POSITION (" + num(cam.target.x) + ", " +
+                       num(cam.target.y) + ", " + num(cam.target.z) +
+                       "): expected a point to look at, away from the camera");
+    } else if (glm::length(glm::cross(glm::normalize(view), cam.up)) < 1e-4f) {
+      const Place at = given({&c.upPlace, &c.targetPlace, &c.positionPlace});
       report.error(at.line, at.col, at.length,
                    "camera UP is parallel to the view direction (or zero): expected an up vector "
                    "across it");
+    }
   }
 
   const LoadOptions& opt_;

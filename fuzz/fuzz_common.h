@@ -1,0 +1,36 @@
+// Shared checks for the libFuzzer harnesses: invariants every parse's diagnostics must keep.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+#include "formats/diagnostics.h"
+
+namespace phong::fuzz {
+
+// Aborts the run (a crash libFuzzer reports and saves) when an invariant does not hold.
+#define PHONG_FUZZ_CHECK(cond) \
+  do {                         \
+    if (!(cond)) __builtin_trap(); \
+  } while (0)
+
+// Formats the diagnostics (fuzzing the formatter) and checks what every report must satisfy.
+inline void checkDiagnostics(const Diagnostics& diags, const std::string& file) {
+  const std::string text = format(diags);
+  PHONG_FUZZ_CHECK(text.empty() == diags.items().empty());
+  PHONG_FUZZ_CHECK(diags.errorCount() <= Diagnostics::kMaxErrors);
+  for (const Diagnostic& d : diags.items()) {
+    PHONG_FUZZ_CHECK(d.file == file);
+    PHONG_FUZZ_CHECK(d.line >= 0);
+    PHONG_FUZZ_CHECK(d.col >= 0);
+    PHONG_FUZZ_CHECK(!d.message.empty());
+    PHONG_FUZZ_CHECK(d.caret >= 0);
+    // The excerpt is one printable line (a window of a long one).
+    PHONG_FUZZ_CHECK(d.excerpt.size() <= 126);
+    for (char c : d.excerpt) PHONG_FUZZ_CHECK(c == '\t' || (c >= 32 && c < 127));
+    PHONG_FUZZ_CHECK(!format(d).empty());
+  }
+}
+
+}  // namespace phong::fuzz

@@ -1,0 +1,40 @@
+// phong render: draws a scene headless and writes PNGs.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "scene/scene.h"
+
+namespace phong {
+
+struct RenderArgs {
+  std::string output;          // -o: a PNG, or with --frames a pattern holding one %d / %04d
+  std::string size = "960x720";
+  double time = 0.0;           // --time, seconds
+  std::string frames;          // --frames A:B:STEP (seconds)
+};
+
+void addRenderOptions(CLI::App* cmd, RenderArgs& args);
+
+// Exit status: 0 ok, 1 usage (bad --size, --frames, -o), 2 bad scene, 3 graphics failure.
+int runRender(const LoadOptions& scene, const RenderArgs& args);
+
+// Parsers of the option values, exposed for tests.
+struct Size {
+  int width = 0, height = 0;
+};
+std::optional<Size> parseSize(const std::string& text);
+struct FrameRange {
+  double from = 0.0, to = 0.0, step = 1.0;
+  int count() const;  // frames at from, from + step, ... up to `to` (inclusive)
+  double at(int i) const { return from + step * i; }
+};
+std::optional<FrameRange> parseFrames(const std::string& text);
+// `pattern` with its one printf-style integer conversion (%d, %4d, %04d) replaced by `n`, and
+// "%%" by "%"; nothing when it has no conversion or more than one, or any other '%'.
+std::optional<std::string> frameName(const std::string& pattern, int n);
+
+}  // namespace phong

@@ -1,0 +1,142 @@
+#include "app/view_cmd.h"
+
+#include <cstdio>
+#include <iostream>
+
+#include "app/fly_camera.h"
+#include "gpu/markers.h"
+#include "gpu/pixels.h"
+#include "gpu/renderer.h"
+#include "gpu/window.h"
+
+namespace phong {
+namespace {
+
+constexpr int kWidth = 960, kHeight = 720;
+
+float axis(const Window& w, Key plus, Key minus) {
+  return (w.isDown(plus) ? 1.0f : 0.0f) - (w.isDown(minus) ? 1.0f : 0.0f);
+}
+
+// Markers at every light that has a position, as it stands at `t`.
+std::vector<Marker> lightMarkers(const Scene& scene, double t, glm::vec3 eye) {
+  std::vector<Marker> out;
+  for (const Light& l : scene.lights) {
+    if (l.type == LightType::Directional) continue;
+    LightState s = lightAt(l, t);
+    float size = 0.015f * glm::length(s.position - eye);  // about the same size on screen
+    out.push_back({s.position, s.color, size});
+  }
+  return out;
+}
+
+bool saveScreenshot(const std::string& path, int width, int height) {
+  std::string error;
+  if (!writePng(path, readFramebuffer(width, height), error)) {
+    std::cerr << "phong view: cannot save the screenshot: " << error << "\n";
+    return false;
+  }
+  std::cerr << "phong view: saved " << path << "\n";
+  return true;
+}
+
+}  // namespace
+
+void addViewOptions(CLI::App* cmd, ViewArgs& args) {
+  cmd->add_option("--exit-after", args.exitAfter, "close after this many frames")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--screenshot", args.screenshot, "save the last frame as this PNG");
+  cmd->add_flag("--show-lights", args.showLights, "start with markers at the lights (L toggles)");
+}
+
+int runView(const LoadOptions& options, const ViewArgs& args) {
+  Diagnostics diags;
+  std::optional<Scene> scene = loadScene(options, diags);
+  std::cerr << format(diags);
+  if (!scene) return 2;
+
+  std::string error;
+  std::optional<Window> window = Window::open(kWidth, kHeight, "phong", error);
+  if (!window) {
+    std::cerr << "phong view: " << error << "\n"
+              << "phong view: without a display, draw to a file instead: phong render "
+              << options.sm.string() << " -o frame.png\n";
+    return 3;
+  }
+  Diagnostics gpuDiags;
+  std::optional<Renderer> renderer = Renderer::create(*scene, gpuDiags);
+  std::cerr << format(gpuDiags);
+  if (!renderer) return 3;
+  std::optional<MarkerPainter> markers = MarkerPainter::create(error);
+  if (!markers) {
+    std::cerr << "phong view: " << error << "\n";
+    return 3;
+  }
+
+  FlyCamera camera(scene->camera);
+  bool paused = false, showLights = args.showLights;
+  double sceneTime = 0.0, last = window->time(), fpsStart = last;
+  int frames = 0, fpsFrames = 0;
+  std::cerr << "phong view: W/S A/D Q/E move, arrows or mouse drag look, P pause, L lights, "
+               "F12 screenshot, Esc quit\n";
+  while (!window->shouldClose()) {
+    window->pollEvents();
+    const double now = window->time();
+    const float dt = static_cast<float>(now - last);
+    last = now;
+    if (window->wasPressed(Key::Escape)) window->requestClose();
+    if (window->wasPressed(Key::P)) paused = !paused;
+    if (window->wasPressed(Key::L)) showLights = !showLights;
+
+    FlyInput in;
+    in.forward = axis(*window, Key::W, Key::S);
+    in.right = axis(*window, Key::D, Key::A);
+    in.up = axis(*window, Key::E, Key::Q);
+    in.turn = axis(*window, Key::Right, Key::Left);
+    in.tilt = axis(*window, Key::Up, Key::Down);
+    double mx = 0, my = 0;
+    window->mouseDelta(mx, my);
+    if (window->mouseDragging()) {
+      in.mouseDx = static_cast<float>(mx);
+      in.mouseDy = static_cast<float>(my);
+    }
+    camera.update(in, dt);
+    if (!paused) sceneTime += dt;
+
+    int width = 0, height = 0;
+    window->framebufferSize(width, height);
+    if (width <= 0 || height <= 0) continue;  // minimised
+    window->bindFramebuffer();
+    const Camera cam = camera.camera();
+    const glm::mat4 view = camera.view(), projection = projectionMatrix(cam, width, height);
+    renderer->draw(view, projection, camera.position(), sceneTime, width, height);
+    if (showLights) {
+      std::vector<Marker> m = lightMarkers(*scene, sceneTime, camera.position());
+      markers->draw(projection * view, m);
+    }
+    ++frames;
+    ++fpsFrames;
+    const bool lastFrame = args.exitAfter > 0 && frames >= args.exitAfter;
+    if (window->wasPressed(Key::F12)) {
+      char name[64];
+      std::snprintf(name, sizeof name, "phong_%04d.png", frames);
+      saveScreenshot(name, width, height);
+    }
+    if (lastFrame && !args.screenshot.empty() && !saveScreenshot(args.screenshot, width, height))
+      return 3;
+    window->swapBuffers();
+    if (now - fpsStart >= 0.5) {
+      char title[128];
+      std::snprintf(title, sizeof title, "phong - %s - %.0f FPS, t = %.1f s%s",
+                    (options.sm.parent_path().filename() / options.sm.filename()).string().c_str(), fpsFrames / (now - fpsStart), sceneTime,
+                    paused ? " (paused)" : "");
+      window->setTitle(title);
+      fpsStart = now;
+      fpsFrames = 0;
+    }
+    if (lastFrame) break;
+  }
+  return 0;
+}
+
+}  // namespace phong

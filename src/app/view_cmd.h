@@ -1,0 +1,23 @@
+// phong view: the scene live in a window, with the course's camera controls.
+#pragma once
+
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "scene/scene.h"
+
+namespace phong {
+
+struct ViewArgs {
+  int exitAfter = 0;       // --exit-after N: close after N frames (0: run until Esc)
+  std::string screenshot;  // --screenshot file.png: saved from the last frame
+  bool showLights = false; // --show-lights: start with the light markers on (L toggles)
+};
+
+void addViewOptions(CLI::App* cmd, ViewArgs& args);
+
+// Exit status: 0 ok, 2 bad scene, 3 no window or GL failure.
+int runView(const LoadOptions& scene, const ViewArgs& args);
+
+}  // namespace phong

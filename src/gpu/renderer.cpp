@@ -1,0 +1,434 @@
+#include "gpu/renderer.h"
+
+#include <algorithm>
+#include <cstddef>
+#include <cstdio>
+#include <span>
+#include <vector>
+
+#include <glm/gtc/matrix_inverse.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
+#include "gpu/gl.h"
+#include "gpu/program.h"
+
+namespace phong {
+
+namespace {
+
+// ---- Uploads -------------------------------------------------------------------------------
+
+struct Mesh {
+  gl::Buffer vertices, indices;
+  GLsizei indexCount = 0;
+};
+
+Mesh uploadMesh(const NfgMesh& mesh) {
+  Mesh m;
+  m.vertices = gl::Buffer::create();
+  m.indices = gl::Buffer::create();
+  glBindBuffer(GL_ARRAY_BUFFER, m.vertices.get());
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(mesh.vertices.size() * sizeof(NfgVertex)),
+               mesh.vertices.data(), GL_STATIC_DRAW);
+  glBindBuffer(GL_ARRAY_BUFFER, 0);
+  // The element buffer is bound with each object's vertex array; here it is only filled.
+  glBindBuffer(GL_COPY_WRITE_BUFFER, m.indices.get());
+  glBufferData(GL_COPY_WRITE_BUFFER, static_cast<GLsizeiptr>(mesh.indices.size() * sizeof(uint32_t)),
+               mesh.indices.data(), GL_STATIC_DRAW);
+  glBindBuffer(GL_COPY_WRITE_BUFFER, 0);
+  m.indexCount = static_cast<GLsizei>(mesh.indices.size());
+  return m;
+}
+
+GLint glWrap(Wrap w) {
+  switch (w) {
+    case Wrap::Repeat: return GL_REPEAT;
+    case Wrap::Clamp: return GL_CLAMP_TO_EDGE;
+    case Wrap::Mirror: return GL_MIRRORED_REPEAT;
+  }
+  return GL_REPEAT;
+}
+
+GLint glFilter(Filter f) {
+  switch (f) {
+    case Filter::Nearest: return GL_NEAREST;
+    case Filter::Linear: return GL_LINEAR;
+    case Filter::NearestMipmapNearest: return GL_NEAREST_MIPMAP_NEAREST;
+    case Filter::LinearMipmapNearest: return GL_LINEAR_MIPMAP_NEAREST;
+    case Filter::NearestMipmapLinear: return GL_NEAREST_MIPMAP_LINEAR;
+    case Filter::LinearMipmapLinear: return GL_LINEAR_MIPMAP_LINEAR;
+  }
+  return GL_LINEAR;
+}
+
+bool usesMipmaps(Filter f) { return f != Filter::Nearest && f != Filter::Linear; }
+
+void setSampler(GLenum target, const Sampler& s) {
+  glTexParameteri(target, GL_TEXTURE_WRAP_S, glWrap(s.wrap));
+  glTexParameteri(target, GL_TEXTURE_WRAP_T, glWrap(s.wrap));
+  if (target == GL_TEXTURE_CUBE_MAP) glTexParameteri(target, GL_TEXTURE_WRAP_R, glWrap(s.wrap));
+  glTexParameteri(target, GL_TEXTURE_MIN_FILTER, glFilter(s.minFilter));
+  // Magnification has no mipmaps: a mipmap filter there means its base filter.
+  const GLint mag = glFilter(s.magFilter);
+  glTexParameteri(target, GL_TEXTURE_MAG_FILTER,
+                  mag == GL_NEAREST || mag == GL_NEAREST_MIPMAP_NEAREST || mag == GL_NEAREST_MIPMAP_LINEAR
+                      ? GL_NEAREST
+                      : GL_LINEAR);
+}
+
+// Image rows are bottom-up, which is what glTexImage2D reads.
+void uploadImage(GLenum target, const Image& image) {
+  const GLenum format = image.channels == 4 ? GL_RGBA : GL_RGB;
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glTexImage2D(target, 0, static_cast<GLint>(format), image.width, image.height, 0, format, GL_UNSIGNED_BYTE,
+               image.pixels.data());
+}
+
+gl::Texture uploadTexture(const Image& image, const Sampler& sampler) {
+  gl::Texture t = gl::Texture::create();
+  glBindTexture(GL_TEXTURE_2D, t.get());
+  uploadImage(GL_TEXTURE_2D, image);
+  setSampler(GL_TEXTURE_2D, sampler);
+  if (usesMipmaps(sampler.minFilter)) glGenerateMipmap(GL_TEXTURE_2D);
+  glBindTexture(GL_TEXTURE_2D, 0);
+  return t;
+}
+
+gl::Texture uploadCube(const std::array<Image, 6>& faces, const Sampler& sampler) {
+  gl::Texture t = gl::Texture::create();
+  glBindTexture(GL_TEXTURE_CUBE_MAP, t.get());
+  for (size_t i = 0; i < faces.size(); ++i)
+    uploadImage(GL_TEXTURE_CUBE_MAP_POSITIVE_X + static_cast<GLenum>(i), faces[i]);
+  setSampler(GL_TEXTURE_CUBE_MAP, sampler);
+  if (usesMipmaps(sampler.minFilter)) glGenerateMipmap(GL_TEXTURE_CUBE_MAP);
+  glBindTexture(GL_TEXTURE_CUBE_MAP, 0);
+  return t;
+}
+
+Image whitePixel() { return Image{1, 1, 4, {255, 255, 255, 255}}; }
+
+// Where each attribute lies in an NfgVertex, and how many floats it has.
+struct AttributeLayout {
+  AttributeRole role;
+  size_t offset;
+  GLint components;
+};
+constexpr AttributeLayout kLayout[] = {
+    {AttributeRole::Position, offsetof(NfgVertex, pos), 3},
+    {AttributeRole::Uv, offsetof(NfgVertex, uv), 2},
+    {AttributeRole::Normal, offsetof(NfgVertex, norm), 3},
+    {AttributeRole::Binormal, offsetof(NfgVertex, binorm), 3},
+    {AttributeRole::Tangent, offsetof(NfgVertex, tgt), 3},
+};
+
+gl::VertexArray makeVertexArray(const Mesh& mesh, const ShaderProgram& program) {
+  gl::VertexArray vao = gl::VertexArray::create();
+  glBindVertexArray(vao.get());
+  glBindBuffer(GL_ARRAY_BUFFER, mesh.vertices.get());
+  for (const AttributeLayout& a : kLayout) {
+    const GLint location = program.attribute(a.role);
+    if (location < 0) continue;
+    glEnableVertexAttribArray(static_cast<GLuint>(location));
+    glVertexAttribPointer(static_cast<GLuint>(location), a.components, GL_FLOAT, GL_FALSE, sizeof(NfgVertex),
+                          reinterpret_cast<const void*>(a.offset));
+  }
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, mesh.indices.get());
+  glBindVertexArray(0);
+  glBindBuffer(GL_ARRAY_BUFFER, 0);
+  return vao;
+}
+
+// ---- Uniform values ------------------------------------------------------------------------
+
+// Everything one object's uniforms take, computed before any is set.
+struct ObjectValues {
+  glm::mat4 wvp{1.0f}, world{1.0f};
+  glm::mat3 normal{1.0f};
+  glm::vec3 eye{0.0f};
+  float time = 0.0f, tiling = 1.0f;
+  glm::vec3 ambientColor{0.0f};
+  float ambientWeight = 0.0f, specularPower = 10.0f;
+  Fog fog;
+  int lightCount = 0;
+  // Per light, packed: 1, 3 or 2 floats each.
+  std::vector<float> type, posDir, color, specularColor, spotDirection, spotCos, range;
+};
+
+void pack(std::vector<float>& to, glm::vec3 v) { to.insert(to.end(), {v.x, v.y, v.z}); }
+
+// Sets a float/int/vector uniform (or array) from `count` values of `components` floats each,
+// adapting to how the shader declared it: a vec4 gets w = 1, an int is rounded.
+void setValues(const UniformSlot& u, std::span<const float> data, int components) {
+  const int count = std::min(u.size, static_cast<GLint>(data.size() / static_cast<size_t>(components)));
+  if (count <= 0) return;
+  auto at = [&](int i, int c) { return c < components ? data[static_cast<size_t>(i * components + c)] : (c == 3 ? 1.0f : 0.0f); };
+  switch (u.type) {
+    case GL_INT: {
+      std::vector<GLint> v;
+      for (int i = 0; i < count; ++i) v.push_back(static_cast<GLint>(at(i, 0) + (at(i, 0) < 0 ? -0.5f : 0.5f)));
+      glUniform1iv(u.location, count, v.data());
+      return;
+    }
+    case GL_FLOAT:
+    case GL_FLOAT_VEC2:
+    case GL_FLOAT_VEC3:
+    case GL_FLOAT_VEC4: {
+      const int n = u.type == GL_FLOAT ? 1 : u.type == GL_FLOAT_VEC2 ? 2 : u.type == GL_FLOAT_VEC3 ? 3 : 4;
+      std::vector<float> v;
+      for (int i = 0; i < count; ++i)
+        for (int c = 0; c < n; ++c) v.push_back(at(i, c));
+      if (n == 1) glUniform1fv(u.location, count, v.data());
+      else if (n == 2) glUniform2fv(u.location, count, v.data());
+      else if (n == 3) glUniform3fv(u.location, count, v.data());
+      else glUniform4fv(u.location, count, v.data());
+      return;
+    }
+    default: return;  // ShaderProgram::build only keeps types that fit
+  }
+}
+
+void setValue(const UniformSlot& u, float v) { setValues(u, std::span<const float>(&v, 1), 1); }
+void setValue(const UniformSlot& u, glm::vec3 v) { setValues(u, std::span<const float>(&v.x, 3), 3); }
+void setValues(const UniformSlot& u, const std::vector<float>& v, int components) {
+  setValues(u, std::span<const float>(v), components);
+}
+
+void setMatrix(const UniformSlot& u, const glm::mat4& m) {
+  if (u.type == GL_FLOAT_MAT4) glUniformMatrix4fv(u.location, 1, GL_FALSE, glm::value_ptr(m));
+}
+
+void setUniform(const UniformSlot& u, const ObjectValues& v) {
+  switch (u.role) {
+    case UniformRole::WorldViewProjection: return setMatrix(u, v.wvp);
+    case UniformRole::World: return setMatrix(u, v.world);
+    case UniformRole::NormalMatrix:
+      if (u.type == GL_FLOAT_MAT3) glUniformMatrix3fv(u.location, 1, GL_FALSE, glm::value_ptr(v.normal));
+      else setMatrix(u, glm::mat4(v.normal));
+      return;
+    case UniformRole::CameraPosition: return setValue(u, v.eye);
+    case UniformRole::Time: return setValue(u, v.time);
+    case UniformRole::Tiling: return setValue(u, v.tiling);
+    case UniformRole::FogColor: return setValue(u, v.fog.color);
+    case UniformRole::FogStart: return setValue(u, v.fog.start);
+    case UniformRole::FogRange: return setValue(u, v.fog.range);
+    case UniformRole::AmbientColor: return setValue(u, v.ambientColor);
+    case UniformRole::AmbientWeight: return setValue(u, v.ambientWeight);
+    case UniformRole::SpecularPower: return setValue(u, v.specularPower);
+    case UniformRole::NumLights: return setValue(u, static_cast<float>(v.lightCount));
+    case UniformRole::LightType: return setValues(u, v.type, 1);
+    case UniformRole::LightPosDir: return setValues(u, v.posDir, 3);
+    case UniformRole::LightColor: return setValues(u, v.color, 3);
+    case UniformRole::LightSpecularColor: return setValues(u, v.specularColor, 3);
+    case UniformRole::LightSpotDirection: return setValues(u, v.spotDirection, 3);
+    case UniformRole::LightSpotCos: return setValues(u, v.spotCos, 2);
+    case UniformRole::LightRange: return setValues(u, v.range, 1);
+    case UniformRole::Texture:
+    case UniformRole::CubeTexture:
+    case UniformRole::Unknown: return;  // samplers: their units are fixed at link time
+  }
+}
+
+float lightTypeCode(LightType t) {
+  switch (t) {
+    case LightType::Directional: return 0.0f;
+    case LightType::Point: return 1.0f;
+    case LightType::Spot: return 2.0f;
+  }
+  return 1.0f;
+}
+
+std::string objectName(const Object& o) {
+  return "object " + std::to_string(o.head.id) + (o.head.label.empty() ? "" : " ('" + o.head.label + "')");
+}
+
+}  // namespace
+
+// ---- Matrices ------------------------------------------------------------------------------
+
+glm::mat4 viewMatrix(const Camera& camera) { return glm::lookAt(camera.position, camera.target, camera.up); }
+
+glm::mat4 projectionMatrix(const Camera& camera, int width, int height) {
+  const float aspect = camera.aspect.value_or(static_cast<float>(width) / static_cast<float>(std::max(height, 1)));
+  return glm::perspective(camera.fovY, aspect, camera.nearPlane, camera.farPlane);
+}
+
+// ---- Renderer ------------------------------------------------------------------------------
+
+struct Renderer::Impl {
+  struct Item {
+    Object object;
+    gl::VertexArray vao;
+  };
+  std::vector<Mesh> meshes;
+  std::vector<gl::Texture> textures, cubes;
+  std::vector<std::optional<ShaderProgram>> programs;
+  std::vector<RenderStates> states;
+  gl::Texture blank2D, blankCube;  // for samplers an object has no texture for
+  std::vector<Item> items;
+  std::vector<Light> lights;
+  glm::vec3 ambientColor{0.0f};
+  float ambientWeight = 0.0f;
+  std::optional<Fog> fog;
+  float farPlane = 500.0f;
+
+  void drawObject(const Item& item, const glm::mat4& viewProjection, const glm::vec3& eye, double seconds);
+};
+
+Renderer::Renderer(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+Renderer::Renderer(Renderer&&) noexcept = default;
+Renderer& Renderer::operator=(Renderer&&) noexcept = default;
+Renderer::~Renderer() = default;
+
+std::optional<Renderer> Renderer::create(const Scene& scene, Diagnostics& out) {
+  const size_t errorsBefore = out.errorCount();
+  auto r = std::make_unique<Impl>();
+  for (const Model& m : scene.models) r->meshes.push_back(uploadMesh(m.mesh));
+  for (const Texture& t : scene.textures) r->textures.push_back(uploadTexture(t.image, t.sampler));
+  for (const CubeTexture& c : scene.cubeTextures) r->cubes.push_back(uploadCube(c.faces, c.sampler));
+  r->blank2D = uploadTexture(whitePixel(), Sampler{Wrap::Repeat, Filter::Nearest, Filter::Nearest});
+  {
+    std::array<Image, 6> faces;
+    faces.fill(whitePixel());
+    r->blankCube = uploadCube(faces, Sampler{Wrap::Clamp, Filter::Nearest, Filter::Nearest});
+  }
+  for (const Shader& s : scene.shaders) {
+    r->programs.push_back(ShaderProgram::build(s, out));
+    r->states.push_back(s.states);
+  }
+
+  for (const Object& o : scene.objects) {
+    const bool drawable = o.model >= 0 && o.model < static_cast<int>(r->meshes.size()) && o.shader >= 0 &&
+                          o.shader < static_cast<int>(r->programs.size());
+    if (!drawable || !r->programs[static_cast<size_t>(o.shader)]) continue;
+    const ShaderProgram& program = *r->programs[static_cast<size_t>(o.shader)];
+    if (static_cast<int>(o.lights.size()) > program.maxLights()) {
+      Diagnostic d;
+      d.file = scene.smPath.string();
+      d.line = o.head.place.line;
+      d.col = o.head.place.col;
+      d.message = objectName(o) + " has " + std::to_string(o.lights.size()) + " lights, but its shader (" +
+                  program.name() + (program.glsl100() ? ", GLSL ES 1.00" : "") + ") takes at most " +
+                  std::to_string(program.maxLights()) +
+                  (program.glsl100() ? ": write it as '#version 300 es' with larger arrays, or use phong.vs/phong.fs"
+                                     : "");
+      out.add(std::move(d));
+      continue;
+    }
+    r->items.push_back({o, makeVertexArray(r->meshes[static_cast<size_t>(o.model)], program)});
+  }
+  r->lights = scene.lights;
+  r->ambientColor = scene.ambientColor;
+  r->ambientWeight = scene.ambientWeight;
+  r->fog = scene.fog;
+  r->farPlane = scene.camera.farPlane;
+
+  if (GLenum e = glGetError(); e != GL_NO_ERROR) {
+    char code[16];
+    std::snprintf(code, sizeof code, "0x%04X", e);
+    Diagnostic d;
+    d.file = scene.rmPath.string();
+    d.message = std::string("OpenGL error ") + code + " while uploading the scene's resources";
+    out.add(std::move(d));
+  }
+  if (out.errorCount() > errorsBefore) return std::nullopt;
+  return Renderer(std::move(r));
+}
+
+void Renderer::draw(const Camera& camera, double seconds, int width, int height) {
+  draw(viewMatrix(camera), projectionMatrix(camera, width, height), camera.position, seconds, width, height);
+}
+
+void Renderer::draw(const glm::mat4& view, const glm::mat4& projection, const glm::vec3& eye, double seconds,
+                    int width, int height) {
+  glViewport(0, 0, width, height);
+  glDepthMask(GL_TRUE);
+  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  glClearColor(kClearColour.r, kClearColour.g, kClearColour.b, 1.0f);
+  glClearDepthf(1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  const glm::mat4 viewProjection = projection * view;
+  for (const Impl::Item& item : impl_->items)
+    if (item.object.visible) impl_->drawObject(item, viewProjection, eye, seconds);
+  glBindVertexArray(0);
+  glUseProgram(0);
+}
+
+void Renderer::Impl::drawObject(const Item& item, const glm::mat4& viewProjection, const glm::vec3& eye,
+                                double seconds) {
+  const Object& o = item.object;
+  const ShaderProgram& program = *programs[static_cast<size_t>(o.shader)];
+  const RenderStates& s = states[static_cast<size_t>(o.shader)];
+
+  if (s.culling) {
+    glEnable(GL_CULL_FACE);
+    glCullFace(GL_BACK);
+    glFrontFace(GL_CCW);
+  } else {
+    glDisable(GL_CULL_FACE);
+  }
+  if (s.depthTest) {
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+  } else {
+    glDisable(GL_DEPTH_TEST);
+  }
+  if (s.blend) {
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  } else {
+    glDisable(GL_BLEND);
+  }
+
+  ObjectValues v;
+  v.world = o.world();
+  v.wvp = viewProjection * v.world;
+  v.normal = glm::inverseTranspose(glm::mat3(v.world));
+  v.eye = eye;
+  v.time = static_cast<float>(seconds);
+  v.tiling = o.tiling;
+  v.ambientColor = ambientColor;
+  v.ambientWeight = ambientWeight;
+  v.specularPower = o.specularPower;
+  // No fog: it starts far beyond anything drawn.
+  v.fog = o.fog ? *o.fog : fog ? *fog : Fog{kClearColour, farPlane * 1000.0f, 1.0f};
+  for (int index : o.lights) {
+    if (index < 0 || index >= static_cast<int>(lights.size())) continue;
+    const LightState l = lightAt(lights[static_cast<size_t>(index)], seconds);
+    v.type.push_back(lightTypeCode(l.type));
+    pack(v.posDir, l.type == LightType::Directional ? l.direction : l.position);
+    pack(v.color, l.color);
+    pack(v.specularColor, l.specularColor);
+    pack(v.spotDirection, l.spotDirection);
+    v.spotCos.insert(v.spotCos.end(), {l.cosInner, l.cosOuter});
+    v.range.push_back(l.range);
+    ++v.lightCount;
+  }
+
+  glUseProgram(program.id());
+  for (const UniformSlot& u : program.uniforms()) {
+    if (u.unit >= 0) {
+      glActiveTexture(GL_TEXTURE0 + static_cast<GLenum>(u.unit));
+      if (u.type == GL_SAMPLER_CUBE) {
+        GLuint cube = blankCube.get();
+        if (u.role == UniformRole::CubeTexture && !o.cubeTextures.empty() && o.cubeTextures[0] >= 0 &&
+            o.cubeTextures[0] < static_cast<int>(cubes.size()))
+          cube = cubes[static_cast<size_t>(o.cubeTextures[0])].get();
+        glBindTexture(GL_TEXTURE_CUBE_MAP, cube);
+      } else if (u.type == GL_SAMPLER_2D) {
+        GLuint texture = blank2D.get();
+        if (u.role == UniformRole::Texture && u.index < static_cast<int>(o.textures.size())) {
+          const int t = o.textures[static_cast<size_t>(u.index)];
+          if (t >= 0 && t < static_cast<int>(textures.size())) texture = textures[static_cast<size_t>(t)].get();
+        }
+        glBindTexture(GL_TEXTURE_2D, texture);
+      }
+      continue;
+    }
+    setUniform(u, v);
+  }
+  glBindVertexArray(item.vao.get());
+  glDrawElements(GL_TRIANGLES, meshes[static_cast<size_t>(o.model)].indexCount, GL_UNSIGNED_INT, nullptr);
+}
+
+}  // namespace phong

@@ -1,0 +1,130 @@
+#include "gpu/window.h"
+
+#include <array>
+
+#define GLFW_INCLUDE_ES3
+#include <GLFW/glfw3.h>
+
+namespace phong {
+
+struct Window::State {
+  GLFWwindow* window = nullptr;
+  std::array<bool, static_cast<size_t>(Key::Count)> pressed{};
+  double lastX = 0, lastY = 0;
+  bool haveMouse = false;
+  ~State() {
+    if (window) glfwDestroyWindow(window);
+    glfwTerminate();
+  }
+};
+
+namespace {
+
+int glfwKey(Key k) {
+  switch (k) {
+    case Key::W: return GLFW_KEY_W;
+    case Key::A: return GLFW_KEY_A;
+    case Key::S: return GLFW_KEY_S;
+    case Key::D: return GLFW_KEY_D;
+    case Key::Q: return GLFW_KEY_Q;
+    case Key::E: return GLFW_KEY_E;
+    case Key::Up: return GLFW_KEY_UP;
+    case Key::Down: return GLFW_KEY_DOWN;
+    case Key::Left: return GLFW_KEY_LEFT;
+    case Key::Right: return GLFW_KEY_RIGHT;
+    case Key::P: return GLFW_KEY_P;
+    case Key::L: return GLFW_KEY_L;
+    case Key::F12: return GLFW_KEY_F12;
+    case Key::Escape: return GLFW_KEY_ESCAPE;
+    case Key::Count: break;
+  }
+  return GLFW_KEY_UNKNOWN;
+}
+
+void onKey(GLFWwindow* w, int key, int, int action, int) {
+  auto* s = static_cast<Window::State*>(glfwGetWindowUserPointer(w));
+  if (action != GLFW_PRESS) return;
+  for (size_t i = 0; i < s->pressed.size(); ++i)
+    if (glfwKey(static_cast<Key>(i)) == key) s->pressed[i] = true;
+}
+
+std::string lastGlfwError() {
+  const char* text = nullptr;
+  glfwGetError(&text);
+  return text ? text : "unknown error";
+}
+
+}  // namespace
+
+std::optional<Window> Window::open(int width, int height, const std::string& title,
+                                   std::string& error) {
+  if (!glfwInit()) {
+    error = "cannot open a window: " + lastGlfwError() +
+            " (no display? use 'phong render' to draw without one)";
+    glfwTerminate();
+    return std::nullopt;
+  }
+  auto state = std::make_unique<State>();
+  glfwWindowHint(GLFW_CLIENT_API, GLFW_OPENGL_ES_API);
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 0);
+  glfwWindowHint(GLFW_SAMPLES, 4);
+  // The native context API first, then EGL, which some drivers only offer for GL ES.
+  for (int api : {GLFW_NATIVE_CONTEXT_API, GLFW_EGL_CONTEXT_API}) {
+    glfwWindowHint(GLFW_CONTEXT_CREATION_API, api);
+    state->window = glfwCreateWindow(width, height, title.c_str(), nullptr, nullptr);
+    if (state->window) break;
+  }
+  if (!state->window) {
+    error = "cannot create a window with an OpenGL ES 3.0 context: " + lastGlfwError();
+    return std::nullopt;
+  }
+  glfwSetWindowUserPointer(state->window, state.get());
+  glfwSetKeyCallback(state->window, onKey);
+  glfwMakeContextCurrent(state->window);
+  glfwSwapInterval(1);
+  glfwSetTime(0.0);
+  return Window(std::move(state));
+}
+
+Window::Window(std::unique_ptr<State> state) : state_(std::move(state)) {}
+Window::Window(Window&&) noexcept = default;
+Window& Window::operator=(Window&&) noexcept = default;
+Window::~Window() = default;
+
+bool Window::shouldClose() const { return glfwWindowShouldClose(state_->window); }
+void Window::requestClose() { glfwSetWindowShouldClose(state_->window, GLFW_TRUE); }
+void Window::pollEvents() { glfwPollEvents(); }
+void Window::swapBuffers() { glfwSwapBuffers(state_->window); }
+void Window::setTitle(const std::string& title) { glfwSetWindowTitle(state_->window, title.c_str()); }
+void Window::framebufferSize(int& width, int& height) const {
+  glfwGetFramebufferSize(state_->window, &width, &height);
+}
+double Window::time() const { return glfwGetTime(); }
+
+bool Window::isDown(Key k) const { return glfwGetKey(state_->window, glfwKey(k)) == GLFW_PRESS; }
+
+bool Window::wasPressed(Key k) {
+  bool& p = state_->pressed[static_cast<size_t>(k)];
+  bool was = p;
+  p = false;
+  return was;
+}
+
+bool Window::mouseDragging() const {
+  return glfwGetMouseButton(state_->window, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS;
+}
+
+void Window::mouseDelta(double& dx, double& dy) {
+  double x = 0, y = 0;
+  glfwGetCursorPos(state_->window, &x, &y);
+  dx = state_->haveMouse ? x - state_->lastX : 0.0;
+  dy = state_->haveMouse ? y - state_->lastY : 0.0;
+  state_->lastX = x;
+  state_->lastY = y;
+  state_->haveMouse = true;
+}
+
+void Window::bindFramebuffer() { glBindFramebuffer(GL_FRAMEBUFFER, 0); }
+
+}  // namespace phong

@@ -1,0 +1,47 @@
+// A desktop window with an OpenGL ES 3.0 context (GLFW), and the input the viewer reads.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+
+namespace phong {
+
+enum class Key { W, A, S, D, Q, E, Up, Down, Left, Right, P, L, F12, Escape, Count };
+
+class Window {
+ public:
+  // Nothing, with `error` saying why, when there is no display or no GL ES context.
+  static std::optional<Window> open(int width, int height, const std::string& title,
+                                    std::string& error);
+
+  Window(Window&&) noexcept;
+  Window& operator=(Window&&) noexcept;
+  Window(const Window&) = delete;
+  Window& operator=(const Window&) = delete;
+  ~Window();
+
+  bool shouldClose() const;
+  void requestClose();
+  void pollEvents();
+  void swapBuffers();
+  void setTitle(const std::string& title);
+  void framebufferSize(int& width, int& height) const;
+  double time() const;  // seconds since the window opened
+
+  bool isDown(Key k) const;
+  bool wasPressed(Key k);  // pressed since the last call (edge, not level)
+  bool mouseDragging() const;
+  void mouseDelta(double& dx, double& dy);  // movement since the last call
+
+  // Binds the window's own framebuffer for drawing and reading.
+  void bindFramebuffer();
+
+  struct State;
+
+ private:
+  explicit Window(std::unique_ptr<State> state);
+  std::unique_ptr<State> state_;
+};
+
+}  // namespace phong

@@ -1,0 +1,59 @@
+// phong view under a virtual display (Xvfb): opens, draws, saves a screenshot, exits.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+#include "gpu/pixels.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Result {
+  int status = -1;
+  std::string output;
+};
+
+Result run(const std::string& command) {
+  Result r;
+  FILE* p = popen((command + " 2>&1").c_str(), "r");
+  if (!p) return r;
+  char buf[4096];
+  while (size_t n = fread(buf, 1, sizeof buf, p)) r.output.append(buf, n);
+  int raw = pclose(p);
+  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw);
+  return r;
+}
+
+fs::path tempPng(const char* name) {
+  return fs::temp_directory_path() / (std::string("phong_view_") + std::to_string(getpid()) + name);
+}
+
+}  // namespace
+
+TEST(View, OpensDrawsSavesAScreenshotAndExits) {
+  const fs::path shot = tempPng("_shot.png");
+  Result r = run("xvfb-run -a -s '-screen 0 1280x1024x24' " + std::string(PHONG_BINARY) +
+              " view --exit-after 5 --show-lights --screenshot " + shot.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  std::string error;
+  phong::Pixels px = phong::readPng(shot, error);
+  ASSERT_TRUE(error.empty()) << error;
+  EXPECT_EQ(px.width, 960);
+  EXPECT_EQ(px.height, 720);
+  // A real frame: the objects and the ground differ from the clear colour at the top.
+  const uint8_t* sky = px.at(px.width / 2, 2);
+  const uint8_t* ground = px.at(px.width / 2, px.height - 2);
+  EXPECT_NE(std::vector<uint8_t>(sky, sky + 3), std::vector<uint8_t>(ground, ground + 3));
+  fs::remove(shot);
+}
+
+TEST(View, WithoutADisplayPointsToRender) {
+  Result r = run("env -u DISPLAY -u WAYLAND_DISPLAY " + std::string(PHONG_BINARY) + " view --exit-after 1");
+  EXPECT_EQ(r.status, 3) << r.output;
+  EXPECT_NE(r.output.find("phong render"), std::string::npos) << r.output;
+}
