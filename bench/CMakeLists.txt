@@ -5,3 +5,10 @@ find_package(tinyobjloader REQUIRED)
 add_executable(phong_bench_nfg nfg_bench.cpp)
 target_link_libraries(phong_bench_nfg PRIVATE phong_formats benchmark::benchmark
   benchmark::benchmark_main tinyobjloader::tinyobjloader phong_warnings)
+
+# Frame time of lit scenes against the same scenes unlit, by number of lights.
+add_executable(phong_bench_render render_bench.cpp)
+target_include_directories(phong_bench_render PRIVATE ${CMAKE_SOURCE_DIR}/src)
+target_link_libraries(phong_bench_render PRIVATE phong_gpu phong_scene benchmark::benchmark
+  phong_warnings)
+target_compile_definitions(phong_bench_render PRIVATE PHONG_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -1,4 +1,5 @@
-// The conformance corpus: each real scene run through `phong check` exactly as corpus/README.md says.
+// The conformance corpus: each real scene run through `phong check` exactly as corpus/README.md
+// says.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -41,8 +42,8 @@ std::string shellQuote(const std::string& s) {
 PhongRun runPhong(const std::string& entry, const std::string& args) {
   PhongRun r;
   const fs::path dir = fs::path(PHONG_CORPUS_DIR) / entry;
-  const std::string command = "cd " + shellQuote(dir.string()) + " && " + shellQuote(PHONG_BINARY) + " " +
-                              args + " 2>&1";
+  const std::string command =
+      "cd " + shellQuote(dir.string()) + " && " + shellQuote(PHONG_BINARY) + " " + args + " 2>&1";
   FILE* pipe = ::popen(command.c_str(), "r");
   if (!pipe) {
     r.output = "popen failed for: " + command;
@@ -52,32 +53,38 @@ PhongRun runPhong(const std::string& entry, const std::string& args) {
   size_t n = 0;
   while ((n = std::fread(buf, 1, sizeof buf, pipe)) > 0) r.output.append(buf, n);
   const int status = ::pclose(pipe);
-  r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
+  r.exitCode =
+      WIFEXITED(status) ? WEXITSTATUS(status) : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
   return r;
 }
 
 // A standalone clone has no corpus: skip, unless this is CI, where a missing corpus is a failure.
-#define REQUIRE_CORPUS(entry)                                                                    \
-  do {                                                                                           \
-    const fs::path dir_ = fs::path(PHONG_CORPUS_DIR) / (entry);                                  \
-    if (!fs::is_directory(dir_)) {                                                               \
-      if (std::getenv("CI")) FAIL() << "CI is set but the corpus entry is missing: " << dir_;    \
-      std::printf("note: no corpus at %s (a standalone clone): skipping\n", dir_.c_str());      \
-      GTEST_SKIP() << "no corpus at " << dir_;                                                   \
-    }                                                                                            \
+// A corpus without one of its entries is broken: a failure.
+#define REQUIRE_CORPUS(entry)                                                                 \
+  do {                                                                                        \
+    const fs::path corpus_ = fs::path(PHONG_CORPUS_DIR);                                      \
+    if (!fs::is_directory(corpus_)) {                                                         \
+      if (std::getenv("CI")) FAIL() << "CI is set but the corpus is missing: " << corpus_;    \
+      std::printf("note: no corpus at %s (a standalone clone): skipping\n", corpus_.c_str()); \
+      GTEST_SKIP() << "no corpus at " << corpus_;                                             \
+    }                                                                                         \
+    ASSERT_TRUE(fs::is_directory(corpus_ / (entry))) << "corpus entry missing: " << (entry);  \
   } while (false)
 
 TEST(Corpus, Nhan1989SimpleOpenGLESFramework) {
   REQUIRE_CORPUS("Nhan1989__SimpleOpenGLESFramework");
-  PhongRun r = runPhong("Nhan1989__SimpleOpenGLESFramework", "check Resources/SM.txt --rm Resources/RM.txt");
+  PhongRun r =
+      runPhong("Nhan1989__SimpleOpenGLESFramework", "check Resources/SM.txt --rm Resources/RM.txt");
   EXPECT_EQ(r.exitCode, 0) << r.output;
   EXPECT_TRUE(r.has("objects (7):")) << r.output;
   EXPECT_TRUE(r.has("ok: 0 errors")) << r.output;
-  EXPECT_TRUE(r.lineHas({"Resources/RM.txt:29:", "warning:", "TILING LINEAR", "not a wrap mode", "REPEAT"}))
+  EXPECT_TRUE(
+      r.lineHas({"Resources/RM.txt:29:", "warning:", "TILING LINEAR", "not a wrap mode", "REPEAT"}))
       << r.output;
   EXPECT_TRUE(r.lineHas({"Resources/RM.txt:121:", "warning:", "STATES", "ignored"})) << r.output;
   EXPECT_TRUE(r.lineHas({"Resources/SM.txt:123:", "warning:", "FOV 45", "degrees"})) << r.output;
-  EXPECT_TRUE(r.lineHas({"Resources/SM.txt:108:", "warning:", "directional light 0", "MOVING CIRCLE"}))
+  EXPECT_TRUE(
+      r.lineHas({"Resources/SM.txt:108:", "warning:", "directional light 0", "MOVING CIRCLE"}))
       << r.output;
 }
 
@@ -88,7 +95,8 @@ TEST(Corpus, HyperdiXxOPenGLReportsItsRealDefects) {
   // The sky box mesh has no index section.
   EXPECT_TRUE(r.lineHas({"Resources/Models/Cube.nfg:33:", "error:", "NrIndices"})) << r.output;
   // LightsCount: 2 with one light.
-  EXPECT_TRUE(r.lineHas({"Resources/SM.txt:47:", "error:", "LightsCount: 2", "1 record"})) << r.output;
+  EXPECT_TRUE(r.lineHas({"Resources/SM.txt:47:", "error:", "LightsCount: 2", "1 record"}))
+      << r.output;
   // Objects with LIGHTS 2 and no LIGHT lines.
   EXPECT_TRUE(r.lineHas({"Resources/SM.txt:8:", "error:", "LIGHTS 2 but 0 LIGHT"})) << r.output;
   EXPECT_TRUE(r.lineHas({"Resources/SM.txt:18:", "error:", "LIGHTS 2 but 0 LIGHT"})) << r.output;
@@ -101,26 +109,28 @@ TEST(Corpus, HyperdiXxOPenGLReportsItsRealDefects) {
 
 TEST(Corpus, Precision19GameGL) {
   REQUIRE_CORPUS("precision19__Game-GL");
-  PhongRun r = runPhong("precision19__Game-GL",
-                   "check TrainingFramework/Managers/SM.txt --rm TrainingFramework/Managers/RM.txt");
+  PhongRun r =
+      runPhong("precision19__Game-GL",
+               "check TrainingFramework/Managers/SM.txt --rm TrainingFramework/Managers/RM.txt");
   EXPECT_EQ(r.exitCode, 0) << r.output;
   EXPECT_TRUE(r.has("objects (5):")) << r.output;
   EXPECT_TRUE(r.has("ok: 0 errors")) << r.output;
   EXPECT_TRUE(r.lineHas({"TrainingFramework/Managers/SM.txt:47:", "warning:", "TEXTURE 0",
                          "CUBETEXTURES 1", "cube texture 0"}))
       << r.output;
-  EXPECT_TRUE(r.lineHas({"TrainingFramework/Managers/SM.txt:41:", "warning:", "degrees"})) << r.output;
+  EXPECT_TRUE(r.lineHas({"TrainingFramework/Managers/SM.txt:41:", "warning:", "degrees"}))
+      << r.output;
 }
 
 TEST(Corpus, Precision19Kien3DTraining) {
   REQUIRE_CORPUS("precision19__Kien_3D_Training");
   PhongRun r = runPhong("precision19__Kien_3D_Training",
-                   "check Resources/SM.txt --rm Resources/RM.txt --base ResourcesPacket");
+                        "check Resources/SM.txt --rm Resources/RM.txt --base ResourcesPacket");
   EXPECT_EQ(r.exitCode, 0) << r.output;
   EXPECT_TRUE(r.has("objects (4):")) << r.output;
   EXPECT_TRUE(r.has("ok: 0 errors")) << r.output;
-  EXPECT_TRUE(r.lineHas({"Resources/SM.txt:38:", "warning:", "1 cube texture but names none",
-                         "cube texture 0"}))
+  EXPECT_TRUE(r.lineHas(
+      {"Resources/SM.txt:38:", "warning:", "1 cube texture but names none", "cube texture 0"}))
       << r.output;
   EXPECT_TRUE(r.lineHas({"Resources/SM.txt:21:", "warning:", "degrees"})) << r.output;
   EXPECT_TRUE(r.has("fog: colour (0.8, 0.8, 0.8), start 10, range 10")) << r.output;

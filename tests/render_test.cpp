@@ -14,16 +14,15 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/type_precision.hpp>
+#include <glm/mat4x4.hpp>
 #include <iterator>
 #include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
-
-#include <glm/geometric.hpp>
-#include <glm/gtc/type_precision.hpp>
-#include <glm/gtc/matrix_transform.hpp>
-#include <glm/mat4x4.hpp>
 
 #include "formats/writers.h"
 #include "gpu/context.h"
@@ -50,8 +49,9 @@ void writeFile(const fs::path& path, const std::string& text) {
 
 void writeBytes(const fs::path& path, const std::vector<uint8_t>& bytes) {
   fs::create_directories(path.parent_path());
-  std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()),
-                                              static_cast<std::streamsize>(bytes.size()));
+  std::ofstream(path, std::ios::binary)
+      .write(reinterpret_cast<const char*>(bytes.data()),
+             static_cast<std::streamsize>(bytes.size()));
 }
 
 std::string readFile(const fs::path& path) {
@@ -133,9 +133,11 @@ struct ProbeScene {
 fs::path writeProbe(const fs::path& dir, const ProbeScene& p) {
   writeFile(dir / "plane.nfg", phong::writeNfg(planeMesh(p.half)));
   writeBytes(dir / "tex.tga", phong::writeTga(flatImage(p.texel)));
-  writeFile(dir / "RM.txt", "#Models: 1\nID 0\nFILE plane.nfg\n"
-                            "#2D Textures: 1\nID 0\nFILE tex.tga\nTILING REPEAT\n"
-                            "#Shaders: 1\nID 0\nVS " + p.vs + "\nFS " + p.fs + "\n" + p.states);
+  writeFile(dir / "RM.txt",
+            "#Models: 1\nID 0\nFILE plane.nfg\n"
+            "#2D Textures: 1\nID 0\nFILE tex.tga\nTILING REPEAT\n"
+            "#Shaders: 1\nID 0\nVS " +
+                p.vs + "\nFS " + p.fs + "\n" + p.states);
   std::vector<int> lights = p.objectLights.value_or(std::vector<int>{});
   if (!p.objectLights)
     for (size_t i = 0; i < p.lights.size(); ++i) lights.push_back(static_cast<int>(i));
@@ -144,9 +146,10 @@ fs::path writeProbe(const fs::path& dir, const ProbeScene& p) {
   sm << "NUM_LIGHTS " << lights.size() << "\n";
   for (int l : lights) sm << "LIGHT " << l << "\n";
   sm << "NUM_SPECIFIC_PARAMETER 1\nSPECULAR_POWER " << p.specularPower << "\n";
-  sm << "POSITION 0.0, 0.0, 0.0\nROTATION 0.0, 0.0, 0.0\nSCALE 1.0, 1.0, 1.0\nTILING_FACTOR 1.0\n\n";
-  sm << "#LIGHTS: " << p.lights.size() << "\nAMBIENTCOLOR " << vec(p.ambientColor) << "\nAMBIENTWEIGHT "
-     << p.ambientWeight << "\n";
+  sm << "POSITION 0.0, 0.0, 0.0\nROTATION 0.0, 0.0, 0.0\nSCALE 1.0, 1.0, 1.0\nTILING_FACTOR "
+        "1.0\n\n";
+  sm << "#LIGHTS: " << p.lights.size() << "\nAMBIENTCOLOR " << vec(p.ambientColor)
+     << "\nAMBIENTWEIGHT " << p.ambientWeight << "\n";
   for (size_t i = 0; i < p.lights.size(); ++i) sm << "\nID " << i << "\n" << p.lights[i] << "\n";
   sm << "\n#CAMERA\nNEAR 0.1\nFAR 100.0\nFOV " << p.fovY << "\nSPEED 5.0\nSPEED_ROT 1.0\nPOSITION "
      << vec(p.camera) << "\nTARGET " << vec(p.target) << "\nUP 0.0, 1.0, 0.0\n";
@@ -170,7 +173,8 @@ class Render : public ::testing::Test {
   void SetUp() override {
     std::string error;
     context_ = phong::GlContext::createHeadless(kSize, kSize, error);
-    ASSERT_TRUE(context_) << "no headless OpenGL ES context, so no lighting probe can run: " << error;
+    ASSERT_TRUE(context_) << "no headless OpenGL ES context, so no lighting probe can run: "
+                          << error;
   }
   void TearDown() override {
     renderer_.reset();  // before the context
@@ -182,10 +186,13 @@ class Render : public ::testing::Test {
     renderer_.reset();
     std::string messages;
     scene_ = loadProbe(writeProbe(dir_.path(), p), messages);
-    if (!scene_) return ::testing::AssertionFailure() << "the probe scene does not load:\n" << messages;
+    if (!scene_)
+      return ::testing::AssertionFailure() << "the probe scene does not load:\n" << messages;
     phong::Diagnostics d;
     renderer_ = phong::Renderer::create(*scene_, d);
-    if (!renderer_) return ::testing::AssertionFailure() << "the renderer refused the probe:\n" << phong::format(d);
+    if (!renderer_)
+      return ::testing::AssertionFailure() << "the renderer refused the probe:\n"
+                                           << phong::format(d);
     if (d.warningCount() > 0)
       return ::testing::AssertionFailure() << "unexpected warnings:\n" << phong::format(d);
     probe_ = p;
@@ -199,7 +206,8 @@ class Render : public ::testing::Test {
 
   glm::mat4 viewProjection() const {
     const phong::Camera& c = scene_->camera;
-    return glm::perspective(c.fovY, 1.0f, c.nearPlane, c.farPlane) * glm::lookAt(c.position, c.target, c.up);
+    return glm::perspective(c.fovY, 1.0f, c.nearPlane, c.farPlane) *
+           glm::lookAt(c.position, c.target, c.up);
   }
 
   // Where the ray through pixel (x, y)'s centre (row 0 at the top) meets the plane, if it does.
@@ -207,7 +215,8 @@ class Render : public ::testing::Test {
     const glm::mat4 inverse = glm::inverse(viewProjection());
     const float nx = (static_cast<float>(x) + 0.5f) / kSize * 2.0f - 1.0f;
     const float ny = 1.0f - (static_cast<float>(y) + 0.5f) / kSize * 2.0f;
-    glm::vec4 a = inverse * glm::vec4(nx, ny, -1.0f, 1.0f), b = inverse * glm::vec4(nx, ny, 1.0f, 1.0f);
+    glm::vec4 a = inverse * glm::vec4(nx, ny, -1.0f, 1.0f),
+              b = inverse * glm::vec4(nx, ny, 1.0f, 1.0f);
     const glm::vec3 from = glm::vec3(a) / a.w, to = glm::vec3(b) / b.w;
     const glm::vec3 dir = to - from;
     if (std::abs(dir.y) < 1e-6f) return std::nullopt;
@@ -230,7 +239,8 @@ class Render : public ::testing::Test {
 
   std::vector<phong::LightState> lightsAt(double t) const {
     std::vector<phong::LightState> out;
-    for (int i : scene_->objects.at(0).lights) out.push_back(phong::lightAt(scene_->lights.at(static_cast<size_t>(i)), t));
+    for (int i : scene_->objects.at(0).lights)
+      out.push_back(phong::lightAt(scene_->lights.at(static_cast<size_t>(i)), t));
     return out;
   }
 
@@ -256,14 +266,15 @@ class Render : public ::testing::Test {
         const uint8_t* px = got.at(x, y);
         ++checked;
         float diff = 0.0f;
-        for (int c = 0; c < 4; ++c) diff = std::max(diff, std::abs(static_cast<float>(px[c]) - want[c]));
+        for (int c = 0; c < 4; ++c)
+          diff = std::max(diff, std::abs(static_cast<float>(px[c]) - want[c]));
         if (diff > kTolerance) ++bad;
         if (diff > worst) {
           worst = diff;
           std::ostringstream s;
-          s << "pixel (" << x << ", " << y << ") at world (" << vec(*p) << "): got " << int(px[0]) << " "
-            << int(px[1]) << " " << int(px[2]) << " " << int(px[3]) << ", expected " << want.r << " " << want.g
-            << " " << want.b << " " << want.a;
+          s << "pixel (" << x << ", " << y << ") at world (" << vec(*p) << "): got " << int(px[0])
+            << " " << int(px[1]) << " " << int(px[2]) << " " << int(px[3]) << ", expected "
+            << want.r << " " << want.g << " " << want.b << " " << want.a;
           worstAt = s.str();
         }
       }
@@ -352,7 +363,9 @@ TEST_F(Render, PointLight) {
 
 TEST_F(Render, SpotLightInsideAndOutsideItsCone) {
   ProbeScene p;
-  p.lights = {"POS/DIR 0.0, 2.0, 0.0\nTYPE SPOT\nCOLOR 1.0, 0.9, 0.8\nSPOT_DIRECTION 0.0, -1.0, 0.0\nSPOT_ANGLE 15, 25"};
+  p.lights = {
+      "POS/DIR 0.0, 2.0, 0.0\nTYPE SPOT\nCOLOR 1.0, 0.9, 0.8\nSPOT_DIRECTION 0.0, -1.0, "
+      "0.0\nSPOT_ANGLE 15, 25"};
   p.camera = {0.0f, 4.0f, 4.0f};
   ASSERT_TRUE(load(p));
   const phong::Pixels got = render(0.0);
@@ -374,7 +387,9 @@ TEST_F(Render, SpotLightInsideAndOutsideItsCone) {
 // MOVING CIRCLE: pos(t) = centre + RADIUS (cos a, 0, sin a), a = SPEED t degrees.
 TEST_F(Render, MovingLightFollowsItsCircle) {
   ProbeScene p;
-  p.lights = {"POS/DIR 0.0, 1.0, 0.0\nTYPE POINT\nCOLOR 0.8, 0.8, 0.8\nMOVING CIRCLE\nRADIUS 1.5\nSPEED 40.0"};
+  p.lights = {
+      "POS/DIR 0.0, 1.0, 0.0\nTYPE POINT\nCOLOR 0.8, 0.8, 0.8\nMOVING CIRCLE\nRADIUS 1.5\nSPEED "
+      "40.0"};
   p.camera = {0.0f, 5.0f, 3.0f};
   p.specularPower = 20.0f;
   ASSERT_TRUE(load(p));
@@ -440,8 +455,8 @@ TEST_F(Render, TwoLightsAreSummed) {
               "POS/DIR -1.0, 1.5, 0.5\nTYPE POINT\nCOLOR 0.1, 0.3, 0.4"};
   p.ambientWeight = 0.15f;
   std::vector<phong::Pixels> frames;
-  for (std::vector<int> lights : {std::vector<int>{0, 1}, std::vector<int>{0}, std::vector<int>{1},
-                                  std::vector<int>{}}) {
+  for (std::vector<int> lights :
+       {std::vector<int>{0, 1}, std::vector<int>{0}, std::vector<int>{1}, std::vector<int>{}}) {
     p.objectLights = lights;
     ASSERT_TRUE(load(p));
     frames.push_back(render(0.0));
@@ -572,7 +587,8 @@ TEST_F(Render, Glsl100ShaderTakesAtMostTenLights) {
 
 TEST_F(Render, EngineShaderTakesSixteenLights) {
   ProbeScene p;
-  for (int i = 0; i < 16; ++i) p.lights.push_back("POS/DIR 0.0, -1.0, 0.0\nTYPE DIRECTIONAL\nCOLOR 0.05, 0.05, 0.05");
+  for (int i = 0; i < 16; ++i)
+    p.lights.push_back("POS/DIR 0.0, -1.0, 0.0\nTYPE DIRECTIONAL\nCOLOR 0.05, 0.05, 0.05");
   p.specularPower = 8.0f;
   ASSERT_TRUE(load(p));
   compareWithReference(render(0.0), 0.0);
@@ -592,7 +608,9 @@ TEST_F(Render, UnknownUniformIsAWarningNamingIt) {
   fs.replace(fs.find(anchor), anchor.size(), anchor + "\nuniform float u_glow;");
   fs.replace(fs.find("T.a);"), 5, "T.a * u_glow);");
   writeFile(dir_.path() / "glow.fs", fs);
-  const int line = 1 + static_cast<int>(std::count(fs.begin(), fs.begin() + static_cast<long>(fs.find("uniform float u_glow")), '\n'));
+  const int line =
+      1 + static_cast<int>(std::count(
+              fs.begin(), fs.begin() + static_cast<long>(fs.find("uniform float u_glow")), '\n'));
   ProbeScene p;
   p.fs = "glow.fs";
   p.lights = {kSun};
@@ -604,7 +622,8 @@ TEST_F(Render, UnknownUniformIsAWarningNamingIt) {
   EXPECT_EQ(d.errorCount(), 0u);
   ASSERT_EQ(d.warningCount(), 1u) << phong::format(d);
   const std::string text = phong::format(d);
-  EXPECT_NE(text.find("glow.fs:" + std::to_string(line) + ":15: warning: uniform 'u_glow'"), std::string::npos)
+  EXPECT_NE(text.find("glow.fs:" + std::to_string(line) + ":15: warning: uniform 'u_glow'"),
+            std::string::npos)
       << text;
 }
 
@@ -613,7 +632,8 @@ TEST(RenderShaderLog, MesaInfoLogMapsToTheShaderFile) {
   phong::reportInfoLog("0:3(7): error: `foo' undeclared\n0:1(1): warning: unused\n", "dir/phong.fs",
                        "void main() {\n  float x;\n  x = foo;\n}\n", true, d);
   ASSERT_EQ(d.items().size(), 2u);
-  EXPECT_EQ(phong::format(d.items()[0]).substr(0, 42), "dir/phong.fs:3:7: error: `foo' undeclared\n");
+  EXPECT_EQ(phong::format(d.items()[0]).substr(0, 42),
+            "dir/phong.fs:3:7: error: `foo' undeclared\n");
   EXPECT_EQ(d.items()[0].excerpt, "  x = foo;");
   EXPECT_EQ(d.items()[1].severity, phong::Severity::Warning);
   phong::Diagnostics other;
@@ -624,7 +644,8 @@ TEST(RenderShaderLog, MesaInfoLogMapsToTheShaderFile) {
 }
 
 TEST(RenderShaderLog, VersionDirective) {
-  EXPECT_FALSE(phong::isGlsl100("// comment\n/* block\n comment */\n#version 300 es\nvoid main(){}"));
+  EXPECT_FALSE(
+      phong::isGlsl100("// comment\n/* block\n comment */\n#version 300 es\nvoid main(){}"));
   EXPECT_TRUE(phong::isGlsl100("precision mediump float;\nvoid main(){}"));
   EXPECT_TRUE(phong::isGlsl100("#version 100\nvoid main(){}"));
 }
@@ -638,7 +659,8 @@ struct CommandResult {
 
 CommandResult runPhong(const std::string& args, const fs::path& dir) {
   const fs::path log = dir / "phong.log";
-  const std::string command = std::string("'") + PHONG_BINARY + "' " + args + " > '" + log.string() + "' 2>&1";
+  const std::string command =
+      std::string("'") + PHONG_BINARY + "' " + args + " > '" + log.string() + "' 2>&1";
   const int raw = std::system(command.c_str());
   CommandResult r;
   r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
@@ -658,7 +680,8 @@ TEST_F(RenderCommand, WritesAPngTopRowFirst) {
   p.target = {0.0f, 1.0f, 0.0f};
   const fs::path sm = writeProbe(dir_.path(), p);
   const fs::path png = dir_.path() / "out" / "frame.png";
-  const CommandResult r = runPhong("render '" + sm.string() + "' -o '" + png.string() + "' --size 40x30", dir_.path());
+  const CommandResult r =
+      runPhong("render '" + sm.string() + "' -o '" + png.string() + "' --size 40x30", dir_.path());
   ASSERT_EQ(r.status, 0) << r.output;
   std::string error;
   const phong::Pixels got = phong::readPng(png, error);
@@ -670,13 +693,17 @@ TEST_F(RenderCommand, WritesAPngTopRowFirst) {
 
 TEST_F(RenderCommand, FramesWriteASequence) {
   ProbeScene p;
-  p.lights = {"POS/DIR 0.0, 1.0, 0.0\nTYPE POINT\nCOLOR 0.8, 0.8, 0.8\nMOVING CIRCLE\nRADIUS 1.5\nSPEED 40.0"};
+  p.lights = {
+      "POS/DIR 0.0, 1.0, 0.0\nTYPE POINT\nCOLOR 0.8, 0.8, 0.8\nMOVING CIRCLE\nRADIUS 1.5\nSPEED "
+      "40.0"};
   const fs::path sm = writeProbe(dir_.path(), p);
-  const CommandResult r = runPhong("render '" + sm.string() + "' --size 16x16 --frames 0:1:0.5 -o '" +
-                             (dir_.path() / "seq" / "f_%04d.png").string() + "'",
-                         dir_.path());
+  const CommandResult r =
+      runPhong("render '" + sm.string() + "' --size 16x16 --frames 0:1:0.5 -o '" +
+                   (dir_.path() / "seq" / "f_%04d.png").string() + "'",
+               dir_.path());
   ASSERT_EQ(r.status, 0) << r.output;
-  for (int i = 0; i < 3; ++i) EXPECT_TRUE(fs::exists(dir_.path() / "seq" / ("f_000" + std::to_string(i) + ".png")));
+  for (int i = 0; i < 3; ++i)
+    EXPECT_TRUE(fs::exists(dir_.path() / "seq" / ("f_000" + std::to_string(i) + ".png")));
   EXPECT_NE(r.output.find("frame 1/3 t=0.50 -> "), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(dir_.path() / "seq" / "f_0003.png"));
 }
@@ -686,15 +713,19 @@ TEST_F(RenderCommand, ShaderSyntaxErrorNamesFileAndLine) {
   const std::string statement = "vec3 diffuse = vec3(0.0);";
   ASSERT_NE(fs.find(statement), std::string::npos);
   fs.replace(fs.find(statement), statement.size(), "vec3 diffuse = vec3(0.0) +;");
-  const int line = 1 + static_cast<int>(std::count(fs.begin(), fs.begin() + static_cast<long>(fs.find("vec3(0.0) +;")), '\n'));
+  const int line =
+      1 + static_cast<int>(std::count(
+              fs.begin(), fs.begin() + static_cast<long>(fs.find("vec3(0.0) +;")), '\n'));
   writeFile(dir_.path() / "broken.fs", fs);
   ProbeScene p;
   p.fs = "broken.fs";
   p.lights = {kSun};
   const fs::path sm = writeProbe(dir_.path(), p);
-  const CommandResult r = runPhong("render '" + sm.string() + "' -o '" + (dir_.path() / "x.png").string() + "'", dir_.path());
+  const CommandResult r = runPhong(
+      "render '" + sm.string() + "' -o '" + (dir_.path() / "x.png").string() + "'", dir_.path());
   EXPECT_EQ(r.status, 3) << r.output;
-  EXPECT_NE(r.output.find("broken.fs:" + std::to_string(line) + ":"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("broken.fs:" + std::to_string(line) + ":"), std::string::npos)
+      << r.output;
   EXPECT_NE(r.output.find("error"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(dir_.path() / "x.png"));
 }
@@ -707,11 +738,17 @@ TEST_F(RenderCommand, ExitCodes) {
   EXPECT_EQ(runPhong("render '" + sm.string() + "'" + out + " --size 0x10", dir_.path()).status, 1);
   EXPECT_EQ(runPhong("render '" + sm.string() + "'" + out + " --size wide", dir_.path()).status, 1);
   EXPECT_EQ(runPhong("render '" + sm.string() + "'", dir_.path()).status, 1) << "-o is required";
-  EXPECT_EQ(runPhong("render '" + sm.string() + "'" + out + " --frames 0:1", dir_.path()).status, 1);
-  EXPECT_EQ(runPhong("render '" + sm.string() + "' --frames 0:1:0.5 -o '" + (dir_.path() / "no_number.png").string() + "'",
-                     dir_.path()).status,
+  EXPECT_EQ(runPhong("render '" + sm.string() + "'" + out + " --frames 0:1", dir_.path()).status,
             1);
-  EXPECT_EQ(runPhong("render '" + (dir_.path() / "missing" / "SM.txt").string() + "'" + out, dir_.path()).status, 2);
+  EXPECT_EQ(runPhong("render '" + sm.string() + "' --frames 0:1:0.5 -o '" +
+                         (dir_.path() / "no_number.png").string() + "'",
+                     dir_.path())
+                .status,
+            1);
+  EXPECT_EQ(
+      runPhong("render '" + (dir_.path() / "missing" / "SM.txt").string() + "'" + out, dir_.path())
+          .status,
+      2);
   EXPECT_FALSE(fs::exists(dir_.path() / "x.png"));
 }
 

@@ -8,12 +8,11 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <string>
-#include <vector>
-
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/trigonometric.hpp>
+#include <string>
+#include <vector>
 
 #include "formats/diagnostics.h"
 #include "formats/writers.h"
@@ -55,7 +54,8 @@ void writeText(const fs::path& p, const std::string& text) {
 void writeBytes(const fs::path& p, const std::vector<uint8_t>& bytes) {
   fs::create_directories(p.parent_path());
   std::ofstream out(p, std::ios::binary);
-  out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+  out.write(reinterpret_cast<const char*>(bytes.data()),
+            static_cast<std::streamsize>(bytes.size()));
 }
 
 // A mesh of `n` vertices (n >= 3) and one triangle: the vertex count tells meshes apart.
@@ -83,7 +83,9 @@ Image solid(int w, int h, Rgb c) {
   return img;
 }
 
-void writeImage(const fs::path& p, const Image& img, bool rle = false) { writeBytes(p, writeTga(img, rle)); }
+void writeImage(const fs::path& p, const Image& img, bool rle = false) {
+  writeBytes(p, writeTga(img, rle));
+}
 
 Rgb pixel(const Image& img, int x, int y) {
   const uint8_t* p = img.at(x, y);
@@ -135,13 +137,16 @@ LoadOptions options(const fs::path& sm, const fs::path& rm = {}) {
 }
 
 // A minimal valid scene in `dir`: model 0, texture 0, shader 0, and the SM's objects.
-void writeMinimal(const fs::path& dir, const std::string& smObjects, const std::string& rmExtra = "") {
+void writeMinimal(const fs::path& dir, const std::string& smObjects,
+                  const std::string& rmExtra = "") {
   writeMesh(dir / "m.nfg", 3);
   writeImage(dir / "t.tga", solid(2, 2, {10, 20, 30}));
   writeText(dir / "s.vs", kShader);
   writeText(dir / "s.fs", kShader);
-  writeText(dir / "RM.txt", "#Models: 1\nID 0\nFILE m.nfg\n#2D Textures: 1\nID 0\nFILE t.tga\n"
-                            "#Shaders: 1\nID 0\nVS s.vs\nFS s.fs\n" + rmExtra);
+  writeText(dir / "RM.txt",
+            "#Models: 1\nID 0\nFILE m.nfg\n#2D Textures: 1\nID 0\nFILE t.tga\n"
+            "#Shaders: 1\nID 0\nVS s.vs\nFS s.fs\n" +
+                rmExtra);
   writeText(dir / "SM.txt", smObjects);
 }
 
@@ -156,11 +161,13 @@ TEST(Scene, IdsResolvedByIdNotPosition) {
   writeText(dir / "seven.vs", "// seven\n" + kShader);
   writeText(dir / "three.vs", "// three\n" + kShader);
   writeText(dir / "s.fs", kShader);
-  writeText(dir / "RM.txt", "#Models: 2\nID 7\nFILE seven.nfg\nID 3\nFILE three.nfg\n"
-                            "#2D Textures: 2\nID 7\nFILE seven.tga\nID 3\nFILE three.tga\n"
-                            "#Shaders: 2\nID 7\nVS seven.vs\nFS s.fs\nID 3\nVS three.vs\nFS s.fs\n");
-  writeText(dir / "SM.txt", "#Objects: 2\nID 0\nMODEL 3\nTEXTURE 3\nSHADER 3\n"
-                            "ID 1\nMODEL 7\nTEXTURE 7\nSHADER 7\n");
+  writeText(dir / "RM.txt",
+            "#Models: 2\nID 7\nFILE seven.nfg\nID 3\nFILE three.nfg\n"
+            "#2D Textures: 2\nID 7\nFILE seven.tga\nID 3\nFILE three.tga\n"
+            "#Shaders: 2\nID 7\nVS seven.vs\nFS s.fs\nID 3\nVS three.vs\nFS s.fs\n");
+  writeText(dir / "SM.txt",
+            "#Objects: 2\nID 0\nMODEL 3\nTEXTURE 3\nSHADER 3\n"
+            "ID 1\nMODEL 7\nTEXTURE 7\nSHADER 7\n");
   Loaded l = load(options(dir / "SM.txt"));
   ASSERT_TRUE(l.scene) << l.text();
   EXPECT_EQ(l.diags.items().size(), 0u) << l.text();
@@ -183,7 +190,8 @@ TEST(Scene, UndefinedIdIsAnErrorListingTheDefinedOnes) {
   writeMinimal(dir.path(), "#Objects: 1\nID 0\nMODEL 4\nSHADER 0\n");
   Loaded l = load(options(dir / "SM.txt"));
   EXPECT_FALSE(l.scene);
-  EXPECT_TRUE(l.has(Severity::Error, {"SM.txt:3:7", "object 0 uses model 4", "does not define"})) << l.text();
+  EXPECT_TRUE(l.has(Severity::Error, {"SM.txt:3:7", "object 0 uses model 4", "does not define"}))
+      << l.text();
   EXPECT_TRUE(l.has(Severity::Note, {"model IDs defined: 0"})) << l.text();
 }
 
@@ -200,7 +208,8 @@ TEST(Scene, RmBesideTheSmByDefault) {
 
 TEST(Scene, PathSearchOrder) {
   TempDir dir;
-  const fs::path base = dir / "base", game = dir / "game", res = game / "res", engine = dir / "engine";
+  const fs::path base = dir / "base", game = dir / "game", res = game / "res",
+                 engine = dir / "engine";
   writeMesh(base / "m.nfg", 5);
   writeMesh(res / "m.nfg", 4);
   writeMesh(game / "m.nfg", 3);
@@ -208,8 +217,9 @@ TEST(Scene, PathSearchOrder) {
   writeText(res / "s.fs", "// rm folder\n" + kShader);
   writeText(engine / "s.fs", "// engine\n" + kShader);
   writeText(engine / "s.vs", "// engine\n" + kShader);  // only in the engine's folder
-  writeText(res / "RM.txt", "#Models: 2\nID 0\nFILE m.nfg\nID 1\nFILE p.nfg\n"
-                            "#Shaders: 1\nID 0\nVS s.vs\nFS s.fs\n");
+  writeText(res / "RM.txt",
+            "#Models: 2\nID 0\nFILE m.nfg\nID 1\nFILE p.nfg\n"
+            "#Shaders: 1\nID 0\nVS s.vs\nFS s.fs\n");
   writeText(res / "SM.txt", "#Objects: 2\nID 0\nMODEL 0\nSHADER 0\nID 1\nMODEL 1\nSHADER 0\n");
   auto vertices = [](const Scene& s, size_t object) {
     return s.models[size_t(s.objects[object].model)].mesh.vertices.size();
@@ -283,7 +293,8 @@ TEST(Scene, BackslashPaths) {
   ASSERT_TRUE(l.scene) << l.text();
   EXPECT_EQ(l.diags.items().size(), 0u) << l.text();
   EXPECT_EQ(l.scene->models[0].mesh.vertices.size(), 4u);
-  EXPECT_EQ(fs::path(l.scene->models[0].path), (dir / "Resources" / "Models" / "m.nfg").lexically_normal());
+  EXPECT_EQ(fs::path(l.scene->models[0].path),
+            (dir / "Resources" / "Models" / "m.nfg").lexically_normal());
 }
 
 TEST(Scene, CaseInsensitiveMatchWarns) {
@@ -291,12 +302,14 @@ TEST(Scene, CaseInsensitiveMatchWarns) {
   writeMesh(dir / "Models" / "Woman1.NFG", 4);
   writeText(dir / "s.vs", kShader);
   writeText(dir / "s.fs", kShader);
-  writeText(dir / "RM.txt", "#Models: 1\nID 0\nFILE models\\woman1.nfg\n#Shaders: 1\nID 0\nVS S.VS\nFS s.fs\n");
+  writeText(dir / "RM.txt",
+            "#Models: 1\nID 0\nFILE models\\woman1.nfg\n#Shaders: 1\nID 0\nVS S.VS\nFS s.fs\n");
   writeText(dir / "SM.txt", "#Objects: 1\nID 0\nMODEL 0\nSHADER 0\n");
   Loaded l = load(options(dir / "SM.txt"));
   ASSERT_TRUE(l.scene) << l.text();
   EXPECT_EQ(l.diags.warningCount(), 2u) << l.text();
-  EXPECT_TRUE(l.has(Severity::Warning, {"RM.txt:3:6", "models\\woman1.nfg", "letter case", "Woman1.NFG"}))
+  EXPECT_TRUE(
+      l.has(Severity::Warning, {"RM.txt:3:6", "models\\woman1.nfg", "letter case", "Woman1.NFG"}))
       << l.text();
   EXPECT_TRUE(l.has(Severity::Warning, {"RM.txt:6:4", "S.VS", "letter case"})) << l.text();
   EXPECT_EQ(l.scene->models[0].mesh.vertices.size(), 4u);
@@ -307,7 +320,9 @@ TEST(Scene, QuotedPathWithBlanks) {
   writeMesh(dir / "My Models" / "Big Woman.nfg", 5);
   writeText(dir / "s.vs", kShader);
   writeText(dir / "s.fs", kShader);
-  writeText(dir / "RM.txt", "#Models: 1\nID 0\nFILE \"My Models/Big Woman.nfg\"\n#Shaders: 1\nID 0\nVS s.vs\nFS s.fs\n");
+  writeText(
+      dir / "RM.txt",
+      "#Models: 1\nID 0\nFILE \"My Models/Big Woman.nfg\"\n#Shaders: 1\nID 0\nVS s.vs\nFS s.fs\n");
   writeText(dir / "SM.txt", "#Objects: 1\nID 0\nMODEL 0\nSHADER 0\n");
   Loaded l = load(options(dir / "SM.txt"));
   ASSERT_TRUE(l.scene) << l.text();
@@ -338,7 +353,7 @@ Image crossImage(bool flipRows = false) {
   return img;
 }
 
-const Rgb kFaceColours[6] = {{200, 10, 10}, {10, 200, 10}, {10, 10, 200},
+const Rgb kFaceColours[6] = {{200, 10, 10},  {10, 200, 10},  {10, 10, 200},
                              {200, 200, 10}, {10, 200, 200}, {200, 10, 200}};
 
 // A scene of one sky object using cube texture 0, described by `cubeRecord`.
@@ -346,8 +361,8 @@ Loaded loadCube(const TempDir& dir, const std::string& cubeRecord) {
   writeMesh(dir / "sky.nfg", 8);
   writeText(dir / "s.vs", kShader);
   writeText(dir / "s.fs", kShader);
-  writeText(dir / "RM.txt", "#Models: 1\nID 0\nFILE sky.nfg\n#Cube Textures: 1\nID 0\n" + cubeRecord +
-                                "#Shaders: 1\nID 0\nVS s.vs\nFS s.fs\n");
+  writeText(dir / "RM.txt", "#Models: 1\nID 0\nFILE sky.nfg\n#Cube Textures: 1\nID 0\n" +
+                                cubeRecord + "#Shaders: 1\nID 0\nVS s.vs\nFS s.fs\n");
   writeText(dir / "SM.txt", "#Objects: 1\nID 0\nMODEL 0\nCUBETEXTURES 1\nCUBETEX 0\nSHADER 0\n");
   return load(options(dir / "SM.txt"));
 }
@@ -385,7 +400,8 @@ TEST(Cube, CrossImageRleWithAlpha) {
   rgba.channels = 4;
   rgba.pixels.clear();
   for (size_t i = 0; i < cross.pixels.size(); i += 3)
-    rgba.pixels.insert(rgba.pixels.end(), {cross.pixels[i], cross.pixels[i + 1], cross.pixels[i + 2], 255});
+    rgba.pixels.insert(rgba.pixels.end(),
+                       {cross.pixels[i], cross.pixels[i + 1], cross.pixels[i + 2], 255});
   writeImage(dir / "cross.tga", rgba, true);
   Loaded l = loadCube(dir, "FILE cross.tga\n");
   ASSERT_TRUE(l.scene) << l.text();
@@ -432,9 +448,11 @@ TEST(Cube, SixFilesInOrder) {
 TEST(Cube, NamedFaces) {
   TempDir dir;
   const char* names[6] = {"right", "left", "top", "bottom", "front", "back"};
-  for (int f = 0; f < 6; ++f) writeImage(dir / (std::string(names[f]) + ".tga"), solid(2, 2, kFaceColours[f]));
-  Loaded l = loadCube(dir, "BACK back.tga\nTOP top.tga\nFRONT front.tga\nLEFT left.tga\n"
-                           "BOTTOM bottom.tga\nRIGHT right.tga\n");
+  for (int f = 0; f < 6; ++f)
+    writeImage(dir / (std::string(names[f]) + ".tga"), solid(2, 2, kFaceColours[f]));
+  Loaded l = loadCube(dir,
+                      "BACK back.tga\nTOP top.tga\nFRONT front.tga\nLEFT left.tga\n"
+                      "BOTTOM bottom.tga\nRIGHT right.tga\n");
   ASSERT_TRUE(l.scene) << l.text();
   EXPECT_EQ(l.diags.items().size(), 0u) << l.text();
   const CubeTexture& c = onlyCube(l);
@@ -445,7 +463,8 @@ TEST(Cube, NamedFaces) {
 TEST(Cube, FolderOfSixFaces) {
   TempDir dir;
   for (int f = 0; f < 6; ++f)
-    writeImage(dir / "Textures" / "Skymapping" / (std::to_string(f) + ".tga"), solid(2, 2, kFaceColours[f]));
+    writeImage(dir / "Textures" / "Skymapping" / (std::to_string(f) + ".tga"),
+               solid(2, 2, kFaceColours[f]));
   Loaded l = loadCube(dir, "FILE Textures/Skymapping\nWRAP CLAMP\nFILTER LINEAR LINEAR\n");
   ASSERT_TRUE(l.scene) << l.text();
   EXPECT_EQ(l.diags.items().size(), 0u) << l.text();
@@ -453,6 +472,19 @@ TEST(Cube, FolderOfSixFaces) {
   EXPECT_TRUE(c.folder);
   ASSERT_EQ(c.paths.size(), 6u);
   for (size_t f = 0; f < 6; ++f) EXPECT_TRUE(allPixels(c.faces[f], kFaceColours[f])) << f;
+}
+
+TEST(Cube, FolderFoundIgnoringCaseWarnsOnce) {
+  TempDir dir;
+  for (int f = 0; f < 6; ++f)
+    writeImage(dir / "Textures" / "Skymapping" / (std::to_string(f) + ".tga"),
+               solid(2, 2, kFaceColours[f]));
+  Loaded l = loadCube(dir, "FILE textures\\skymapping\n");
+  ASSERT_TRUE(l.scene) << l.text();
+  EXPECT_EQ(l.diags.warningCount(), 1u) << l.text();
+  EXPECT_TRUE(l.has(Severity::Warning, {"RM.txt:6:6", "textures\\skymapping", "letter case"}))
+      << l.text();
+  for (size_t f = 0; f < 6; ++f) EXPECT_TRUE(allPixels(onlyCube(l).faces[f], kFaceColours[f])) << f;
 }
 
 TEST(Cube, FolderMissingAFaceIsAnError) {
@@ -464,13 +496,37 @@ TEST(Cube, FolderMissingAFaceIsAnError) {
   EXPECT_TRUE(l.has(Severity::Error, {"RM.txt:6:6", "5.tga"})) << l.text();
 }
 
+TEST(Cube, FolderFacesNeverMixTwoRoots) {
+  TempDir dir;
+  // --base holds a same-named folder without face 5; the RM's folder has all six.
+  for (int f = 0; f < 6; ++f) {
+    if (f < 5)
+      writeImage(dir / "base" / "sky" / (std::to_string(f) + ".tga"), solid(2, 2, kFaceColours[f]));
+    writeImage(dir / "sky" / (std::to_string(f) + ".tga"), solid(2, 2, {1, 2, 3}));
+  }
+  writeMesh(dir / "sky.nfg", 8);
+  writeText(dir / "s.vs", kShader);
+  writeText(dir / "s.fs", kShader);
+  writeText(dir / "RM.txt",
+            "#Models: 1\nID 0\nFILE sky.nfg\n#Cube Textures: 1\nID 0\nFILE sky\n"
+            "#Shaders: 1\nID 0\nVS s.vs\nFS s.fs\n");
+  writeText(dir / "SM.txt", "#Objects: 1\nID 0\nMODEL 0\nCUBETEX 0\nSHADER 0\n");
+  LoadOptions o = options(dir / "SM.txt");
+  o.bases = {dir / "base"};
+  Loaded l = load(o);
+  EXPECT_FALSE(l.scene);
+  EXPECT_TRUE(l.has(Severity::Error, {"RM.txt:6:6", "cube face", "5.tga"})) << l.text();
+  EXPECT_TRUE(l.has(Severity::Note, {(dir / "base" / "sky" / "5.tga").string()})) << l.text();
+}
+
 TEST(Cube, ComponentFacesWinOverTheCross) {
   TempDir dir;
   writeImage(dir / "Textures" / "envMap.tga", crossImage());
   const char* names[6] = {"right", "left", "top", "bottom", "back", "front"};
   std::string record = "FILE Textures/envMap.tga\n";
   for (int f = 0; f < 6; ++f) {
-    writeImage(dir / "SkyboxTextures" / (std::string(names[f]) + ".tga"), solid(2, 2, kFaceColours[f]));
+    writeImage(dir / "SkyboxTextures" / (std::string(names[f]) + ".tga"),
+               solid(2, 2, kFaceColours[f]));
     record += "COMPONENT  SkyboxTextures/" + std::string(names[f]) + ".tga\n";
   }
   Loaded l = loadCube(dir, record + "WRAP CLAMP\nFILTER LINEAR LINEAR\n");
@@ -484,7 +540,8 @@ TEST(Cube, FacesOfDifferentSizesAreAnError) {
   TempDir dir;
   std::string record;
   for (int f = 0; f < 6; ++f) {
-    writeImage(dir / ("f" + std::to_string(f) + ".tga"), solid(f == 3 ? 4 : 2, f == 3 ? 4 : 2, kFaceColours[f]));
+    writeImage(dir / ("f" + std::to_string(f) + ".tga"),
+               solid(f == 3 ? 4 : 2, f == 3 ? 4 : 2, kFaceColours[f]));
     record += "FILE f" + std::to_string(f) + ".tga\n";
   }
   Loaded l = loadCube(dir, record);
@@ -498,9 +555,11 @@ TEST(Cube, ImpliedCubeUsesTheOnlyOne) {
   writeMesh(dir / "sky.nfg", 8);
   writeText(dir / "s.vs", kShader);
   writeText(dir / "s.fs", kShader);
-  writeText(dir / "RM.txt", "#Models: 1\nID 0\nFILE sky.nfg\n#Cube Textures: 1\nID 4\nFILE cross.tga\n"
-                            "#Shaders: 1\nID 0\nVS s.vs\nFS s.fs\n");
-  writeText(dir / "SM.txt", "#Objects: 1\nID 2 Sky\nMODEL 0\nTEXTURES 0\nCUBETEXTURES 1\nSHADER 0\n");
+  writeText(dir / "RM.txt",
+            "#Models: 1\nID 0\nFILE sky.nfg\n#Cube Textures: 1\nID 4\nFILE cross.tga\n"
+            "#Shaders: 1\nID 0\nVS s.vs\nFS s.fs\n");
+  writeText(dir / "SM.txt",
+            "#Objects: 1\nID 2 Sky\nMODEL 0\nTEXTURES 0\nCUBETEXTURES 1\nSHADER 0\n");
   Loaded l = load(options(dir / "SM.txt"));
   ASSERT_TRUE(l.scene) << l.text();
   EXPECT_EQ(l.diags.warningCount(), 1u) << l.text();
@@ -515,8 +574,9 @@ TEST(Cube, ImpliedCubeWithTwoCandidatesIsAnError) {
   writeMesh(dir / "sky.nfg", 8);
   writeText(dir / "s.vs", kShader);
   writeText(dir / "s.fs", kShader);
-  writeText(dir / "RM.txt", "#Models: 1\nID 0\nFILE sky.nfg\n#Cube Textures: 2\nID 0\nFILE cross.tga\n"
-                            "ID 1\nFILE cross.tga\n#Shaders: 1\nID 0\nVS s.vs\nFS s.fs\n");
+  writeText(dir / "RM.txt",
+            "#Models: 1\nID 0\nFILE sky.nfg\n#Cube Textures: 2\nID 0\nFILE cross.tga\n"
+            "ID 1\nFILE cross.tga\n#Shaders: 1\nID 0\nVS s.vs\nFS s.fs\n");
   writeText(dir / "SM.txt", "#Objects: 1\nID 2 Sky\nMODEL 0\nCUBETEXTURES 1\nSHADER 0\n");
   Loaded l = load(options(dir / "SM.txt"));
   EXPECT_FALSE(l.scene);
@@ -525,7 +585,8 @@ TEST(Cube, ImpliedCubeWithTwoCandidatesIsAnError) {
 
 // ---- Angles ----
 
-Loaded loadAngles(const TempDir& dir, const std::string& r0, const std::string& r1, AngleUnit unit) {
+Loaded loadAngles(const TempDir& dir, const std::string& r0, const std::string& r1,
+                  AngleUnit unit) {
   writeMinimal(dir.path(), "#Objects: 2\nID 0\nMODEL 0\nSHADER 0\nROTATION " + r0 +
                                "\nID 1\nMODEL 0\nSHADER 0\nROTATION " + r1 + "\n");
   LoadOptions o = options(dir / "SM.txt");
@@ -536,7 +597,8 @@ Loaded loadAngles(const TempDir& dir, const std::string& r0, const std::string& 
 void expectRotation(const Loaded& l, size_t object, glm::vec3 want) {
   ASSERT_TRUE(l.scene) << l.text();
   const glm::vec3 got = l.scene->objects.at(object).rotation;
-  for (int k = 0; k < 3; ++k) EXPECT_NEAR(got[k], want[k], 1e-5f) << "object " << object << " axis " << k;
+  for (int k = 0; k < 3; ++k)
+    EXPECT_NEAR(got[k], want[k], 1e-5f) << "object " << object << " axis " << k;
 }
 
 TEST(Scene, AnglesAutoDetectsDegrees) {
@@ -616,7 +678,8 @@ TEST(Scene, PerPurposeIdSpaces) {
             "#2DTextures: 1\r\nID 0 FILE ../Textures/Woman1.tga\r\n"
             "#Shaders: 1\r\nID 0 VS ../Shaders/Object.vs FS ../Shaders/Object.fs\r\n"
             "#Terrain: 1\r\nID 0 FILE ../Models/Terrain.nfg\r\n"
-            "#Terrain2DTextures: 2\r\nID 0 FILE ../Textures/Dirt.tga   \r\nID 1 FILE ../Textures/Rock.tga\r\n"
+            "#Terrain2DTextures: 2\r\nID 0 FILE ../Textures/Dirt.tga   \r\nID 1 FILE "
+            "../Textures/Rock.tga\r\n"
             "#TerrainShaders: 1\r\nID 0 VS ../Shaders/Terrain.vs FS ../Shaders/Terrain.fs\r\n"
             "#Skybox: 1\r\nID 0 FILE ../Models/Cube.nfg\r\n"
             "#CubeMap: 1\r\nID 0 FILE ../Textures/envMap.tga\r\n"
@@ -635,8 +698,12 @@ TEST(Scene, PerPurposeIdSpaces) {
   const Scene& s = *l.scene;
   ASSERT_EQ(s.objects.size(), 4u);
   auto model = [&](size_t i) { return s.models[size_t(s.objects[i].model)].mesh.vertices.size(); };
-  auto shader = [&](size_t i) { return s.shaders[size_t(s.objects[i].shader)].vsSource.substr(0, 8); };
-  auto texWidth = [&](size_t i, size_t k) { return s.textures[size_t(s.objects[i].textures.at(k))].image.width; };
+  auto shader = [&](size_t i) {
+    return s.shaders[size_t(s.objects[i].shader)].vsSource.substr(0, 8);
+  };
+  auto texWidth = [&](size_t i, size_t k) {
+    return s.textures[size_t(s.objects[i].textures.at(k))].image.width;
+  };
 
   EXPECT_EQ(s.objects[0].head.purpose, Purpose::General);
   EXPECT_EQ(model(0), 3u);
@@ -666,7 +733,8 @@ TEST(Scene, PerPurposeIdSpaces) {
 
 TEST(Scene, PerPurposeIdMissingNamesTheList) {
   TempDir dir;
-  writeMinimal(dir.path(), "#Terrain: 1\nID 0\nMODEL 1\nSHADER 0\n", "#Terrain: 1\nID 0 FILE m.nfg\n");
+  writeMinimal(dir.path(), "#Terrain: 1\nID 0\nMODEL 1\nSHADER 0\n",
+               "#Terrain: 1\nID 0 FILE m.nfg\n");
   Loaded l = load(options(dir / "SM.txt"));
   EXPECT_FALSE(l.scene);
   EXPECT_TRUE(l.has(Severity::Error, {"SM.txt:3", "model 1", "terrain list"})) << l.text();
@@ -710,11 +778,13 @@ TEST(Scene, ObjectLightListsPerObject) {
 
 TEST(Scene, UndefinedLightIsAnError) {
   TempDir dir;
-  writeMinimal(dir.path(), "#Objects: 1\nID 0\nMODEL 0\nSHADER 0\nLIGHTS 1\nLIGHT 4\n"
-                           "#LIGHTS\nID 0\nPOS/DIR 0 -1 0\nTYPE DIRECTIONAL\nCOLOR 1 1 1\n");
+  writeMinimal(dir.path(),
+               "#Objects: 1\nID 0\nMODEL 0\nSHADER 0\nLIGHTS 1\nLIGHT 4\n"
+               "#LIGHTS\nID 0\nPOS/DIR 0 -1 0\nTYPE DIRECTIONAL\nCOLOR 1 1 1\n");
   Loaded l = load(options(dir / "SM.txt"));
   EXPECT_FALSE(l.scene);
-  EXPECT_TRUE(l.has(Severity::Error, {"SM.txt:6:7", "object 0 uses light 4", "does not define"})) << l.text();
+  EXPECT_TRUE(l.has(Severity::Error, {"SM.txt:6:7", "object 0 uses light 4", "does not define"}))
+      << l.text();
   EXPECT_TRUE(l.has(Severity::Note, {"light IDs defined: 0"})) << l.text();
 }
 
@@ -731,11 +801,25 @@ TEST(Scene, NoLightsNoCameraNoFog) {
   EXPECT_FALSE(l.scene->fog);
 }
 
+TEST(Scene, EmptySmLoadsAnEmptyScene) {
+  TempDir dir;
+  writeMinimal(dir.path(), "");
+  Loaded l = load(options(dir / "SM.txt"));
+  ASSERT_TRUE(l.scene) << l.text();
+  EXPECT_EQ(l.diags.items().size(), 0u) << l.text();
+  EXPECT_TRUE(l.scene->objects.empty());
+  EXPECT_TRUE(l.scene->lights.empty());
+  EXPECT_EQ(l.scene->ambientColor, glm::vec3(0.0f));
+  EXPECT_FLOAT_EQ(l.scene->ambientWeight, 0.0f);
+  EXPECT_EQ(l.scene->models.size(), 1u);
+}
+
 TEST(Scene, FirstCameraIsActive) {
   TempDir dir;
-  writeMinimal(dir.path(), "#Cameras: 2\nID 0\nPOSITION 0 2 8\nTARGET 0 1 -1\nFOVY 1.0\nMOVE_SPEED 10\n"
-                           "ID 1\nPOSITION 9 9 9\nTARGET 0 0 0\nFOVY 0.5\n"
-                           "#Objects: 1\nID 0\nMODEL 0\nSHADER 0\n#FOG\nCOLOR 0.5 0.5 0.5\nSTART 2\nRANGE 8\n");
+  writeMinimal(dir.path(),
+               "#Cameras: 2\nID 0\nPOSITION 0 2 8\nTARGET 0 1 -1\nFOVY 1.0\nMOVE_SPEED 10\n"
+               "ID 1\nPOSITION 9 9 9\nTARGET 0 0 0\nFOVY 0.5\n"
+               "#Objects: 1\nID 0\nMODEL 0\nSHADER 0\n#FOG\nCOLOR 0.5 0.5 0.5\nSTART 2\nRANGE 8\n");
   Loaded l = load(options(dir / "SM.txt"));
   ASSERT_TRUE(l.scene) << l.text();
   EXPECT_EQ(l.scene->camera.position, glm::vec3(0, 2, 8));
@@ -753,8 +837,9 @@ TEST(Scene, HeightMapsRawAndTerrainFile) {
   writeBytes(dir / "h.raw", std::vector<uint8_t>(16, 7));
   writeImage(dir / "hm.tga", solid(4, 4, {9, 9, 9}));
   writeMesh(dir / "terrain.nfg", 4);
-  writeMinimal(dir.path(), "#Objects: 2\nID 0\nMODEL 0\nSHADER 0\nHEIGHTMAP 0\nID 1\nMODEL 1\nSHADER 0\n",
-               "#Height Map: 1\nID 0\nFILE h.raw\n#Model: 1\nID 1\nTERRAIN_FILE terrain.nfg\nhm.tga\n");
+  writeMinimal(
+      dir.path(), "#Objects: 2\nID 0\nMODEL 0\nSHADER 0\nHEIGHTMAP 0\nID 1\nMODEL 1\nSHADER 0\n",
+      "#Height Map: 1\nID 0\nFILE h.raw\n#Model: 1\nID 1\nTERRAIN_FILE terrain.nfg\nhm.tga\n");
   Loaded l = load(options(dir / "SM.txt"));
   ASSERT_TRUE(l.scene) << l.text();
   const Scene& s = *l.scene;
@@ -799,7 +884,8 @@ TEST(Motion, NegativeTime) {
 }
 
 TEST(Motion, SpeedZeroStands) {
-  for (double t : {0.0, 1.0, 100.0, -5.0}) expectNear(lightAt(pointLight({1, 2, 3}, 4, 0), t).position, {5, 2, 3});
+  for (double t : {0.0, 1.0, 100.0, -5.0})
+    expectNear(lightAt(pointLight({1, 2, 3}, 4, 0), t).position, {5, 2, 3});
 }
 
 TEST(Motion, NoneStandsAtItsPosition) {
@@ -847,9 +933,10 @@ TEST(Motion, SpotCosines) {
 
 TEST(Motion, LoadedLightsMove) {
   TempDir dir;
-  writeMinimal(dir.path(), "#Objects: 1\nID 0\nMODEL 0\nSHADER 0\nLIGHTS 1\nLIGHT 1\n"
-                           "#LIGHTS: 1\nID 1\nPOS/DIR 0.0, 2.0, 0.0\nTYPE POINT\nCOLOR 0.0, 0.0, 1.0\n"
-                           "MOVING CIRCLE\nRADIUS 100.0\nSPEED 25.0\n");
+  writeMinimal(dir.path(),
+               "#Objects: 1\nID 0\nMODEL 0\nSHADER 0\nLIGHTS 1\nLIGHT 1\n"
+               "#LIGHTS: 1\nID 1\nPOS/DIR 0.0, 2.0, 0.0\nTYPE POINT\nCOLOR 0.0, 0.0, 1.0\n"
+               "MOVING CIRCLE\nRADIUS 100.0\nSPEED 25.0\n");
   Loaded l = load(options(dir / "SM.txt"));
   ASSERT_TRUE(l.scene) << l.text();
   ASSERT_EQ(l.scene->lights.size(), 1u);

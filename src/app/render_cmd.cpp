@@ -38,7 +38,8 @@ std::string formatTime(double t) {
   return text;
 }
 
-bool writeFrame(Renderer& renderer, const Camera& camera, double t, Size size, const std::string& path) {
+bool writeFrame(Renderer& renderer, const Camera& camera, double t, Size size,
+                const std::string& path) {
   renderer.draw(camera, t, size.width, size.height);
   Pixels pixels = renderer.readPixels(size.width, size.height);
   std::error_code ec;
@@ -63,14 +64,17 @@ std::optional<Size> parseSize(const std::string& text) {
   return Size{*w, *h};
 }
 
-int FrameRange::count() const { return static_cast<int>(std::floor((to - from) / step + 1e-9)) + 1; }
+int FrameRange::count() const {
+  return static_cast<int>(std::floor((to - from) / step + 1e-9)) + 1;
+}
 
 std::optional<FrameRange> parseFrames(const std::string& text) {
   std::vector<double> parts;
   size_t pos = 0;
   while (true) {
     const size_t colon = text.find(':', pos);
-    auto v = number<double>(std::string_view(text).substr(pos, colon == std::string::npos ? std::string::npos : colon - pos));
+    auto v = number<double>(std::string_view(text).substr(
+        pos, colon == std::string::npos ? std::string::npos : colon - pos));
     if (!v || !std::isfinite(*v)) return std::nullopt;
     parts.push_back(*v);
     if (colon == std::string::npos) break;
@@ -114,11 +118,14 @@ std::optional<std::string> frameName(const std::string& pattern, int n) {
 }
 
 void addRenderOptions(CLI::App* cmd, RenderArgs& a) {
-  cmd->add_option("-o,--output", a.output, "the PNG to write; with --frames a pattern like out/frame_%04d.png")
+  cmd->add_option("-o,--output", a.output,
+                  "the PNG to write; with --frames a pattern like out/frame_%04d.png")
       ->required();
   cmd->add_option("--size", a.size, "WxH pixels (default 960x720)");
-  CLI::Option* time = cmd->add_option("--time", a.time, "seconds into the scene (moving lights), default 0");
-  cmd->add_option("--frames", a.frames, "A:B:STEP: a frame every STEP seconds from A to B")->excludes(time);
+  CLI::Option* time =
+      cmd->add_option("--time", a.time, "seconds into the scene (moving lights), default 0");
+  cmd->add_option("--frames", a.frames, "A:B:STEP: a frame every STEP seconds from A to B")
+      ->excludes(time);
 }
 
 int runRender(const LoadOptions& options, const RenderArgs& args) {
@@ -133,7 +140,8 @@ int runRender(const LoadOptions& options, const RenderArgs& args) {
       return usage("bad --frames '" + args.frames +
                    "': expected A:B:STEP seconds with STEP > 0 and B >= A, like 0:10:0.5");
     if (!frameName(args.output, 0))
-      return usage("with --frames, -o must hold one frame-number conversion like %04d: '" + args.output + "'");
+      return usage("with --frames, -o must hold one frame-number conversion like %04d: '" +
+                   args.output + "'");
   }
   if (!std::isfinite(args.time)) return usage("bad --time: expected a number of seconds");
 
@@ -159,13 +167,15 @@ int runRender(const LoadOptions& options, const RenderArgs& args) {
     return kGraphics;
   }
 
-  if (!frames) return writeFrame(*renderer, scene->camera, args.time, *size, args.output) ? kOk : kUsage;
+  if (!frames)
+    return writeFrame(*renderer, scene->camera, args.time, *size, args.output) ? kOk : kUsage;
   const int count = frames->count();
   for (int i = 0; i < count; ++i) {
     const double t = frames->at(i);
     const std::string path = *frameName(args.output, i);
     if (!writeFrame(*renderer, scene->camera, t, *size, path)) return kUsage;
-    std::cout << "frame " << i << "/" << count << " t=" << formatTime(t) << " -> " << path << "\n" << std::flush;
+    std::cout << "frame " << i << "/" << count << " t=" << formatTime(t) << " -> " << path << "\n"
+              << std::flush;
   }
   return kOk;
 }

@@ -1,20 +1,19 @@
 // phong render: draws a scene headless and writes PNGs.
 #pragma once
 
+#include <CLI/CLI.hpp>
 #include <optional>
 #include <string>
-
-#include <CLI/CLI.hpp>
 
 #include "scene/scene.h"
 
 namespace phong {
 
 struct RenderArgs {
-  std::string output;          // -o: a PNG, or with --frames a pattern holding one %d / %04d
+  std::string output;  // -o: a PNG, or with --frames a pattern holding one %d / %04d
   std::string size = "960x720";
-  double time = 0.0;           // --time, seconds
-  std::string frames;          // --frames A:B:STEP (seconds)
+  double time = 0.0;   // --time, seconds
+  std::string frames;  // --frames A:B:STEP (seconds)
 };
 
 void addRenderOptions(CLI::App* cmd, RenderArgs& args);

@@ -43,10 +43,11 @@ std::string tidy(std::string_view m) {
     if (j == std::string_view::npos) j = m.size();
     std::string_view run = m.substr(i, j - i);
     if (run.size() > kLongRun) {
+      const bool open = run.front() == '\'', close = run.back() == '\'';
       out += run.substr(0, kKept);
       out += "...";
-      if (run.back() == '\'') out += '\'';
-      out += " (" + std::to_string(run.size()) + " characters)";
+      if (close) out += '\'';
+      out += " (" + std::to_string(run.size() - open - close) + " characters)";
     } else {
       out += run;
     }

@@ -61,6 +61,33 @@ const char* kFogKeywords = "FOG_COLOR, FOG_START or FOG_RANGE";
 const std::initializer_list<const char*> kParameterNames = {"SPECULAR_POWER", "REFLECTIVITY",
                                                             "REFRACTION_INDEX", "FIRE_DMAX"};
 
+// The keyword group of a line an object takes at most once (aliases share one), or nullptr.
+const char* objectOnce(const std::string& k) {
+  for (const char* g : {"MODEL", "SHADER", "POSITION", "ROTATION", "SCALE", "HEIGHTMAP", "VISIBLE",
+                        "TYPE", "NUM_SPECIFIC_PARAMETER", "SPECULAR_POWER", "REFLECTIVITY",
+                        "REFRACTION_INDEX", "FIRE_DMAX"})
+    if (k == g) return g;
+  if (isOneOf(k, {"NUM_TEXTURES", "TEXTURES"})) return "NUM_TEXTURES";
+  if (isOneOf(k, {"NUM_CUBE_TEXTURES", "CUBETEXTURES", "NUM_CUBETEXTURES"})) return "NUM_CUBE_TEXTURES";
+  if (isOneOf(k, {"NUM_LIGHTS", "LIGHTS"})) return "NUM_LIGHTS";
+  if (isOneOf(k, {"TILING_FACTOR", "TILING"})) return "TILING_FACTOR";
+  if (k == "HEIGHT_MAP") return "HEIGHTMAP";
+  if (k == "NUM_SPECIFIC_PARAMETERS") return "NUM_SPECIFIC_PARAMETER";
+  return nullptr;
+}
+
+// The same for a light record.
+const char* lightOnce(const std::string& k) {
+  if (isOneOf(k, {"POS/DIR", "POS_DIR", "POSDIR", "POSITION", "DIRECTION", "POS", "DIR"}))
+    return "POS/DIR";
+  if (isOneOf(k, {"COLOR", "COLOUR", "DIFFUSE_COLOR"})) return "COLOR";
+  if (isOneOf(k, {"SPECULAR_COLOR", "SPECULAR_COLOUR"})) return "SPECULAR_COLOR";
+  if (isOneOf(k, {"MOVING", "MOVE", "MOTION"})) return "MOVING";
+  for (const char* g : {"TYPE", "RADIUS", "SPEED", "SPOT_DIRECTION", "SPOT_ANGLE", "RANGE", "OBJECT"})
+    if (k == g) return g;
+  return nullptr;
+}
+
 struct Count {
   long long value = 0;
   Place place;
@@ -76,6 +103,7 @@ struct PendingObject {
   bool modelLine = false, shaderLine = false;
   int badTextureLines = 0, badCubeLines = 0, badLightLines = 0;
   std::optional<Place> fogStart, fogRange, fogColor;
+  std::map<std::string, Place> once;  // first line of each objectOnce group
 };
 
 struct PendingLight {
@@ -84,6 +112,7 @@ struct PendingLight {
   bool hasType = false, hasPos = false, hasColor = false, motionGiven = false;
   bool posRead = false;  // the POS/DIR line parsed
   Place motionPlace, posPlace;
+  std::map<std::string, Place> once;  // first line of each lightOnce group
 };
 
 class SmParser {
@@ -219,6 +248,20 @@ class SmParser {
     return false;
   }
 
+  // A second line of a keyword the record takes once would silently replace the first: an error.
+  bool firstOf(std::map<std::string, Place>& once, const char* group, const Args& args,
+               const std::string& kw, const std::string& record) {
+    const Place at = args.keywordPlace();
+    auto [first, fresh] = once.emplace(group, at);
+    if (fresh) return true;
+    report_.error(at.line, at.col, at.length,
+                  "a second " + kw + " line in " + record + ": expected one " + group +
+                      " line per record");
+    report_.note(first->second.line, first->second.col, first->second.length,
+                 "the first " + std::string(group) + " line of " + record + " is here");
+    return false;
+  }
+
   void unknown(Args& args, const char* where, const char* expected) {
     Place at = args.keywordPlace();
     report_.error(at.line, at.col, at.length,
@@ -287,6 +330,9 @@ class SmParser {
       }
       if (!known) o.parameterLinesLeft = 0;  // the block ended early: the count check reports it
     }
+    if (const char* group = objectOnce(kw);
+        group && !firstOf(o.once, group, args, kw, "object " + std::to_string(d.head.id)))
+      return;
     if (kw == "MODEL") {
       o.modelLine = true;
       if (auto id = idLine(args)) d.model = id;
@@ -313,7 +359,16 @@ class SmParser {
       if (o.parameters) o.parameterLinesLeft = o.parameters->value;
     } else if (isOneOf(kw, kParameterNames)) {
       ++o.parameterLines;
-      if (auto v = numberLine(args, "a value")) d.parameters[kw] = *v;
+      const Token* t = args.peek();
+      if (auto v = numberLine(args, "a value")) {
+        if (kw == "SPECULAR_POWER" && *v <= 0) {
+          const Place at = args.placeOf(*t);
+          report_.error(at.line, at.col, at.length,
+                        "SPECULAR_POWER " + std::string(t->text) +
+                            " is out of range: expected a shininess exponent greater than 0");
+        }
+        d.parameters[kw] = *v;
+      }
     } else if (kw == "POSITION") {
       if (auto v = vec3Line(args, "x, y, z")) d.position = *v;
     } else if (kw == "ROTATION") {
@@ -404,6 +459,9 @@ class SmParser {
     }
     PendingLight& l = *light_;
     LightDesc& d = l.desc;
+    if (const char* group = lightOnce(kw);
+        group && !firstOf(l.once, group, args, kw, "light " + std::to_string(d.head.id)))
+      return;
     if (isOneOf(kw, {"POS/DIR", "POS_DIR", "POSDIR", "POSITION", "DIRECTION", "POS", "DIR"})) {
       l.hasPos = true;
       l.posPlace = {line.number, line.tokens[0].col, line.endCol() - line.tokens[0].col};
@@ -643,8 +701,11 @@ class SmParser {
 
   void endSection() {
     endRecord();
+    // "#CAMERA: 1" without an ID line: the section itself is its one camera.
+    const long long found =
+        section_ == Section::Camera && cameraOpen_ && !cameraHasId_ ? 1 : records_;
     if (section_ != Section::None && section_ != Section::Fog && header_.count &&
-        *header_.count != records_) {
+        *header_.count != found) {
       std::string ids;
       auto list = [&](auto& v) {
         std::vector<int> got;
@@ -656,7 +717,7 @@ class SmParser {
       report_.error(headerLine_, header_.countCol,
                     static_cast<int>(std::to_string(*header_.count).size()),
                     header_.spelled + " " + std::to_string(*header_.count) + " but " +
-                        std::to_string(records_) + " record(s) follow" + ids);
+                        std::to_string(found) + " record(s) follow" + ids);
     }
     section_ = Section::None;
     skipRecord_ = false;

@@ -1,11 +1,11 @@
 #include "gpu/context.h"
 
+#include <EGL/egl.h>
+#include <EGL/eglext.h>
+
 #include <cstdio>
 #include <cstring>
 #include <vector>
-
-#include <EGL/egl.h>
-#include <EGL/eglext.h>
 
 #include "gpu/gl.h"
 
@@ -15,22 +15,38 @@ namespace {
 
 const char* eglErrorName(EGLint e) {
   switch (e) {
-    case EGL_SUCCESS: return "EGL_SUCCESS";
-    case EGL_NOT_INITIALIZED: return "EGL_NOT_INITIALIZED";
-    case EGL_BAD_ACCESS: return "EGL_BAD_ACCESS";
-    case EGL_BAD_ALLOC: return "EGL_BAD_ALLOC";
-    case EGL_BAD_ATTRIBUTE: return "EGL_BAD_ATTRIBUTE";
-    case EGL_BAD_CONFIG: return "EGL_BAD_CONFIG";
-    case EGL_BAD_CONTEXT: return "EGL_BAD_CONTEXT";
-    case EGL_BAD_CURRENT_SURFACE: return "EGL_BAD_CURRENT_SURFACE";
-    case EGL_BAD_DISPLAY: return "EGL_BAD_DISPLAY";
-    case EGL_BAD_MATCH: return "EGL_BAD_MATCH";
-    case EGL_BAD_NATIVE_PIXMAP: return "EGL_BAD_NATIVE_PIXMAP";
-    case EGL_BAD_NATIVE_WINDOW: return "EGL_BAD_NATIVE_WINDOW";
-    case EGL_BAD_PARAMETER: return "EGL_BAD_PARAMETER";
-    case EGL_BAD_SURFACE: return "EGL_BAD_SURFACE";
-    case EGL_CONTEXT_LOST: return "EGL_CONTEXT_LOST";
-    default: return "unknown EGL error";
+    case EGL_SUCCESS:
+      return "EGL_SUCCESS";
+    case EGL_NOT_INITIALIZED:
+      return "EGL_NOT_INITIALIZED";
+    case EGL_BAD_ACCESS:
+      return "EGL_BAD_ACCESS";
+    case EGL_BAD_ALLOC:
+      return "EGL_BAD_ALLOC";
+    case EGL_BAD_ATTRIBUTE:
+      return "EGL_BAD_ATTRIBUTE";
+    case EGL_BAD_CONFIG:
+      return "EGL_BAD_CONFIG";
+    case EGL_BAD_CONTEXT:
+      return "EGL_BAD_CONTEXT";
+    case EGL_BAD_CURRENT_SURFACE:
+      return "EGL_BAD_CURRENT_SURFACE";
+    case EGL_BAD_DISPLAY:
+      return "EGL_BAD_DISPLAY";
+    case EGL_BAD_MATCH:
+      return "EGL_BAD_MATCH";
+    case EGL_BAD_NATIVE_PIXMAP:
+      return "EGL_BAD_NATIVE_PIXMAP";
+    case EGL_BAD_NATIVE_WINDOW:
+      return "EGL_BAD_NATIVE_WINDOW";
+    case EGL_BAD_PARAMETER:
+      return "EGL_BAD_PARAMETER";
+    case EGL_BAD_SURFACE:
+      return "EGL_BAD_SURFACE";
+    case EGL_CONTEXT_LOST:
+      return "EGL_CONTEXT_LOST";
+    default:
+      return "unknown EGL error";
   }
 }
 
@@ -63,17 +79,21 @@ std::vector<DisplayCandidate> candidateDisplays(std::string& tried) {
       hasExtension(clientExtensions, "EGL_EXT_platform_base")) {
     auto getPlatformDisplay = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(
         eglGetProcAddress("eglGetPlatformDisplayEXT"));
-    EGLDisplay d = getPlatformDisplay != nullptr
-                       ? getPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr)
-                       : EGL_NO_DISPLAY;
-    if (d != EGL_NO_DISPLAY) out.push_back({"EGL_PLATFORM_SURFACELESS_MESA", d});
-    else tried += "EGL_PLATFORM_SURFACELESS_MESA: no EGL display; ";
+    EGLDisplay d = getPlatformDisplay != nullptr ? getPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA,
+                                                                      EGL_DEFAULT_DISPLAY, nullptr)
+                                                 : EGL_NO_DISPLAY;
+    if (d != EGL_NO_DISPLAY)
+      out.push_back({"EGL_PLATFORM_SURFACELESS_MESA", d});
+    else
+      tried += "EGL_PLATFORM_SURFACELESS_MESA: no EGL display; ";
   } else {
     tried += "EGL_PLATFORM_SURFACELESS_MESA: not offered by this EGL; ";
   }
   EGLDisplay d = eglGetDisplay(EGL_DEFAULT_DISPLAY);
-  if (d != EGL_NO_DISPLAY) out.push_back({"EGL_DEFAULT_DISPLAY", d});
-  else tried += "EGL_DEFAULT_DISPLAY: no EGL display; ";
+  if (d != EGL_NO_DISPLAY)
+    out.push_back({"EGL_DEFAULT_DISPLAY", d});
+  else
+    tried += "EGL_DEFAULT_DISPLAY: no EGL display; ";
   return out;
 }
 
@@ -104,17 +124,29 @@ struct GlContext::State {
     EGLint major = 0, minor = 0;
     if (!eglInitialize(d, &major, &minor)) return "eglInitialize failed (" + lastEglError() + ")";
     display = d;
-    if (!eglBindAPI(EGL_OPENGL_ES_API)) return "eglBindAPI(EGL_OPENGL_ES_API) failed (" + lastEglError() + ")";
+    if (!eglBindAPI(EGL_OPENGL_ES_API))
+      return "eglBindAPI(EGL_OPENGL_ES_API) failed (" + lastEglError() + ")";
     // No surface is made: SURFACE_TYPE 0 accepts configs of any surface type.
-    const EGLint configAttribs[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_ES3_BIT, EGL_SURFACE_TYPE, 0,
-                                    EGL_RED_SIZE, 8, EGL_GREEN_SIZE, 8, EGL_BLUE_SIZE, 8, EGL_NONE};
+    const EGLint configAttribs[] = {EGL_RENDERABLE_TYPE,
+                                    EGL_OPENGL_ES3_BIT,
+                                    EGL_SURFACE_TYPE,
+                                    0,
+                                    EGL_RED_SIZE,
+                                    8,
+                                    EGL_GREEN_SIZE,
+                                    8,
+                                    EGL_BLUE_SIZE,
+                                    8,
+                                    EGL_NONE};
     EGLConfig config = nullptr;
     EGLint count = 0;
     if (!eglChooseConfig(d, configAttribs, &config, 1, &count) || count < 1)
       return "no EGL config for OpenGL ES 3 (" + lastEglError() + ")";
-    const EGLint contextAttribs[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 0, EGL_NONE};
+    const EGLint contextAttribs[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 0,
+                                     EGL_NONE};
     context = eglCreateContext(d, config, EGL_NO_CONTEXT, contextAttribs);
-    if (context == EGL_NO_CONTEXT) return "OpenGL ES 3.0 context creation failed (" + lastEglError() + ")";
+    if (context == EGL_NO_CONTEXT)
+      return "OpenGL ES 3.0 context creation failed (" + lastEglError() + ")";
     if (!eglMakeCurrent(d, EGL_NO_SURFACE, EGL_NO_SURFACE, context))
       return "eglMakeCurrent without a surface failed (" + lastEglError() +
              "; EGL_KHR_surfaceless_context is needed)";
@@ -173,7 +205,8 @@ int GlContext::width() const { return state_->width; }
 int GlContext::height() const { return state_->height; }
 
 bool GlContext::makeCurrent() {
-  if (!eglMakeCurrent(state_->display, EGL_NO_SURFACE, EGL_NO_SURFACE, state_->context)) return false;
+  if (!eglMakeCurrent(state_->display, EGL_NO_SURFACE, EGL_NO_SURFACE, state_->context))
+    return false;
   glBindFramebuffer(GL_FRAMEBUFFER, state_->framebuffer.get());
   return true;
 }

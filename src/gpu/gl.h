@@ -2,9 +2,9 @@
 // Every one must be destroyed while the context that made it is current.
 #pragma once
 
-#include <utility>
-
 #include <GLES3/gl3.h>
+
+#include <utility>
 
 namespace phong::gl {
 

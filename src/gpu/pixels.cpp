@@ -1,9 +1,9 @@
 #include "gpu/pixels.h"
 
-#include <cstring>
-
 #include <stb_image.h>
 #include <stb_image_write.h>
+
+#include <cstring>
 
 #include "gpu/gl.h"
 
@@ -26,7 +26,8 @@ Pixels readFramebuffer(int width, int height) {
 
 bool writePng(const std::filesystem::path& path, const Pixels& pixels, std::string& error) {
   if (pixels.width <= 0 || pixels.height <= 0 ||
-      pixels.rgba.size() != static_cast<size_t>(pixels.width) * static_cast<size_t>(pixels.height) * 4) {
+      pixels.rgba.size() !=
+          static_cast<size_t>(pixels.width) * static_cast<size_t>(pixels.height) * 4) {
     error = "no picture to write";
     return false;
   }

@@ -15,7 +15,8 @@ struct Pixels {
   std::vector<uint8_t> rgba;
 
   const uint8_t* at(int x, int y) const {
-    return rgba.data() + (static_cast<size_t>(y) * static_cast<size_t>(width) + static_cast<size_t>(x)) * 4;
+    return rgba.data() +
+           (static_cast<size_t>(y) * static_cast<size_t>(width) + static_cast<size_t>(x)) * 4;
   }
 };
 
@@ -24,7 +25,8 @@ Pixels readFramebuffer(int width, int height);
 
 // Writes an 8-bit RGBA PNG. On failure `error` says why.
 bool writePng(const std::filesystem::path& path, const Pixels& pixels, std::string& error);
-// Reads a PNG as RGBA8 (for golden images and tests). On failure the result is empty and `error` says why.
+// Reads a PNG as RGBA8 (for golden images and tests). On failure the result is empty and `error`
+// says why.
 Pixels readPng(const std::filesystem::path& path, std::string& error);
 
 }  // namespace phong

@@ -11,7 +11,9 @@ namespace phong {
 
 namespace {
 
-std::string fileName(const std::string& path) { return std::filesystem::path(path).filename().string(); }
+std::string fileName(const std::string& path) {
+  return std::filesystem::path(path).filename().string();
+}
 
 std::string trim(std::string_view s) {
   while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front()))) s.remove_prefix(1);
@@ -29,18 +31,23 @@ int toInt(const std::string& s) {
 
 std::string infoLog(GLuint object, bool isProgram) {
   GLint length = 0;
-  if (isProgram) glGetProgramiv(object, GL_INFO_LOG_LENGTH, &length);
-  else glGetShaderiv(object, GL_INFO_LOG_LENGTH, &length);
+  if (isProgram)
+    glGetProgramiv(object, GL_INFO_LOG_LENGTH, &length);
+  else
+    glGetShaderiv(object, GL_INFO_LOG_LENGTH, &length);
   if (length <= 1) return {};
   std::string log(static_cast<size_t>(length), '\0');
   GLsizei written = 0;
-  if (isProgram) glGetProgramInfoLog(object, length, &written, log.data());
-  else glGetShaderInfoLog(object, length, &written, log.data());
+  if (isProgram)
+    glGetProgramInfoLog(object, length, &written, log.data());
+  else
+    glGetShaderInfoLog(object, length, &written, log.data());
   log.resize(static_cast<size_t>(std::max(written, 0)));
   return log;
 }
 
-gl::Shader compile(GLenum stage, const std::string& file, const std::string& source, Diagnostics& out) {
+gl::Shader compile(GLenum stage, const std::string& file, const std::string& source,
+                   Diagnostics& out) {
   gl::Shader shader(glCreateShader(stage));
   const char* text = source.c_str();
   const GLint length = static_cast<GLint>(source.size());
@@ -51,7 +58,8 @@ gl::Shader compile(GLenum stage, const std::string& file, const std::string& sou
   const bool failed = ok != GL_TRUE;
   std::string log = infoLog(shader.get(), false);
   if (failed && trim(log).empty())
-    log = std::string(stage == GL_VERTEX_SHADER ? "vertex" : "fragment") + " shader compilation failed";
+    log = std::string(stage == GL_VERTEX_SHADER ? "vertex" : "fragment") +
+          " shader compilation failed";
   reportInfoLog(log, file, source, failed, out);
   if (failed) shader.reset();
   return shader;
@@ -105,26 +113,39 @@ bool isLightArray(UniformRole r) {
 
 bool fits(Shape shape, GLenum type) {
   switch (shape) {
-    case Shape::Mat4: return type == GL_FLOAT_MAT4;
-    case Shape::Mat3: return type == GL_FLOAT_MAT3 || type == GL_FLOAT_MAT4;
-    case Shape::Vector: return type == GL_FLOAT_VEC2 || type == GL_FLOAT_VEC3 || type == GL_FLOAT_VEC4;
+    case Shape::Mat4:
+      return type == GL_FLOAT_MAT4;
+    case Shape::Mat3:
+      return type == GL_FLOAT_MAT3 || type == GL_FLOAT_MAT4;
+    case Shape::Vector:
+      return type == GL_FLOAT_VEC2 || type == GL_FLOAT_VEC3 || type == GL_FLOAT_VEC4;
     case Shape::Float:
-    case Shape::Int: return type == GL_FLOAT || type == GL_INT;
-    case Shape::Sampler2D: return type == GL_SAMPLER_2D;
-    case Shape::SamplerCube: return type == GL_SAMPLER_CUBE;
+    case Shape::Int:
+      return type == GL_FLOAT || type == GL_INT;
+    case Shape::Sampler2D:
+      return type == GL_SAMPLER_2D;
+    case Shape::SamplerCube:
+      return type == GL_SAMPLER_CUBE;
   }
   return false;
 }
 
 const char* shapeName(Shape shape) {
   switch (shape) {
-    case Shape::Mat4: return "a mat4";
-    case Shape::Mat3: return "a mat3";
-    case Shape::Vector: return "a vector";
-    case Shape::Float: return "a float";
-    case Shape::Int: return "an int";
-    case Shape::Sampler2D: return "a sampler2D";
-    case Shape::SamplerCube: return "a samplerCube";
+    case Shape::Mat4:
+      return "a mat4";
+    case Shape::Mat3:
+      return "a mat3";
+    case Shape::Vector:
+      return "a vector";
+    case Shape::Float:
+      return "a float";
+    case Shape::Int:
+      return "an int";
+    case Shape::Sampler2D:
+      return "a sampler2D";
+    case Shape::SamplerCube:
+      return "a samplerCube";
   }
   return "?";
 }
@@ -135,7 +156,8 @@ std::optional<int> textureIndex(std::string_view name) {
   for (std::string_view prefix : {std::string_view("u_texture"), std::string_view("u_s_texture")}) {
     if (name.size() <= prefix.size() || name.substr(0, prefix.size()) != prefix) continue;
     std::string_view digits = name.substr(prefix.size());
-    if (digits.size() > 3 || !std::all_of(digits.begin(), digits.end(), [](char c) { return c >= '0' && c <= '9'; }))
+    if (digits.size() > 3 ||
+        !std::all_of(digits.begin(), digits.end(), [](char c) { return c >= '0' && c <= '9'; }))
       continue;
     return toInt(std::string(digits));
   }
@@ -172,10 +194,15 @@ struct Declaration {
 };
 
 // Where `keyword ... name` is declared in either stage, for pointing a message at it.
-Declaration findDeclaration(const Shader& shader, std::string_view keyword, const std::string& name) {
-  const std::regex pattern("\\b" + std::string(keyword) + "\\b[^;]*\\b(" + regexEscape(name) + ")\\b");
-  for (auto [file, source] : {std::pair{&shader.vsPath, std::string_view(shader.vsSource)},
-                              std::pair{&shader.fsPath, std::string_view(shader.fsSource)}}) {
+Declaration findDeclaration(const Shader& shader, std::string_view keyword,
+                            const std::string& name) {
+  const std::regex pattern("\\b" + std::string(keyword) + "\\b[^;]*\\b(" + regexEscape(name) +
+                           ")\\b");
+  for (const auto& stage : {std::pair{&shader.vsPath, std::string_view(shader.vsSource)},
+                            std::pair{&shader.fsPath, std::string_view(shader.fsSource)}}) {
+    // Named variables, not a structured binding: clang 14 cannot capture those in a lambda.
+    const std::string* file = stage.first;
+    const std::string_view source = stage.second;
     Declaration found;
     forEachLine(source, [&](int number, std::string_view text) {
       std::match_results<std::string_view::const_iterator> m;
@@ -188,32 +215,39 @@ Declaration findDeclaration(const Shader& shader, std::string_view keyword, cons
   return {&shader.vsPath, shader.vsSource, 0, 0};
 }
 
-void warnAt(const Shader& shader, std::string_view keyword, const std::string& name, const std::string& message,
-            Diagnostics& out) {
+void warnAt(const Shader& shader, std::string_view keyword, const std::string& name,
+            const std::string& message, Diagnostics& out) {
   Declaration d = findDeclaration(shader, keyword, name);
-  SourceReporter(out, *d.file, d.source).warning(d.line, d.col, static_cast<int>(name.size()), message);
+  SourceReporter(out, *d.file, d.source)
+      .warning(d.line, d.col, static_cast<int>(name.size()), message);
 }
 
 }  // namespace
 
 // ---- Info logs -----------------------------------------------------------------------------
 
-void reportInfoLog(std::string_view log, const std::string& file, std::string_view source, bool failed,
-                   Diagnostics& out) {
+void reportInfoLog(std::string_view log, const std::string& file, std::string_view source,
+                   bool failed, Diagnostics& out) {
   static const std::regex mesa(R"(^\s*\d+:(\d+)\((\d+)\):\s*(error|warning|note|info)\s*:\s*(.*)$)",
                                std::regex::icase);
-  static const std::regex khronos(R"(^\s*(error|warning)\s*:\s*\d+:(\d+):\s*(.*)$)", std::regex::icase);
+  static const std::regex khronos(R"(^\s*(error|warning)\s*:\s*\d+:(\d+):\s*(.*)$)",
+                                  std::regex::icase);
   static const std::regex nvidia(R"(^\s*\d+\((\d+)\)\s*:\s*(error|warning)\s*\w*\s*:\s*(.*)$)",
                                  std::regex::icase);
   SourceReporter report(out, file, source);
+  bool reportedError = false;
   auto add = [&](std::string severity, int line, int col, std::string message) {
     std::transform(severity.begin(), severity.end(), severity.begin(),
                    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    if (severity == "error") report.error(line, col, 1, std::move(message));
-    else if (severity == "warning") report.warning(line, col, 1, std::move(message));
-    else report.note(line, col, 1, std::move(message));
+    if (severity == "error") {
+      report.error(line, col, 1, std::move(message));
+      reportedError = true;
+    } else if (severity == "warning") {
+      report.warning(line, col, 1, std::move(message));
+    } else {
+      report.note(line, col, 1, std::move(message));
+    }
   };
-  bool reportedError = false;
   size_t pos = 0;
   while (pos <= log.size()) {
     size_t end = log.find('\n', pos);
@@ -222,19 +256,14 @@ void reportInfoLog(std::string_view log, const std::string& file, std::string_vi
     pos = end + 1;
     if (line.empty()) continue;
     std::smatch m;
-    if (std::regex_match(line, m, mesa)) {
+    if (std::regex_match(line, m, mesa))
       add(m[3], toInt(m[1]), toInt(m[2]), m[4]);
-      reportedError |= m[3].str().size() == 5 && std::tolower(m[3].str()[0]) == 'e';
-    } else if (std::regex_match(line, m, khronos)) {
+    else if (std::regex_match(line, m, khronos))
       add(m[1], toInt(m[2]), 0, m[3]);
-      reportedError |= std::tolower(m[1].str()[0]) == 'e';
-    } else if (std::regex_match(line, m, nvidia)) {
+    else if (std::regex_match(line, m, nvidia))
       add(m[2], toInt(m[1]), 0, m[3]);
-      reportedError |= std::tolower(m[2].str()[0]) == 'e';
-    } else if (failed) {
-      report.error(line);
-      reportedError = true;
-    }
+    else if (failed)
+      add("error", 0, 0, line);
   }
   if (failed && !reportedError) report.error("compilation failed");
 }
@@ -298,17 +327,17 @@ std::optional<ShaderProgram> ShaderProgram::build(const Shader& shader, Diagnost
   glGetProgramiv(p.id(), GL_ACTIVE_ATTRIBUTE_MAX_LENGTH, &longest);
   std::string buffer(static_cast<size_t>(std::max(longest, 1)) + 1, '\0');
   static constexpr std::pair<const char*, AttributeRole> kAttributes[] = {
-      {"a_posL", AttributeRole::Position},     {"a_uv", AttributeRole::Uv},
-      {"a_normL", AttributeRole::Normal},      {"a_norm", AttributeRole::Normal},
-      {"a_binormL", AttributeRole::Binormal},  {"a_binorm", AttributeRole::Binormal},
-      {"a_tangentL", AttributeRole::Tangent},  {"a_tgt", AttributeRole::Tangent},
+      {"a_posL", AttributeRole::Position},    {"a_uv", AttributeRole::Uv},
+      {"a_normL", AttributeRole::Normal},     {"a_norm", AttributeRole::Normal},
+      {"a_binormL", AttributeRole::Binormal}, {"a_binorm", AttributeRole::Binormal},
+      {"a_tangentL", AttributeRole::Tangent}, {"a_tgt", AttributeRole::Tangent},
   };
   for (GLint i = 0; i < count; ++i) {
     GLsizei length = 0;
     GLint size = 0;
     GLenum type = 0;
-    glGetActiveAttrib(p.id(), static_cast<GLuint>(i), static_cast<GLsizei>(buffer.size()), &length, &size, &type,
-                      buffer.data());
+    glGetActiveAttrib(p.id(), static_cast<GLuint>(i), static_cast<GLsizei>(buffer.size()), &length,
+                      &size, &type, buffer.data());
     const std::string name(buffer.data(), static_cast<size_t>(length));
     if (name.rfind("gl_", 0) == 0) continue;
     auto known = std::find_if(std::begin(kAttributes), std::end(kAttributes),
@@ -316,7 +345,8 @@ std::optional<ShaderProgram> ShaderProgram::build(const Shader& shader, Diagnost
     if (known == std::end(kAttributes)) {
       warnAt(shader, "(attribute|in)", name,
              "attribute '" + name +
-                 "' is not one the engine feeds (a_posL, a_uv, a_normL, a_binormL, a_tangentL): it reads a constant",
+                 "' is not one the engine feeds (a_posL, a_uv, a_normL, a_binormL, a_tangentL): it "
+                 "reads a constant",
              out);
       continue;
     }
@@ -328,17 +358,19 @@ std::optional<ShaderProgram> ShaderProgram::build(const Shader& shader, Diagnost
   glGetProgramiv(p.id(), GL_ACTIVE_UNIFORM_MAX_LENGTH, &longest);
   buffer.assign(static_cast<size_t>(std::max(longest, 1)) + 1, '\0');
   std::vector<UniformSlot> samplers;
+  bool takesLights = false;
   for (GLint i = 0; i < count; ++i) {
     GLsizei length = 0;
     UniformSlot u;
-    glGetActiveUniform(p.id(), static_cast<GLuint>(i), static_cast<GLsizei>(buffer.size()), &length, &u.size,
-                       &u.type, buffer.data());
+    glGetActiveUniform(p.id(), static_cast<GLuint>(i), static_cast<GLsizei>(buffer.size()), &length,
+                       &u.size, &u.type, buffer.data());
     u.name.assign(buffer.data(), static_cast<size_t>(length));
     if (u.name.size() > 3 && u.name.ends_with("[0]")) u.name.resize(u.name.size() - 3);
     if (u.name.rfind("gl_", 0) == 0) continue;
     u.location = glGetUniformLocation(p.id(), u.name.c_str());
-    const bool sampler = u.type == GL_SAMPLER_2D || u.type == GL_SAMPLER_CUBE || u.type == GL_SAMPLER_3D ||
-                         u.type == GL_SAMPLER_2D_ARRAY || u.type == GL_SAMPLER_2D_SHADOW;
+    const bool sampler = u.type == GL_SAMPLER_2D || u.type == GL_SAMPLER_CUBE ||
+                         u.type == GL_SAMPLER_3D || u.type == GL_SAMPLER_2D_ARRAY ||
+                         u.type == GL_SAMPLER_2D_SHADOW;
 
     std::optional<Shape> shape;
     bool array = false;
@@ -354,9 +386,10 @@ std::optional<ShaderProgram> ShaderProgram::build(const Shader& shader, Diagnost
       array = known->array;
     }
     if (!shape) {
-      warnAt(shader, "uniform", u.name, "uniform '" + u.name + "' is not one the engine sets: it keeps its default",
-             out);
-      if (sampler) samplers.push_back(std::move(u));  // still needs a unit of its own, and a texture
+      warnAt(shader, "uniform", u.name,
+             "uniform '" + u.name + "' is not one the engine sets: it keeps its default", out);
+      if (sampler)
+        samplers.push_back(std::move(u));  // still needs a unit of its own, and a texture
       continue;
     }
     if (!fits(*shape, u.type) || (u.size > 1 && !array)) {
@@ -368,11 +401,17 @@ std::optional<ShaderProgram> ShaderProgram::build(const Shader& shader, Diagnost
       if (sampler) samplers.push_back(std::move(u));
       continue;
     }
-    if (isLightArray(u.role)) p.maxLights_ = std::min(p.maxLights_, static_cast<int>(u.size));
-    if (sampler) samplers.push_back(std::move(u));
-    else p.uniforms_.push_back(std::move(u));
+    if (isLightArray(u.role)) {
+      p.maxLights_ = std::min(p.maxLights_, static_cast<int>(u.size));
+      takesLights = true;
+    }
+    if (sampler)
+      samplers.push_back(std::move(u));
+    else
+      p.uniforms_.push_back(std::move(u));
   }
-  if (p.glsl100_) p.maxLights_ = std::min(p.maxLights_, kGlsl100MaxLights);
+  // The lesson's arrays hold 10: a course shader takes no more, whatever it declares.
+  if (p.glsl100_ && takesLights) p.maxLights_ = std::min(p.maxLights_, kGlsl100MaxLights);
 
   // Texture units: u_texture<k> reads unit k, the cube the unit after the last of those, and
   // samplers the engine does not know the units after that (each its own: two sampler types on
@@ -381,8 +420,10 @@ std::optional<ShaderProgram> ShaderProgram::build(const Shader& shader, Diagnost
   for (const UniformSlot& s : samplers)
     if (s.role == UniformRole::Texture) next = std::max(next, s.index + 1);
   for (UniformSlot& s : samplers) {
-    if (s.role == UniformRole::Texture) s.unit = s.index;
-    else if (s.role == UniformRole::CubeTexture) s.unit = next++;
+    if (s.role == UniformRole::Texture)
+      s.unit = s.index;
+    else if (s.role == UniformRole::CubeTexture)
+      s.unit = next++;
   }
   for (UniformSlot& s : samplers)
     if (s.unit < 0) s.unit = next++;
@@ -394,8 +435,8 @@ std::optional<ShaderProgram> ShaderProgram::build(const Shader& shader, Diagnost
       Declaration d = findDeclaration(shader, "uniform", s.name);
       SourceReporter(out, *d.file, d.source)
           .error(d.line, d.col, static_cast<int>(s.name.size()),
-                 "sampler '" + s.name + "' needs texture unit " + std::to_string(s.unit) + "; this GL has " +
-                     std::to_string(maxUnits));
+                 "sampler '" + s.name + "' needs texture unit " + std::to_string(s.unit) +
+                     "; this GL has " + std::to_string(maxUnits));
       continue;
     }
     glUniform1i(s.location, s.unit);

@@ -47,10 +47,10 @@ struct UniformSlot {
   UniformRole role = UniformRole::Unknown;
   std::string name;  // as GL reports it, without a trailing "[0]"
   GLint location = -1;
-  GLenum type = 0;   // GL_FLOAT_VEC3, GL_SAMPLER_2D...
-  GLint size = 1;    // array length
-  int index = 0;     // Texture: which of the object's textures
-  int unit = -1;     // samplers: the texture unit it reads
+  GLenum type = 0;  // GL_FLOAT_VEC3, GL_SAMPLER_2D...
+  GLint size = 1;   // array length
+  int index = 0;    // Texture: which of the object's textures
+  int unit = -1;    // samplers: the texture unit it reads
 };
 
 enum class AttributeRole { Position, Uv, Normal, Binormal, Tangent };
@@ -89,8 +89,8 @@ class ShaderProgram {
 // Maps one GL info log to diagnostics against `file` (whose text is `source`). Understands
 // Mesa's "0:12(5): error: ...", and "ERROR: 0:12: ..." and "0(12) : error C0000: ..." of others;
 // a line of none of these forms is reported against the file as a whole. Exposed for tests.
-void reportInfoLog(std::string_view log, const std::string& file, std::string_view source, bool failed,
-                   Diagnostics& out);
+void reportInfoLog(std::string_view log, const std::string& file, std::string_view source,
+                   bool failed, Diagnostics& out);
 
 // True when the source has no "#version 300 es" (or later) directive: GLSL ES 1.00.
 bool isGlsl100(std::string_view source);

@@ -3,12 +3,11 @@
 #include <algorithm>
 #include <cstddef>
 #include <cstdio>
-#include <span>
-#include <vector>
-
 #include <glm/gtc/matrix_inverse.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
+#include <span>
+#include <vector>
 
 #include "gpu/gl.h"
 #include "gpu/program.h"
@@ -34,8 +33,9 @@ Mesh uploadMesh(const NfgMesh& mesh) {
   glBindBuffer(GL_ARRAY_BUFFER, 0);
   // The element buffer is bound with each object's vertex array; here it is only filled.
   glBindBuffer(GL_COPY_WRITE_BUFFER, m.indices.get());
-  glBufferData(GL_COPY_WRITE_BUFFER, static_cast<GLsizeiptr>(mesh.indices.size() * sizeof(uint32_t)),
-               mesh.indices.data(), GL_STATIC_DRAW);
+  glBufferData(GL_COPY_WRITE_BUFFER,
+               static_cast<GLsizeiptr>(mesh.indices.size() * sizeof(uint32_t)), mesh.indices.data(),
+               GL_STATIC_DRAW);
   glBindBuffer(GL_COPY_WRITE_BUFFER, 0);
   m.indexCount = static_cast<GLsizei>(mesh.indices.size());
   return m;
@@ -43,21 +43,30 @@ Mesh uploadMesh(const NfgMesh& mesh) {
 
 GLint glWrap(Wrap w) {
   switch (w) {
-    case Wrap::Repeat: return GL_REPEAT;
-    case Wrap::Clamp: return GL_CLAMP_TO_EDGE;
-    case Wrap::Mirror: return GL_MIRRORED_REPEAT;
+    case Wrap::Repeat:
+      return GL_REPEAT;
+    case Wrap::Clamp:
+      return GL_CLAMP_TO_EDGE;
+    case Wrap::Mirror:
+      return GL_MIRRORED_REPEAT;
   }
   return GL_REPEAT;
 }
 
 GLint glFilter(Filter f) {
   switch (f) {
-    case Filter::Nearest: return GL_NEAREST;
-    case Filter::Linear: return GL_LINEAR;
-    case Filter::NearestMipmapNearest: return GL_NEAREST_MIPMAP_NEAREST;
-    case Filter::LinearMipmapNearest: return GL_LINEAR_MIPMAP_NEAREST;
-    case Filter::NearestMipmapLinear: return GL_NEAREST_MIPMAP_LINEAR;
-    case Filter::LinearMipmapLinear: return GL_LINEAR_MIPMAP_LINEAR;
+    case Filter::Nearest:
+      return GL_NEAREST;
+    case Filter::Linear:
+      return GL_LINEAR;
+    case Filter::NearestMipmapNearest:
+      return GL_NEAREST_MIPMAP_NEAREST;
+    case Filter::LinearMipmapNearest:
+      return GL_LINEAR_MIPMAP_NEAREST;
+    case Filter::NearestMipmapLinear:
+      return GL_NEAREST_MIPMAP_LINEAR;
+    case Filter::LinearMipmapLinear:
+      return GL_LINEAR_MIPMAP_LINEAR;
   }
   return GL_LINEAR;
 }
@@ -71,18 +80,19 @@ void setSampler(GLenum target, const Sampler& s) {
   glTexParameteri(target, GL_TEXTURE_MIN_FILTER, glFilter(s.minFilter));
   // Magnification has no mipmaps: a mipmap filter there means its base filter.
   const GLint mag = glFilter(s.magFilter);
-  glTexParameteri(target, GL_TEXTURE_MAG_FILTER,
-                  mag == GL_NEAREST || mag == GL_NEAREST_MIPMAP_NEAREST || mag == GL_NEAREST_MIPMAP_LINEAR
-                      ? GL_NEAREST
-                      : GL_LINEAR);
+  glTexParameteri(
+      target, GL_TEXTURE_MAG_FILTER,
+      mag == GL_NEAREST || mag == GL_NEAREST_MIPMAP_NEAREST || mag == GL_NEAREST_MIPMAP_LINEAR
+          ? GL_NEAREST
+          : GL_LINEAR);
 }
 
 // Image rows are bottom-up, which is what glTexImage2D reads.
 void uploadImage(GLenum target, const Image& image) {
   const GLenum format = image.channels == 4 ? GL_RGBA : GL_RGB;
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  glTexImage2D(target, 0, static_cast<GLint>(format), image.width, image.height, 0, format, GL_UNSIGNED_BYTE,
-               image.pixels.data());
+  glTexImage2D(target, 0, static_cast<GLint>(format), image.width, image.height, 0, format,
+               GL_UNSIGNED_BYTE, image.pixels.data());
 }
 
 gl::Texture uploadTexture(const Image& image, const Sampler& sampler) {
@@ -130,8 +140,8 @@ gl::VertexArray makeVertexArray(const Mesh& mesh, const ShaderProgram& program) 
     const GLint location = program.attribute(a.role);
     if (location < 0) continue;
     glEnableVertexAttribArray(static_cast<GLuint>(location));
-    glVertexAttribPointer(static_cast<GLuint>(location), a.components, GL_FLOAT, GL_FALSE, sizeof(NfgVertex),
-                          reinterpret_cast<const void*>(a.offset));
+    glVertexAttribPointer(static_cast<GLuint>(location), a.components, GL_FLOAT, GL_FALSE,
+                          sizeof(NfgVertex), reinterpret_cast<const void*>(a.offset));
   }
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, mesh.indices.get());
   glBindVertexArray(0);
@@ -160,13 +170,17 @@ void pack(std::vector<float>& to, glm::vec3 v) { to.insert(to.end(), {v.x, v.y, 
 // Sets a float/int/vector uniform (or array) from `count` values of `components` floats each,
 // adapting to how the shader declared it: a vec4 gets w = 1, an int is rounded.
 void setValues(const UniformSlot& u, std::span<const float> data, int components) {
-  const int count = std::min(u.size, static_cast<GLint>(data.size() / static_cast<size_t>(components)));
+  const int count =
+      std::min(u.size, static_cast<GLint>(data.size() / static_cast<size_t>(components)));
   if (count <= 0) return;
-  auto at = [&](int i, int c) { return c < components ? data[static_cast<size_t>(i * components + c)] : (c == 3 ? 1.0f : 0.0f); };
+  auto at = [&](int i, int c) {
+    return c < components ? data[static_cast<size_t>(i * components + c)] : (c == 3 ? 1.0f : 0.0f);
+  };
   switch (u.type) {
     case GL_INT: {
       std::vector<GLint> v;
-      for (int i = 0; i < count; ++i) v.push_back(static_cast<GLint>(at(i, 0) + (at(i, 0) < 0 ? -0.5f : 0.5f)));
+      for (int i = 0; i < count; ++i)
+        v.push_back(static_cast<GLint>(at(i, 0) + (at(i, 0) < 0 ? -0.5f : 0.5f)));
       glUniform1iv(u.location, count, v.data());
       return;
     }
@@ -174,22 +188,32 @@ void setValues(const UniformSlot& u, std::span<const float> data, int components
     case GL_FLOAT_VEC2:
     case GL_FLOAT_VEC3:
     case GL_FLOAT_VEC4: {
-      const int n = u.type == GL_FLOAT ? 1 : u.type == GL_FLOAT_VEC2 ? 2 : u.type == GL_FLOAT_VEC3 ? 3 : 4;
+      const int n = u.type == GL_FLOAT        ? 1
+                    : u.type == GL_FLOAT_VEC2 ? 2
+                    : u.type == GL_FLOAT_VEC3 ? 3
+                                              : 4;
       std::vector<float> v;
       for (int i = 0; i < count; ++i)
         for (int c = 0; c < n; ++c) v.push_back(at(i, c));
-      if (n == 1) glUniform1fv(u.location, count, v.data());
-      else if (n == 2) glUniform2fv(u.location, count, v.data());
-      else if (n == 3) glUniform3fv(u.location, count, v.data());
-      else glUniform4fv(u.location, count, v.data());
+      if (n == 1)
+        glUniform1fv(u.location, count, v.data());
+      else if (n == 2)
+        glUniform2fv(u.location, count, v.data());
+      else if (n == 3)
+        glUniform3fv(u.location, count, v.data());
+      else
+        glUniform4fv(u.location, count, v.data());
       return;
     }
-    default: return;  // ShaderProgram::build only keeps types that fit
+    default:
+      return;  // ShaderProgram::build only keeps types that fit
   }
 }
 
 void setValue(const UniformSlot& u, float v) { setValues(u, std::span<const float>(&v, 1), 1); }
-void setValue(const UniformSlot& u, glm::vec3 v) { setValues(u, std::span<const float>(&v.x, 3), 3); }
+void setValue(const UniformSlot& u, glm::vec3 v) {
+  setValues(u, std::span<const float>(&v.x, 3), 3);
+}
 void setValues(const UniformSlot& u, const std::vector<float>& v, int components) {
   setValues(u, std::span<const float>(v), components);
 }
@@ -200,56 +224,85 @@ void setMatrix(const UniformSlot& u, const glm::mat4& m) {
 
 void setUniform(const UniformSlot& u, const ObjectValues& v) {
   switch (u.role) {
-    case UniformRole::WorldViewProjection: return setMatrix(u, v.wvp);
-    case UniformRole::World: return setMatrix(u, v.world);
+    case UniformRole::WorldViewProjection:
+      return setMatrix(u, v.wvp);
+    case UniformRole::World:
+      return setMatrix(u, v.world);
     case UniformRole::NormalMatrix:
-      if (u.type == GL_FLOAT_MAT3) glUniformMatrix3fv(u.location, 1, GL_FALSE, glm::value_ptr(v.normal));
-      else setMatrix(u, glm::mat4(v.normal));
+      if (u.type == GL_FLOAT_MAT3)
+        glUniformMatrix3fv(u.location, 1, GL_FALSE, glm::value_ptr(v.normal));
+      else
+        setMatrix(u, glm::mat4(v.normal));
       return;
-    case UniformRole::CameraPosition: return setValue(u, v.eye);
-    case UniformRole::Time: return setValue(u, v.time);
-    case UniformRole::Tiling: return setValue(u, v.tiling);
-    case UniformRole::FogColor: return setValue(u, v.fog.color);
-    case UniformRole::FogStart: return setValue(u, v.fog.start);
-    case UniformRole::FogRange: return setValue(u, v.fog.range);
-    case UniformRole::AmbientColor: return setValue(u, v.ambientColor);
-    case UniformRole::AmbientWeight: return setValue(u, v.ambientWeight);
-    case UniformRole::SpecularPower: return setValue(u, v.specularPower);
-    case UniformRole::NumLights: return setValue(u, static_cast<float>(v.lightCount));
-    case UniformRole::LightType: return setValues(u, v.type, 1);
-    case UniformRole::LightPosDir: return setValues(u, v.posDir, 3);
-    case UniformRole::LightColor: return setValues(u, v.color, 3);
-    case UniformRole::LightSpecularColor: return setValues(u, v.specularColor, 3);
-    case UniformRole::LightSpotDirection: return setValues(u, v.spotDirection, 3);
-    case UniformRole::LightSpotCos: return setValues(u, v.spotCos, 2);
-    case UniformRole::LightRange: return setValues(u, v.range, 1);
+    case UniformRole::CameraPosition:
+      return setValue(u, v.eye);
+    case UniformRole::Time:
+      return setValue(u, v.time);
+    case UniformRole::Tiling:
+      return setValue(u, v.tiling);
+    case UniformRole::FogColor:
+      return setValue(u, v.fog.color);
+    case UniformRole::FogStart:
+      return setValue(u, v.fog.start);
+    case UniformRole::FogRange:
+      return setValue(u, v.fog.range);
+    case UniformRole::AmbientColor:
+      return setValue(u, v.ambientColor);
+    case UniformRole::AmbientWeight:
+      return setValue(u, v.ambientWeight);
+    case UniformRole::SpecularPower:
+      return setValue(u, v.specularPower);
+    case UniformRole::NumLights:
+      return setValue(u, static_cast<float>(v.lightCount));
+    case UniformRole::LightType:
+      return setValues(u, v.type, 1);
+    case UniformRole::LightPosDir:
+      return setValues(u, v.posDir, 3);
+    case UniformRole::LightColor:
+      return setValues(u, v.color, 3);
+    case UniformRole::LightSpecularColor:
+      return setValues(u, v.specularColor, 3);
+    case UniformRole::LightSpotDirection:
+      return setValues(u, v.spotDirection, 3);
+    case UniformRole::LightSpotCos:
+      return setValues(u, v.spotCos, 2);
+    case UniformRole::LightRange:
+      return setValues(u, v.range, 1);
     case UniformRole::Texture:
     case UniformRole::CubeTexture:
-    case UniformRole::Unknown: return;  // samplers: their units are fixed at link time
+    case UniformRole::Unknown:
+      return;  // samplers: their units are fixed at link time
   }
 }
 
 float lightTypeCode(LightType t) {
   switch (t) {
-    case LightType::Directional: return 0.0f;
-    case LightType::Point: return 1.0f;
-    case LightType::Spot: return 2.0f;
+    case LightType::Directional:
+      return 0.0f;
+    case LightType::Point:
+      return 1.0f;
+    case LightType::Spot:
+      return 2.0f;
   }
   return 1.0f;
 }
 
 std::string objectName(const Object& o) {
-  return "object " + std::to_string(o.head.id) + (o.head.label.empty() ? "" : " ('" + o.head.label + "')");
+  return "object " + std::to_string(o.head.id) +
+         (o.head.label.empty() ? "" : " ('" + o.head.label + "')");
 }
 
 }  // namespace
 
 // ---- Matrices ------------------------------------------------------------------------------
 
-glm::mat4 viewMatrix(const Camera& camera) { return glm::lookAt(camera.position, camera.target, camera.up); }
+glm::mat4 viewMatrix(const Camera& camera) {
+  return glm::lookAt(camera.position, camera.target, camera.up);
+}
 
 glm::mat4 projectionMatrix(const Camera& camera, int width, int height) {
-  const float aspect = camera.aspect.value_or(static_cast<float>(width) / static_cast<float>(std::max(height, 1)));
+  const float aspect =
+      camera.aspect.value_or(static_cast<float>(width) / static_cast<float>(std::max(height, 1)));
   return glm::perspective(camera.fovY, aspect, camera.nearPlane, camera.farPlane);
 }
 
@@ -272,7 +325,8 @@ struct Renderer::Impl {
   std::optional<Fog> fog;
   float farPlane = 500.0f;
 
-  void drawObject(const Item& item, const glm::mat4& viewProjection, const glm::vec3& eye, double seconds);
+  void drawObject(const Item& item, const glm::mat4& viewProjection, const glm::vec3& eye,
+                  double seconds);
 };
 
 Renderer::Renderer(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
@@ -285,7 +339,8 @@ std::optional<Renderer> Renderer::create(const Scene& scene, Diagnostics& out) {
   auto r = std::make_unique<Impl>();
   for (const Model& m : scene.models) r->meshes.push_back(uploadMesh(m.mesh));
   for (const Texture& t : scene.textures) r->textures.push_back(uploadTexture(t.image, t.sampler));
-  for (const CubeTexture& c : scene.cubeTextures) r->cubes.push_back(uploadCube(c.faces, c.sampler));
+  for (const CubeTexture& c : scene.cubeTextures)
+    r->cubes.push_back(uploadCube(c.faces, c.sampler));
   r->blank2D = uploadTexture(whitePixel(), Sampler{Wrap::Repeat, Filter::Nearest, Filter::Nearest});
   {
     std::array<Image, 6> faces;
@@ -298,8 +353,8 @@ std::optional<Renderer> Renderer::create(const Scene& scene, Diagnostics& out) {
   }
 
   for (const Object& o : scene.objects) {
-    const bool drawable = o.model >= 0 && o.model < static_cast<int>(r->meshes.size()) && o.shader >= 0 &&
-                          o.shader < static_cast<int>(r->programs.size());
+    const bool drawable = o.model >= 0 && o.model < static_cast<int>(r->meshes.size()) &&
+                          o.shader >= 0 && o.shader < static_cast<int>(r->programs.size());
     if (!drawable || !r->programs[static_cast<size_t>(o.shader)]) continue;
     const ShaderProgram& program = *r->programs[static_cast<size_t>(o.shader)];
     if (static_cast<int>(o.lights.size()) > program.maxLights()) {
@@ -307,11 +362,13 @@ std::optional<Renderer> Renderer::create(const Scene& scene, Diagnostics& out) {
       d.file = scene.smPath.string();
       d.line = o.head.place.line;
       d.col = o.head.place.col;
-      d.message = objectName(o) + " has " + std::to_string(o.lights.size()) + " lights, but its shader (" +
-                  program.name() + (program.glsl100() ? ", GLSL ES 1.00" : "") + ") takes at most " +
-                  std::to_string(program.maxLights()) +
-                  (program.glsl100() ? ": write it as '#version 300 es' with larger arrays, or use phong.vs/phong.fs"
-                                     : "");
+      d.message =
+          objectName(o) + " has " + std::to_string(o.lights.size()) + " lights, but its shader (" +
+          program.name() + (program.glsl100() ? ", GLSL ES 1.00" : "") + ") takes at most " +
+          std::to_string(program.maxLights()) +
+          (program.glsl100()
+               ? ": write it as '#version 300 es' with larger arrays, or use phong.vs/phong.fs"
+               : "");
       out.add(std::move(d));
       continue;
     }
@@ -336,11 +393,12 @@ std::optional<Renderer> Renderer::create(const Scene& scene, Diagnostics& out) {
 }
 
 void Renderer::draw(const Camera& camera, double seconds, int width, int height) {
-  draw(viewMatrix(camera), projectionMatrix(camera, width, height), camera.position, seconds, width, height);
+  draw(viewMatrix(camera), projectionMatrix(camera, width, height), camera.position, seconds, width,
+       height);
 }
 
-void Renderer::draw(const glm::mat4& view, const glm::mat4& projection, const glm::vec3& eye, double seconds,
-                    int width, int height) {
+void Renderer::draw(const glm::mat4& view, const glm::mat4& projection, const glm::vec3& eye,
+                    double seconds, int width, int height) {
   glViewport(0, 0, width, height);
   glDepthMask(GL_TRUE);
   glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
@@ -354,8 +412,8 @@ void Renderer::draw(const glm::mat4& view, const glm::mat4& projection, const gl
   glUseProgram(0);
 }
 
-void Renderer::Impl::drawObject(const Item& item, const glm::mat4& viewProjection, const glm::vec3& eye,
-                                double seconds) {
+void Renderer::Impl::drawObject(const Item& item, const glm::mat4& viewProjection,
+                                const glm::vec3& eye, double seconds) {
   const Object& o = item.object;
   const ShaderProgram& program = *programs[static_cast<size_t>(o.shader)];
   const RenderStates& s = states[static_cast<size_t>(o.shader)];
@@ -411,15 +469,16 @@ void Renderer::Impl::drawObject(const Item& item, const glm::mat4& viewProjectio
       glActiveTexture(GL_TEXTURE0 + static_cast<GLenum>(u.unit));
       if (u.type == GL_SAMPLER_CUBE) {
         GLuint cube = blankCube.get();
-        if (u.role == UniformRole::CubeTexture && !o.cubeTextures.empty() && o.cubeTextures[0] >= 0 &&
-            o.cubeTextures[0] < static_cast<int>(cubes.size()))
+        if (u.role == UniformRole::CubeTexture && !o.cubeTextures.empty() &&
+            o.cubeTextures[0] >= 0 && o.cubeTextures[0] < static_cast<int>(cubes.size()))
           cube = cubes[static_cast<size_t>(o.cubeTextures[0])].get();
         glBindTexture(GL_TEXTURE_CUBE_MAP, cube);
       } else if (u.type == GL_SAMPLER_2D) {
         GLuint texture = blank2D.get();
         if (u.role == UniformRole::Texture && u.index < static_cast<int>(o.textures.size())) {
           const int t = o.textures[static_cast<size_t>(u.index)];
-          if (t >= 0 && t < static_cast<int>(textures.size())) texture = textures[static_cast<size_t>(t)].get();
+          if (t >= 0 && t < static_cast<int>(textures.size()))
+            texture = textures[static_cast<size_t>(t)].get();
         }
         glBindTexture(GL_TEXTURE_2D, texture);
       }
@@ -428,7 +487,8 @@ void Renderer::Impl::drawObject(const Item& item, const glm::mat4& viewProjectio
     setUniform(u, v);
   }
   glBindVertexArray(item.vao.get());
-  glDrawElements(GL_TRIANGLES, meshes[static_cast<size_t>(o.model)].indexCount, GL_UNSIGNED_INT, nullptr);
+  glDrawElements(GL_TRIANGLES, meshes[static_cast<size_t>(o.model)].indexCount, GL_UNSIGNED_INT,
+                 nullptr);
 }
 
 }  // namespace phong

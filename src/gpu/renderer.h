@@ -2,11 +2,10 @@
 // uploaded once; draw() renders the visible objects at a moment of the scene's time.
 #pragma once
 
-#include <memory>
-#include <optional>
-
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
+#include <memory>
+#include <optional>
 
 #include "formats/diagnostics.h"
 #include "gpu/pixels.h"
@@ -38,8 +37,8 @@ class Renderer {
 
   // Clears and draws every visible object, lit as at `seconds`, into the bound framebuffer.
   void draw(const Camera& camera, double seconds, int width, int height);
-  void draw(const glm::mat4& view, const glm::mat4& projection, const glm::vec3& eye, double seconds, int width,
-            int height);
+  void draw(const glm::mat4& view, const glm::mat4& projection, const glm::vec3& eye,
+            double seconds, int width, int height);
 
   // The bound framebuffer's pixels, top row first.
   Pixels readPixels(int width, int height) const { return readFramebuffer(width, height); }

@@ -101,9 +101,11 @@ class Loader {
 
   // Finds a file named in RM.txt, or reports where it looked.
   std::optional<fs::path> find(const PathRef& ref, const char* what, SourceReporter& report,
-                               bool shader = false, bool folderOk = false) {
+                               bool shader = false, bool folderOk = false,
+                               const std::vector<fs::path>* within = nullptr) {
     std::vector<fs::path> tried;
-    std::optional<Resolved> r = resolvePath(ref.path, shader ? shaderRoots_ : roots_, folderOk, tried);
+    const std::vector<fs::path>& roots = within ? *within : shader ? shaderRoots_ : roots_;
+    std::optional<Resolved> r = resolvePath(ref.path, roots, folderOk, tried);
     if (!r) {
       report.error(ref.place.line, ref.place.col, ref.place.length,
                    std::string("cannot find the ") + what + " " + quoted(ref.path));
@@ -248,8 +250,11 @@ class Loader {
       if (fs::is_directory(*p, ec)) {
         cube.folder = true;
         for (int f = 0; f < 6; ++f) {
-          PathRef face{(fs::path(ref.path) / (std::to_string(f) + ".tga")).string(), ref.place};
-          std::optional<fs::path> fp = find(face, "cube face", report);
+          // Only inside the folder found: never a face from another root's folder of that name,
+          // and a folder found by ignoring case is reported once, not again for each face.
+          const std::vector<fs::path> folder = {*p};
+          PathRef face{std::to_string(f) + ".tga", ref.place};
+          std::optional<fs::path> fp = find(face, "cube face", report, false, false, &folder);
           if (!fp) return;
           std::optional<Image> img = loadImage(face, "cube face", report, &*fp);
           if (!img) return;
