@@ -542,6 +542,20 @@ TEST(RmShaders, GlBlendWithFactors) {
   EXPECT_FALSE(p.rm.shaders[0].states.culling);
 }
 
+TEST(RmShaders, GlBlendFactorsOnTheirOwnLine) {
+  Parsed p = parse(
+      "#Shaders: 1\nID 0\nVS a.vs\nFS a.fs\nSTATES 1\nGL_BLEND 1\n"
+      "GL_SRC_ALPHA GL_ONE_MINUS_SRC_ALPHA\n");
+  expectClean(p);
+  ASSERT_EQ(p.rm.shaders.size(), 1u);
+  EXPECT_TRUE(p.rm.shaders[0].states.blend);
+}
+
+TEST(RmShaders, OtherBlendFactorsAreRefused) {
+  Parsed p = parse("#Shaders: 1\nID 0\nVS a.vs\nFS a.fs\nSTATES 1\nGL_BLEND 1 GL_SRC_ALPHA GL_ONE\n");
+  expectError(p, 6, {"GL_ONE_MINUS_SRC_ALPHA"});
+}
+
 TEST(RmShaders, NoStatesMeansDepthOnly) {
   Parsed p = parse("#Shaders: 1\nID 0\nVS a.vs\nFS a.fs\n");
   expectClean(p);

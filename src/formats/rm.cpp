@@ -134,7 +134,8 @@ bool isKeyword(Kind kind, std::string_view w) {
       return any({"FILE", "TILING", "WRAP", "FILTER", "MINFILTER", "MAGFILTER", "COMPONENT"}) ||
              faceIndex(w) >= 0 || wrapFromWord(w).has_value();
     case Kind::Shader:
-      return any({"VS", "FS", "STATES", "STATE", "GL_CULL_FACE", "GL_DEPTH_TEST", "GL_BLEND"});
+      return any({"VS", "FS", "STATES", "STATE", "GL_CULL_FACE", "GL_DEPTH_TEST", "GL_BLEND",
+                  "GL_SRC_ALPHA"});
   }
   return false;
 }
@@ -166,6 +167,7 @@ struct Pending {
   int stateLines = 0;
   long long orphanStates = 0;  // state lines of an ignored, repeated STATES block still to skip
   bool statesListed = false;
+  bool blendLine = false;  // a GL_BLEND line was read: blend factors may follow
   RenderStates states{false, false, false, false};
 };
 
@@ -408,18 +410,21 @@ class RmParser {
         if (kw == "GL_DEPTH_TEST") r.states.depthTest = v;
         if (kw == "GL_BLEND") {
           r.states.blend = v;
-          // Optional blend factors: only the usual pair is supported.
-          if (args.peek() && iequals(args.peek()->text, "GL_SRC_ALPHA")) {
-            args.word("");
-            const Token* dst = args.peek();
-            if (!dst || !iequals(dst->text, "GL_ONE_MINUS_SRC_ALPHA")) {
-              args.missing("GL_ONE_MINUS_SRC_ALPHA");
-              return false;
-            }
-            args.word("");
-          }
+          r.blendLine = true;
         }
         r.statesListed = true;
+        // The blend factors may follow on the same line.
+        if (args.peek() && iequals(args.peek()->text, "GL_SRC_ALPHA")) return true;
+        return args.end();
+      }
+      if (kw == "GL_SRC_ALPHA" && r.blendLine) {
+        // Blend factors after a GL_BLEND line: only the usual pair is supported.
+        const Token* dst = args.peek();
+        if (!dst || !iequals(dst->text, "GL_ONE_MINUS_SRC_ALPHA")) {
+          args.missing("GL_ONE_MINUS_SRC_ALPHA (the only blend factors supported)");
+          return false;
+        }
+        args.word("");
         return args.end();
       }
     }
