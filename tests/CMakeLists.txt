@@ -12,3 +12,5 @@ target_compile_definitions(phong_tests PRIVATE
   PHONG_BINARY="$<TARGET_FILE:phong>")
 add_dependencies(phong_tests phong phong_make_assets)
 gtest_discover_tests(phong_tests DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 300)
+
+add_test(NAME InstallLayout COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_BINARY_DIR})
