@@ -37,7 +37,10 @@ fs::path tempPng(const char* name) {
 
 TEST(View, OpensDrawsSavesAScreenshotAndExits) {
   const fs::path shot = tempPng("_shot.png");
-  Result r = run("xvfb-run -a -s '-screen 0 1280x1024x24' " + std::string(PHONG_BINARY) +
+  // The X11 GL driver is unloaded before exit, so LeakSanitizer cannot tell its allocations
+  // from ours: leak checks stay on for every other test, off for this one process.
+  Result r = run("ASAN_OPTIONS=${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0 "
+                 "xvfb-run -a -s '-screen 0 1280x1024x24' " + std::string(PHONG_BINARY) +
               " view --exit-after 5 --show-lights --screenshot " + shot.string());
   ASSERT_EQ(r.status, 0) << r.output;
   std::string error;

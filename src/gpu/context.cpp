@@ -94,6 +94,23 @@ std::vector<DisplayCandidate> candidateDisplays(std::string& tried) {
     out.push_back({"EGL_DEFAULT_DISPLAY", d});
   else
     tried += "EGL_DEFAULT_DISPLAY: no EGL display; ";
+  // EGL's device platform: a GPU (NVIDIA's driver, say) with no display server at all.
+  if (hasExtension(clientExtensions, "EGL_EXT_platform_device") &&
+      hasExtension(clientExtensions, "EGL_EXT_device_enumeration")) {
+    auto queryDevices =
+        reinterpret_cast<PFNEGLQUERYDEVICESEXTPROC>(eglGetProcAddress("eglQueryDevicesEXT"));
+    auto getPlatformDisplay = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(
+        eglGetProcAddress("eglGetPlatformDisplayEXT"));
+    EGLDeviceEXT devices[8];
+    EGLint count = 0;
+    if (queryDevices && getPlatformDisplay && queryDevices(8, devices, &count))
+      for (EGLint i = 0; i < count; ++i)
+        if (EGLDisplay dev = getPlatformDisplay(EGL_PLATFORM_DEVICE_EXT, devices[i], nullptr);
+            dev != EGL_NO_DISPLAY)
+          out.push_back({"EGL_PLATFORM_DEVICE_EXT", dev});
+  } else {
+    tried += "EGL_PLATFORM_DEVICE_EXT: not offered by this EGL; ";
+  }
   return out;
 }
 
