@@ -4,6 +4,8 @@
 // A folder may hold args.txt: extra arguments for the command line (e.g. --rm missing.txt).
 #include <gtest/gtest.h>
 
+#include "support.h"
+
 #include <sys/wait.h>
 
 #include <algorithm>
@@ -50,31 +52,12 @@ std::vector<std::string> linesOf(const std::string& text) {
   return lines;
 }
 
-std::string shellQuote(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
+using phong::test::shellQuote;
 
-struct CheckRun {
-  int status = -1;  // as from pclose
-  std::string output;
-  double seconds = 0;
-};
-
-CheckRun runCheck(const fs::path& dir, const std::string& extraArgs) {
+phong::test::CommandResult runCheck(const fs::path& dir, const std::string& extraArgs) {
   // `timeout` kills a real hang well after the limit the test asserts, so the suite ends.
-  const std::string cmd = "cd " + shellQuote(dir.string()) + " && timeout -k 5 60 " +
-                          shellQuote(PHONG_BINARY) + " check SM.txt " + extraArgs + " 2>&1";
-  CheckRun r;
-  const auto start = std::chrono::steady_clock::now();
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (!pipe) return r;
-  char buf[4096];
-  for (size_t n; (n = std::fread(buf, 1, sizeof buf, pipe)) > 0;) r.output.append(buf, n);
-  r.status = pclose(pipe);
-  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return r;
+  return phong::test::runCommand("cd " + shellQuote(dir.string()) + " && timeout -k 5 60 " +
+                                 shellQuote(PHONG_BINARY) + " check SM.txt " + extraArgs);
 }
 
 std::string testName(const testing::TestParamInfo<std::string>& info) {
@@ -96,11 +79,11 @@ TEST_P(Bad, RejectedWithTheExpectedError) {
   if (fs::is_regular_file(dir / "args.txt"))
     for (const std::string& line : linesOf(readText(dir / "args.txt"))) extra += line + " ";
 
-  const CheckRun r = runCheck(dir, extra);
+  const phong::test::CommandResult r = runCheck(dir, extra);
   SCOPED_TRACE("phong check SM.txt " + extra + "in " + dir.string() + ":\n" + r.output);
-  ASSERT_NE(r.status, -1) << "could not run " << PHONG_BINARY;
-  ASSERT_TRUE(WIFEXITED(r.status)) << "killed by signal " << WTERMSIG(r.status);
-  EXPECT_EQ(WEXITSTATUS(r.status), 2) << "expected exit status 2 (bad input)";
+  ASSERT_NE(r.exitCode, -1) << "could not run " << PHONG_BINARY;
+  ASSERT_FALSE(r.signalled) << "killed by signal " << r.exitCode - 128;
+  EXPECT_EQ(r.exitCode, 2) << "expected exit status 2 (bad input)";
   EXPECT_LT(r.seconds, kMaxSeconds) << "took " << r.seconds << " s";
   EXPECT_EQ(r.output.find("Sanitizer"), std::string::npos);
   EXPECT_EQ(r.output.find("runtime error:"), std::string::npos);

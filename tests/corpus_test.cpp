@@ -1,6 +1,8 @@
 // The conformance corpus: each real scene run through `phong check` exactly as corpus/README.md
 // says.
 #include <gtest/gtest.h>
+
+#include "support.h"
 #include <sys/wait.h>
 
 #include <cstdio>
@@ -12,50 +14,11 @@
 namespace {
 namespace fs = std::filesystem;
 
-struct PhongRun {
-  int exitCode = -1;
-  std::string output;  // stdout and stderr together
-  bool has(const std::string& s) const { return output.find(s) != std::string::npos; }
-  // One line of the output holding every one of `words`.
-  bool lineHas(const std::vector<std::string>& words) const {
-    size_t from = 0;
-    while (from < output.size()) {
-      size_t end = output.find('\n', from);
-      if (end == std::string::npos) end = output.size();
-      const std::string line = output.substr(from, end - from);
-      bool all = true;
-      for (const std::string& w : words) all &= line.find(w) != std::string::npos;
-      if (all) return true;
-      from = end + 1;
-    }
-    return false;
-  }
-};
-
-std::string shellQuote(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
-
 // Runs `phong <args>` from the entry's own folder.
-PhongRun runPhong(const std::string& entry, const std::string& args) {
-  PhongRun r;
+phong::test::CommandResult runPhong(const std::string& entry, const std::string& args) {
   const fs::path dir = fs::path(PHONG_CORPUS_DIR) / entry;
-  const std::string command =
-      "cd " + shellQuote(dir.string()) + " && " + shellQuote(PHONG_BINARY) + " " + args + " 2>&1";
-  FILE* pipe = ::popen(command.c_str(), "r");
-  if (!pipe) {
-    r.output = "popen failed for: " + command;
-    return r;
-  }
-  char buf[4096];
-  size_t n = 0;
-  while ((n = std::fread(buf, 1, sizeof buf, pipe)) > 0) r.output.append(buf, n);
-  const int status = ::pclose(pipe);
-  r.exitCode =
-      WIFEXITED(status) ? WEXITSTATUS(status) : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
-  return r;
+  return phong::test::runCommand("cd " + phong::test::shellQuote(dir.string()) + " && " +
+                                 phong::test::shellQuote(PHONG_BINARY) + " " + args);
 }
 
 // A standalone clone has no corpus: skip, unless this is CI, where a missing corpus is a failure.
@@ -73,7 +36,7 @@ PhongRun runPhong(const std::string& entry, const std::string& args) {
 
 TEST(Corpus, Nhan1989SimpleOpenGLESFramework) {
   REQUIRE_CORPUS("Nhan1989__SimpleOpenGLESFramework");
-  PhongRun r =
+  phong::test::CommandResult r =
       runPhong("Nhan1989__SimpleOpenGLESFramework", "check Resources/SM.txt --rm Resources/RM.txt");
   EXPECT_EQ(r.exitCode, 0) << r.output;
   EXPECT_TRUE(r.has("objects (7):")) << r.output;
@@ -90,7 +53,7 @@ TEST(Corpus, Nhan1989SimpleOpenGLESFramework) {
 
 TEST(Corpus, HyperdiXxOPenGLReportsItsRealDefects) {
   REQUIRE_CORPUS("HyperdiXx__OPenGL");
-  PhongRun r = runPhong("HyperdiXx__OPenGL", "check Resources/SM.txt --rm Resources/RM.txt");
+  phong::test::CommandResult r = runPhong("HyperdiXx__OPenGL", "check Resources/SM.txt --rm Resources/RM.txt");
   EXPECT_EQ(r.exitCode, 2) << r.output;
   // The sky box mesh has no index section.
   EXPECT_TRUE(r.lineHas({"Resources/Models/Cube.nfg:33:", "error:", "NrIndices"})) << r.output;
@@ -109,7 +72,7 @@ TEST(Corpus, HyperdiXxOPenGLReportsItsRealDefects) {
 
 TEST(Corpus, Precision19GameGL) {
   REQUIRE_CORPUS("precision19__Game-GL");
-  PhongRun r =
+  phong::test::CommandResult r =
       runPhong("precision19__Game-GL",
                "check TrainingFramework/Managers/SM.txt --rm TrainingFramework/Managers/RM.txt");
   EXPECT_EQ(r.exitCode, 0) << r.output;
@@ -124,7 +87,7 @@ TEST(Corpus, Precision19GameGL) {
 
 TEST(Corpus, Precision19Kien3DTraining) {
   REQUIRE_CORPUS("precision19__Kien_3D_Training");
-  PhongRun r = runPhong("precision19__Kien_3D_Training",
+  phong::test::CommandResult r = runPhong("precision19__Kien_3D_Training",
                         "check Resources/SM.txt --rm Resources/RM.txt --base ResourcesPacket");
   EXPECT_EQ(r.exitCode, 0) << r.output;
   EXPECT_TRUE(r.has("objects (4):")) << r.output;

@@ -8,26 +8,11 @@
 #include <string>
 
 #include "gpu/pixels.h"
+#include "support.h"
 
 namespace fs = std::filesystem;
 
 namespace {
-
-struct Result {
-  int status = -1;
-  std::string output;
-};
-
-Result run(const std::string& command) {
-  Result r;
-  FILE* p = popen((command + " 2>&1").c_str(), "r");
-  if (!p) return r;
-  char buf[4096];
-  while (size_t n = fread(buf, 1, sizeof buf, p)) r.output.append(buf, n);
-  int raw = pclose(p);
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw);
-  return r;
-}
 
 fs::path tempPng(const char* name) {
   return fs::temp_directory_path() / (std::string("phong_view_") + std::to_string(getpid()) + name);
@@ -39,10 +24,10 @@ TEST(View, OpensDrawsSavesAScreenshotAndExits) {
   const fs::path shot = tempPng("_shot.png");
   // The X11 GL driver is unloaded before exit, so LeakSanitizer cannot tell its allocations
   // from ours: leak checks stay on for every other test, off for this one process.
-  Result r = run("ASAN_OPTIONS=${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0 "
+  phong::test::CommandResult r = phong::test::runCommand("ASAN_OPTIONS=${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0 "
                  "xvfb-run -a -s '-screen 0 1280x1024x24' " + std::string(PHONG_BINARY) +
               " view --exit-after 5 --show-lights --screenshot " + shot.string());
-  ASSERT_EQ(r.status, 0) << r.output;
+  ASSERT_EQ(r.exitCode, 0) << r.output;
   std::string error;
   phong::Pixels px = phong::readPng(shot, error);
   ASSERT_TRUE(error.empty()) << error;
@@ -56,7 +41,7 @@ TEST(View, OpensDrawsSavesAScreenshotAndExits) {
 }
 
 TEST(View, WithoutADisplayPointsToRender) {
-  Result r = run("env -u DISPLAY -u WAYLAND_DISPLAY " + std::string(PHONG_BINARY) + " view --exit-after 1");
-  EXPECT_EQ(r.status, 3) << r.output;
+  phong::test::CommandResult r = phong::test::runCommand("env -u DISPLAY -u WAYLAND_DISPLAY " + std::string(PHONG_BINARY) + " view --exit-after 1");
+  EXPECT_EQ(r.exitCode, 3) << r.output;
   EXPECT_NE(r.output.find("phong render"), std::string::npos) << r.output;
 }
