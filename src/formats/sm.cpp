@@ -59,13 +59,14 @@ const char* kCameraKeywords =
 const char* kFogKeywords = "FOG_COLOR, FOG_START or FOG_RANGE";
 
 const std::initializer_list<const char*> kParameterNames = {"SPECULAR_POWER", "REFLECTIVITY",
-                                                            "REFRACTION_INDEX", "FIRE_DMAX"};
+                                                            "REFRACTION_INDEX", "FIRE_DMAX",
+                                                            "HEIGHT_SCALE"};
 
 // The keyword group of a line an object takes at most once (aliases share one), or nullptr.
 const char* objectOnce(const std::string& k) {
   for (const char* g : {"MODEL", "SHADER", "POSITION", "ROTATION", "SCALE", "HEIGHTMAP", "VISIBLE",
                         "TYPE", "NUM_SPECIFIC_PARAMETER", "SPECULAR_POWER", "REFLECTIVITY",
-                        "REFRACTION_INDEX", "FIRE_DMAX"})
+                        "REFRACTION_INDEX", "FIRE_DMAX", "HEIGHT_SCALE"})
     if (k == g) return g;
   if (isOneOf(k, {"NUM_TEXTURES", "TEXTURES"})) return "NUM_TEXTURES";
   if (isOneOf(k, {"NUM_CUBE_TEXTURES", "CUBETEXTURES", "NUM_CUBETEXTURES"})) return "NUM_CUBE_TEXTURES";
@@ -323,8 +324,8 @@ class SmParser {
         if (!v) return;
         report_.warning(at.line, at.col, at.length,
                         "unknown specific parameter '" + std::string(args.keyword().text) +
-                            "' (known: SPECULAR_POWER, REFLECTIVITY, REFRACTION_INDEX, FIRE_DMAX): "
-                            "kept, but nothing reads it");
+                            "' (known: SPECULAR_POWER, REFLECTIVITY, REFRACTION_INDEX, FIRE_DMAX, "
+                            "HEIGHT_SCALE): kept, but nothing reads it");
         d.parameters[kw] = *v;
         return;
       }

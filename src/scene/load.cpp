@@ -9,6 +9,7 @@
 #include "scene/cube.h"
 #include "scene/paths.h"
 #include "scene/scene.h"
+#include "scene/terrain.h"
 
 namespace phong {
 namespace fs = std::filesystem;
@@ -78,6 +79,7 @@ class Loader {
 
     loadResources(rm, rmReport);
     if (rmOk) resolveObjects(sm, rm, smReport);
+    if (rmOk) applyHeightMaps(scene_, smReport);  // scene/terrain.h
     resolveLights(sm);
     resolveCamera(sm, smReport);
     if (sm.fog) scene_.fog = Fog{glm::vec3(sm.fog->color), sm.fog->start, sm.fog->range};
@@ -159,7 +161,14 @@ class Loader {
                        " bytes: expected a square of 8-bit heights (n x n bytes, n >= 2)");
       return std::nullopt;
     }
-    return HeightMap{p->string(), static_cast<int>(side), {bytes->begin(), bytes->end()}};
+    // A RAW's first row is the picture's top (as image editors export it): flip it to the
+    // bottom-up rows of a loaded TGA, so that row 0 is v = 0 for both (scene/terrain.h).
+    HeightMap h{p->string(), static_cast<int>(side), {}};
+    h.heights.reserve(n);
+    for (size_t row = side; row-- > 0;)
+      h.heights.insert(h.heights.end(), bytes->begin() + std::ptrdiff_t(row * side),
+                       bytes->begin() + std::ptrdiff_t((row + 1) * side));
+    return h;
   }
 
   std::optional<HeightMap> heightMapFromImage(const PathRef& ref, SourceReporter& report) {

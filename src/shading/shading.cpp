@@ -42,6 +42,17 @@ glm::vec4 shade(const Fragment& f, const Surroundings& s, std::span<const LightS
   return {rgb, f.texel.a};
 }
 
+glm::vec4 terrainTexel(glm::vec3 blend, glm::vec4 t1, glm::vec4 t2, glm::vec4 t3) {
+  const float sum = blend.r + blend.g + blend.b;
+  if (sum <= 0.0f) return {0.0f, 0.0f, 0.0f, 1.0f};
+  return (blend.r * t1 + blend.g * t2 + blend.b * t3) / sum;
+}
+
+glm::vec4 fogged(glm::vec4 colour, const Fog& fog, float distance) {
+  const float factor = glm::clamp((distance - fog.start) / fog.range, 0.0f, 1.0f);
+  return {glm::mix(glm::vec3(colour), fog.color, factor), colour.a};
+}
+
 glm::vec4 toPixel(glm::vec4 colour) { return glm::clamp(colour, 0.0f, 1.0f) * 255.0f; }
 
 }  // namespace phong

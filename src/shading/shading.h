@@ -26,6 +26,14 @@ struct Surroundings {
 // rgb = (A * w + sum(D) * (1 - w)) * T.rgb + sum(S), alpha = T.a; unclamped.
 glm::vec4 shade(const Fragment& f, const Surroundings& s, std::span<const LightState> lights);
 
+// The course's terrain texel (shaders/terrain.fs): (r T1 + g T2 + b T3) / (r + g + b), with r, g, b
+// the blend map's sample; opaque black where the blend map is black (r + g + b = 0).
+glm::vec4 terrainTexel(glm::vec3 blend, glm::vec4 t1, glm::vec4 t2, glm::vec4 t3);
+
+// Linear fog at `distance` from the camera: factor = clamp((distance - start) / range, 0, 1),
+// rgb = mix(rgb, fog colour, factor); alpha is kept.
+glm::vec4 fogged(glm::vec4 colour, const Fog& fog, float distance);
+
 // The value written to an 8-bit framebuffer: clamp to [0, 1], times 255.
 glm::vec4 toPixel(glm::vec4 colour);
 
