@@ -12,3 +12,14 @@ target_include_directories(phong_bench_render PRIVATE ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(phong_bench_render PRIVATE phong_gpu phong_scene benchmark::benchmark
   phong_warnings)
 target_compile_definitions(phong_bench_render PRIVATE PHONG_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+# The same frames counted in instructions under callgrind (bench/render_instructions.sh).
+include(CheckIncludeFileCXX)
+check_include_file_cxx(valgrind/callgrind.h PHONG_HAVE_CALLGRIND_H)
+if(PHONG_HAVE_CALLGRIND_H)
+  add_executable(phong_bench_render_count render_count.cpp)
+  target_include_directories(phong_bench_render_count PRIVATE ${CMAKE_SOURCE_DIR}/src)
+  target_link_libraries(phong_bench_render_count PRIVATE phong_gpu phong_scene phong_warnings)
+  target_compile_definitions(phong_bench_render_count PRIVATE
+    PHONG_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+endif()

@@ -10,7 +10,10 @@ cmake --build "$dir" --target phong_bench_render >/dev/null
   --benchmark_format=json --benchmark_out="$dir/render.json" --benchmark_out_format=json >/dev/null
 python3 - "$dir/render.json" <<'PY'
 import json, sys
-runs = {b["run_name"]: b["real_time"] for b in json.load(open(sys.argv[1]))["benchmarks"]
+def base_name(run_name):
+    # Google Benchmark 1.7 appends "/min_time:2.000/real_time"; older versions do not.
+    return "/".join(p for p in run_name.split("/") if not p.startswith("min_time:") and p != "real_time")
+runs = {base_name(b["run_name"]): b["real_time"] for b in json.load(open(sys.argv[1]))["benchmarks"]
         if b.get("aggregate_name") == "median"}
 lit, unlit = runs["BM_DefaultSceneLit"], runs["BM_DefaultSceneUnlit"]
 print(f"default scene: lit {lit:.2f} ms, unlit {unlit:.2f} ms, ratio {lit / unlit:.2f}")

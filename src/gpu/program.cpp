@@ -295,6 +295,35 @@ bool isGlsl100(std::string_view source) {
   return glsl100;
 }
 
+bool specialisesLights(std::string_view fragmentSource) {
+  bool found = false;
+  forEachLine(fragmentSource, [&](int, std::string_view text) {
+    found = trim(text) == kSpecialiseLightsMarker;
+    return found;
+  });
+  return found;
+}
+
+std::string insertAfterVersion(std::string_view source, std::string_view lines) {
+  size_t at = 0;  // where the inserted lines go: the start of the line after #version
+  forEachLine(source, [&](int, std::string_view text) {
+    std::string_view t = text;
+    while (!t.empty() && std::isspace(static_cast<unsigned char>(t.front()))) t.remove_prefix(1);
+    if (t.empty() || t.front() != '#') return false;
+    t.remove_prefix(1);
+    while (!t.empty() && std::isspace(static_cast<unsigned char>(t.front()))) t.remove_prefix(1);
+    if (t.substr(0, 7) != "version") return false;
+    const size_t end = source.find('\n', static_cast<size_t>(text.data() - source.data()));
+    at = end == std::string_view::npos ? source.size() : end + 1;
+    return true;
+  });
+  std::string out(source.substr(0, at));
+  if (!out.empty() && out.back() != '\n') out += '\n';
+  out += lines;
+  out += source.substr(at);
+  return out;
+}
+
 // ---- ShaderProgram -------------------------------------------------------------------------
 
 std::optional<ShaderProgram> ShaderProgram::build(const Shader& shader, Diagnostics& out) {

@@ -95,4 +95,14 @@ void reportInfoLog(std::string_view log, const std::string& file, std::string_vi
 // True when the source has no "#version 300 es" (or later) directive: GLSL ES 1.00.
 bool isGlsl100(std::string_view source);
 
+// The marker line of the engine's phong.fs: a fragment shader with a line holding only
+// "// phong:specialise-lights" is compiled once per light signature of its objects, with
+// PHONG_LIGHTS defined (see shaders/phong.fs and Renderer::create).
+inline constexpr std::string_view kSpecialiseLightsMarker = "// phong:specialise-lights";
+bool specialisesLights(std::string_view fragmentSource);
+
+// `source` with `lines` (each ending in '\n') inserted after its #version directive, or at the
+// top when it has none.
+std::string insertAfterVersion(std::string_view source, std::string_view lines);
+
 }  // namespace phong

@@ -1,12 +1,16 @@
 #include "gpu/renderer.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <cstdio>
+#include <deque>
 #include <glm/gtc/matrix_inverse.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
+#include <map>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "gpu/gl.h"
@@ -287,6 +291,102 @@ float lightTypeCode(LightType t) {
   return 1.0f;
 }
 
+// Packs values for phong.fs into the flat varyings v_light[] of phong.vs, component by
+// component: the vertex stage copies each uniform there, the fragment stage reads it back.
+class VaryingPacker {
+ public:
+  explicit VaryingPacker(int components) : capacity_(components) {}
+
+  int used() const { return used_; }
+  bool fits(int components) const { return used_ + components <= capacity_; }
+
+  // Reserves room for `source`, `components` floats (1 to 4) of uniforms: an expression when it
+  // is one float, else a uniform (it takes a swizzle). Adds phong.vs's copy to `copies` and
+  // returns the GLSL that reads the value in phong.fs.
+  std::string add(const std::string& source, int components, std::string& copies) {
+    static constexpr char kLanes[] = "xyzw";
+    std::vector<std::string> runs;  // the fragment stage's reads, one per v_light vector touched
+    for (int c = 0; c < components;) {
+      const int vector = used_ / 4, lane = used_ % 4;
+      const int run = std::min(components - c, 4 - lane);
+      const std::string target = "v_light[" + std::to_string(vector) + "]." +
+                                 std::string(kLanes + lane, static_cast<size_t>(run));
+      const std::string from =
+          components == 1 ? source
+                          : source + "." + std::string(kLanes + c, static_cast<size_t>(run));
+      copies += " " + target + " = " + from + ";";
+      runs.push_back(target);
+      c += run;
+      used_ += run;
+    }
+    if (runs.size() == 1) return runs[0];
+    std::string joined = "vec" + std::to_string(components) + "(";
+    for (size_t i = 0; i < runs.size(); ++i) joined += (i ? ", " : "") + runs[i];
+    return joined + ")";
+  }
+
+ private:
+  int capacity_;
+  int used_ = 0;
+};
+
+// The defines that specialise the engine's phong shader for `o` (see shaders/phong.fs):
+// PHONG_LIGHTS, one LIGHT(...) per light in the order drawObject sets them, and
+// PHONG_INTEGER_POWER for a whole SPECULAR_POWER. With `flatInputs` (a vertex shader that
+// copies uniforms into flat varyings, as phong.vs does) also PHONG_FLAT_INPUTS,
+// PHONG_LIGHT_VECTORS and PHONG_PASS_LIGHTS: the lights' values travel as flat varyings while
+// `varyingComponents` last, the rest are read from the uniforms. The defines depend only on
+// what lightAt keeps fixed over time (the type, the colours being equal, RANGE > 0, inner >
+// outer), so objects that match in these and in SPECULAR_POWER share one program.
+std::string lightDefines(const Object& o, const std::vector<Light>& lights, bool flatInputs,
+                         int varyingComponents) {
+  VaryingPacker packer(flatInputs ? varyingComponents : 0);
+  std::string list, copies;
+  int index = 0;
+  for (int l : o.lights) {
+    if (l < 0 || l >= static_cast<int>(lights.size())) continue;
+    const LightState light = lightAt(lights[static_cast<size_t>(l)], 0.0);
+    const bool directional = light.type == LightType::Directional;
+    const bool spot = light.type == LightType::Spot;
+    const bool ranged = !directional && light.range > 0.0f;
+    const bool smoothCone = spot && light.cosInner > light.cosOuter;
+    // The specular colour is the diffuse one unless the light says otherwise: read once.
+    const bool oneColour = light.specularColor == light.color;
+    const int components =
+        3 + (oneColour ? 0 : 3) + 3 + (ranged ? 1 : 0) + (spot ? 3 + (smoothCone ? 2 : 1) : 0);
+    const std::string i = "[" + std::to_string(index++) + "]";
+    const bool packed = packer.fits(components);
+    // The GLSL that gives `uniform` (n floats of uniforms) in phong.fs.
+    auto value = [&](const std::string& uniform, int n) {
+      return packed ? packer.add(uniform, n, copies) : uniform;
+    };
+    const std::string color = value("u_color" + i, 3);
+    const std::string specular = oneColour ? color : value("u_specular_color" + i, 3);
+    const std::string posDir = value("u_pos_dir" + i, 3);
+    const std::string range = ranged ? value("u_range" + i, 1) : "0.0";
+    std::string spotDir = "vec3(0.0)", spotCos = "vec2(0.0)";
+    if (spot) {
+      spotDir = value("u_spot_dir" + i, 3);
+      // A hard-edged cone reads only cos(outer).
+      spotCos = smoothCone ? value("u_spot_cos" + i, 2)
+                           : "vec2(0.0, " + value("u_spot_cos" + i + ".y", 1) + ")";
+    }
+    list += " LIGHT(" + std::to_string(static_cast<int>(lightTypeCode(light.type))) + ", " +
+            (ranged ? "true" : "false") + ", " + (smoothCone ? "true" : "false") + ", " + posDir +
+            ", " + range + ", " + color + ", " + specular + ", " + spotDir + ", " + spotCos + ")";
+  }
+  std::string defines = "#define PHONG_LIGHTS" + list + "\n";
+  if (flatInputs)
+    defines += "#define PHONG_FLAT_INPUTS\n#define PHONG_LIGHT_VECTORS " +
+               std::to_string((packer.used() + 3) / 4) + "\n#define PHONG_PASS_LIGHTS" + copies +
+               "\n";
+  // A whole SPECULAR_POWER is raised by multiplications (see specularPow in phong.fs).
+  const float power = o.specularPower;
+  if (power >= 1.0f && power <= 255.0f && power == std::floor(power))
+    defines += "#define PHONG_INTEGER_POWER " + std::to_string(static_cast<int>(power)) + "\n";
+  return defines;
+}
+
 std::string objectName(const Object& o) {
   return "object " + std::to_string(o.head.id) +
          (o.head.label.empty() ? "" : " ('" + o.head.label + "')");
@@ -311,11 +411,17 @@ glm::mat4 projectionMatrix(const Camera& camera, int width, int height) {
 struct Renderer::Impl {
   struct Item {
     Object object;
+    const ShaderProgram* program = nullptr;  // programs[object.shader] or one of its variants
     gl::VertexArray vao;
   };
   std::vector<Mesh> meshes;
   std::vector<gl::Texture> textures, cubes;
   std::vector<std::optional<ShaderProgram>> programs;
+  // Programs specialised per light signature, by shader index and PHONG_LIGHTS definition;
+  // nullopt where that build failed and the object falls back to programs[shader]. A deque, so
+  // that the items' pointers stay valid as it grows.
+  std::deque<std::optional<ShaderProgram>> variants;
+  std::map<std::pair<int, std::string>, std::optional<ShaderProgram>*> variantOf;
   std::vector<RenderStates> states;
   gl::Texture blank2D, blankCube;  // for samplers an object has no texture for
   std::vector<Item> items;
@@ -351,6 +457,55 @@ std::optional<Renderer> Renderer::create(const Scene& scene, Diagnostics& out) {
     r->programs.push_back(ShaderProgram::build(s, out));
     r->states.push_back(s.states);
   }
+  // The program an object is drawn with: for a shader that asks for it (the engine's phong.fs),
+  // one compiled for the object's lights. Its messages would repeat those of the shader's own
+  // build above, so they are dropped. A variant that does not build is a fault of the engine's
+  // shaders: the objects it was for are drawn with the shader's own program (the same picture,
+  // only slower), with a warning.
+  GLint maxVaryings = 0;
+  glGetIntegerv(GL_MAX_VARYING_VECTORS, &maxVaryings);
+  // Left for lights: phong.vs's own three varyings (unpacked, at worst) and v_surroundings.
+  const int lightComponents = 4 * std::max(0, maxVaryings - 5);
+  auto programFor = [&](const Object& o) -> const ShaderProgram* {
+    const Shader& shader = scene.shaders[static_cast<size_t>(o.shader)];
+    const ShaderProgram* own = &*r->programs[static_cast<size_t>(o.shader)];
+    if (!specialisesLights(shader.fsSource)) return own;
+    // With flat inputs where the vertex shader may be one that writes them (phong.vs or a copy),
+    // else (or when that does not link) with every value read from the uniforms.
+    const bool mayPass = shader.vsSource.find("PHONG_PASS_LIGHTS") != std::string::npos;
+    std::string defines = lightDefines(o, scene.lights, mayPass, lightComponents);
+    auto [at, added] = r->variantOf.try_emplace({o.shader, defines}, nullptr);
+    if (added) {
+      Diagnostics messages;
+      auto build = [&](const std::string& d) {
+        Shader variant = shader;
+        variant.vsSource = insertAfterVersion(shader.vsSource, d);
+        variant.fsSource = insertAfterVersion(shader.fsSource, d);
+        return ShaderProgram::build(variant, messages);
+      };
+      std::optional<ShaderProgram> built = build(defines);
+      if (!built && mayPass) built = build(lightDefines(o, scene.lights, false, 0));
+      if (!built) {
+        std::string why = "no message";
+        for (const Diagnostic& m : messages.items())
+          if (m.severity == Severity::Error) {
+            why = m.message;
+            break;
+          }
+        Diagnostic d;
+        d.severity = Severity::Warning;
+        d.file = scene.smPath.string();
+        d.line = o.head.place.line;
+        d.col = o.head.place.col;
+        d.message = objectName(o) + ": " + own->name() +
+                    " specialised for its lights does not build (" + why +
+                    "), so it is drawn with the general program: the same picture, more slowly";
+        out.add(std::move(d));
+      }
+      at->second = &r->variants.emplace_back(std::move(built));
+    }
+    return *at->second ? &**at->second : own;
+  };
 
   for (const Object& o : scene.objects) {
     const bool drawable = o.model >= 0 && o.model < static_cast<int>(r->meshes.size()) &&
@@ -372,7 +527,9 @@ std::optional<Renderer> Renderer::create(const Scene& scene, Diagnostics& out) {
       out.add(std::move(d));
       continue;
     }
-    r->items.push_back({o, makeVertexArray(r->meshes[static_cast<size_t>(o.model)], program)});
+    const ShaderProgram* drawn = programFor(o);
+    r->items.push_back(
+        {o, drawn, makeVertexArray(r->meshes[static_cast<size_t>(o.model)], *drawn)});
   }
   r->lights = scene.lights;
   r->ambientColor = scene.ambientColor;
@@ -415,7 +572,7 @@ void Renderer::draw(const glm::mat4& view, const glm::mat4& projection, const gl
 void Renderer::Impl::drawObject(const Item& item, const glm::mat4& viewProjection,
                                 const glm::vec3& eye, double seconds) {
   const Object& o = item.object;
-  const ShaderProgram& program = *programs[static_cast<size_t>(o.shader)];
+  const ShaderProgram& program = *item.program;
   const RenderStates& s = states[static_cast<size_t>(o.shader)];
 
   if (s.culling) {

@@ -25,8 +25,9 @@ class Renderer {
  public:
   // Uploads everything `scene` uses to the current context. Shader compiler messages, unknown
   // uniforms and objects with more lights than their shader takes go to `out`; returns nothing
-  // when there are errors. The renderer keeps its own copy of what it draws, and must be
-  // destroyed while its context is current.
+  // when there are errors. A shader marked for it (the engine's phong.fs) is also compiled once
+  // per light signature of its objects, for speed (see shaders/phong.fs). The renderer keeps
+  // its own copy of what it draws, and must be destroyed while its context is current.
   static std::optional<Renderer> create(const Scene& scene, Diagnostics& out);
 
   Renderer(Renderer&&) noexcept;
