@@ -18,20 +18,26 @@ namespace phong {
 
 // What the engine puts in a uniform.
 enum class UniformRole {
-  WorldViewProjection,  // u_WVP, u_MVP
-  World,                // u_W
+  WorldViewProjection,  // u_WVP, u_MVP, MVP, u_mvp, u_wvp
+  World,                // u_W, u_modelMatrix, u_model, u_world
+  View,                 // u_V, u_view
+  Projection,           // u_P, u_projection
+  ViewProjection,       // u_VP, u_viewProjection
   NormalMatrix,         // u_normalMatrix: transpose(inverse(mat3(W)))
-  CameraPosition,       // u_posCamW, u_camPos, u_camPosition
+  CameraPosition,       // u_posCamW, u_camPos, u_camPosition, u_cameraPosition
   Time,                 // u_time, seconds
-  Tiling,               // u_tilingFactor
+  Tiling,               // u_tilingFactor, u_tiling
   Texture,              // u_texture0..N, u_texture, u_s_texture0..N (index: the object's texture)
   CubeTexture,          // u_cubeTexture
   FogColor,             // u_fogColor
   FogStart,             // u_fogStart
-  FogRange,             // u_fogRange
+  FogRange,             // u_fogRange, u_fogLength
   AmbientColor,         // u_ambient_color, u_ambientColor
   AmbientWeight,        // u_ambient_weight, u_ambientWeight
   SpecularPower,        // u_specular_power, u_specularPower
+  Reflectivity,         // u_reflectivity: the object's REFLECTIVITY (default 0.5)
+  RefractionIndex,      // u_refractionIndex: its REFRACTION_INDEX (default 1.33)
+  FireDmax,             // u_dMax, u_fireDmax: its FIRE_DMAX (default 0.1)
   NumLights,            // u_numLights
   LightType,            // u_light_type[]: 0 directional, 1 point, 2 spot
   LightPosDir,          // u_pos_dir[]: directional: unit direction of travel; else the position

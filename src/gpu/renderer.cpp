@@ -157,12 +157,13 @@ gl::VertexArray makeVertexArray(const Mesh& mesh, const ShaderProgram& program) 
 
 // Everything one object's uniforms take, computed before any is set.
 struct ObjectValues {
-  glm::mat4 wvp{1.0f}, world{1.0f};
+  glm::mat4 wvp{1.0f}, world{1.0f}, view{1.0f}, projection{1.0f}, viewProjection{1.0f};
   glm::mat3 normal{1.0f};
   glm::vec3 eye{0.0f};
   float time = 0.0f, tiling = 1.0f;
   glm::vec3 ambientColor{0.0f};
   float ambientWeight = 0.0f, specularPower = 10.0f;
+  float reflectivity = 0.5f, refractionIndex = 1.33f, fireDmax = 0.1f;
   Fog fog;
   int lightCount = 0;
   // Per light, packed: 1, 3 or 2 floats each.
@@ -232,6 +233,12 @@ void setUniform(const UniformSlot& u, const ObjectValues& v) {
       return setMatrix(u, v.wvp);
     case UniformRole::World:
       return setMatrix(u, v.world);
+    case UniformRole::View:
+      return setMatrix(u, v.view);
+    case UniformRole::Projection:
+      return setMatrix(u, v.projection);
+    case UniformRole::ViewProjection:
+      return setMatrix(u, v.viewProjection);
     case UniformRole::NormalMatrix:
       if (u.type == GL_FLOAT_MAT3)
         glUniformMatrix3fv(u.location, 1, GL_FALSE, glm::value_ptr(v.normal));
@@ -256,6 +263,12 @@ void setUniform(const UniformSlot& u, const ObjectValues& v) {
       return setValue(u, v.ambientWeight);
     case UniformRole::SpecularPower:
       return setValue(u, v.specularPower);
+    case UniformRole::Reflectivity:
+      return setValue(u, v.reflectivity);
+    case UniformRole::RefractionIndex:
+      return setValue(u, v.refractionIndex);
+    case UniformRole::FireDmax:
+      return setValue(u, v.fireDmax);
     case UniformRole::NumLights:
       return setValue(u, static_cast<float>(v.lightCount));
     case UniformRole::LightType:
@@ -431,8 +444,8 @@ struct Renderer::Impl {
   std::optional<Fog> fog;
   float farPlane = 500.0f;
 
-  void drawObject(const Item& item, const glm::mat4& viewProjection, const glm::vec3& eye,
-                  double seconds);
+  void drawObject(const Item& item, const glm::mat4& view, const glm::mat4& projection,
+                  const glm::vec3& eye, double seconds);
 };
 
 Renderer::Renderer(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
@@ -562,15 +575,14 @@ void Renderer::draw(const glm::mat4& view, const glm::mat4& projection, const gl
   glClearColor(kClearColour.r, kClearColour.g, kClearColour.b, 1.0f);
   glClearDepthf(1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  const glm::mat4 viewProjection = projection * view;
   for (const Impl::Item& item : impl_->items)
-    if (item.object.visible) impl_->drawObject(item, viewProjection, eye, seconds);
+    if (item.object.visible) impl_->drawObject(item, view, projection, eye, seconds);
   glBindVertexArray(0);
   glUseProgram(0);
 }
 
-void Renderer::Impl::drawObject(const Item& item, const glm::mat4& viewProjection,
-                                const glm::vec3& eye, double seconds) {
+void Renderer::Impl::drawObject(const Item& item, const glm::mat4& view,
+                                const glm::mat4& projection, const glm::vec3& eye, double seconds) {
   const Object& o = item.object;
   const ShaderProgram& program = *item.program;
   const RenderStates& s = states[static_cast<size_t>(o.shader)];
@@ -584,7 +596,7 @@ void Renderer::Impl::drawObject(const Item& item, const glm::mat4& viewProjectio
   }
   if (s.depthTest) {
     glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LESS);
+    glDepthFunc(GL_LEQUAL);  // a sky drawn at depth 1 (z = w) passes where nothing is
   } else {
     glDisable(GL_DEPTH_TEST);
   }
@@ -597,7 +609,10 @@ void Renderer::Impl::drawObject(const Item& item, const glm::mat4& viewProjectio
 
   ObjectValues v;
   v.world = o.world();
-  v.wvp = viewProjection * v.world;
+  v.view = view;
+  v.projection = projection;
+  v.viewProjection = projection * view;
+  v.wvp = v.viewProjection * v.world;
   v.normal = glm::inverseTranspose(glm::mat3(v.world));
   v.eye = eye;
   v.time = static_cast<float>(seconds);
@@ -605,6 +620,13 @@ void Renderer::Impl::drawObject(const Item& item, const glm::mat4& viewProjectio
   v.ambientColor = ambientColor;
   v.ambientWeight = ambientWeight;
   v.specularPower = o.specularPower;
+  auto parameter = [&](const char* name, float fallback) {
+    auto it = o.parameters.find(name);
+    return it == o.parameters.end() ? fallback : it->second;
+  };
+  v.reflectivity = parameter("REFLECTIVITY", 0.5f);
+  v.refractionIndex = parameter("REFRACTION_INDEX", 1.33f);
+  v.fireDmax = parameter("FIRE_DMAX", 0.1f);
   // No fog: it starts far beyond anything drawn.
   v.fog = o.fog ? *o.fog : fog ? *fog : Fog{kClearColour, farPlane * 1000.0f, 1.0f};
   for (int index : o.lights) {
