@@ -85,12 +85,6 @@ constexpr SectionInfo kSections[] = {
     {"FIRESHADERS", Kind::Shader, Purpose::Fire},
 };
 
-const SectionInfo* findSection(const std::string& name) {
-  for (const SectionInfo& s : kSections)
-    if (name == s.name) return &s;
-  return nullptr;
-}
-
 constexpr std::array<const char*, 6> kFaceNames = {"RIGHT", "LEFT", "TOP", "BOTTOM", "FRONT", "BACK"};
 
 int faceIndex(std::string_view w) {
@@ -177,11 +171,7 @@ class RmParser {
       : text_(text), report_(out, std::string(file), text) {}
 
   RmFile run() {
-    std::vector<Line> lines = tokenize(text_, report_);
-    for (const Line& line : lines) {
-      if (report_.tooManyErrors()) break;
-      onLine(line);
-    }
+    readLines(text_, report_, [this](const Line& line) { onLine(line); });
     endSection();
     return std::move(rm_);
   }
@@ -190,24 +180,17 @@ class RmParser {
   void onLine(const Line& line) {
     if (isHeader(line)) {
       endSection();
-      std::optional<SectionHeader> h = parseHeader(line, report_);
-      if (!h) {
+      auto opened = openSection(line, report_, std::span<const SectionInfo>(kSections), "RM.txt",
+                                "#Models, #2D Textures, #Cube Textures, #Shaders or #Height Map "
+                                "(or a per-purpose list: #Terrain, #Terrain2DTextures, "
+                                "#TerrainShaders, #Skybox, #CubeMap, #CubeMapShaders, #Fire, "
+                                "#FireTextures, #FireShaders)");
+      if (!opened) {
         skipping_ = true;
         return;
       }
-      const SectionInfo* info = findSection(h->name);
-      if (!info) {
-        report_.error(line.number, line.tokens[0].col, line.endCol() - line.tokens[0].col,
-                      "unknown RM.txt section '" + h->spelled +
-                          "': expected #Models, #2D Textures, #Cube Textures, #Shaders or "
-                          "#Height Map (or a per-purpose list: #Terrain, #Terrain2DTextures, "
-                          "#TerrainShaders, #Skybox, #CubeMap, #CubeMapShaders, #Fire, "
-                          "#FireTextures, #FireShaders)");
-        skipping_ = true;
-        return;
-      }
-      section_ = info;
-      header_ = *h;
+      section_ = opened->second;
+      header_ = std::move(opened->first);
       headerLine_ = line.number;
       records_ = 0;
       skipping_ = false;

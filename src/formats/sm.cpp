@@ -122,11 +122,7 @@ class SmParser {
       : text_(text), report_(out, std::string(file), text) {}
 
   SmFile run() {
-    std::vector<Line> lines = tokenize(text_, report_);
-    for (const Line& line : lines) {
-      if (report_.tooManyErrors()) break;
-      onLine(line);
-    }
+    readLines(text_, report_, [this](const Line& line) { onLine(line); });
     endSection();
     return std::move(sm_);
   }
@@ -135,29 +131,20 @@ class SmParser {
   void onLine(const Line& line) {
     if (isHeader(line)) {
       endSection();
-      std::optional<SectionHeader> h = parseHeader(line, report_);
-      if (!h) {
+      auto opened = openSection(line, report_, std::span<const SectionInfo>(kSections), "SM.txt",
+                                "#Objects, #LIGHTS, #CAMERA, #Cameras or #FOG (or #Terrain, "
+                                "#Skybox, #Fire object lists)");
+      if (!opened) {
         skipping_ = true;
         return;
       }
-      const SectionInfo* info = nullptr;
-      for (const SectionInfo& s : kSections)
-        if (h->name == s.name) info = &s;
-      if (!info) {
-        report_.error(line.number, line.tokens[0].col, line.endCol() - line.tokens[0].col,
-                      "unknown SM.txt section '" + h->spelled +
-                          "': expected #Objects, #LIGHTS, #CAMERA, #Cameras or #FOG (or "
-                          "#Terrain, #Skybox, #Fire object lists)");
-        skipping_ = true;
-        return;
-      }
-      section_ = info->section;
-      purpose_ = info->purpose;
-      header_ = *h;
+      header_ = std::move(opened->first);
+      section_ = opened->second->section;
+      purpose_ = opened->second->purpose;
       headerLine_ = line.number;
       records_ = 0;
       skipping_ = false;
-      if (section_ == Section::Camera && h->name == "CAMERA") {
+      if (section_ == Section::Camera && header_.name == "CAMERA") {
         // A single camera without an ID record.
         sm_.cameras.emplace_back();
         sm_.cameras.back().place = {line.number, line.tokens[0].col, line.tokens[0].width()};
