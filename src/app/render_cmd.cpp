@@ -7,6 +7,7 @@
 #include <system_error>
 #include <vector>
 
+#include "app/summary.h"
 #include "gpu/context.h"
 #include "gpu/renderer.h"
 
@@ -38,8 +39,9 @@ std::string formatTime(double t) {
   return text;
 }
 
-bool writeFrame(Renderer& renderer, const Camera& camera, double t, Size size,
-                const std::string& path) {
+bool writeFrame(Renderer& renderer, const Scene& scene, double t, Size size,
+                const std::string& path, bool stats) {
+  const Camera& camera = scene.camera;
   renderer.draw(camera, t, size.width, size.height);
   Pixels pixels = renderer.readPixels(size.width, size.height);
   std::error_code ec;
@@ -50,6 +52,10 @@ bool writeFrame(Renderer& renderer, const Camera& camera, double t, Size size,
     std::cerr << "phong render: " << error << "\n";
     return false;
   }
+  if (stats)
+    std::cout << formatStats(scene, renderer.frameStats(camera, t, size.width, size.height),
+                             size.width, size.height)
+              << std::flush;
   return true;
 }
 
@@ -126,6 +132,8 @@ void addRenderOptions(CLI::App* cmd, RenderArgs& a) {
       cmd->add_option("--time", a.time, "seconds into the scene (moving lights), default 0");
   cmd->add_option("--frames", a.frames, "A:B:STEP: a frame every STEP seconds from A to B")
       ->excludes(time);
+  cmd->add_flag("--stats", a.stats,
+                "after each frame, print per object the pixels it shows, and why none");
 }
 
 int runRender(const LoadOptions& options, const RenderArgs& args) {
@@ -168,12 +176,12 @@ int runRender(const LoadOptions& options, const RenderArgs& args) {
   }
 
   if (!frames)
-    return writeFrame(*renderer, scene->camera, args.time, *size, args.output) ? kOk : kUsage;
+    return writeFrame(*renderer, *scene, args.time, *size, args.output, args.stats) ? kOk : kUsage;
   const int count = frames->count();
   for (int i = 0; i < count; ++i) {
     const double t = frames->at(i);
     const std::string path = *frameName(args.output, i);
-    if (!writeFrame(*renderer, scene->camera, t, *size, path)) return kUsage;
+    if (!writeFrame(*renderer, *scene, t, *size, path, args.stats)) return kUsage;
     std::cout << "frame " << i << "/" << count << " t=" << formatTime(t) << " -> " << path << "\n"
               << std::flush;
   }

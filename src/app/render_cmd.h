@@ -14,6 +14,7 @@ struct RenderArgs {
   std::string size = "960x720";
   double time = 0.0;   // --time, seconds
   std::string frames;  // --frames A:B:STEP (seconds)
+  bool stats = false;  // --stats: per object, the pixels it shows and why none
 };
 
 void addRenderOptions(CLI::App* cmd, RenderArgs& args);

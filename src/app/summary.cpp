@@ -39,9 +39,10 @@ std::string summarize(const Scene& s) {
     out += "    model " + label(m.head) + ": " + fileName(m.path) + ", " +
            std::to_string(m.mesh.vertices.size()) + " vertices, " +
            std::to_string(m.mesh.indices.size() / 3) + " triangles" +
-           (m.heightMap ? ", height map " + fileName(m.heightMap->path) + " " +
-                              std::to_string(m.heightMap->size) + "x" + std::to_string(m.heightMap->size)
-                        : std::string()) +
+           (m.heightMap
+                ? ", height map " + fileName(m.heightMap->path) + " " +
+                      std::to_string(m.heightMap->size) + "x" + std::to_string(m.heightMap->size)
+                : std::string()) +
            "\n";
     for (int t : o.textures) {
       const Texture& tex = s.textures[static_cast<size_t>(t)];
@@ -51,19 +52,22 @@ std::string summarize(const Scene& s) {
     }
     for (int c : o.cubeTextures) {
       const CubeTexture& cube = s.cubeTextures[static_cast<size_t>(c)];
-      const char* layout = cube.layout == CubeLayout::Single ? (cube.folder ? "folder" : "cross image")
+      const char* layout = cube.layout == CubeLayout::Single
+                               ? (cube.folder ? "folder" : "cross image")
                            : cube.layout == CubeLayout::SixFiles ? "six files"
                                                                  : "named faces";
       out += "    cube texture " + label(cube.head) + ": " + layout + ", faces " +
-             std::to_string(cube.faces[0].width) + "x" + std::to_string(cube.faces[0].height) + "\n";
+             std::to_string(cube.faces[0].width) + "x" + std::to_string(cube.faces[0].height) +
+             "\n";
     }
     const Shader& sh = s.shaders[static_cast<size_t>(o.shader)];
-    out += "    shader " + label(sh.head) + ": " + fileName(sh.vsPath) + " + " + fileName(sh.fsPath) +
-           " (depth test " + (sh.states.depthTest ? "on" : "off") + ", culling " +
-           (sh.states.culling ? "on" : "off") + ", blending " + (sh.states.blend ? "on" : "off") +
-           ")\n";
+    out += "    shader " + label(sh.head) + ": " + fileName(sh.vsPath) + " + " +
+           fileName(sh.fsPath) + " (depth test " + (sh.states.depthTest ? "on" : "off") +
+           ", culling " + (sh.states.culling ? "on" : "off") + ", blending " +
+           (sh.states.blend ? "on" : "off") + ")\n";
     std::string lights;
-    for (int l : o.lights) lights += (lights.empty() ? "" : ", ") + std::to_string(s.lights[static_cast<size_t>(l)].id);
+    for (int l : o.lights)
+      lights += (lights.empty() ? "" : ", ") + std::to_string(s.lights[static_cast<size_t>(l)].id);
     out += "    lights: " + (lights.empty() ? std::string("none (ambient only)") : lights) +
            "; specular power " + num(o.specularPower) + "\n";
     out += "    position " + vec(o.position) + ", rotation " + vec(o.rotation) + " rad, scale " +
@@ -76,12 +80,14 @@ std::string summarize(const Scene& s) {
   out += "lights (" + std::to_string(s.lights.size()) + "), ambient colour " + vec(s.ambientColor) +
          " weight " + num(s.ambientWeight) + ":\n";
   for (const Light& l : s.lights) {
-    out += "  light " + std::to_string(l.id) + (l.label.empty() ? "" : " \"" + l.label + "\"") + ": " +
-           lightTypeName(l.type) + (l.type == LightType::Directional ? " direction " : " at ") +
-           vec(l.posDir) + ", colour " + vec(l.color);
+    out += "  light " + std::to_string(l.id) + (l.label.empty() ? "" : " \"" + l.label + "\"") +
+           ": " + lightTypeName(l.type) +
+           (l.type == LightType::Directional ? " direction " : " at ") + vec(l.posDir) +
+           ", colour " + vec(l.color);
     if (l.specularColor != l.color) out += ", specular " + vec(l.specularColor);
     if (l.type == LightType::Spot)
-      out += ", aimed " + vec(l.spotDirection) + ", cone " + num(l.spotInner) + "-" + num(l.spotOuter) + " deg";
+      out += ", aimed " + vec(l.spotDirection) + ", cone " + num(l.spotInner) + "-" +
+             num(l.spotOuter) + " deg";
     if (l.range > 0) out += ", range " + num(l.range);
     if (l.motion == Motion::Circle)
       out += ", MOVING CIRCLE radius " + num(l.radius) + " at " + num(l.speed) + " deg/s";
@@ -96,6 +102,42 @@ std::string summarize(const Scene& s) {
            num(s.fog->range) + "\n";
   else
     out += "fog: none\n";
+  return out;
+}
+
+std::string formatStats(const Scene& s, const std::vector<ObjectStats>& stats, int width,
+                        int height) {
+  const double total = static_cast<double>(width) * static_cast<double>(height);
+  auto objectName = [&](size_t i) { return "object " + label(s.objects[i].head); };
+  std::string out =
+      "stats: pixels each object shows (samples that passed the depth test and are "
+      "not drawn over), of " +
+      std::to_string(width) + "x" + std::to_string(height) + "\n";
+  for (const ObjectStats& st : stats) {
+    const Object& o = s.objects[st.object];
+    std::string line = "  " + objectName(st.object) + " (model ";
+    if (o.model >= 0 && o.model < static_cast<int>(s.models.size()))
+      line += std::to_string(s.models[static_cast<size_t>(o.model)].head.id) + " " +
+              fileName(s.models[static_cast<size_t>(o.model)].path);
+    else
+      line += "none";
+    if (o.shader >= 0 && o.shader < static_cast<int>(s.shaders.size())) {
+      const Shader& sh = s.shaders[static_cast<size_t>(o.shader)];
+      line += ", shader " + std::to_string(sh.head.id) + " " + fileName(sh.vsPath) + " + " +
+              fileName(sh.fsPath);
+    }
+    char share[32];
+    std::snprintf(share, sizeof share, "%.1f%%", 100.0 * static_cast<double>(st.pixels) / total);
+    line += "): " + std::to_string(st.pixels) + " pixels";
+    if (st.pixels > 0) line += std::string(" (") + share + ")";
+    if (st.hidden != Hidden::No) line += std::string(": ") + describe(st.hidden);
+    for (size_t i = 0; i < st.coveredBy.size() && i < 3; ++i)
+      line += (i == 0 ? std::string(": ") : std::string(", ")) + objectName(st.coveredBy[i].first) +
+              " hides " + std::to_string(st.coveredBy[i].second) + " of its pixels";
+    if (st.coveredBy.size() > 3)
+      line += ", and " + std::to_string(st.coveredBy.size() - 3) + " more";
+    out += line + "\n";
+  }
   return out;
 }
 

@@ -3,10 +3,16 @@
 
 #include <string>
 
+#include "gpu/renderer.h"
 #include "scene/scene.h"
 
 namespace phong {
 
 std::string summarize(const Scene& scene);
+
+// What `phong render --stats` prints: a line per object with its pixels in the frame (width x
+// height), and for one with none, why.
+std::string formatStats(const Scene& scene, const std::vector<ObjectStats>& stats, int width,
+                        int height);
 
 }  // namespace phong

@@ -98,11 +98,15 @@ constexpr KnownName kKnown[] = {
     {"u_camPos", UniformRole::CameraPosition, Shape::Vector, false},
     {"u_camPosition", UniformRole::CameraPosition, Shape::Vector, false},
     {"u_cameraPosition", UniformRole::CameraPosition, Shape::Vector, false},
+    {"viewPos", UniformRole::CameraPosition, Shape::Vector, false},
+    {"camPos", UniformRole::CameraPosition, Shape::Vector, false},
+    {"u_lightPosition", UniformRole::LightPosition, Shape::Vector, false},
     {"u_time", UniformRole::Time, Shape::Float, false},
     {"u_tilingFactor", UniformRole::Tiling, Shape::Float, false},
     {"u_tiling", UniformRole::Tiling, Shape::Float, false},
     {"u_cubeTexture", UniformRole::CubeTexture, Shape::SamplerCube, false},
     {"u_fogColor", UniformRole::FogColor, Shape::Vector, false},
+    {"fogColor", UniformRole::FogColor, Shape::Vector, false},
     {"u_fogStart", UniformRole::FogStart, Shape::Float, false},
     {"u_fogRange", UniformRole::FogRange, Shape::Float, false},
     {"u_fogLength", UniformRole::FogRange, Shape::Float, false},
@@ -169,9 +173,9 @@ const char* shapeName(Shape shape) {
   return "?";
 }
 
-// u_texture<k>, u_s_texture<k> and u_texture (k = 0): the object's k-th texture.
+// u_texture<k>, u_s_texture<k>, u_texture and u_s_texture (k = 0): the object's k-th texture.
 std::optional<int> textureIndex(std::string_view name) {
-  if (name == "u_texture") return 0;
+  if (name == "u_texture" || name == "u_s_texture") return 0;
   for (std::string_view prefix : {std::string_view("u_texture"), std::string_view("u_s_texture")}) {
     if (name.size() <= prefix.size() || name.substr(0, prefix.size()) != prefix) continue;
     std::string_view digits = name.substr(prefix.size());
@@ -181,6 +185,25 @@ std::optional<int> textureIndex(std::string_view name) {
     return toInt(std::string(digits));
   }
   return std::nullopt;
+}
+
+// The number a name ends in ("text2": 2, "uTextureCube0": 0), if it ends in one.
+std::optional<int> trailingNumber(std::string_view name) {
+  size_t digits = 0;
+  while (digits < name.size() && digits < 3 && name[name.size() - 1 - digits] >= '0' &&
+         name[name.size() - 1 - digits] <= '9')
+    ++digits;
+  if (digits == 0 || digits == name.size()) return std::nullopt;
+  return toInt(std::string(name.substr(name.size() - digits)));
+}
+
+// Names of shadow-mapping inputs seen in course shaders: the engine renders no shadow maps.
+bool isShadowInput(std::string_view name) {
+  std::string lower(name);
+  std::transform(lower.begin(), lower.end(), lower.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return lower.find("shadowmap") != std::string::npos ||
+         lower.find("lightspace") != std::string::npos;
 }
 
 // Calls fn(number, text) for each line of `source` until it returns true.
@@ -431,10 +454,37 @@ std::optional<ShaderProgram> ShaderProgram::build(const Shader& shader, Diagnost
 
     std::optional<Shape> shape;
     bool array = false;
+    if (u.type == GL_SAMPLER_CUBE && u.name != "u_cubeTexture") {
+      // A cube sampler of any other name: the object's cube texture, by its trailing number.
+      u.role = UniformRole::CubeTexture;
+      u.index = trailingNumber(u.name).value_or(0);
+      warnAt(shader, "uniform", u.name,
+             "samplerCube '" + u.name +
+                 "' is not a name the engine knows (u_cubeTexture): "
+                 "assumed to be the object's cube texture " +
+                 std::to_string(u.index) + (u.index > 0 ? " (its first when it has fewer)" : "") +
+                 ", or the scene's first when the object has none",
+             out);
+      samplers.push_back(std::move(u));
+      continue;
+    }
     if (auto k = textureIndex(u.name)) {
       u.role = UniformRole::Texture;
       u.index = *k;
       shape = Shape::Sampler2D;
+    } else if (auto number = trailingNumber(u.name);
+               number && u.type == GL_SAMPLER_2D && !isShadowInput(u.name)) {
+      // An unknown 2D sampler ending in a number k ("text1"): the object's texture k.
+      u.role = UniformRole::Texture;
+      u.index = *number;
+      warnAt(shader, "uniform", u.name,
+             "sampler2D '" + u.name +
+                 "' is not a name the engine knows (u_texture0..N): "
+                 "assumed to be the object's texture " +
+                 std::to_string(u.index) + " (white when it has fewer)",
+             out);
+      samplers.push_back(std::move(u));
+      continue;
     } else if (auto known = std::find_if(std::begin(kKnown), std::end(kKnown),
                                          [&](const KnownName& n) { return u.name == n.name; });
                known != std::end(kKnown)) {
@@ -443,8 +493,15 @@ std::optional<ShaderProgram> ShaderProgram::build(const Shader& shader, Diagnost
       array = known->array;
     }
     if (!shape) {
+      std::string what = "it keeps its default";
+      if (isShadowInput(u.name))
+        what = "shadow maps are not supported, so " +
+               std::string(sampler ? "it reads a white texture (nothing in shadow)"
+                                   : "it keeps its default (zero)");
+      else if (sampler)
+        what = "it reads a white texture";
       warnAt(shader, "uniform", u.name,
-             "uniform '" + u.name + "' is not one the engine sets: it keeps its default", out);
+             "uniform '" + u.name + "' is not one the engine sets: " + what, out);
       if (sampler)
         samplers.push_back(std::move(u));  // still needs a unit of its own, and a texture
       continue;

@@ -24,29 +24,35 @@ enum class UniformRole {
   Projection,           // u_P, u_projection
   ViewProjection,       // u_VP, u_viewProjection
   NormalMatrix,         // u_normalMatrix: transpose(inverse(mat3(W)))
-  CameraPosition,       // u_posCamW, u_camPos, u_camPosition, u_cameraPosition
+  CameraPosition,       // u_posCamW, u_camPos, u_camPosition, u_cameraPosition, viewPos, camPos
   Time,                 // u_time, seconds
   Tiling,               // u_tilingFactor, u_tiling
-  Texture,              // u_texture0..N, u_texture, u_s_texture0..N (index: the object's texture)
-  CubeTexture,          // u_cubeTexture
-  FogColor,             // u_fogColor
-  FogStart,             // u_fogStart
-  FogRange,             // u_fogRange, u_fogLength
-  AmbientColor,         // u_ambient_color, u_ambientColor
-  AmbientWeight,        // u_ambient_weight, u_ambientWeight
-  SpecularPower,        // u_specular_power, u_specularPower
-  Reflectivity,         // u_reflectivity: the object's REFLECTIVITY (default 0.5)
-  RefractionIndex,      // u_refractionIndex: its REFRACTION_INDEX (default 1.33)
-  FireDmax,             // u_dMax, u_fireDmax: its FIRE_DMAX (default 0.1)
-  NumLights,            // u_numLights
-  LightType,            // u_light_type[]: 0 directional, 1 point, 2 spot
-  LightPosDir,          // u_pos_dir[]: directional: unit direction of travel; else the position
-  LightColor,           // u_color[]
-  LightSpecularColor,   // u_specular_color[]
-  LightSpotDirection,   // u_spot_dir[]
-  LightSpotCos,         // u_spot_cos[]: cos(inner), cos(outer)
-  LightRange,           // u_range[]: 0 is infinite
-  Unknown,              // a sampler the engine does not know: it gets a blank texture
+  // u_texture0..N, u_texture, u_s_texture(0..N) (index: the object's texture); also, with a
+  // warning, any other sampler2D whose name ends in a number k (text1: texture 1)
+  Texture,
+  // u_cubeTexture; with a warning, a samplerCube of any other name (u_samplerCubeMap,
+  // uTextureCube0, u_texture): index from a trailing number, the first cube when it has fewer,
+  // the scene's first when the object names none
+  CubeTexture,
+  FogColor,            // u_fogColor, fogColor
+  FogStart,            // u_fogStart
+  FogRange,            // u_fogRange, u_fogLength
+  AmbientColor,        // u_ambient_color, u_ambientColor
+  AmbientWeight,       // u_ambient_weight, u_ambientWeight
+  SpecularPower,       // u_specular_power, u_specularPower
+  Reflectivity,        // u_reflectivity: the object's REFLECTIVITY (default 0.5)
+  RefractionIndex,     // u_refractionIndex: its REFRACTION_INDEX (default 1.33)
+  FireDmax,            // u_dMax, u_fireDmax: its FIRE_DMAX (default 0.1)
+  NumLights,           // u_numLights
+  LightPosition,       // u_lightPosition: the first light's position (directional: its POS/DIR)
+  LightType,           // u_light_type[]: 0 directional, 1 point, 2 spot
+  LightPosDir,         // u_pos_dir[]: directional: unit direction of travel; else the position
+  LightColor,          // u_color[]
+  LightSpecularColor,  // u_specular_color[]
+  LightSpotDirection,  // u_spot_dir[]
+  LightSpotCos,        // u_spot_cos[]: cos(inner), cos(outer)
+  LightRange,          // u_range[]: 0 is infinite
+  Unknown,             // a sampler the engine does not know: it gets a blank texture
 };
 
 struct UniformSlot {

@@ -6,6 +6,8 @@
 #include <glm/vec3.hpp>
 #include <memory>
 #include <optional>
+#include <utility>
+#include <vector>
 
 #include "formats/diagnostics.h"
 #include "gpu/pixels.h"
@@ -20,6 +22,35 @@ inline constexpr glm::vec3 kClearColour{0.1f, 0.12f, 0.16f};
 glm::mat4 viewMatrix(const Camera& camera);
 // P = perspective(fovY, camera.aspect or width / height, near, far).
 glm::mat4 projectionMatrix(const Camera& camera, int width, int height);
+
+// Why an object has no pixel in a frame, as far as the renderer can tell.
+enum class Hidden {
+  No,            // it has pixels
+  NotVisible,    // VISIBLE 0
+  NotDrawn,      // no model to draw
+  BehindCamera,  // its mesh's bounds lie behind the camera
+  TooNear,       // ... nearer than NEAR
+  BeyondFar,     // ... beyond FAR
+  OutsideView,   // ... beside, above or below the view
+  Culled,        // with culling off it would show: every face toward the camera is culled
+  Discarded,     // drawn alone it still gives no sample: its shaders discard or move everything
+  Covered,       // every sample of it is behind (or under) other objects
+  Transparent,   // it has pixels, but with blending on they all have alpha 0
+};
+// The words `phong render --stats` prints for `h`.
+const char* describe(Hidden h);
+
+// What one object gives to a frame.
+struct ObjectStats {
+  size_t object = 0;       // index into Scene::objects
+  long pixels = 0;         // samples that passed the depth test and are not drawn over
+  long visiblePixels = 0;  // of those, not fully transparent (blending objects: alpha > 0)
+  bool anySamplePassed = false;  // GL_ANY_SAMPLES_PASSED while it was drawn
+  Hidden hidden = Hidden::No;
+  // Covered: the objects (scene indices) in front of it, with how many of its pixels each hides,
+  // most first.
+  std::vector<std::pair<size_t, long>> coveredBy;
+};
 
 class Renderer {
  public:
@@ -40,6 +71,13 @@ class Renderer {
   void draw(const Camera& camera, double seconds, int width, int height);
   void draw(const glm::mat4& view, const glm::mat4& projection, const glm::vec3& eye,
             double seconds, int width, int height);
+
+  // Draws the frame of draw() again into a framebuffer of its own and tells, per scene object,
+  // how many pixels it owns (the front-most surface drawn there) and, for one with none, why.
+  // Counts come from the stencil buffer (each object writes its number where its samples pass
+  // the depth test), read back through one full-screen pass per object; the bound framebuffer
+  // is left as it was.
+  std::vector<ObjectStats> frameStats(const Camera& camera, double seconds, int width, int height);
 
   // The bound framebuffer's pixels, top row first.
   Pixels readPixels(int width, int height) const { return readFramebuffer(width, height); }

@@ -1,0 +1,138 @@
+// The shader interface's guesses for names seen in real course shaders: samplers by type and
+// trailing number, camera, fog and light aliases, and shadow-map inputs the engine cannot feed.
+#include <gtest/gtest.h>
+
+#include <optional>
+#include <string>
+
+#include "gpu/context.h"
+#include "gpu/program.h"
+
+namespace {
+
+const char* kVs =
+    "attribute vec3 a_posL;\n"
+    "attribute vec2 a_uv;\n"
+    "uniform mat4 u_WVP;\n"
+    "varying vec2 v_uv;\n"
+    "void main() { v_uv = a_uv; gl_Position = u_WVP * vec4(a_posL, 1.0); }\n";
+
+class ShaderNames : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    std::string error;
+    context_ = phong::GlContext::createHeadless(8, 8, error);
+    ASSERT_TRUE(context_) << "no headless OpenGL ES context: " << error;
+  }
+  void TearDown() override {
+    program_.reset();
+    context_.reset();
+  }
+
+  // Builds kVs with a fragment shader of `declarations` (one per line) whose main uses `use`.
+  void build(const std::string& declarations, const std::string& use) {
+    phong::Shader s;
+    s.vsPath = "names.vs";
+    s.fsPath = "names.fs";
+    s.vsSource = kVs;
+    s.fsSource = "precision mediump float;\nvarying vec2 v_uv;\n" + declarations +
+                 "void main() { gl_FragColor = " + use + "; }\n";
+    program_ = phong::ShaderProgram::build(s, diags_);
+    ASSERT_TRUE(program_) << phong::format(diags_);
+    text_ = phong::format(diags_);
+  }
+
+  const phong::UniformSlot* slot(const std::string& name) const {
+    for (const phong::UniformSlot& u : program_->uniforms())
+      if (u.name == name) return &u;
+    return nullptr;
+  }
+
+  std::optional<phong::GlContext> context_;
+  std::optional<phong::ShaderProgram> program_;
+  phong::Diagnostics diags_;
+  std::string text_;
+};
+
+TEST_F(ShaderNames, AnyNamedSamplerCubeIsTheObjectsCubeTexture) {
+  build("uniform samplerCube u_samplerCubeMap;\nuniform samplerCube uTextureCube1;\n",
+        "textureCube(u_samplerCubeMap, vec3(v_uv, 1.0)) + textureCube(uTextureCube1, vec3(1.0))");
+  const phong::UniformSlot* a = slot("u_samplerCubeMap");
+  const phong::UniformSlot* b = slot("uTextureCube1");
+  ASSERT_TRUE(a && b);
+  EXPECT_EQ(a->role, phong::UniformRole::CubeTexture);
+  EXPECT_EQ(a->index, 0);
+  EXPECT_EQ(b->role, phong::UniformRole::CubeTexture);
+  EXPECT_EQ(b->index, 1);
+  EXPECT_NE(a->unit, b->unit);
+  // Each guess is a warning at its declaration, saying what was assumed.
+  EXPECT_NE(text_.find("names.fs:3:21: warning: samplerCube 'u_samplerCubeMap' is not a name the "
+                       "engine knows (u_cubeTexture): assumed to be the object's cube texture 0"),
+            std::string::npos)
+      << text_;
+  EXPECT_NE(text_.find("names.fs:4:21: warning: samplerCube 'uTextureCube1'"), std::string::npos)
+      << text_;
+}
+
+TEST_F(ShaderNames, UTextureDeclaredAsSamplerCubeIsTheCubeTexture) {
+  build("uniform samplerCube u_texture;\n", "textureCube(u_texture, vec3(v_uv, 1.0))");
+  const phong::UniformSlot* u = slot("u_texture");
+  ASSERT_TRUE(u);
+  EXPECT_EQ(u->role, phong::UniformRole::CubeTexture);
+  EXPECT_EQ(text_.find("should be a sampler2D"), std::string::npos) << text_;
+  EXPECT_NE(text_.find("names.fs:3:21: warning: samplerCube 'u_texture'"), std::string::npos)
+      << text_;
+}
+
+TEST_F(ShaderNames, UnknownSampler2DEndingInANumberIsThatTexture) {
+  build("uniform sampler2D u_s_texture;\nuniform sampler2D text2;\nuniform sampler2D mask;\n",
+        "texture2D(u_s_texture, v_uv) + texture2D(text2, v_uv) + texture2D(mask, v_uv)");
+  const phong::UniformSlot* first = slot("u_s_texture");
+  const phong::UniformSlot* second = slot("text2");
+  const phong::UniformSlot* other = slot("mask");
+  ASSERT_TRUE(first && second && other);
+  EXPECT_EQ(first->role, phong::UniformRole::Texture);
+  EXPECT_EQ(first->index, 0);
+  EXPECT_EQ(second->role, phong::UniformRole::Texture);
+  EXPECT_EQ(second->index, 2);
+  EXPECT_EQ(second->unit, 2);
+  EXPECT_EQ(other->role, phong::UniformRole::Unknown);
+  EXPECT_NE(text_.find("names.fs:4:19: warning: sampler2D 'text2' is not a name the engine knows "
+                       "(u_texture0..N): assumed to be the object's texture 2"),
+            std::string::npos)
+      << text_;
+  EXPECT_NE(text_.find("names.fs:5:19: warning: uniform 'mask' is not one the engine sets: it "
+                       "reads a white texture"),
+            std::string::npos)
+      << text_;
+  EXPECT_EQ(text_.find("'u_s_texture'"), std::string::npos) << text_;
+}
+
+TEST_F(ShaderNames, ShadowMapInputsAreWarnedAsUnsupported) {
+  build("uniform sampler2D u_ShadowMap;\nuniform mat4 u_LightSpaceMatrix;\n",
+        "texture2D(u_ShadowMap, v_uv) + u_LightSpaceMatrix * vec4(1.0)");
+  EXPECT_EQ(slot("u_ShadowMap")->role, phong::UniformRole::Unknown);
+  EXPECT_NE(text_.find("names.fs:3:19: warning: uniform 'u_ShadowMap' is not one the engine sets: "
+                       "shadow maps are not supported, so it reads a white texture"),
+            std::string::npos)
+      << text_;
+  EXPECT_NE(text_.find("names.fs:4:14: warning: uniform 'u_LightSpaceMatrix' is not one the "
+                       "engine sets: shadow maps are not supported"),
+            std::string::npos)
+      << text_;
+}
+
+TEST_F(ShaderNames, CameraFogAndLightAliases) {
+  build(
+      "uniform vec3 viewPos;\nuniform vec4 fogColor;\nuniform vec3 u_lightPosition;\n"
+      "uniform vec3 u_color;\n",
+      "vec4(viewPos + u_lightPosition + u_color, 1.0) + fogColor");
+  EXPECT_EQ(slot("viewPos")->role, phong::UniformRole::CameraPosition);
+  EXPECT_EQ(slot("fogColor")->role, phong::UniformRole::FogColor);
+  EXPECT_EQ(slot("u_lightPosition")->role, phong::UniformRole::LightPosition);
+  // A single u_color is the first light's colour (LightFS.fs of a light marker).
+  EXPECT_EQ(slot("u_color")->role, phong::UniformRole::LightColor);
+  EXPECT_EQ(diags_.warningCount(), 0u) << text_;
+}
+
+}  // namespace

@@ -1,0 +1,214 @@
+// Frame statistics (Renderer::frameStats, `phong render --stats`): how many pixels each object
+// shows, and for one with none, why. A camera at (0, 0, 5) looks at unit quads facing it.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "formats/writers.h"
+#include "gpu/context.h"
+#include "gpu/renderer.h"
+#include "scene/scene.h"
+#include "support.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr int kSize = 64;
+
+void writeFile(const fs::path& path, const std::string& text) {
+  fs::create_directories(path.parent_path());
+  std::ofstream(path, std::ios::binary) << text;
+}
+
+// The square -1..1 in X and Y at z = 0, facing +Z; `clockwise` turns its winding around.
+phong::NfgMesh quad(bool clockwise) {
+  phong::NfgMesh m;
+  const float xy[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
+  for (const auto& c : xy) {
+    phong::NfgVertex v;
+    v.pos = {c[0], c[1], 0.0f};
+    v.norm = {0.0f, 0.0f, 1.0f};
+    v.uv = {c[0] > 0 ? 1.0f : 0.0f, c[1] > 0 ? 1.0f : 0.0f};
+    m.vertices.push_back(v);
+  }
+  m.indices =
+      clockwise ? std::vector<uint32_t>{0, 2, 1, 0, 3, 2} : std::vector<uint32_t>{0, 1, 2, 0, 2, 3};
+  return m;
+}
+
+struct Placed {
+  std::string label;
+  float x = 0, y = 0, z = 0, scale = 1;
+  int model = 0;    // 0: the quad, 1: the quad wound clockwise
+  int texture = 0;  // 0: opaque, 1: alpha 0
+  int shader = 0;   // 0: unlit, 1: unlit with blending
+  bool visible = true;
+};
+
+// Writes the scene into `dir` and returns its SM.txt.
+fs::path writeScene(const fs::path& dir, const std::vector<Placed>& objects) {
+  writeFile(dir / "quad.nfg", phong::writeNfg(quad(false)));
+  writeFile(dir / "quad_cw.nfg", phong::writeNfg(quad(true)));
+  phong::Image opaque{2, 2, 4, std::vector<uint8_t>(16, 255)};
+  phong::Image clear{2, 2, 4, {}};
+  for (int i = 0; i < 4; ++i) clear.pixels.insert(clear.pixels.end(), {255, 255, 255, 0});
+  auto writeTga = [&](const fs::path& p, const phong::Image& img) {
+    const std::vector<uint8_t> bytes = phong::writeTga(img);
+    std::ofstream(p, std::ios::binary)
+        .write(reinterpret_cast<const char*>(bytes.data()),
+               static_cast<std::streamsize>(bytes.size()));
+  };
+  writeTga(dir / "opaque.tga", opaque);
+  writeTga(dir / "clear.tga", clear);
+  writeFile(dir / "RM.txt",
+            "#Models: 2\nID 0\nFILE quad.nfg\nID 1\nFILE quad_cw.nfg\n"
+            "#2D Textures: 2\nID 0\nFILE opaque.tga\nTILING REPEAT\nID 1\nFILE clear.tga\n"
+            "TILING REPEAT\n"
+            "#Shaders: 2\nID 0\nVS unlit.vs\nFS unlit.fs\nSTATES 2\nSTATE CULLING\n"
+            "STATE DEPTH_TEST\n"
+            "ID 1\nVS unlit.vs\nFS unlit.fs\nSTATES 3\nSTATE CULLING\nSTATE DEPTH_TEST\n"
+            "STATE BLEND\n");
+  std::ostringstream sm;
+  sm << "#Objects: " << objects.size() << "\n";
+  for (size_t i = 0; i < objects.size(); ++i) {
+    const Placed& o = objects[i];
+    sm << "ID " << i << " " << o.label << "\nMODEL " << o.model << "\nTEXTURES 1\nTEXTURE "
+       << o.texture << "\nCUBETEXTURES 0\nSHADER " << o.shader << "\nLIGHTS 0\nPOSITION " << o.x
+       << ", " << o.y << ", " << o.z << "\nROTATION 0, 0, 0\nSCALE " << o.scale << ", " << o.scale
+       << ", " << o.scale << "\n"
+       << (o.visible ? "" : "VISIBLE 0\n") << "\n";
+  }
+  sm << "#CAMERA\nNEAR 0.1\nFAR 50\nFOV 0.9\nPOSITION 0, 0, 5\nTARGET 0, 0, 0\nUP 0, 1, 0\n";
+  writeFile(dir / "SM.txt", sm.str());
+  return dir / "SM.txt";
+}
+
+class Stats : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("phong_stats_" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "_" +
+            std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    std::string error;
+    context_ = phong::GlContext::createHeadless(kSize, kSize, error);
+    ASSERT_TRUE(context_) << "no headless OpenGL ES context: " << error;
+  }
+  void TearDown() override {
+    renderer_.reset();
+    context_.reset();
+    std::error_code ec;
+    fs::remove_all(dir_, ec);
+  }
+
+  // Loads the scene, draws a frame and returns its statistics (one per object).
+  std::vector<phong::ObjectStats> statsOf(const std::vector<Placed>& objects) {
+    phong::LoadOptions o;
+    o.sm = writeScene(dir_, objects);
+    o.engineShaders = fs::path(PHONG_SOURCE_DIR) / "shaders";
+    phong::Diagnostics d;
+    scene_ = phong::loadScene(o, d);
+    EXPECT_TRUE(scene_) << phong::format(d);
+    if (!scene_) return {};
+    renderer_ = phong::Renderer::create(*scene_, d);
+    EXPECT_TRUE(renderer_) << phong::format(d);
+    if (!renderer_) return {};
+    renderer_->draw(scene_->camera, 0.0, kSize, kSize);
+    before_ = renderer_->readPixels(kSize, kSize);
+    std::vector<phong::ObjectStats> stats =
+        renderer_->frameStats(scene_->camera, 0.0, kSize, kSize);
+    EXPECT_EQ(stats.size(), objects.size());
+    return stats;
+  }
+
+  fs::path dir_;
+  std::optional<phong::GlContext> context_;
+  std::optional<phong::Scene> scene_;
+  std::optional<phong::Renderer> renderer_;
+  phong::Pixels before_;
+};
+
+TEST_F(Stats, VisibleHiddenBehindAnotherAndOutsideTheView) {
+  const auto stats = statsOf({{"front"}, {"behind", 0, 0, -3, 0.5f}, {"away", 40, 0, 0}});
+  ASSERT_EQ(stats.size(), 3u);
+  // The quad fills a known share of the frame: it spans 2 / (2 * 5 * tan(0.45)) of each side.
+  const double side = 2.0 / (2.0 * 5.0 * std::tan(0.45)) * kSize;
+  EXPECT_NEAR(static_cast<double>(stats[0].pixels), side * side, 4.0 * side);
+  EXPECT_EQ(stats[0].hidden, phong::Hidden::No);
+  EXPECT_TRUE(stats[0].anySamplePassed);
+  // Drawn after "front", farther: the depth test rejects every sample.
+  EXPECT_EQ(stats[1].pixels, 0);
+  EXPECT_FALSE(stats[1].anySamplePassed);
+  EXPECT_EQ(stats[1].hidden, phong::Hidden::Covered);
+  ASSERT_EQ(stats[1].coveredBy.size(), 1u);
+  EXPECT_EQ(stats[1].coveredBy[0].first, 0u);
+  EXPECT_GT(stats[1].coveredBy[0].second, 0);
+  EXPECT_EQ(stats[2].pixels, 0);
+  EXPECT_EQ(stats[2].hidden, phong::Hidden::OutsideView);
+}
+
+TEST_F(Stats, CoveredByAnObjectDrawnLater) {
+  // The small quad passes the depth test when drawn, then the nearer one covers it.
+  const auto stats = statsOf({{"small", 0, 0, -3, 0.5f}, {"big", 0, 0, 0}});
+  ASSERT_EQ(stats.size(), 2u);
+  EXPECT_TRUE(stats[0].anySamplePassed);
+  EXPECT_EQ(stats[0].pixels, 0);
+  EXPECT_EQ(stats[0].hidden, phong::Hidden::Covered);
+  EXPECT_GT(stats[1].pixels, 0);
+}
+
+TEST_F(Stats, BehindTheCameraBeyondFarCulledNotVisibleTransparent) {
+  const auto stats = statsOf({{"behind", 0, 0, 10},
+                              {"far", 0, 0, -100},
+                              {"culled", 0, 0, 0, 1, 1},
+                              {"off", -1.5f, 0, 0, 0.5f, 0, 0, 0, false},
+                              {"glass", 1.5f, 0, 0, 0.5f, 0, 1, 1}});
+  ASSERT_EQ(stats.size(), 5u);
+  EXPECT_EQ(stats[0].hidden, phong::Hidden::BehindCamera);
+  EXPECT_EQ(stats[1].hidden, phong::Hidden::BeyondFar);
+  EXPECT_EQ(stats[2].hidden, phong::Hidden::Culled);
+  EXPECT_EQ(stats[3].hidden, phong::Hidden::NotVisible);
+  EXPECT_GT(stats[4].pixels, 0);
+  EXPECT_EQ(stats[4].visiblePixels, 0);
+  EXPECT_EQ(stats[4].hidden, phong::Hidden::Transparent);
+  for (const auto& s : stats)
+    if (s.hidden != phong::Hidden::Transparent) {
+      EXPECT_EQ(s.pixels, 0) << s.object;
+    }
+}
+
+TEST_F(Stats, LeavesTheFrameAndItsFramebufferAlone) {
+  const auto stats = statsOf({{"front"}});
+  ASSERT_EQ(stats.size(), 1u);
+  const phong::Pixels after = renderer_->readPixels(kSize, kSize);
+  EXPECT_EQ(after.rgba, before_.rgba);
+  // And the next frame draws as before (no stencil or depth state left behind).
+  renderer_->draw(scene_->camera, 0.0, kSize, kSize);
+  EXPECT_EQ(renderer_->readPixels(kSize, kSize).rgba, before_.rgba);
+}
+
+TEST_F(Stats, RenderCommandPrintsALinePerObject) {
+  const fs::path sm = writeScene(dir_, {{"front"}, {"behind", 0, 0, -3, 0.5f}, {"away", 40, 0, 0}});
+  const phong::test::CommandResult r = phong::test::runCommand(
+      phong::test::shellQuote(PHONG_BINARY) + " render " + phong::test::shellQuote(sm.string()) +
+      " -o " + phong::test::shellQuote((dir_ / "out.png").string()) + " --size 64x64 --stats");
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_TRUE(r.lineHas(
+      {"object 0 \"front\"", "model 0 quad.nfg", "shader 0 unlit.vs + unlit.fs", "pixels ("}))
+      << r.output;
+  EXPECT_TRUE(r.lineHas(
+      {"object 1 \"behind\"", ": 0 pixels: covered by other objects", "object 0 \"front\" hides"}))
+      << r.output;
+  EXPECT_TRUE(r.lineHas({"object 2 \"away\"", ": 0 pixels: outside the view"})) << r.output;
+}
+
+}  // namespace
