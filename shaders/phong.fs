@@ -1,6 +1,7 @@
 #version 300 es
-// Phong lighting, fragment stage: the lighting model of DESIGN.md, in world
-// space. src/shading/ evaluates the same formulas on the CPU; keep the two in step.
+// Phong lighting, fragment stage: the lighting model of DESIGN.md, in world space, then the
+// scene's linear fog. src/shading/ evaluates the same formulas on the CPU (shade, fogged); keep
+// the two in step.
 //
 // phong:specialise-lights
 // The marker line above asks the renderer to compile this shader once per light signature of
@@ -44,6 +45,12 @@ uniform vec3 u_spot_dir[MAX_LIGHTS];       // unit
 uniform vec2 u_spot_cos[MAX_LIGHTS];       // cos(inner angle), cos(outer angle)
 uniform float u_range[MAX_LIGHTS];         // 0: infinite
 
+// The scene's linear fog; without one the renderer starts it far beyond anything drawn. With
+// PHONG_FLAT_INPUTS phong.vs hands them over in v_fog.
+uniform vec3 u_fogColor;
+uniform float u_fogStart;
+uniform float u_fogRange;
+
 #ifdef PHONG_FLAT_INPUTS
 // Copied by phong.vs from the uniforms of the same names.
 // (u_posCamW, u_specular_power), (u_ambient_color, u_ambient_weight)
@@ -52,6 +59,11 @@ flat in vec4 v_surroundings[2];
 #define SPECULAR_POWER v_surroundings[0].w
 #define AMBIENT_COLOR v_surroundings[1].xyz
 #define AMBIENT_WEIGHT v_surroundings[1].w
+// (u_fogColor, u_fogStart), (u_fogRange, unused)
+flat in vec4 v_fog[2];
+#define FOG_COLOR v_fog[0].xyz
+#define FOG_START v_fog[0].w
+#define FOG_RANGE v_fog[1].x
 #if PHONG_LIGHT_VECTORS > 0
 flat in vec4 v_light[PHONG_LIGHT_VECTORS];
 #endif
@@ -60,6 +72,9 @@ flat in vec4 v_light[PHONG_LIGHT_VECTORS];
 #define SPECULAR_POWER u_specular_power
 #define AMBIENT_COLOR u_ambient_color
 #define AMBIENT_WEIGHT u_ambient_weight
+#define FOG_COLOR u_fogColor
+#define FOG_START u_fogStart
+#define FOG_RANGE u_fogRange
 #endif
 
 out vec4 o_color;
@@ -120,7 +135,8 @@ void addLight(int type, bool ranged, bool smoothCone, vec3 posDir, float range, 
 
 void main() {
   vec3 N = normalize(v_normW);
-  vec3 V = normalize(CAMERA - v_posW);
+  vec3 toCamera = CAMERA - v_posW;
+  vec3 V = normalize(toCamera);
   vec3 R = reflect(V, N);
   vec3 diffuse = vec3(0.0);
   vec3 specular = vec3(0.0);
@@ -139,5 +155,8 @@ void main() {
   vec4 T = texture(u_texture0, v_uv);
   float w = AMBIENT_WEIGHT;
   // Ambient and diffuse tint the texture, specular does not; the framebuffer clamps, no gamma.
-  o_color = vec4((AMBIENT_COLOR * w + diffuse * (1.0 - w)) * T.rgb + specular, T.a);
+  vec3 lit = (AMBIENT_COLOR * w + diffuse * (1.0 - w)) * T.rgb + specular;
+  // Linear fog: none before u_fogStart, all of it from u_fogStart + u_fogRange on.
+  float fog = clamp((length(toCamera) - FOG_START) / FOG_RANGE, 0.0, 1.0);
+  o_color = vec4(mix(lit, FOG_COLOR, fog), T.a);
 }

@@ -489,8 +489,8 @@ std::optional<Renderer> Renderer::create(const Scene& scene, Diagnostics& out) {
   // only slower), with a warning.
   GLint maxVaryings = 0;
   glGetIntegerv(GL_MAX_VARYING_VECTORS, &maxVaryings);
-  // Left for lights: phong.vs's own three varyings (unpacked, at worst) and v_surroundings.
-  const int lightComponents = 4 * std::max(0, maxVaryings - 5);
+  // Left for lights: phong.vs's own three varyings (unpacked, at worst), v_surroundings, v_fog.
+  const int lightComponents = 4 * std::max(0, maxVaryings - 7);
   auto programFor = [&](const Object& o) -> const ShaderProgram* {
     const Shader& shader = scene.shaders[static_cast<size_t>(o.shader)];
     const ShaderProgram* own = &*r->programs[static_cast<size_t>(o.shader)];
