@@ -183,7 +183,7 @@ TEST(AssetsScene, FilesNamedInRmExistAndTextIsLf) {
     ++files;
     EXPECT_TRUE(fs::exists(kCommitted / line.substr(5))) << line;
   }
-  EXPECT_EQ(files, 12);
+  EXPECT_EQ(files, 19);  // 6 models, 6 textures, the sky's 6 faces and the paint's colour
 }
 
 }  // namespace

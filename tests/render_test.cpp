@@ -760,7 +760,7 @@ TEST_F(RenderCommand, DefaultScene) {
   std::string error;
   const phong::Pixels got = phong::readPng(png, error);
   ASSERT_EQ(got.width, 96) << error;
-  EXPECT_NEAR(got.at(48, 0)[2], phong::kClearColour.b * 255, 1) << "the sky is at the top";
+  EXPECT_GT(got.at(48, 0)[2], got.at(48, 0)[0] + 30) << "the sky box's blue is at the top";
   EXPECT_GT(got.at(48, 71)[0] + got.at(48, 71)[1], 100) << "the lit ground is at the bottom";
 }
 
