@@ -2,6 +2,7 @@
 // default scene, lit or unlit, and its sphere alone, large in the frame, under n point lights.
 #pragma once
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
@@ -40,11 +41,18 @@ inline void makeUnlit(phong::Scene& s) {
   }
 }
 
-// The default scene's sphere alone, filling much of the frame, with `lights` point lights
-// (0: unlit).
+// The default scene's plastic ball (its first object drawn with phong.fs) alone, filling much
+// of the frame, with `lights` point lights (0: unlit).
 inline phong::Scene sphereWithLights(int lights) {
   phong::Scene s = defaultScene();
-  phong::Object sphere = s.objects[1];
+  auto ball = std::find_if(s.objects.begin(), s.objects.end(), [&](const phong::Object& o) {
+    return s.shaders[static_cast<size_t>(o.shader)].fsPath.ends_with("phong.fs");
+  });
+  if (ball == s.objects.end()) {
+    std::cerr << "the default scene has no object drawn with phong.fs\n";
+    std::exit(1);
+  }
+  phong::Object sphere = *ball;
   sphere.position = {0, 0, 0};
   sphere.scale = glm::vec3(2.0f);
   sphere.lights.clear();
