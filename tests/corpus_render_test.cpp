@@ -18,18 +18,6 @@
 namespace {
 namespace fs = std::filesystem;
 
-// A standalone clone has no corpus: skip, unless this is CI, where a missing corpus is a failure.
-#define REQUIRE_CORPUS(entry)                                                                 \
-  do {                                                                                        \
-    const fs::path corpus_ = fs::path(PHONG_CORPUS_DIR);                                      \
-    if (!fs::is_directory(corpus_)) {                                                         \
-      if (std::getenv("CI")) FAIL() << "CI is set but the corpus is missing: " << corpus_;    \
-      std::printf("note: no corpus at %s (a standalone clone): skipping\n", corpus_.c_str()); \
-      GTEST_SKIP() << "no corpus at " << corpus_;                                             \
-    }                                                                                         \
-    ASSERT_TRUE(fs::is_directory(corpus_ / (entry))) << "corpus entry missing: " << (entry);  \
-  } while (false)
-
 struct ObjectLine {
   long pixels = -1;
   std::string rest;  // after "N pixels": the share, or why there are none

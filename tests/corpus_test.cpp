@@ -2,42 +2,20 @@
 // says.
 #include <gtest/gtest.h>
 
-#include "support.h"
-#include <sys/wait.h>
-
-#include <cstdio>
 #include <cstdlib>
-#include <filesystem>
 #include <string>
 #include <vector>
 
+#include "support.h"
+
 namespace {
-namespace fs = std::filesystem;
-
-// Runs `phong <args>` from the entry's own folder.
-phong::test::CommandResult runPhong(const std::string& entry, const std::string& args) {
-  const fs::path dir = fs::path(PHONG_CORPUS_DIR) / entry;
-  return phong::test::runCommand("cd " + phong::test::shellQuote(dir.string()) + " && " +
-                                 phong::test::shellQuote(PHONG_BINARY) + " " + args);
-}
-
-// A standalone clone has no corpus: skip, unless this is CI, where a missing corpus is a failure.
-// A corpus without one of its entries is broken: a failure.
-#define REQUIRE_CORPUS(entry)                                                                 \
-  do {                                                                                        \
-    const fs::path corpus_ = fs::path(PHONG_CORPUS_DIR);                                      \
-    if (!fs::is_directory(corpus_)) {                                                         \
-      if (std::getenv("CI")) FAIL() << "CI is set but the corpus is missing: " << corpus_;    \
-      std::printf("note: no corpus at %s (a standalone clone): skipping\n", corpus_.c_str()); \
-      GTEST_SKIP() << "no corpus at " << corpus_;                                             \
-    }                                                                                         \
-    ASSERT_TRUE(fs::is_directory(corpus_ / (entry))) << "corpus entry missing: " << (entry);  \
-  } while (false)
+using phong::test::CommandResult;
+using phong::test::runPhongInCorpus;
 
 TEST(Corpus, Nhan1989SimpleOpenGLESFramework) {
   REQUIRE_CORPUS("Nhan1989__SimpleOpenGLESFramework");
-  phong::test::CommandResult r =
-      runPhong("Nhan1989__SimpleOpenGLESFramework", "check Resources/SM.txt --rm Resources/RM.txt");
+  CommandResult r = runPhongInCorpus("Nhan1989__SimpleOpenGLESFramework",
+                                     "check Resources/SM.txt --rm Resources/RM.txt");
   EXPECT_EQ(r.exitCode, 0) << r.output;
   EXPECT_TRUE(r.has("objects (7):")) << r.output;
   EXPECT_TRUE(r.has("ok: 0 errors")) << r.output;
@@ -53,7 +31,8 @@ TEST(Corpus, Nhan1989SimpleOpenGLESFramework) {
 
 TEST(Corpus, HyperdiXxOPenGLReportsItsRealDefects) {
   REQUIRE_CORPUS("HyperdiXx__OPenGL");
-  phong::test::CommandResult r = runPhong("HyperdiXx__OPenGL", "check Resources/SM.txt --rm Resources/RM.txt");
+  CommandResult r =
+      runPhongInCorpus("HyperdiXx__OPenGL", "check Resources/SM.txt --rm Resources/RM.txt");
   EXPECT_EQ(r.exitCode, 2) << r.output;
   // The sky box mesh has no index section.
   EXPECT_TRUE(r.lineHas({"Resources/Models/Cube.nfg:33:", "error:", "NrIndices"})) << r.output;
@@ -72,9 +51,9 @@ TEST(Corpus, HyperdiXxOPenGLReportsItsRealDefects) {
 
 TEST(Corpus, Precision19GameGL) {
   REQUIRE_CORPUS("precision19__Game-GL");
-  phong::test::CommandResult r =
-      runPhong("precision19__Game-GL",
-               "check TrainingFramework/Managers/SM.txt --rm TrainingFramework/Managers/RM.txt");
+  CommandResult r = runPhongInCorpus(
+      "precision19__Game-GL",
+      "check TrainingFramework/Managers/SM.txt --rm TrainingFramework/Managers/RM.txt");
   EXPECT_EQ(r.exitCode, 0) << r.output;
   EXPECT_TRUE(r.has("objects (5):")) << r.output;
   EXPECT_TRUE(r.has("ok: 0 errors")) << r.output;
@@ -87,8 +66,9 @@ TEST(Corpus, Precision19GameGL) {
 
 TEST(Corpus, Precision19Kien3DTraining) {
   REQUIRE_CORPUS("precision19__Kien_3D_Training");
-  phong::test::CommandResult r = runPhong("precision19__Kien_3D_Training",
-                        "check Resources/SM.txt --rm Resources/RM.txt --base ResourcesPacket");
+  CommandResult r =
+      runPhongInCorpus("precision19__Kien_3D_Training",
+                       "check Resources/SM.txt --rm Resources/RM.txt --base ResourcesPacket");
   EXPECT_EQ(r.exitCode, 0) << r.output;
   EXPECT_TRUE(r.has("objects (4):")) << r.output;
   EXPECT_TRUE(r.has("ok: 0 errors")) << r.output;

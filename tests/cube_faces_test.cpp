@@ -4,13 +4,11 @@
 // each axis must show that function of its view ray. So each face sits where its name says, is
 // neither flipped nor turned, and the sky has no seams (docs/MATERIALS.md, "Cube faces").
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <functional>
 #include <glm/geometric.hpp>
 #include <glm/gtc/type_precision.hpp>
@@ -24,6 +22,7 @@
 #include "gpu/context.h"
 #include "gpu/pixels.h"
 #include "gpu/renderer.h"
+#include "probe.h"
 #include "scene/scene.h"
 #include "shading/shading.h"
 
@@ -33,46 +32,8 @@ namespace {
 
 constexpr int kSize = 65;  // odd: the centre pixel's ray is the view axis
 constexpr int kFace = 32;  // texels along a face's side
-const fs::path kEngineShaders = fs::path(PHONG_SOURCE_DIR) / "shaders";
 
-void writeFile(const fs::path& path, const std::string& text) {
-  fs::create_directories(path.parent_path());
-  std::ofstream(path, std::ios::binary) << text;
-}
-
-void writeImage(const fs::path& path, const phong::Image& image) {
-  fs::create_directories(path.parent_path());
-  const std::vector<uint8_t> bytes = phong::writeTga(image);
-  std::ofstream(path, std::ios::binary)
-      .write(reinterpret_cast<const char*>(bytes.data()),
-             static_cast<std::streamsize>(bytes.size()));
-}
-
-class TempDir {
- public:
-  TempDir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    std::string name = info->name();
-    std::replace(name.begin(), name.end(), '/', '_');
-    path_ = fs::temp_directory_path() / ("phong_cube_" + name + "_" + std::to_string(::getpid()));
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  const fs::path& path() const { return path_; }
-
- private:
-  fs::path path_;
-};
-
-std::string vec(glm::vec3 v) {
-  std::ostringstream s;
-  s << v.x << ", " << v.y << ", " << v.z;
-  return s.str();
-}
+using namespace phong::test;
 
 glm::u8vec4 toBytes(glm::vec3 c) {
   const glm::vec3 b = glm::clamp(c, 0.0f, 1.0f) * 255.0f + 0.5f;
@@ -236,17 +197,9 @@ const View kViews[6] = {{{1, 0, 0}, {0, 1, 0}, "+X"},  {{-1, 0, 0}, {0, 1, 0}, "
 // Somewhere off the origin: the sky follows the camera.
 const glm::vec3 kEye{3.0f, -1.5f, 7.0f};
 
-class SkyScene : public ::testing::Test {
+class SkyScene : public HeadlessScene {
  protected:
-  void SetUp() override {
-    std::string error;
-    context_ = phong::GlContext::createHeadless(kSize, kSize, error);
-    ASSERT_TRUE(context_) << "no headless OpenGL ES context, so no sky can be drawn: " << error;
-  }
-  void TearDown() override {
-    renderer_.reset();
-    context_.reset();
-  }
+  SkyScene() : HeadlessScene(kSize, "sky probe") {}
 
   // A scene of the sky box alone (SCALE far beyond the far plane: z = w keeps it), with the
   // cube texture of `sky` in `layout`; with `squareOrder` < 0 a white square drawn by unlit
@@ -282,19 +235,7 @@ class SkyScene : public ::testing::Test {
     writeFile(dir / "SM.txt", objects + "\n#CAMERA\nNEAR 0.1\nFAR 50\nFOV 1.2\nPOSITION " +
                                   vec(kEye) + "\nTARGET " + vec(kEye + glm::vec3(0, 0, -1)) +
                                   "\nUP 0, 1, 0\n");
-    phong::LoadOptions o;
-    o.sm = dir / "SM.txt";
-    o.engineShaders = kEngineShaders;
-    phong::Diagnostics d;
-    scene_ = phong::loadScene(o, d);
-    if (!scene_)
-      return ::testing::AssertionFailure() << "the sky scene does not load:\n" << format(d);
-    renderer_ = phong::Renderer::create(*scene_, d);
-    if (!renderer_)
-      return ::testing::AssertionFailure() << "the renderer refused the sky:\n" << format(d);
-    if (d.warningCount() > 0)
-      return ::testing::AssertionFailure() << "unexpected warnings:\n" << format(d);
-    return ::testing::AssertionSuccess();
+    return loadAndUpload(dir / "SM.txt");
   }
 
   phong::Camera camera(const View& v) const {
@@ -305,20 +246,11 @@ class SkyScene : public ::testing::Test {
     return c;
   }
 
-  phong::Pixels render(const phong::Camera& c) {
-    renderer_->draw(c, 0.0, kSize, kSize);
-    return renderer_->readPixels(kSize, kSize);
-  }
-
   // The world direction of the ray through pixel (x, y)'s centre, row 0 at the top.
   static glm::vec3 rayAt(const phong::Camera& c, int x, int y) {
-    const glm::mat4 inverse =
-        glm::inverse(phong::projectionMatrix(c, kSize, kSize) * phong::viewMatrix(c));
-    const float nx = (static_cast<float>(x) + 0.5f) / kSize * 2.0f - 1.0f;
-    const float ny = 1.0f - (static_cast<float>(y) + 0.5f) / kSize * 2.0f;
-    const glm::vec4 a = inverse * glm::vec4(nx, ny, -1.0f, 1.0f);
-    const glm::vec4 b = inverse * glm::vec4(nx, ny, 1.0f, 1.0f);
-    return glm::normalize(glm::vec3(b) / b.w - glm::vec3(a) / a.w);
+    const PixelRay r =
+        phong::test::pixelRay(c, kSize, static_cast<float>(x) + 0.5f, static_cast<float>(y) + 0.5f);
+    return glm::normalize(r.to - r.from);
   }
 
   // Compares every pixel with the sky function along its ray; returns the worst difference.
@@ -351,11 +283,6 @@ class SkyScene : public ::testing::Test {
     EXPECT_GT(checked, kSize * kSize / 2);
     return worst;
   }
-
-  TempDir dir_;
-  std::optional<phong::GlContext> context_;
-  std::optional<phong::Scene> scene_;
-  std::optional<phong::Renderer> renderer_;
 };
 
 class CubeFaces : public SkyScene, public ::testing::WithParamInterface<Layout> {};

@@ -8,13 +8,11 @@
 #include "shading/effects.h"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <functional>
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_inverse.hpp>
@@ -29,6 +27,7 @@
 #include "gpu/context.h"
 #include "gpu/pixels.h"
 #include "gpu/renderer.h"
+#include "probe.h"
 #include "scene/scene.h"
 #include "shading/shading.h"
 
@@ -37,41 +36,10 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr float kTolerance = 2.0f;  // of 255
-const fs::path kEngineShaders = fs::path(PHONG_SOURCE_DIR) / "shaders";
 
-// ---- Files and images ----------------------------------------------------------------------
+using namespace phong::test;
 
-void writeFile(const fs::path& path, const std::string& text) {
-  fs::create_directories(path.parent_path());
-  std::ofstream(path, std::ios::binary) << text;
-}
-
-void writeBytes(const fs::path& path, const std::vector<uint8_t>& bytes) {
-  fs::create_directories(path.parent_path());
-  std::ofstream(path, std::ios::binary)
-      .write(reinterpret_cast<const char*>(bytes.data()),
-             static_cast<std::streamsize>(bytes.size()));
-}
-
-// A folder of its own per test (ctest runs tests in parallel processes), removed afterwards.
-class TempDir {
- public:
-  TempDir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ = fs::temp_directory_path() /
-            ("phong_effects_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  const fs::path& path() const { return path_; }
-
- private:
-  fs::path path_;
-};
+// ---- Images and meshes --------------------------------------------------------------------
 
 // An RGBA image, texel (x, y) from `at`; row 0 is v = 0 (rows bottom-up, as the TGA loader gives).
 phong::Image makeImage(int w, int h, const std::function<glm::u8vec4(int x, int y)>& at) {
@@ -84,10 +52,6 @@ phong::Image makeImage(int w, int h, const std::function<glm::u8vec4(int x, int 
   return img;
 }
 
-phong::Image flatImage(glm::u8vec4 c) {
-  return makeImage(4, 4, [c](int, int) { return c; });
-}
-
 uint8_t byteOf(float unit) {  // 0..1 to 0..255
   return static_cast<uint8_t>(std::lround(std::clamp(unit, 0.0f, 1.0f) * 255.0f));
 }
@@ -96,12 +60,6 @@ uint8_t byteOf(float unit) {  // 0..1 to 0..255
 glm::u8vec4 encodeNormal(glm::vec3 n) {
   n = glm::normalize(n);
   return {byteOf(n.x * 0.5f + 0.5f), byteOf(n.y * 0.5f + 0.5f), byteOf(n.z * 0.5f + 0.5f), 255};
-}
-
-std::string vec(glm::vec3 v) {
-  std::ostringstream s;
-  s << v.x << ", " << v.y << ", " << v.z;
-  return s.str();
 }
 
 // The rotation by `lean` radians about (1, 0.6, 0): off every axis of the model.
@@ -192,7 +150,7 @@ fs::path writeScene(const fs::path& dir, const EffectScene& s) {
   }
   rm << "#2D Textures: " << s.textures.size() << "\n";
   for (size_t i = 0; i < s.textures.size(); ++i) {
-    writeBytes(dir / ("tex" + std::to_string(i) + ".tga"), phong::writeTga(s.textures[i].image));
+    writeImage(dir / ("tex" + std::to_string(i) + ".tga"), s.textures[i].image);
     const phong::Wrap w = s.textures[i].wrap;
     rm << "ID " << i << "\nFILE tex" << i << ".tga\nWRAP "
        << (w == phong::Wrap::Repeat  ? "REPEAT"
@@ -219,14 +177,9 @@ fs::path writeScene(const fs::path& dir, const EffectScene& s) {
     sm << "POSITION " << vec(o.position) << "\nROTATION " << vec(o.rotation) << "\nSCALE "
        << vec(o.scale) << "\nTILING_FACTOR 1.0\n\n";
   }
-  sm << "#LIGHTS: " << s.lights.size() << "\nAMBIENTCOLOR " << vec(s.ambientColor)
-     << "\nAMBIENTWEIGHT " << s.ambientWeight << "\n";
-  for (size_t i = 0; i < s.lights.size(); ++i) sm << "\nID " << i << "\n" << s.lights[i] << "\n";
-  sm << "\n#CAMERA\nNEAR 0.1\nFAR 100.0\nFOV " << s.fovY << "\nSPEED 5.0\nSPEED_ROT 1.0\nPOSITION "
-     << vec(s.camera) << "\nTARGET " << vec(s.target) << "\nUP 0.0, 1.0, 0.0\n";
-  if (s.fog)
-    sm << "\n#FOG\nFOG_COLOR " << vec(s.fog->color) << "\nFOG_START " << s.fog->start
-       << "\nFOG_RANGE " << s.fog->range << "\n";
+  writeLightsBlock(sm, s.ambientColor, s.ambientWeight, s.lights);
+  writeCameraBlock(sm, s.fovY, s.camera, s.target);
+  if (s.fog) writeFogBlock(sm, *s.fog);
   writeFile(dir / "SM.txt", sm.str());
   return dir / "SM.txt";
 }
@@ -248,59 +201,22 @@ bool nearTexelEdge(glm::vec2 uv, const phong::Image& image) {
 
 // ---- The fixture ---------------------------------------------------------------------------
 
-class Effects : public ::testing::Test {
+class Effects : public HeadlessScene {
  protected:
-  void SetUp() override {
-    std::string error;
-    context_ = phong::GlContext::createHeadless(size_, size_, error);
-    ASSERT_TRUE(context_) << "no headless OpenGL ES context, so no effect probe can run: " << error;
-  }
-  void TearDown() override {
-    renderer_.reset();  // before the context
-    context_.reset();
-  }
+  Effects() : HeadlessScene(64, "effect probe") {}
 
   // Loads and uploads the scene; a failure, or any warning, is a test failure with the messages.
   ::testing::AssertionResult load(const EffectScene& s) {
-    renderer_.reset();
-    phong::LoadOptions o;
-    o.sm = writeScene(dir_.path(), s);
-    o.engineShaders = kEngineShaders;
-    phong::Diagnostics d;
-    scene_ = phong::loadScene(o, d);
-    if (!scene_)
-      return ::testing::AssertionFailure() << "the scene does not load:\n" << phong::format(d);
-    renderer_ = phong::Renderer::create(*scene_, d);
-    if (!renderer_)
-      return ::testing::AssertionFailure() << "the renderer refused the scene:\n"
-                                           << phong::format(d);
-    if (d.warningCount() > 0)
-      return ::testing::AssertionFailure() << "unexpected warnings:\n" << phong::format(d);
-    desc_ = s;
-    return ::testing::AssertionSuccess();
-  }
-
-  phong::Pixels render(double t) {
-    renderer_->draw(scene_->camera, t, size_, size_);
-    return renderer_->readPixels(size_, size_);
-  }
-
-  glm::mat4 viewProjection() const {
-    const phong::Camera& c = scene_->camera;
-    return glm::perspective(c.fovY, 1.0f, c.nearPlane, c.farPlane) *
-           glm::lookAt(c.position, c.target, c.up);
+    ::testing::AssertionResult loaded = loadAndUpload(writeScene(dir_.path(), s));
+    if (loaded) desc_ = s;
+    return loaded;
   }
 
   // Where the ray through pixel (x, y)'s centre (row 0 at the top) meets object `index`'s quad,
   // clear of its edges.
   std::optional<Hit> hit(size_t index, int x, int y) const {
-    const glm::mat4 inverse = glm::inverse(viewProjection());
-    const float n = static_cast<float>(size_);
-    const float nx = (static_cast<float>(x) + 0.5f) / n * 2.0f - 1.0f;
-    const float ny = 1.0f - (static_cast<float>(y) + 0.5f) / n * 2.0f;
-    const glm::vec4 a = inverse * glm::vec4(nx, ny, -1.0f, 1.0f),
-                    b = inverse * glm::vec4(nx, ny, 1.0f, 1.0f);
-    const glm::vec3 from = glm::vec3(a) / a.w, dir = glm::vec3(b) / b.w - from;
+    const PixelRay ray = pixelRay(static_cast<float>(x) + 0.5f, static_cast<float>(y) + 0.5f);
+    const glm::vec3 from = ray.from, dir = ray.to - ray.from;
     const glm::mat4 world = scene_->objects.at(index).world();
     const glm::vec3 origin(world[3]);
     const glm::mat3 lean = leanOf(desc_.objects.at(index).lean);
@@ -320,15 +236,6 @@ class Effects : public ::testing::Test {
     h.uv = (glm::vec2(local) / half + 1.0f) * 0.5f;
     h.distance = glm::distance(scene_->camera.position, h.world);
     return h;
-  }
-
-  // The pixel a world point falls in.
-  glm::ivec2 pixelOf(glm::vec3 world) const {
-    const glm::vec4 c = viewProjection() * glm::vec4(world, 1.0f);
-    const glm::vec2 ndc = glm::vec2(c) / c.w;
-    const float n = static_cast<float>(size_);
-    return {static_cast<int>(std::floor((ndc.x + 1.0f) * 0.5f * n)),
-            static_cast<int>(std::floor((1.0f - ndc.y) * 0.5f * n))};
   }
 
   // The pixel of object `index`'s quad at uv.
@@ -387,11 +294,9 @@ class Effects : public ::testing::Test {
         h.world,
         flat ? frame.normal : phong::normalMapNormal(frame, glm::vec3(sampler(normals)(h.uv))),
         sampler(colour)(h.uv)};
-    phong::Surroundings s{scene_->camera.position, scene_->ambientColor, scene_->ambientWeight,
-                          o.specularPower};
-    std::vector<phong::LightState> lights;
-    for (int i : o.lights) lights.push_back(phong::lightAt(scene_->lights.at(size_t(i)), t));
-    return glm::clamp(phong::fogged(phong::shade(f, s, lights), fog(), h.distance), 0.0f, 1.0f);
+    return glm::clamp(phong::fogged(phong::shade(f, surroundingsOf(index), lightsOf(index, t)),
+                                    fog(), h.distance),
+                      0.0f, 1.0f);
   }
 
   // Compares every `step`-th pixel with `expected` (0..1; nothing: not checked); returns how many
@@ -399,31 +304,13 @@ class Effects : public ::testing::Test {
   using Expected = std::function<std::optional<glm::vec4>(int x, int y)>;
   int compare(const phong::Pixels& got, const Expected& expected, const std::string& what,
               int step = 1) {
-    int checked = 0, bad = 0;
-    float worst = 0.0f;
-    std::string worstAt;
+    PixelTally tally{kTolerance};
     for (int y = 0; y < size_; y += step)
-      for (int x = 0; x < size_; x += step) {
-        const std::optional<glm::vec4> want = expected(x, y);
-        if (!want) continue;
-        const glm::vec4 w = *want * 255.0f;
-        const uint8_t* px = got.at(x, y);
-        ++checked;
-        float diff = 0.0f;
-        for (int c = 0; c < 4; ++c)
-          diff = std::max(diff, std::abs(static_cast<float>(px[c]) - w[c]));
-        if (diff > kTolerance) ++bad;
-        if (diff > worst) {
-          worst = diff;
-          std::ostringstream s;
-          s << "pixel (" << x << ", " << y << "): got " << int(px[0]) << " " << int(px[1]) << " "
-            << int(px[2]) << " " << int(px[3]) << ", expected " << w.r << " " << w.g << " " << w.b
-            << " " << w.a;
-          worstAt = s.str();
-        }
-      }
-    EXPECT_EQ(bad, 0) << what << ": " << bad << " of " << checked << " pixels differ by more than "
-                      << kTolerance << "/255; the worst, by " << worst << ": " << worstAt;
+      for (int x = 0; x < size_; x += step)
+        if (const std::optional<glm::vec4> want = expected(x, y))
+          tally.add(x, y, got.at(x, y), *want * 255.0f);
+    const int checked = tally.checked;
+    EXPECT_EQ(tally.bad, 0) << what << ": " << tally.summary();
     EXPECT_GT(checked, size_ * size_ / 4) << what << ": too few pixels checked";
     return checked;
   }
@@ -465,11 +352,6 @@ class Effects : public ::testing::Test {
     EXPECT_TRUE(phong::writePng(fs::path(dir) / (name + ".png"), p, error)) << error;
   }
 
-  int size_ = 64;
-  TempDir dir_;
-  std::optional<phong::GlContext> context_;
-  std::optional<phong::Scene> scene_;
-  std::optional<phong::Renderer> renderer_;
   EffectScene desc_;
 };
 

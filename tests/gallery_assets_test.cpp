@@ -5,31 +5,28 @@
 // holds unit normals facing out; the fire's textures have the channels its shader reads; every
 // scene passes `phong check` and names only files that exist.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <glm/geometric.hpp>
-#include <iterator>
 #include <set>
-#include <span>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "formats/diagnostics.h"
 #include "formats/nfg.h"
 #include "formats/tga.h"
+#include "generated_assets.h"
 #include "scene/cube.h"
-#include "support.h"
 
 namespace fs = std::filesystem;
 
 namespace {
+
+using namespace phong::test;
 
 const fs::path kScenes = fs::path(PHONG_SOURCE_DIR) / "scenes";
 constexpr uintmax_t kMaxGalleryBytes = 6u * 1024u * 1024u;
@@ -51,52 +48,14 @@ const GalleryScene kGallery[] = {
     {"tarea10-materials", "tarea10", "textures/materials", 7},
 };
 
-std::string readFile(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-// "models/x.nfg", "textures/y.tga", ... under `root` (or the files of `root/subdir`).
-std::set<std::string> assetFiles(const fs::path& root, const std::string& subdir) {
-  std::set<std::string> files;
-  const std::vector<std::string> dirs =
-      subdir.empty() ? std::vector<std::string>{"models", "textures"} : std::vector{subdir};
-  for (const std::string& dir : dirs) {
-    if (!fs::is_directory(root / dir)) continue;
-    for (const fs::directory_entry& e : fs::directory_iterator(root / dir))
-      if (e.is_regular_file()) files.insert(dir + "/" + e.path().filename().string());
-  }
-  return files;
-}
-
-phong::Image loadTga(const fs::path& path, phong::Diagnostics& d) {
-  const std::string bytes = readFile(path);
-  return phong::parseTga(std::span(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size()),
-                         path.filename().string(), d);
-}
-
-// Runs the generator once per test process for every scene, each into a folder of its own.
-class GalleryAssets : public ::testing::Test {
+// Every gallery scene's assets, generated once per test process, each into a folder of its own.
+class GalleryAssets : public GeneratedAssetsTest<GalleryAssets> {
  protected:
   static void SetUpTestSuite() {
-    out_ = fs::temp_directory_path() / ("phong_gallery_assets_" + std::to_string(::getpid()));
-    std::error_code ec;
-    fs::remove_all(out_, ec);
-    const fs::path generator = fs::path(PHONG_BINARY).parent_path() / "phong_make_assets";
-    for (const GalleryScene& s : kGallery) {
-      const std::string command = phong::test::shellQuote(generator.string()) + " " + s.name + " " +
-                                  phong::test::shellQuote((out_ / s.name).string());
-      const phong::test::CommandResult r = phong::test::runCommand(command);
-      if (r.exitCode != 0)
-        problem_ +=
-            command + " failed with status " + std::to_string(r.exitCode) + ": " + r.output + "\n";
-    }
+    startIn("phong_gallery_assets");
+    for (const GalleryScene& s : kGallery)
+      problem_ += runMakeAssets(std::string(s.name) + " " + shellQuote((out_ / s.name).string()));
   }
-  static void TearDownTestSuite() {
-    std::error_code ec;
-    fs::remove_all(out_, ec);
-  }
-  void SetUp() override { ASSERT_TRUE(problem_.empty()) << problem_; }
 
   static fs::path generated(const GalleryScene& s) { return out_ / s.name; }
   static const GalleryScene& scene(const std::string& name) {
@@ -104,9 +63,6 @@ class GalleryAssets : public ::testing::Test {
       if (name == s.name) return s;
     return kGallery[0];
   }
-
-  static inline fs::path out_;
-  static inline std::string problem_;
 };
 
 TEST_F(GalleryAssets, GeneratorWritesExactlyTheCommittedFiles) {
@@ -140,24 +96,10 @@ TEST_F(GalleryAssets, MeshesAreWellFormed) {
       const phong::NfgMesh mesh = phong::parseNfg(readFile(generated(s) / name), name, d);
       ASSERT_FALSE(d.hasErrors()) << phong::format(d);
       ASSERT_GT(mesh.indices.size(), 0u);
-      size_t badUnit = 0, badFrame = 0, badWinding = 0;
-      for (const phong::NfgVertex& v : mesh.vertices) {
-        for (const glm::vec3& u : {v.norm, v.tgt, v.binorm})
-          if (std::fabs(glm::length(u) - 1.0f) > 1e-3f) ++badUnit;
-        // The normal lies on the side cross(tgt, binorm) points to: what a normal map assumes.
-        if (glm::dot(glm::cross(v.tgt, v.binorm), v.norm) <= 0.0f) ++badFrame;
-      }
-      for (size_t i = 0; i + 2 < mesh.indices.size(); i += 3) {
-        const phong::NfgVertex &a = mesh.vertices[mesh.indices[i]],
-                               &b = mesh.vertices[mesh.indices[i + 1]],
-                               &c = mesh.vertices[mesh.indices[i + 2]];
-        const glm::vec3 face = glm::cross(b.pos - a.pos, c.pos - a.pos);
-        if (glm::length(face) > 1e-9f && glm::dot(face, a.norm + b.norm + c.norm) <= 0.0f)
-          ++badWinding;
-      }
-      EXPECT_EQ(badUnit, 0u) << "normals, tangents or binormals not of unit length";
-      EXPECT_EQ(badFrame, 0u) << "tangent frames whose cross(tgt, binorm) opposes the normal";
-      EXPECT_EQ(badWinding, 0u) << "triangles wound against their normals";
+      const MeshFaults f = meshFaults(mesh);
+      EXPECT_EQ(f.badUnit, 0u) << "normals, tangents or binormals not of unit length";
+      EXPECT_EQ(f.badFrame, 0u) << "tangent frames whose cross(tgt, binorm) opposes the normal";
+      EXPECT_EQ(f.badWinding, 0u) << "triangles wound against their normals";
     }
 }
 
@@ -344,32 +286,19 @@ TEST(GalleryScenes, CheckCleanlyAndNameExistingFiles) {
     const char* rm;
   };
   const Files kFiles[] = {
-      {"spot", "SM.txt", "RM.txt"},
-      {"fog", "SM.txt", "RM.txt"},
-      {"sky", "SM.txt", "RM.txt"},
-      {"glass", "SM.txt", "RM.txt"},
-      {"fire", "SM.txt", "RM.txt"},
-      {"normalmap", "SM.txt", "RM.txt"},
+      {"spot", "SM.txt", "RM.txt"},    {"fog", "SM.txt", "RM.txt"},
+      {"sky", "SM.txt", "RM.txt"},     {"glass", "SM.txt", "RM.txt"},
+      {"fire", "SM.txt", "RM.txt"},    {"normalmap", "SM.txt", "RM.txt"},
       {"tarea10", "SM.txt", "RM.txt"},
   };
   for (const Files& f : kFiles) {
     SCOPED_TRACE(f.folder);
     const fs::path dir = kScenes / f.folder;
-    for (const char* file : {f.sm, f.rm}) {
-      const std::string text = readFile(dir / file);
-      ASSERT_FALSE(text.empty()) << file;
-      EXPECT_EQ(text.find('\r'), std::string::npos) << file;
-      EXPECT_EQ(text.back(), '\n') << file;
-    }
-    std::istringstream rm(readFile(dir / f.rm));
-    for (std::string line; std::getline(rm, line);)
-      if (line.rfind("FILE ", 0) == 0) {
-        EXPECT_TRUE(fs::exists(dir / line.substr(5))) << line;
-      }
-    const phong::test::CommandResult r =
-        phong::test::runCommand(phong::test::shellQuote(PHONG_BINARY) + " check " +
-                                phong::test::shellQuote((dir / f.sm).string()) + " --rm " +
-                                phong::test::shellQuote((dir / f.rm).string()));
+    ASSERT_NO_FATAL_FAILURE(expectLfText(dir, {f.sm, f.rm}));
+    expectRmFilesExist(dir, f.rm);
+    const CommandResult r =
+        runCommand(shellQuote(PHONG_BINARY) + " check " + shellQuote((dir / f.sm).string()) +
+                   " --rm " + shellQuote((dir / f.rm).string()));
     EXPECT_EQ(r.exitCode, 0) << r.output;
     EXPECT_TRUE(r.has("0 errors, 0 warnings")) << r.output;
   }

@@ -5,17 +5,14 @@
 // through the pixel's centre onto the mesh's triangles, with the normal interpolated as the GPU
 // does; pixels at a silhouette or where a direction lies on a face border are left out.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <glm/geometric.hpp>
 #include <glm/gtc/type_precision.hpp>
 #include <glm/mat4x4.hpp>
-#include <iterator>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -25,6 +22,7 @@
 #include "gpu/context.h"
 #include "gpu/pixels.h"
 #include "gpu/renderer.h"
+#include "probe.h"
 #include "scene/scene.h"
 #include "shading/shading.h"
 
@@ -34,49 +32,8 @@ namespace {
 
 constexpr int kSize = 65;           // odd: the centre pixel's ray is the camera's axis
 constexpr float kTolerance = 2.0f;  // of 255
-const fs::path kEngineShaders = fs::path(PHONG_SOURCE_DIR) / "shaders";
 
-void writeFile(const fs::path& path, const std::string& text) {
-  fs::create_directories(path.parent_path());
-  std::ofstream(path, std::ios::binary) << text;
-}
-
-void writeBytes(const fs::path& path, const std::vector<uint8_t>& bytes) {
-  fs::create_directories(path.parent_path());
-  std::ofstream(path, std::ios::binary)
-      .write(reinterpret_cast<const char*>(bytes.data()),
-             static_cast<std::streamsize>(bytes.size()));
-}
-
-std::string readFile(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-class TempDir {
- public:
-  TempDir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ = fs::temp_directory_path() /
-            ("phong_materials_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  const fs::path& path() const { return path_; }
-
- private:
-  fs::path path_;
-};
-
-std::string vec(glm::vec3 v) {
-  std::ostringstream s;
-  s << v.x << ", " << v.y << ", " << v.z;
-  return s.str();
-}
+using namespace phong::test;
 
 // ---- Meshes ----------------------------------------------------------------------------------
 
@@ -88,17 +45,6 @@ phong::NfgVertex vertex(glm::vec3 pos, glm::vec3 norm, glm::vec2 uv) {
   v.tgt = {1.0f, 0.0f, 0.0f};
   v.uv = uv;
   return v;
-}
-
-// The plane y = 0, from -half to +half in X and Z, facing +Y.
-phong::NfgMesh planeMesh(float half) {
-  phong::NfgMesh m;
-  const float xz[4][2] = {{-half, -half}, {-half, half}, {half, half}, {half, -half}};
-  for (const auto& c : xz)
-    m.vertices.push_back(vertex({c[0], 0.0f, c[1]}, {0.0f, 1.0f, 0.0f},
-                                {c[0] > 0 ? 1.0f : 0.0f, c[1] > 0 ? 0.0f : 1.0f}));
-  m.indices = {0, 1, 2, 0, 2, 3};
-  return m;
 }
 
 // A unit sphere at the origin, counter-clockwise seen from outside, with exact unit normals.
@@ -190,10 +136,7 @@ struct Probe {
 
 fs::path writeProbe(const fs::path& dir, const Probe& p) {
   writeFile(dir / "mesh.nfg", phong::writeNfg(p.mesh));
-  phong::Image tex{4, 4, 4, {}};
-  for (int i = 0; i < 16; ++i)
-    tex.pixels.insert(tex.pixels.end(), {p.texel.r, p.texel.g, p.texel.b, p.texel.a});
-  writeBytes(dir / "tex.tga", phong::writeTga(tex));
+  writeImage(dir / "tex.tga", flatImage(p.texel));
   std::ostringstream rm;
   rm << "#Models: 1\nID 0\nFILE mesh.nfg\n#2D Textures: 1\nID 0\nFILE tex.tga\nTILING REPEAT\n";
   rm << "#Cube Textures: 1\nID 0\n";
@@ -202,7 +145,7 @@ fs::path writeProbe(const fs::path& dir, const Probe& p) {
     phong::Image face{2, 2, 4, {}};
     for (int i = 0; i < 4; ++i) face.pixels.insert(face.pixels.end(), {c.r, c.g, c.b, c.a});
     const std::string name = "face" + std::to_string(f) + ".tga";
-    writeBytes(dir / name, phong::writeTga(face));
+    writeImage(dir / name, face);
     rm << "FILE " << name << "\n";
   }
   rm << "WRAP CLAMP\nFILTER NEAREST NEAREST\n";
@@ -219,14 +162,9 @@ fs::path writeProbe(const fs::path& dir, const Probe& p) {
      << p.specularPower << "\n";
   for (const std::string& line : p.parameters) sm << line << "\n";
   sm << "POSITION 0.0, 0.0, 0.0\nROTATION 0.0, 0.0, 0.0\nSCALE 1.0, 1.0, 1.0\n\n";
-  sm << "#LIGHTS: " << p.lights.size() << "\nAMBIENTCOLOR " << vec(p.ambientColor)
-     << "\nAMBIENTWEIGHT " << p.ambientWeight << "\n";
-  for (size_t i = 0; i < p.lights.size(); ++i) sm << "\nID " << i << "\n" << p.lights[i] << "\n";
-  sm << "\n#CAMERA\nNEAR 0.1\nFAR 100.0\nFOV " << p.fovY << "\nSPEED 5.0\nSPEED_ROT 1.0\nPOSITION "
-     << vec(p.camera) << "\nTARGET " << vec(p.target) << "\nUP 0.0, 1.0, 0.0\n";
-  if (p.fog)
-    sm << "\n#FOG\nFOG_COLOR " << vec(p.fog->color) << "\nFOG_START " << p.fog->start
-       << "\nFOG_RANGE " << p.fog->range << "\n";
+  writeLightsBlock(sm, p.ambientColor, p.ambientWeight, p.lights);
+  writeCameraBlock(sm, p.fovY, p.camera, p.target);
+  if (p.fog) writeFogBlock(sm, *p.fog);
   writeFile(dir / "SM.txt", sm.str());
   return dir / "SM.txt";
 }
@@ -234,64 +172,20 @@ fs::path writeProbe(const fs::path& dir, const Probe& p) {
 // The reference colour (0..1, unclamped) of a fragment, or nothing to leave the pixel out.
 using Reference = std::function<std::optional<glm::vec4>(const Hit&)>;
 
-class Materials : public ::testing::Test {
+class Materials : public HeadlessScene {
  protected:
-  void SetUp() override {
-    std::string error;
-    context_ = phong::GlContext::createHeadless(kSize, kSize, error);
-    ASSERT_TRUE(context_) << "no headless OpenGL ES context, so no material probe can run: "
-                          << error;
-  }
-  void TearDown() override {
-    renderer_.reset();
-    context_.reset();
-  }
+  Materials() : HeadlessScene(kSize, "material probe") {}
 
   ::testing::AssertionResult load(const Probe& p) {
-    renderer_.reset();
-    phong::LoadOptions o;
-    o.sm = writeProbe(dir_.path(), p);
-    o.engineShaders = kEngineShaders;
-    phong::Diagnostics d;
-    scene_ = phong::loadScene(o, d);
-    if (!scene_)
-      return ::testing::AssertionFailure() << "the probe scene does not load:\n" << format(d);
-    renderer_ = phong::Renderer::create(*scene_, d);
-    if (!renderer_)
-      return ::testing::AssertionFailure() << "the renderer refused the probe:\n" << format(d);
-    if (d.warningCount() > 0)
-      return ::testing::AssertionFailure() << "unexpected warnings:\n" << format(d);
-    probe_ = p;
-    return ::testing::AssertionSuccess();
-  }
-
-  phong::Pixels render() {
-    renderer_->draw(scene_->camera, 0.0, kSize, kSize);
-    return renderer_->readPixels(kSize, kSize);
+    ::testing::AssertionResult loaded = loadAndUpload(writeProbe(dir_.path(), p));
+    if (loaded) probe_ = p;
+    return loaded;
   }
 
   // The camera ray through pixel (x, y)'s centre, row 0 at the top: origin and direction.
   std::pair<glm::vec3, glm::vec3> rayAt(int x, int y) const {
-    const glm::mat4 inverse = glm::inverse(phong::projectionMatrix(scene_->camera, kSize, kSize) *
-                                           phong::viewMatrix(scene_->camera));
-    const float nx = (static_cast<float>(x) + 0.5f) / kSize * 2.0f - 1.0f;
-    const float ny = 1.0f - (static_cast<float>(y) + 0.5f) / kSize * 2.0f;
-    const glm::vec4 a = inverse * glm::vec4(nx, ny, -1.0f, 1.0f);
-    const glm::vec4 b = inverse * glm::vec4(nx, ny, 1.0f, 1.0f);
-    const glm::vec3 from = glm::vec3(a) / a.w;
-    return {from, glm::normalize(glm::vec3(b) / b.w - from)};
-  }
-
-  std::vector<phong::LightState> lights() const {
-    std::vector<phong::LightState> out;
-    for (int i : scene_->objects.at(0).lights)
-      out.push_back(phong::lightAt(scene_->lights.at(static_cast<size_t>(i)), 0.0));
-    return out;
-  }
-
-  phong::Surroundings surroundings() const {
-    return {scene_->camera.position, scene_->ambientColor, scene_->ambientWeight,
-            scene_->objects.at(0).specularPower};
+    const PixelRay r = pixelRay(static_cast<float>(x) + 0.5f, static_cast<float>(y) + 0.5f);
+    return {r.from, glm::normalize(r.to - r.from)};
   }
 
   // The reference with the probe's fog, if it has one.
@@ -312,33 +206,17 @@ class Materials : public ::testing::Test {
     auto hitAt = [&](int x, int y) -> const std::optional<Hit>& {
       return hits[static_cast<size_t>(y * kSize + x)];
     };
-    int checked = 0, bad = 0;
-    float worst = 0.0f;
-    std::string worstAt;
+    PixelTally tally{kTolerance};
     for (int y = 1; y + 1 < kSize; ++y)
       for (int x = 1; x + 1 < kSize; ++x) {
         const std::optional<Hit>& h = hitAt(x, y);
         if (!h || !hitAt(x - 1, y) || !hitAt(x + 1, y) || !hitAt(x, y - 1) || !hitAt(x, y + 1))
           continue;
-        const std::optional<glm::vec4> want = reference(*h);
-        if (!want) continue;
-        const glm::vec4 w = phong::toPixel(*want);
-        const uint8_t* px = got.at(x, y);
-        ++checked;
-        float diff = 0.0f;
-        for (int c = 0; c < 4; ++c) diff = std::max(diff, std::abs(float(px[c]) - w[c]));
-        if (diff > kTolerance) ++bad;
-        if (diff > worst) {
-          worst = diff;
-          std::ostringstream s;
-          s << "pixel (" << x << ", " << y << ") at world (" << vec(h->position) << "): got "
-            << int(px[0]) << " " << int(px[1]) << " " << int(px[2]) << " " << int(px[3])
-            << ", expected " << w.r << " " << w.g << " " << w.b << " " << w.a;
-          worstAt = s.str();
-        }
+        if (const std::optional<glm::vec4> want = reference(*h))
+          tally.add(x, y, got.at(x, y), phong::toPixel(*want), h->position);
       }
-    EXPECT_EQ(bad, 0) << bad << " of " << checked << " pixels differ by more than " << kTolerance
-                      << "/255; the worst, by " << worst << ": " << worstAt;
+    const int checked = tally.checked;
+    EXPECT_EQ(tally.bad, 0) << tally.summary();
     EXPECT_GT(checked, 400) << "too few pixels fall on the probe";
     return checked;
   }
@@ -346,10 +224,6 @@ class Materials : public ::testing::Test {
   // A direction the GPU might see on the other side of a face border: left out.
   static bool onBorder(glm::vec3 d) { return phong::cubeCoord(d).edge < 0.01f; }
 
-  TempDir dir_;
-  std::optional<phong::GlContext> context_;
-  std::optional<phong::Scene> scene_;
-  std::optional<phong::Renderer> renderer_;
   Probe probe_;
 };
 
@@ -420,12 +294,12 @@ TEST_F(Materials, PaintMixesDiffuseWithTheReflection) {
       if (fogged) p.fog = phong::Fog{{0.8f, 0.8f, 0.8f}, 2.2f, 1.0f};
       ASSERT_TRUE(load(p));
       const phong::FlatCube sky = skyCube();
-      const std::vector<phong::LightState> ls = lights();
+      const std::vector<phong::LightState> ls = lightsOf(0, 0.0);
       compare(render(), [&](const Hit& h) -> std::optional<glm::vec4> {
         const glm::vec3 r =
             glm::reflect(-glm::normalize(p.camera - h.position), glm::normalize(h.normal));
         if (onBorder(r)) return std::nullopt;
-        return withFog(phong::paint({h.position, h.normal, p.texelColour()}, surroundings(), ls,
+        return withFog(phong::paint({h.position, h.normal, p.texelColour()}, surroundingsOf(0), ls,
                                     sky, reflectivity),
                        h);
       });
@@ -522,9 +396,9 @@ TEST_F(Materials, FogOnPhongBothPaths) {
       const float along = std::sqrt(distance * distance - camera.y * camera.y);
       p.target = {0.0f, 0.0f, camera.z - along};
       ASSERT_TRUE(load(p));
-      const std::vector<phong::LightState> ls = lights();
+      const std::vector<phong::LightState> ls = lightsOf(0, 0.0);
       auto lit = [&](glm::vec3 point) {
-        return phong::shade({point, {0.0f, 1.0f, 0.0f}, p.texelColour()}, surroundings(), ls);
+        return phong::shade({point, {0.0f, 1.0f, 0.0f}, p.texelColour()}, surroundingsOf(0), ls);
       };
       const phong::Pixels got = render();
       compare(got, [&](const Hit& h) -> std::optional<glm::vec4> {
@@ -553,9 +427,9 @@ TEST_F(Materials, NoFogWithoutAFogSection) {
   p.camera = {0.0f, 1.0f, 6.0f};
   p.target = {0.0f, 0.0f, -30.0f};
   ASSERT_TRUE(load(p));
-  const std::vector<phong::LightState> ls = lights();
+  const std::vector<phong::LightState> ls = lightsOf(0, 0.0);
   compare(render(), [&](const Hit& h) -> std::optional<glm::vec4> {
-    return phong::shade({h.position, {0.0f, 1.0f, 0.0f}, p.texelColour()}, surroundings(), ls);
+    return phong::shade({h.position, {0.0f, 1.0f, 0.0f}, p.texelColour()}, surroundingsOf(0), ls);
   });
 }
 

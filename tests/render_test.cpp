@@ -5,20 +5,15 @@
 //
 // No skipping: where no EGL context can be made the tests fail with the reason (CI has Mesa).
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_precision.hpp>
 #include <glm/mat4x4.hpp>
-#include <iterator>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -29,6 +24,7 @@
 #include "gpu/pixels.h"
 #include "gpu/program.h"
 #include "gpu/renderer.h"
+#include "probe.h"
 #include "scene/scene.h"
 #include "shading/shading.h"
 
@@ -38,76 +34,8 @@ namespace {
 
 constexpr int kSize = 64;
 constexpr float kTolerance = 2.0f;  // of 255
-const fs::path kEngineShaders = fs::path(PHONG_SOURCE_DIR) / "shaders";
 
-// ---- Files ---------------------------------------------------------------------------------
-
-void writeFile(const fs::path& path, const std::string& text) {
-  fs::create_directories(path.parent_path());
-  std::ofstream(path, std::ios::binary) << text;
-}
-
-void writeBytes(const fs::path& path, const std::vector<uint8_t>& bytes) {
-  fs::create_directories(path.parent_path());
-  std::ofstream(path, std::ios::binary)
-      .write(reinterpret_cast<const char*>(bytes.data()),
-             static_cast<std::streamsize>(bytes.size()));
-}
-
-std::string readFile(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-// A folder of its own per test (ctest runs tests in parallel processes), removed afterwards.
-class TempDir {
- public:
-  TempDir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ = fs::temp_directory_path() /
-            ("phong_render_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  const fs::path& path() const { return path_; }
-
- private:
-  fs::path path_;
-};
-
-// The plane y = 0, from -half to +half in X and Z, facing +Y (counter-clockwise seen from above).
-phong::NfgMesh planeMesh(float half) {
-  phong::NfgMesh m;
-  const float xz[4][2] = {{-half, -half}, {-half, half}, {half, half}, {half, -half}};
-  for (const auto& c : xz) {
-    phong::NfgVertex v;
-    v.pos = {c[0], 0.0f, c[1]};
-    v.norm = {0.0f, 1.0f, 0.0f};
-    v.binorm = {0.0f, 0.0f, 1.0f};
-    v.tgt = {1.0f, 0.0f, 0.0f};
-    v.uv = {c[0] > 0 ? 1.0f : 0.0f, c[1] > 0 ? 0.0f : 1.0f};
-    m.vertices.push_back(v);
-  }
-  m.indices = {0, 1, 2, 0, 2, 3};
-  return m;
-}
-
-// A 4x4 texture of one colour, given as bytes so the shader's sample is exact.
-phong::Image flatImage(glm::u8vec4 c) {
-  phong::Image img{4, 4, 4, {}};
-  for (int i = 0; i < 16; ++i) img.pixels.insert(img.pixels.end(), {c.r, c.g, c.b, c.a});
-  return img;
-}
-
-std::string vec(glm::vec3 v) {
-  std::ostringstream s;
-  s << v.x << ", " << v.y << ", " << v.z;
-  return s.str();
-}
+using namespace phong::test;
 
 // ---- Probe scenes --------------------------------------------------------------------------
 
@@ -132,7 +60,7 @@ struct ProbeScene {
 // Writes plane.nfg, tex.tga, RM.txt and SM.txt into `dir`; returns the SM.txt.
 fs::path writeProbe(const fs::path& dir, const ProbeScene& p) {
   writeFile(dir / "plane.nfg", phong::writeNfg(planeMesh(p.half)));
-  writeBytes(dir / "tex.tga", phong::writeTga(flatImage(p.texel)));
+  writeImage(dir / "tex.tga", flatImage(p.texel));
   writeFile(dir / "RM.txt",
             "#Models: 1\nID 0\nFILE plane.nfg\n"
             "#2D Textures: 1\nID 0\nFILE tex.tga\nTILING REPEAT\n"
@@ -148,11 +76,8 @@ fs::path writeProbe(const fs::path& dir, const ProbeScene& p) {
   sm << "NUM_SPECIFIC_PARAMETER 1\nSPECULAR_POWER " << p.specularPower << "\n";
   sm << "POSITION 0.0, 0.0, 0.0\nROTATION 0.0, 0.0, 0.0\nSCALE 1.0, 1.0, 1.0\nTILING_FACTOR "
         "1.0\n\n";
-  sm << "#LIGHTS: " << p.lights.size() << "\nAMBIENTCOLOR " << vec(p.ambientColor)
-     << "\nAMBIENTWEIGHT " << p.ambientWeight << "\n";
-  for (size_t i = 0; i < p.lights.size(); ++i) sm << "\nID " << i << "\n" << p.lights[i] << "\n";
-  sm << "\n#CAMERA\nNEAR 0.1\nFAR 100.0\nFOV " << p.fovY << "\nSPEED 5.0\nSPEED_ROT 1.0\nPOSITION "
-     << vec(p.camera) << "\nTARGET " << vec(p.target) << "\nUP 0.0, 1.0, 0.0\n";
+  writeLightsBlock(sm, p.ambientColor, p.ambientWeight, p.lights);
+  writeCameraBlock(sm, p.fovY, p.camera, p.target);
   writeFile(dir / "SM.txt", sm.str());
   return dir / "SM.txt";
 }
@@ -168,118 +93,40 @@ std::optional<phong::Scene> loadProbe(const fs::path& sm, std::string& messages)
 }
 
 // A context, a scene and its renderer: the fixture of every probe.
-class Render : public ::testing::Test {
+class Render : public HeadlessScene {
  protected:
-  void SetUp() override {
-    std::string error;
-    context_ = phong::GlContext::createHeadless(kSize, kSize, error);
-    ASSERT_TRUE(context_) << "no headless OpenGL ES context, so no lighting probe can run: "
-                          << error;
-  }
-  void TearDown() override {
-    renderer_.reset();  // before the context
-    context_.reset();
-  }
+  Render() : HeadlessScene(kSize, "lighting probe") {}
 
   // Loads and uploads the probe; a failure is a test failure with every message.
   ::testing::AssertionResult load(const ProbeScene& p) {
-    renderer_.reset();
-    std::string messages;
-    scene_ = loadProbe(writeProbe(dir_.path(), p), messages);
-    if (!scene_)
-      return ::testing::AssertionFailure() << "the probe scene does not load:\n" << messages;
-    phong::Diagnostics d;
-    renderer_ = phong::Renderer::create(*scene_, d);
-    if (!renderer_)
-      return ::testing::AssertionFailure() << "the renderer refused the probe:\n"
-                                           << phong::format(d);
-    if (d.warningCount() > 0)
-      return ::testing::AssertionFailure() << "unexpected warnings:\n" << phong::format(d);
-    probe_ = p;
-    return ::testing::AssertionSuccess();
-  }
-
-  phong::Pixels render(double t) {
-    renderer_->draw(scene_->camera, t, kSize, kSize);
-    return renderer_->readPixels(kSize, kSize);
-  }
-
-  glm::mat4 viewProjection() const {
-    const phong::Camera& c = scene_->camera;
-    return glm::perspective(c.fovY, 1.0f, c.nearPlane, c.farPlane) *
-           glm::lookAt(c.position, c.target, c.up);
+    ::testing::AssertionResult loaded = loadAndUpload(writeProbe(dir_.path(), p));
+    if (loaded) probe_ = p;
+    return loaded;
   }
 
   // Where the ray through pixel (x, y)'s centre (row 0 at the top) meets the plane, if it does.
   std::optional<glm::vec3> fragmentAt(int x, int y) const {
-    const glm::mat4 inverse = glm::inverse(viewProjection());
-    const float nx = (static_cast<float>(x) + 0.5f) / kSize * 2.0f - 1.0f;
-    const float ny = 1.0f - (static_cast<float>(y) + 0.5f) / kSize * 2.0f;
-    glm::vec4 a = inverse * glm::vec4(nx, ny, -1.0f, 1.0f),
-              b = inverse * glm::vec4(nx, ny, 1.0f, 1.0f);
-    const glm::vec3 from = glm::vec3(a) / a.w, to = glm::vec3(b) / b.w;
-    const glm::vec3 dir = to - from;
-    if (std::abs(dir.y) < 1e-6f) return std::nullopt;
-    const float s = -from.y / dir.y;
-    if (s <= 0.0f || s >= 1.0f) return std::nullopt;
-    const glm::vec3 p = from + s * dir;
-    // Keep clear of the plane's edges, where a pixel may be half plane, half background.
-    const float margin = probe_.half - 0.1f;
-    if (std::abs(p.x) > margin || std::abs(p.z) > margin) return std::nullopt;
-    return p;
-  }
-
-  // The pixel a world point falls in.
-  glm::ivec2 pixelOf(glm::vec3 world) const {
-    const glm::vec4 c = viewProjection() * glm::vec4(world, 1.0f);
-    const glm::vec2 ndc = glm::vec2(c) / c.w;
-    return {static_cast<int>(std::floor((ndc.x + 1.0f) * 0.5f * kSize)),
-            static_cast<int>(std::floor((1.0f - ndc.y) * 0.5f * kSize))};
-  }
-
-  std::vector<phong::LightState> lightsAt(double t) const {
-    std::vector<phong::LightState> out;
-    for (int i : scene_->objects.at(0).lights)
-      out.push_back(phong::lightAt(scene_->lights.at(static_cast<size_t>(i)), t));
-    return out;
+    return onPlane(pixelRay(static_cast<float>(x) + 0.5f, static_cast<float>(y) + 0.5f),
+                   probe_.half);
   }
 
   // The reference colour (0..255, unrounded) of the plane at `p`.
   glm::vec4 expected(glm::vec3 p, double t) const {
     phong::Fragment f{p, {0.0f, 1.0f, 0.0f}, probe_.texelColour()};
-    phong::Surroundings s{scene_->camera.position, scene_->ambientColor, scene_->ambientWeight,
-                          scene_->objects.at(0).specularPower};
-    const std::vector<phong::LightState> lights = lightsAt(t);
-    return phong::toPixel(phong::shade(f, s, lights));
+    return phong::toPixel(phong::shade(f, surroundingsOf(0), lightsOf(0, t)));
   }
 
   // Compares every `step`-th pixel on the plane with the reference; returns how many were checked.
   int compareWithReference(const phong::Pixels& got, double t, int step = 3) {
-    int checked = 0, bad = 0;
-    float worst = 0.0f;
-    std::string worstAt;
+    PixelTally tally{kTolerance};
     for (int y = 0; y < kSize; y += step)
-      for (int x = 0; x < kSize; x += step) {
-        const std::optional<glm::vec3> p = fragmentAt(x, y);
-        if (!p) continue;
-        const glm::vec4 want = expected(*p, t);
-        const uint8_t* px = got.at(x, y);
-        ++checked;
-        float diff = 0.0f;
-        for (int c = 0; c < 4; ++c)
-          diff = std::max(diff, std::abs(static_cast<float>(px[c]) - want[c]));
-        if (diff > kTolerance) ++bad;
-        if (diff > worst) {
-          worst = diff;
-          std::ostringstream s;
-          s << "pixel (" << x << ", " << y << ") at world (" << vec(*p) << "): got " << int(px[0])
-            << " " << int(px[1]) << " " << int(px[2]) << " " << int(px[3]) << ", expected "
-            << want.r << " " << want.g << " " << want.b << " " << want.a;
-          worstAt = s.str();
-        }
-      }
-    EXPECT_EQ(bad, 0) << bad << " of " << checked << " pixels differ by more than " << kTolerance
-                      << "/255 at t = " << t << "; the worst, by " << worst << ": " << worstAt;
+      for (int x = 0; x < kSize; x += step)
+        if (const std::optional<glm::vec3> p = fragmentAt(x, y))
+          tally.add(x, y, got.at(x, y), expected(*p, t), *p);
+    const int checked = tally.checked;
+    std::ostringstream when;
+    when << " at t = " << t;
+    EXPECT_EQ(tally.bad, 0) << tally.summary(when.str());
     EXPECT_GT(checked, 100) << "too few pixels fall on the probe plane";
     return checked;
   }
@@ -300,10 +147,6 @@ class Render : public ::testing::Test {
     return best;
   }
 
-  TempDir dir_;
-  std::optional<phong::GlContext> context_;
-  std::optional<phong::Scene> scene_;
-  std::optional<phong::Renderer> renderer_;
   ProbeScene probe_;
 };
 
@@ -652,20 +495,8 @@ TEST(RenderShaderLog, VersionDirective) {
 
 // ---- The phong binary ----------------------------------------------------------------------
 
-struct CommandResult {
-  int status = -1;
-  std::string output;  // stdout and stderr
-};
-
-CommandResult runPhong(const std::string& args, const fs::path& dir) {
-  const fs::path log = dir / "phong.log";
-  const std::string command =
-      std::string("'") + PHONG_BINARY + "' " + args + " > '" + log.string() + "' 2>&1";
-  const int raw = std::system(command.c_str());
-  CommandResult r;
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  r.output = readFile(log);
-  return r;
+CommandResult runPhong(const std::string& args) {
+  return runCommand(shellQuote(PHONG_BINARY) + " " + args);
 }
 
 class RenderCommand : public ::testing::Test {
@@ -681,8 +512,8 @@ TEST_F(RenderCommand, WritesAPngTopRowFirst) {
   const fs::path sm = writeProbe(dir_.path(), p);
   const fs::path png = dir_.path() / "out" / "frame.png";
   const CommandResult r =
-      runPhong("render '" + sm.string() + "' -o '" + png.string() + "' --size 40x30", dir_.path());
-  ASSERT_EQ(r.status, 0) << r.output;
+      runPhong("render '" + sm.string() + "' -o '" + png.string() + "' --size 40x30");
+  ASSERT_EQ(r.exitCode, 0) << r.output;
   std::string error;
   const phong::Pixels got = phong::readPng(png, error);
   ASSERT_EQ(got.width, 40) << error;
@@ -699,9 +530,8 @@ TEST_F(RenderCommand, FramesWriteASequence) {
   const fs::path sm = writeProbe(dir_.path(), p);
   const CommandResult r =
       runPhong("render '" + sm.string() + "' --size 16x16 --frames 0:1:0.5 -o '" +
-                   (dir_.path() / "seq" / "f_%04d.png").string() + "'",
-               dir_.path());
-  ASSERT_EQ(r.status, 0) << r.output;
+               (dir_.path() / "seq" / "f_%04d.png").string() + "'");
+  ASSERT_EQ(r.exitCode, 0) << r.output;
   for (int i = 0; i < 3; ++i)
     EXPECT_TRUE(fs::exists(dir_.path() / "seq" / ("f_000" + std::to_string(i) + ".png")));
   EXPECT_NE(r.output.find("frame 1/3 t=0.50 -> "), std::string::npos) << r.output;
@@ -721,9 +551,9 @@ TEST_F(RenderCommand, ShaderSyntaxErrorNamesFileAndLine) {
   p.fs = "broken.fs";
   p.lights = {kSun};
   const fs::path sm = writeProbe(dir_.path(), p);
-  const CommandResult r = runPhong(
-      "render '" + sm.string() + "' -o '" + (dir_.path() / "x.png").string() + "'", dir_.path());
-  EXPECT_EQ(r.status, 3) << r.output;
+  const CommandResult r =
+      runPhong("render '" + sm.string() + "' -o '" + (dir_.path() / "x.png").string() + "'");
+  EXPECT_EQ(r.exitCode, 3) << r.output;
   EXPECT_NE(r.output.find("broken.fs:" + std::to_string(line) + ":"), std::string::npos)
       << r.output;
   EXPECT_NE(r.output.find("error"), std::string::npos) << r.output;
@@ -735,27 +565,23 @@ TEST_F(RenderCommand, ExitCodes) {
   p.lights = {kSun};
   const fs::path sm = writeProbe(dir_.path(), p);
   const std::string out = " -o '" + (dir_.path() / "x.png").string() + "'";
-  EXPECT_EQ(runPhong("render '" + sm.string() + "'" + out + " --size 0x10", dir_.path()).status, 1);
-  EXPECT_EQ(runPhong("render '" + sm.string() + "'" + out + " --size wide", dir_.path()).status, 1);
-  EXPECT_EQ(runPhong("render '" + sm.string() + "'", dir_.path()).status, 1) << "-o is required";
-  EXPECT_EQ(runPhong("render '" + sm.string() + "'" + out + " --frames 0:1", dir_.path()).status,
-            1);
+  EXPECT_EQ(runPhong("render '" + sm.string() + "'" + out + " --size 0x10").exitCode, 1);
+  EXPECT_EQ(runPhong("render '" + sm.string() + "'" + out + " --size wide").exitCode, 1);
+  EXPECT_EQ(runPhong("render '" + sm.string() + "'").exitCode, 1) << "-o is required";
+  EXPECT_EQ(runPhong("render '" + sm.string() + "'" + out + " --frames 0:1").exitCode, 1);
   EXPECT_EQ(runPhong("render '" + sm.string() + "' --frames 0:1:0.5 -o '" +
-                         (dir_.path() / "no_number.png").string() + "'",
-                     dir_.path())
-                .status,
+                     (dir_.path() / "no_number.png").string() + "'")
+                .exitCode,
             1);
   EXPECT_EQ(
-      runPhong("render '" + (dir_.path() / "missing" / "SM.txt").string() + "'" + out, dir_.path())
-          .status,
-      2);
+      runPhong("render '" + (dir_.path() / "missing" / "SM.txt").string() + "'" + out).exitCode, 2);
   EXPECT_FALSE(fs::exists(dir_.path() / "x.png"));
 }
 
 TEST_F(RenderCommand, DefaultScene) {
   const fs::path png = dir_.path() / "default.png";
-  const CommandResult r = runPhong("render --size 96x72 -o '" + png.string() + "'", dir_.path());
-  ASSERT_EQ(r.status, 0) << r.output;
+  const CommandResult r = runPhong("render --size 96x72 -o '" + png.string() + "'");
+  ASSERT_EQ(r.exitCode, 0) << r.output;
   EXPECT_EQ(r.output.find("warning"), std::string::npos) << r.output;
   std::string error;
   const phong::Pixels got = phong::readPng(png, error);

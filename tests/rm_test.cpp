@@ -7,51 +7,26 @@
 #include <vector>
 
 #include "formats/diagnostics.h"
+#include "support.h"
 
 namespace phong {
 namespace {
 
 struct Parsed {
+  static constexpr const char* kFile = "RM.txt";
   RmFile rm;
   Diagnostics diags;
 };
 
 Parsed parse(std::string_view text) {
   Parsed p;
-  p.rm = parseRm(text, "RM.txt", p.diags);
+  p.rm = parseRm(text, Parsed::kFile, p.diags);
   return p;
 }
 
-// No errors and no warnings.
-void expectClean(const Parsed& p) {
-  EXPECT_EQ(p.diags.errorCount(), 0u) << format(p.diags);
-  EXPECT_EQ(p.diags.warningCount(), 0u) << format(p.diags);
-}
-
-// No errors and exactly one warning, on `line`, holding every one of `words`.
-void expectOneWarning(const Parsed& p, int line, const std::vector<std::string>& words) {
-  EXPECT_EQ(p.diags.errorCount(), 0u) << format(p.diags);
-  ASSERT_EQ(p.diags.warningCount(), 1u) << format(p.diags);
-  for (const Diagnostic& d : p.diags.items()) {
-    if (d.severity != Severity::Warning) continue;
-    EXPECT_EQ(d.file, "RM.txt");
-    EXPECT_EQ(d.line, line) << format(d);
-    for (const std::string& w : words)
-      EXPECT_NE(d.message.find(w), std::string::npos) << "'" << w << "' not in: " << d.message;
-  }
-}
-
-// At least one error, the first on `line`, holding every one of `words`.
-void expectError(const Parsed& p, int line, const std::vector<std::string>& words) {
-  ASSERT_GE(p.diags.errorCount(), 1u) << format(p.diags);
-  for (const Diagnostic& d : p.diags.items()) {
-    if (d.severity != Severity::Error) continue;
-    EXPECT_EQ(d.line, line) << format(d);
-    for (const std::string& w : words)
-      EXPECT_NE(d.message.find(w), std::string::npos) << "'" << w << "' not in: " << d.message;
-    return;
-  }
-}
+using test::expectClean;
+using test::expectError;
+using test::expectOneWarning;
 
 std::vector<std::string> modelPaths(const RmFile& rm) {
   std::vector<std::string> out;
@@ -552,7 +527,8 @@ TEST(RmShaders, GlBlendFactorsOnTheirOwnLine) {
 }
 
 TEST(RmShaders, OtherBlendFactorsAreRefused) {
-  Parsed p = parse("#Shaders: 1\nID 0\nVS a.vs\nFS a.fs\nSTATES 1\nGL_BLEND 1 GL_SRC_ALPHA GL_ONE\n");
+  Parsed p =
+      parse("#Shaders: 1\nID 0\nVS a.vs\nFS a.fs\nSTATES 1\nGL_BLEND 1 GL_SRC_ALPHA GL_ONE\n");
   expectError(p, 6, {"GL_ONE_MINUS_SRC_ALPHA"});
 }
 

@@ -2,12 +2,10 @@
 #include "scene/scene.h"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <array>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/trigonometric.hpp>
@@ -16,47 +14,16 @@
 
 #include "formats/diagnostics.h"
 #include "formats/writers.h"
+#include "support.h"
 
 namespace phong {
 namespace {
 namespace fs = std::filesystem;
 
-// A folder of its own for each test, removed afterwards.
-class TempDir {
- public:
-  TempDir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ = fs::temp_directory_path() / ("phong-" + std::string(info->test_suite_name()) + "-" +
-                                         info->name() + "-" + std::to_string(::getpid()));
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-
-  const fs::path& path() const { return path_; }
-  fs::path operator/(const std::string& rel) const { return path_ / rel; }
-
- private:
-  fs::path path_;
-};
-
-void writeText(const fs::path& p, const std::string& text) {
-  fs::create_directories(p.parent_path());
-  std::ofstream out(p, std::ios::binary);
-  out << text;
-}
-
-void writeBytes(const fs::path& p, const std::vector<uint8_t>& bytes) {
-  fs::create_directories(p.parent_path());
-  std::ofstream out(p, std::ios::binary);
-  out.write(reinterpret_cast<const char*>(bytes.data()),
-            static_cast<std::streamsize>(bytes.size()));
-}
+using test::TempDir;
+using test::writeBytes;
+using test::writeFile;
+using test::writeImage;
 
 // A mesh of `n` vertices (n >= 3) and one triangle: the vertex count tells meshes apart.
 void writeMesh(const fs::path& p, size_t n) {
@@ -69,7 +36,7 @@ void writeMesh(const fs::path& p, size_t n) {
     mesh.vertices.push_back(v);
   }
   mesh.indices = {0, 1, 2};
-  writeText(p, writeNfg(mesh));
+  writeFile(p, writeNfg(mesh));
 }
 
 using Rgb = std::array<uint8_t, 3>;
@@ -81,10 +48,6 @@ Image solid(int w, int h, Rgb c) {
   img.channels = 3;
   for (int i = 0; i < w * h; ++i) img.pixels.insert(img.pixels.end(), c.begin(), c.end());
   return img;
-}
-
-void writeImage(const fs::path& p, const Image& img, bool rle = false) {
-  writeBytes(p, writeTga(img, rle));
 }
 
 Rgb pixel(const Image& img, int x, int y) {
@@ -141,13 +104,13 @@ void writeMinimal(const fs::path& dir, const std::string& smObjects,
                   const std::string& rmExtra = "") {
   writeMesh(dir / "m.nfg", 3);
   writeImage(dir / "t.tga", solid(2, 2, {10, 20, 30}));
-  writeText(dir / "s.vs", kShader);
-  writeText(dir / "s.fs", kShader);
-  writeText(dir / "RM.txt",
+  writeFile(dir / "s.vs", kShader);
+  writeFile(dir / "s.fs", kShader);
+  writeFile(dir / "RM.txt",
             "#Models: 1\nID 0\nFILE m.nfg\n#2D Textures: 1\nID 0\nFILE t.tga\n"
             "#Shaders: 1\nID 0\nVS s.vs\nFS s.fs\n" +
                 rmExtra);
-  writeText(dir / "SM.txt", smObjects);
+  writeFile(dir / "SM.txt", smObjects);
 }
 
 // ---- IDs ----
@@ -158,14 +121,14 @@ TEST(Scene, IdsResolvedByIdNotPosition) {
   writeMesh(dir / "three.nfg", 3);
   writeImage(dir / "seven.tga", solid(4, 4, {7, 7, 7}));
   writeImage(dir / "three.tga", solid(2, 2, {3, 3, 3}));
-  writeText(dir / "seven.vs", "// seven\n" + kShader);
-  writeText(dir / "three.vs", "// three\n" + kShader);
-  writeText(dir / "s.fs", kShader);
-  writeText(dir / "RM.txt",
+  writeFile(dir / "seven.vs", "// seven\n" + kShader);
+  writeFile(dir / "three.vs", "// three\n" + kShader);
+  writeFile(dir / "s.fs", kShader);
+  writeFile(dir / "RM.txt",
             "#Models: 2\nID 7\nFILE seven.nfg\nID 3\nFILE three.nfg\n"
             "#2D Textures: 2\nID 7\nFILE seven.tga\nID 3\nFILE three.tga\n"
             "#Shaders: 2\nID 7\nVS seven.vs\nFS s.fs\nID 3\nVS three.vs\nFS s.fs\n");
-  writeText(dir / "SM.txt",
+  writeFile(dir / "SM.txt",
             "#Objects: 2\nID 0\nMODEL 3\nTEXTURE 3\nSHADER 3\n"
             "ID 1\nMODEL 7\nTEXTURE 7\nSHADER 7\n");
   Loaded l = load(options(dir / "SM.txt"));
@@ -214,13 +177,13 @@ TEST(Scene, PathSearchOrder) {
   writeMesh(res / "m.nfg", 4);
   writeMesh(game / "m.nfg", 3);
   writeMesh(game / "p.nfg", 6);  // only in the RM folder's parent
-  writeText(res / "s.fs", "// rm folder\n" + kShader);
-  writeText(engine / "s.fs", "// engine\n" + kShader);
-  writeText(engine / "s.vs", "// engine\n" + kShader);  // only in the engine's folder
-  writeText(res / "RM.txt",
+  writeFile(res / "s.fs", "// rm folder\n" + kShader);
+  writeFile(engine / "s.fs", "// engine\n" + kShader);
+  writeFile(engine / "s.vs", "// engine\n" + kShader);  // only in the engine's folder
+  writeFile(res / "RM.txt",
             "#Models: 2\nID 0\nFILE m.nfg\nID 1\nFILE p.nfg\n"
             "#Shaders: 1\nID 0\nVS s.vs\nFS s.fs\n");
-  writeText(res / "SM.txt", "#Objects: 2\nID 0\nMODEL 0\nSHADER 0\nID 1\nMODEL 1\nSHADER 0\n");
+  writeFile(res / "SM.txt", "#Objects: 2\nID 0\nMODEL 0\nSHADER 0\nID 1\nMODEL 1\nSHADER 0\n");
   auto vertices = [](const Scene& s, size_t object) {
     return s.models[size_t(s.objects[object].model)].mesh.vertices.size();
   };
@@ -251,10 +214,10 @@ TEST(Scene, EngineShadersAreForShaderFilesOnly) {
   TempDir dir;
   const fs::path res = dir / "res", engine = dir / "engine";
   writeMesh(engine / "m.nfg", 3);
-  writeText(engine / "s.vs", kShader);
-  writeText(engine / "s.fs", kShader);
-  writeText(res / "RM.txt", "#Models: 1\nID 0\nFILE m.nfg\n#Shaders: 1\nID 0\nVS s.vs\nFS s.fs\n");
-  writeText(res / "SM.txt", "#Objects: 1\nID 0\nMODEL 0\nSHADER 0\n");
+  writeFile(engine / "s.vs", kShader);
+  writeFile(engine / "s.fs", kShader);
+  writeFile(res / "RM.txt", "#Models: 1\nID 0\nFILE m.nfg\n#Shaders: 1\nID 0\nVS s.vs\nFS s.fs\n");
+  writeFile(res / "SM.txt", "#Objects: 1\nID 0\nMODEL 0\nSHADER 0\n");
   LoadOptions o = options(res / "SM.txt");
   o.engineShaders = engine;
   o.bases = {dir / "base"};
@@ -283,12 +246,12 @@ TEST(Scene, EngineShadersAreForShaderFilesOnly) {
 TEST(Scene, BackslashPaths) {
   TempDir dir;
   writeMesh(dir / "Resources" / "Models" / "m.nfg", 4);
-  writeText(dir / "Resources" / "Shaders" / "s.vs", kShader);
-  writeText(dir / "Resources" / "Shaders" / "s.fs", kShader);
-  writeText(dir / "Resources" / "RM.txt",
+  writeFile(dir / "Resources" / "Shaders" / "s.vs", kShader);
+  writeFile(dir / "Resources" / "Shaders" / "s.fs", kShader);
+  writeFile(dir / "Resources" / "RM.txt",
             "#Models: 1\nID 0\nFILE ..\\Resources\\Models\\m.nfg\n"
             "#Shaders: 1\nID 0 VS Shaders\\s.vs FS \"Shaders\\s.fs\"\n");
-  writeText(dir / "Resources" / "SM.txt", "#Objects: 1\nID 0\nMODEL 0\nSHADER 0\n");
+  writeFile(dir / "Resources" / "SM.txt", "#Objects: 1\nID 0\nMODEL 0\nSHADER 0\n");
   Loaded l = load(options(dir / "Resources" / "SM.txt"));
   ASSERT_TRUE(l.scene) << l.text();
   EXPECT_EQ(l.diags.items().size(), 0u) << l.text();
@@ -300,11 +263,11 @@ TEST(Scene, BackslashPaths) {
 TEST(Scene, CaseInsensitiveMatchWarns) {
   TempDir dir;
   writeMesh(dir / "Models" / "Woman1.NFG", 4);
-  writeText(dir / "s.vs", kShader);
-  writeText(dir / "s.fs", kShader);
-  writeText(dir / "RM.txt",
+  writeFile(dir / "s.vs", kShader);
+  writeFile(dir / "s.fs", kShader);
+  writeFile(dir / "RM.txt",
             "#Models: 1\nID 0\nFILE models\\woman1.nfg\n#Shaders: 1\nID 0\nVS S.VS\nFS s.fs\n");
-  writeText(dir / "SM.txt", "#Objects: 1\nID 0\nMODEL 0\nSHADER 0\n");
+  writeFile(dir / "SM.txt", "#Objects: 1\nID 0\nMODEL 0\nSHADER 0\n");
   Loaded l = load(options(dir / "SM.txt"));
   ASSERT_TRUE(l.scene) << l.text();
   EXPECT_EQ(l.diags.warningCount(), 2u) << l.text();
@@ -318,12 +281,12 @@ TEST(Scene, CaseInsensitiveMatchWarns) {
 TEST(Scene, QuotedPathWithBlanks) {
   TempDir dir;
   writeMesh(dir / "My Models" / "Big Woman.nfg", 5);
-  writeText(dir / "s.vs", kShader);
-  writeText(dir / "s.fs", kShader);
-  writeText(
+  writeFile(dir / "s.vs", kShader);
+  writeFile(dir / "s.fs", kShader);
+  writeFile(
       dir / "RM.txt",
       "#Models: 1\nID 0\nFILE \"My Models/Big Woman.nfg\"\n#Shaders: 1\nID 0\nVS s.vs\nFS s.fs\n");
-  writeText(dir / "SM.txt", "#Objects: 1\nID 0\nMODEL 0\nSHADER 0\n");
+  writeFile(dir / "SM.txt", "#Objects: 1\nID 0\nMODEL 0\nSHADER 0\n");
   Loaded l = load(options(dir / "SM.txt"));
   ASSERT_TRUE(l.scene) << l.text();
   EXPECT_EQ(l.scene->models[0].mesh.vertices.size(), 5u);
@@ -359,11 +322,11 @@ const Rgb kFaceColours[6] = {{200, 10, 10},  {10, 200, 10},  {10, 10, 200},
 // A scene of one sky object using cube texture 0, described by `cubeRecord`.
 Loaded loadCube(const TempDir& dir, const std::string& cubeRecord) {
   writeMesh(dir / "sky.nfg", 8);
-  writeText(dir / "s.vs", kShader);
-  writeText(dir / "s.fs", kShader);
-  writeText(dir / "RM.txt", "#Models: 1\nID 0\nFILE sky.nfg\n#Cube Textures: 1\nID 0\n" +
+  writeFile(dir / "s.vs", kShader);
+  writeFile(dir / "s.fs", kShader);
+  writeFile(dir / "RM.txt", "#Models: 1\nID 0\nFILE sky.nfg\n#Cube Textures: 1\nID 0\n" +
                                 cubeRecord + "#Shaders: 1\nID 0\nVS s.vs\nFS s.fs\n");
-  writeText(dir / "SM.txt", "#Objects: 1\nID 0\nMODEL 0\nCUBETEXTURES 1\nCUBETEX 0\nSHADER 0\n");
+  writeFile(dir / "SM.txt", "#Objects: 1\nID 0\nMODEL 0\nCUBETEXTURES 1\nCUBETEX 0\nSHADER 0\n");
   return load(options(dir / "SM.txt"));
 }
 
@@ -505,12 +468,12 @@ TEST(Cube, FolderFacesNeverMixTwoRoots) {
     writeImage(dir / "sky" / (std::to_string(f) + ".tga"), solid(2, 2, {1, 2, 3}));
   }
   writeMesh(dir / "sky.nfg", 8);
-  writeText(dir / "s.vs", kShader);
-  writeText(dir / "s.fs", kShader);
-  writeText(dir / "RM.txt",
+  writeFile(dir / "s.vs", kShader);
+  writeFile(dir / "s.fs", kShader);
+  writeFile(dir / "RM.txt",
             "#Models: 1\nID 0\nFILE sky.nfg\n#Cube Textures: 1\nID 0\nFILE sky\n"
             "#Shaders: 1\nID 0\nVS s.vs\nFS s.fs\n");
-  writeText(dir / "SM.txt", "#Objects: 1\nID 0\nMODEL 0\nCUBETEX 0\nSHADER 0\n");
+  writeFile(dir / "SM.txt", "#Objects: 1\nID 0\nMODEL 0\nCUBETEX 0\nSHADER 0\n");
   LoadOptions o = options(dir / "SM.txt");
   o.bases = {dir / "base"};
   Loaded l = load(o);
@@ -553,12 +516,12 @@ TEST(Cube, ImpliedCubeUsesTheOnlyOne) {
   TempDir dir;
   writeImage(dir / "cross.tga", crossImage());
   writeMesh(dir / "sky.nfg", 8);
-  writeText(dir / "s.vs", kShader);
-  writeText(dir / "s.fs", kShader);
-  writeText(dir / "RM.txt",
+  writeFile(dir / "s.vs", kShader);
+  writeFile(dir / "s.fs", kShader);
+  writeFile(dir / "RM.txt",
             "#Models: 1\nID 0\nFILE sky.nfg\n#Cube Textures: 1\nID 4\nFILE cross.tga\n"
             "#Shaders: 1\nID 0\nVS s.vs\nFS s.fs\n");
-  writeText(dir / "SM.txt",
+  writeFile(dir / "SM.txt",
             "#Objects: 1\nID 2 Sky\nMODEL 0\nTEXTURES 0\nCUBETEXTURES 1\nSHADER 0\n");
   Loaded l = load(options(dir / "SM.txt"));
   ASSERT_TRUE(l.scene) << l.text();
@@ -572,12 +535,12 @@ TEST(Cube, ImpliedCubeWithTwoCandidatesIsAnError) {
   TempDir dir;
   writeImage(dir / "cross.tga", crossImage());
   writeMesh(dir / "sky.nfg", 8);
-  writeText(dir / "s.vs", kShader);
-  writeText(dir / "s.fs", kShader);
-  writeText(dir / "RM.txt",
+  writeFile(dir / "s.vs", kShader);
+  writeFile(dir / "s.fs", kShader);
+  writeFile(dir / "RM.txt",
             "#Models: 1\nID 0\nFILE sky.nfg\n#Cube Textures: 2\nID 0\nFILE cross.tga\n"
             "ID 1\nFILE cross.tga\n#Shaders: 1\nID 0\nVS s.vs\nFS s.fs\n");
-  writeText(dir / "SM.txt", "#Objects: 1\nID 2 Sky\nMODEL 0\nCUBETEXTURES 1\nSHADER 0\n");
+  writeFile(dir / "SM.txt", "#Objects: 1\nID 2 Sky\nMODEL 0\nCUBETEXTURES 1\nSHADER 0\n");
   Loaded l = load(options(dir / "SM.txt"));
   EXPECT_FALSE(l.scene);
   EXPECT_TRUE(l.has(Severity::Error, {"SM.txt:4", "expected CUBETEX"})) << l.text();
@@ -670,10 +633,10 @@ TEST(Scene, PerPurposeIdSpaces) {
   writeImage(dir / "Textures" / "envMap.tga", crossImage());
   writeImage(dir / "Textures" / "fire3.tga", solid(16, 16, {4, 4, 4}));
   for (const char* s : {"Object", "Terrain", "Sky", "Fire"}) {
-    writeText(dir / "Shaders" / (std::string(s) + ".vs"), "// " + std::string(s) + "\n" + kShader);
-    writeText(dir / "Shaders" / (std::string(s) + ".fs"), kShader);
+    writeFile(dir / "Shaders" / (std::string(s) + ".vs"), "// " + std::string(s) + "\n" + kShader);
+    writeFile(dir / "Shaders" / (std::string(s) + ".fs"), kShader);
   }
-  writeText(dir / "Resources" / "RM.txt",
+  writeFile(dir / "Resources" / "RM.txt",
             "#Models: 1\r\nID 0 FILE ../Models/Woman1.nfg\r\n"
             "#2DTextures: 1\r\nID 0 FILE ../Textures/Woman1.tga\r\n"
             "#Shaders: 1\r\nID 0 VS ../Shaders/Object.vs FS ../Shaders/Object.fs\r\n"
@@ -687,7 +650,7 @@ TEST(Scene, PerPurposeIdSpaces) {
             "#Fire: 1\r\nID 0 FILE ../Models/fire.nfg\r\n"
             "#FireTextures: 1\r\nID 0 FILE ../Textures/fire3.tga GL_CLAMP_TO_EDGE\r\n"
             "#FireShaders: 1\r\nID 0 VS ../Shaders/Fire.vs FS ../Shaders/Fire.fs\r\n");
-  writeText(dir / "Resources" / "SM.txt",
+  writeFile(dir / "Resources" / "SM.txt",
             "#Objects: 1\r\nID 0\r\nMODEL 0\r\nTEXTURE 0\r\nSHADER 0\r\n"
             "#Terrain: 1\r\nID 0\r\nMODEL 0\r\nTEXTURE 0\r\nTEXTURE 1\r\nSHADER 0\r\n"
             "#Skybox: 1\r\nID 0 \r\nMODEL 0\r\nTEXTURE 0\r\nSHADER 0\r\n"

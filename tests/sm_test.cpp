@@ -7,48 +7,26 @@
 #include <vector>
 
 #include "formats/diagnostics.h"
+#include "support.h"
 
 namespace phong {
 namespace {
 
 struct Parsed {
+  static constexpr const char* kFile = "SM.txt";
   SmFile sm;
   Diagnostics diags;
 };
 
 Parsed parse(std::string_view text) {
   Parsed p;
-  p.sm = parseSm(text, "SM.txt", p.diags);
+  p.sm = parseSm(text, Parsed::kFile, p.diags);
   return p;
 }
 
-void expectClean(const Parsed& p) {
-  EXPECT_EQ(p.diags.errorCount(), 0u) << format(p.diags);
-  EXPECT_EQ(p.diags.warningCount(), 0u) << format(p.diags);
-}
-
-void expectOneWarning(const Parsed& p, int line, const std::vector<std::string>& words) {
-  EXPECT_EQ(p.diags.errorCount(), 0u) << format(p.diags);
-  ASSERT_EQ(p.diags.warningCount(), 1u) << format(p.diags);
-  for (const Diagnostic& d : p.diags.items()) {
-    if (d.severity != Severity::Warning) continue;
-    EXPECT_EQ(d.file, "SM.txt");
-    EXPECT_EQ(d.line, line) << format(d);
-    for (const std::string& w : words)
-      EXPECT_NE(d.message.find(w), std::string::npos) << "'" << w << "' not in: " << d.message;
-  }
-}
-
-void expectError(const Parsed& p, int line, const std::vector<std::string>& words) {
-  ASSERT_GE(p.diags.errorCount(), 1u) << format(p.diags);
-  for (const Diagnostic& d : p.diags.items()) {
-    if (d.severity != Severity::Error) continue;
-    EXPECT_EQ(d.line, line) << format(d);
-    for (const std::string& w : words)
-      EXPECT_NE(d.message.find(w), std::string::npos) << "'" << w << "' not in: " << d.message;
-    return;
-  }
-}
+using test::expectClean;
+using test::expectError;
+using test::expectOneWarning;
 
 std::vector<int> ids(const std::vector<IdRef>& refs) {
   std::vector<int> out;

@@ -1,11 +1,9 @@
 // Frame statistics (Renderer::frameStats, `phong render --stats`): how many pixels each object
 // shows, and for one with none, why. A camera at (0, 0, 5) looks at unit quads facing it.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -14,6 +12,7 @@
 #include "formats/writers.h"
 #include "gpu/context.h"
 #include "gpu/renderer.h"
+#include "probe.h"
 #include "scene/scene.h"
 #include "support.h"
 
@@ -23,10 +22,7 @@ namespace {
 
 constexpr int kSize = 64;
 
-void writeFile(const fs::path& path, const std::string& text) {
-  fs::create_directories(path.parent_path());
-  std::ofstream(path, std::ios::binary) << text;
-}
+using namespace phong::test;
 
 // The square -1..1 in X and Y at z = 0, facing +Z; `clockwise` turns its winding around.
 phong::NfgMesh quad(bool clockwise) {
@@ -60,14 +56,8 @@ fs::path writeScene(const fs::path& dir, const std::vector<Placed>& objects) {
   phong::Image opaque{2, 2, 4, std::vector<uint8_t>(16, 255)};
   phong::Image clear{2, 2, 4, {}};
   for (int i = 0; i < 4; ++i) clear.pixels.insert(clear.pixels.end(), {255, 255, 255, 0});
-  auto writeTga = [&](const fs::path& p, const phong::Image& img) {
-    const std::vector<uint8_t> bytes = phong::writeTga(img);
-    std::ofstream(p, std::ios::binary)
-        .write(reinterpret_cast<const char*>(bytes.data()),
-               static_cast<std::streamsize>(bytes.size()));
-  };
-  writeTga(dir / "opaque.tga", opaque);
-  writeTga(dir / "clear.tga", clear);
+  writeImage(dir / "opaque.tga", opaque);
+  writeImage(dir / "clear.tga", clear);
   writeFile(dir / "RM.txt",
             "#Models: 2\nID 0\nFILE quad.nfg\nID 1\nFILE quad_cw.nfg\n"
             "#2D Textures: 2\nID 0\nFILE opaque.tga\nTILING REPEAT\nID 1\nFILE clear.tga\n"
@@ -91,30 +81,15 @@ fs::path writeScene(const fs::path& dir, const std::vector<Placed>& objects) {
   return dir / "SM.txt";
 }
 
-class Stats : public ::testing::Test {
+class Stats : public HeadlessScene {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("phong_stats_" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "_" +
-            std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    std::string error;
-    context_ = phong::GlContext::createHeadless(kSize, kSize, error);
-    ASSERT_TRUE(context_) << "no headless OpenGL ES context: " << error;
-  }
-  void TearDown() override {
-    renderer_.reset();
-    context_.reset();
-    std::error_code ec;
-    fs::remove_all(dir_, ec);
-  }
+  Stats() : HeadlessScene(kSize, "stats probe") {}
 
   // Loads the scene, draws a frame and returns its statistics (one per object).
   std::vector<phong::ObjectStats> statsOf(const std::vector<Placed>& objects) {
     phong::LoadOptions o;
-    o.sm = writeScene(dir_, objects);
-    o.engineShaders = fs::path(PHONG_SOURCE_DIR) / "shaders";
+    o.sm = writeScene(dir_.path(), objects);
+    o.engineShaders = kEngineShaders;
     phong::Diagnostics d;
     scene_ = phong::loadScene(o, d);
     EXPECT_TRUE(scene_) << phong::format(d);
@@ -130,10 +105,6 @@ class Stats : public ::testing::Test {
     return stats;
   }
 
-  fs::path dir_;
-  std::optional<phong::GlContext> context_;
-  std::optional<phong::Scene> scene_;
-  std::optional<phong::Renderer> renderer_;
   phong::Pixels before_;
 };
 
@@ -197,10 +168,11 @@ TEST_F(Stats, LeavesTheFrameAndItsFramebufferAlone) {
 }
 
 TEST_F(Stats, RenderCommandPrintsALinePerObject) {
-  const fs::path sm = writeScene(dir_, {{"front"}, {"behind", 0, 0, -3, 0.5f}, {"away", 40, 0, 0}});
-  const phong::test::CommandResult r = phong::test::runCommand(
-      phong::test::shellQuote(PHONG_BINARY) + " render " + phong::test::shellQuote(sm.string()) +
-      " -o " + phong::test::shellQuote((dir_ / "out.png").string()) + " --size 64x64 --stats");
+  const fs::path sm =
+      writeScene(dir_.path(), {{"front"}, {"behind", 0, 0, -3, 0.5f}, {"away", 40, 0, 0}});
+  const CommandResult r =
+      runCommand(shellQuote(PHONG_BINARY) + " render " + shellQuote(sm.string()) + " -o " +
+                 shellQuote((dir_ / "out.png").string()) + " --size 64x64 --stats");
   ASSERT_EQ(r.exitCode, 0) << r.output;
   EXPECT_TRUE(r.lineHas(
       {"object 0 \"front\"", "model 0 quad.nfg", "shader 0 unlit.vs + unlit.fs", "pixels ("}))

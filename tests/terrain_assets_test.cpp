@@ -2,64 +2,35 @@
 // (`phong_make_assets terrain OUTDIR`, tools/make_assets.cpp) reproduces the committed files byte
 // for byte, they are small and well formed, and RM.txt names only files that exist.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
-#include <cmath>
+#include <algorithm>
+#include <cstdint>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <glm/geometric.hpp>
-#include <iterator>
+#include <glm/vec3.hpp>
 #include <set>
-#include <span>
-#include <sstream>
 #include <string>
 
 #include "formats/diagnostics.h"
 #include "formats/nfg.h"
 #include "formats/tga.h"
+#include "generated_assets.h"
 
 namespace fs = std::filesystem;
 
 namespace {
 
+using namespace phong::test;
+
 const fs::path kCommitted = fs::path(PHONG_SOURCE_DIR) / "scenes" / "terrain";
 constexpr uintmax_t kMaxTotalBytes = 1536u * 1024u;
 
-std::string readFile(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-std::set<std::string> assetFiles(const fs::path& root) {
-  std::set<std::string> files;
-  for (const char* dir : {"models", "textures"}) {
-    if (!fs::is_directory(root / dir)) continue;
-    for (const fs::directory_entry& e : fs::directory_iterator(root / dir))
-      if (e.is_regular_file()) files.insert(std::string(dir) + "/" + e.path().filename().string());
-  }
-  return files;
-}
-
-class TerrainAssets : public ::testing::Test {
+class TerrainAssets : public GeneratedAssetsTest<TerrainAssets> {
  protected:
   static void SetUpTestSuite() {
-    out_ = fs::temp_directory_path() / ("phong_terrain_assets_" + std::to_string(::getpid()));
-    std::error_code ec;
-    fs::remove_all(out_, ec);
-    const fs::path generator = fs::path(PHONG_BINARY).parent_path() / "phong_make_assets";
-    const std::string command = "\"" + generator.string() + "\" terrain \"" + out_.string() + "\"";
-    if (const int rc = std::system(command.c_str()); rc != 0)
-      problem_ = command + " failed with status " + std::to_string(rc);
+    startIn("phong_terrain_assets");
+    problem_ = runMakeAssets("terrain " + shellQuote(out_.string()));
   }
-  static void TearDownTestSuite() {
-    std::error_code ec;
-    fs::remove_all(out_, ec);
-  }
-  void SetUp() override { ASSERT_TRUE(problem_.empty()) << problem_; }
-
-  static inline fs::path out_;
-  static inline std::string problem_;
 };
 
 TEST_F(TerrainAssets, GeneratorWritesExactlyTheCommittedFiles) {
@@ -84,7 +55,8 @@ TEST_F(TerrainAssets, GeneratorWritesExactlyTheCommittedFiles) {
 TEST_F(TerrainAssets, WellFormed) {
   // The grid: 64 x 64 cells, flat, facing up, uv 0..1.
   phong::Diagnostics d;
-  const phong::NfgMesh grid = phong::parseNfg(readFile(out_ / "models/terrain.nfg"), "terrain.nfg", d);
+  const phong::NfgMesh grid =
+      phong::parseNfg(readFile(out_ / "models/terrain.nfg"), "terrain.nfg", d);
   ASSERT_FALSE(d.hasErrors()) << phong::format(d);
   EXPECT_EQ(grid.vertices.size(), 65u * 65u);
   EXPECT_EQ(grid.indices.size(), 64u * 64u * 6u);
@@ -107,10 +79,8 @@ TEST_F(TerrainAssets, WellFormed) {
   EXPECT_LE(jump, 24) << "hills, not spikes";
   for (const char* name : {"blend.tga", "grass.tga", "rock.tga", "dirt.tga", "sky.tga"}) {
     SCOPED_TRACE(name);
-    const std::string bytes = readFile(out_ / "textures" / name);
     phong::Diagnostics td;
-    const phong::Image img = phong::parseTga(
-        std::span(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size()), name, td);
+    const phong::Image img = loadTga(out_ / "textures" / name, td);
     ASSERT_FALSE(td.hasErrors()) << phong::format(td);
     EXPECT_EQ(img.channels, 3);
     EXPECT_EQ(img.height, 128);
@@ -118,20 +88,8 @@ TEST_F(TerrainAssets, WellFormed) {
 }
 
 TEST(TerrainAssetsScene, FilesNamedInRmExistAndTextIsLf) {
-  for (const char* file : {"RM.txt", "SM.txt"}) {
-    SCOPED_TRACE(file);
-    const std::string text = readFile(kCommitted / file);
-    ASSERT_FALSE(text.empty());
-    EXPECT_EQ(text.find('\r'), std::string::npos);
-    EXPECT_EQ(text.back(), '\n');
-  }
-  std::istringstream rm(readFile(kCommitted / "RM.txt"));
-  int files = 0;
-  for (std::string line; std::getline(rm, line);) {
-    if (line.rfind("FILE ", 0) != 0) continue;
-    ++files;
-    EXPECT_TRUE(fs::exists(kCommitted / line.substr(5))) << line;
-  }
+  ASSERT_NO_FATAL_FAILURE(expectLfText(kCommitted, {"RM.txt", "SM.txt"}));
+  const int files = expectRmFilesExist(kCommitted);
   EXPECT_EQ(files, 8);
 }
 

@@ -6,15 +6,14 @@
 // TerrainRender: probes as in render_test.cpp: a plane y = 0 facing +Y drawn headless with
 // terrain.vs/terrain.fs, its pixels compared with shading/ (terrainTexel, shade without specular,
 // fogged) at the fragment the pixel's centre ray meets, within 2/255.
+#include "scene/terrain.h"
+
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <functional>
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
@@ -29,8 +28,8 @@
 #include "gpu/context.h"
 #include "gpu/pixels.h"
 #include "gpu/renderer.h"
+#include "probe.h"
 #include "scene/scene.h"
-#include "scene/terrain.h"
 #include "shading/shading.h"
 #include "support.h"
 
@@ -38,46 +37,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// ---- Files ---------------------------------------------------------------------------------
-
-class TempDir {
- public:
-  TempDir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ = fs::temp_directory_path() / ("phong_terrain_" + std::string(info->test_suite_name()) +
-                                         "_" + info->name() + "_" + std::to_string(::getpid()));
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  const fs::path& path() const { return path_; }
-  fs::path operator/(const std::string& rel) const { return path_ / rel; }
-
- private:
-  fs::path path_;
-};
-
-void writeText(const fs::path& p, const std::string& text) {
-  fs::create_directories(p.parent_path());
-  std::ofstream(p, std::ios::binary) << text;
-}
-
-void writeBytes(const fs::path& p, const std::vector<uint8_t>& bytes) {
-  fs::create_directories(p.parent_path());
-  std::ofstream(p, std::ios::binary)
-      .write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
-}
-
-std::string vec(glm::vec3 v) {
-  std::ostringstream s;
-  s << v.x << ", " << v.y << ", " << v.z;
-  return s.str();
-}
+using namespace phong::test;
 
 // A flat grid in XZ at y = 0: `cells` x `cells` cells over sizeX x sizeZ centred on the origin,
 // uv 0..1 across, v growing towards -Z (as the corpus terrains and tarea10's ground have it).
@@ -113,23 +73,24 @@ phong::HeightMap heightMap(int n, F f) {
 
 void expectNear(glm::vec3 got, glm::vec3 want, float tolerance, const std::string& what) {
   for (int k = 0; k < 3; ++k)
-    EXPECT_NEAR(got[k], want[k], tolerance) << what << " axis " << k << ": got (" << vec(got)
-                                            << "), expected (" << vec(want) << ")";
+    EXPECT_NEAR(got[k], want[k], tolerance)
+        << what << " axis " << k << ": got (" << vec(got) << "), expected (" << vec(want) << ")";
 }
 
 // ---- Terrain: sampling, displacement, default scale ---------------------------------------
 
 TEST(Terrain, BilinearSampling) {
   // Row 0 (v = 0): 10, 50; row 1 (v = 1): 90, 250.
-  const phong::HeightMap h = heightMap(2, [](int c, int r) { return r == 0 ? (c ? 50 : 10) : (c ? 250 : 90); });
+  const phong::HeightMap h =
+      heightMap(2, [](int c, int r) { return r == 0 ? (c ? 50 : 10) : (c ? 250 : 90); });
   EXPECT_FLOAT_EQ(phong::sampleHeight(h, {0.0f, 0.0f}), 10.0f / 255.0f);
   EXPECT_FLOAT_EQ(phong::sampleHeight(h, {1.0f, 0.0f}), 50.0f / 255.0f);
   EXPECT_FLOAT_EQ(phong::sampleHeight(h, {0.0f, 1.0f}), 90.0f / 255.0f);
   EXPECT_FLOAT_EQ(phong::sampleHeight(h, {1.0f, 1.0f}), 250.0f / 255.0f);
   // (0.25, 0.75): bottom 10 + 40 * 0.25 = 20, top 90 + 160 * 0.25 = 130, 20 + 110 * 0.75.
   EXPECT_NEAR(phong::sampleHeight(h, {0.25f, 0.75f}), (20.0f + 110.0f * 0.75f) / 255.0f, 1e-6f);
-  EXPECT_NEAR(phong::sampleHeight(h, {0.5f, 0.5f}), (10.0f + 50.0f + 90.0f + 250.0f) / 4.0f / 255.0f,
-              1e-6f);
+  EXPECT_NEAR(phong::sampleHeight(h, {0.5f, 0.5f}),
+              (10.0f + 50.0f + 90.0f + 250.0f) / 4.0f / 255.0f, 1e-6f);
   // Clamped to [0, 1].
   EXPECT_FLOAT_EQ(phong::sampleHeight(h, {-1.0f, 2.0f}), 90.0f / 255.0f);
   EXPECT_FLOAT_EQ(phong::sampleHeight(h, {3.0f, -0.5f}), 50.0f / 255.0f);
@@ -140,7 +101,8 @@ TEST(Terrain, SamplesSitOnTheGridCorners) {
   const phong::HeightMap h = heightMap(5, [](int c, int r) { return 10 * c + 50 * r; });
   for (int r = 0; r < 5; ++r)
     for (int c = 0; c < 5; ++c)
-      EXPECT_NEAR(phong::sampleHeight(h, {float(c) / 4.0f, float(r) / 4.0f}), (10.0f * float(c) + 50.0f * float(r)) / 255.0f, 1e-6f);
+      EXPECT_NEAR(phong::sampleHeight(h, {float(c) / 4.0f, float(r) / 4.0f}),
+                  (10.0f * float(c) + 50.0f * float(r)) / 255.0f, 1e-6f);
   // Between samples, linear in each direction.
   EXPECT_NEAR(phong::sampleHeight(h, {0.125f, 0.0f}), 5.0f / 255.0f, 1e-6f);
   EXPECT_NEAR(phong::sampleHeight(h, {0.0f, 0.625f}), 125.0f / 255.0f, 1e-6f);
@@ -283,7 +245,7 @@ std::string object(int id, int model, const std::string& extra) {
 // Both sources: a RAW named by #Height Map and an object's HEIGHTMAP; a TGA after TERRAIN_FILE.
 TEST(Terrain, BothSourcesAppliedWhenLoading) {
   TempDir dir;
-  writeText(dir / "grid.nfg", phong::writeNfg(flatGrid(4, kGridSide, kGridSide)));
+  writeFile(dir / "grid.nfg", phong::writeNfg(flatGrid(4, kGridSide, kGridSide)));
   // RAW: the picture's top row first. Its first row (v = 1, the -Z edge) is 255, the rest 0.
   std::vector<uint8_t> raw(25, 0);
   std::fill(raw.begin(), raw.begin() + 5, uint8_t(255));
@@ -291,20 +253,19 @@ TEST(Terrain, BothSourcesAppliedWhenLoading) {
   // TGA: rows bottom-up; its bottom row (v = 0, the +Z edge) is 255, the rest 0.
   phong::Image tga = solidImage(5, 0);
   std::fill(tga.pixels.begin(), tga.pixels.begin() + 15, uint8_t(255));
-  writeBytes(dir / "h.tga", phong::writeTga(tga));
-  writeText(dir / "s.vs", "void main() { gl_Position = vec4(0.0); }\n");
-  writeText(dir / "s.fs", "void main() { gl_FragColor = vec4(1.0); }\n");
-  writeText(dir / "RM.txt",
+  writeImage(dir / "h.tga", tga);
+  writeFile(dir / "s.vs", "void main() { gl_Position = vec4(0.0); }\n");
+  writeFile(dir / "s.fs", "void main() { gl_FragColor = vec4(1.0); }\n");
+  writeFile(dir / "RM.txt",
             "#Models: 2\nID 0\nFILE grid.nfg\nID 1\nTERRAIN_FILE grid.nfg\nh.tga\n"
             "#Shaders: 1\nID 0\nVS s.vs\nFS s.fs\n"
             "#Height Map: 1\nID 0\nFILE h.raw\n");
-  writeText(dir / "SM.txt",
-            "#Objects: 6\n" +
-                object(0, 0, "HEIGHTMAP 0\n") +                                         // RAW
-                object(1, 0, "") +                                                      // flat
-                object(2, 1, "") +                                                      // TGA
+  writeFile(dir / "SM.txt",
+            "#Objects: 6\n" + object(0, 0, "HEIGHTMAP 0\n") +  // RAW
+                object(1, 0, "") +                             // flat
+                object(2, 1, "") +                             // TGA
                 object(3, 0, "NUM_SPECIFIC_PARAMETER 1\nHEIGHT_SCALE 2.0\nHEIGHTMAP 0\n") +
-                object(4, 0, "HEIGHTMAP 0\n") +                                         // as 0
+                object(4, 0, "HEIGHTMAP 0\n") +  // as 0
                 object(5, 1, "NUM_SPECIFIC_PARAMETER 1\nHEIGHT_SCALE 3.0\nHEIGHTMAP 0\n"));
   const Loaded l = load(dir / "SM.txt");
   ASSERT_TRUE(l.scene) << l.text();
@@ -348,11 +309,12 @@ TEST(Terrain, BothSourcesAppliedWhenLoading) {
 
 TEST(Terrain, HeightScaleWithoutAHeightMapIsAWarning) {
   TempDir dir;
-  writeText(dir / "grid.nfg", phong::writeNfg(flatGrid(2, 4.0f, 4.0f)));
-  writeText(dir / "s.vs", "void main() { gl_Position = vec4(0.0); }\n");
-  writeText(dir / "s.fs", "void main() { gl_FragColor = vec4(1.0); }\n");
-  writeText(dir / "RM.txt", "#Models: 1\nID 0\nFILE grid.nfg\n#Shaders: 1\nID 0\nVS s.vs\nFS s.fs\n");
-  writeText(dir / "SM.txt",
+  writeFile(dir / "grid.nfg", phong::writeNfg(flatGrid(2, 4.0f, 4.0f)));
+  writeFile(dir / "s.vs", "void main() { gl_Position = vec4(0.0); }\n");
+  writeFile(dir / "s.fs", "void main() { gl_FragColor = vec4(1.0); }\n");
+  writeFile(dir / "RM.txt",
+            "#Models: 1\nID 0\nFILE grid.nfg\n#Shaders: 1\nID 0\nVS s.vs\nFS s.fs\n");
+  writeFile(dir / "SM.txt",
             "#Objects: 1\n" + object(0, 0, "NUM_SPECIFIC_PARAMETER 1\nHEIGHT_SCALE 2.0\n"));
   const Loaded l = load(dir / "SM.txt");
   ASSERT_TRUE(l.scene) << l.text();
@@ -368,14 +330,14 @@ TEST(Terrain, HeightMapOnAMeshWithoutAGridIsAWarning) {
   TempDir dir;
   phong::NfgMesh line = flatGrid(2, 4.0f, 4.0f);
   for (phong::NfgVertex& v : line.vertices) v.uv = {0.5f, v.uv.y};
-  writeText(dir / "line.nfg", phong::writeNfg(line));
+  writeFile(dir / "line.nfg", phong::writeNfg(line));
   writeBytes(dir / "h.raw", std::vector<uint8_t>(4, 100));
-  writeText(dir / "s.vs", "void main() { gl_Position = vec4(0.0); }\n");
-  writeText(dir / "s.fs", "void main() { gl_FragColor = vec4(1.0); }\n");
-  writeText(dir / "RM.txt",
+  writeFile(dir / "s.vs", "void main() { gl_Position = vec4(0.0); }\n");
+  writeFile(dir / "s.fs", "void main() { gl_FragColor = vec4(1.0); }\n");
+  writeFile(dir / "RM.txt",
             "#Models: 1\nID 0\nFILE line.nfg\n#Shaders: 1\nID 0\nVS s.vs\nFS s.fs\n"
             "#Height Map: 1\nID 0\nFILE h.raw\n");
-  writeText(dir / "SM.txt", "#Objects: 1\n" + object(0, 0, "HEIGHTMAP 0\n"));
+  writeFile(dir / "SM.txt", "#Objects: 1\n" + object(0, 0, "HEIGHTMAP 0\n"));
   const Loaded l = load(dir / "SM.txt");
   ASSERT_TRUE(l.scene) << l.text();
   EXPECT_NE(l.text().find("SM.txt:2:1: warning: object 0 has height map 'h.raw', but cannot lay "
@@ -389,42 +351,29 @@ TEST(Terrain, HeightMapOnAMeshWithoutAGridIsAWarning) {
 
 // ---- Terrain: the corpus -------------------------------------------------------------------
 
-#define REQUIRE_CORPUS(entry)                                                                 \
-  do {                                                                                        \
-    const fs::path corpus_ = fs::path(PHONG_CORPUS_DIR);                                      \
-    if (!fs::is_directory(corpus_)) {                                                         \
-      if (std::getenv("CI")) FAIL() << "CI is set but the corpus is missing: " << corpus_;    \
-      GTEST_SKIP() << "no corpus at " << corpus_;                                             \
-    }                                                                                         \
-    ASSERT_TRUE(fs::is_directory(corpus_ / (entry))) << "corpus entry missing: " << (entry);  \
-  } while (false)
-
-phong::test::CommandResult runPhong(const std::string& entry, const std::string& args) {
-  const fs::path dir = fs::path(PHONG_CORPUS_DIR) / entry;
-  return phong::test::runCommand("cd " + phong::test::shellQuote(dir.string()) + " && " +
-                                 phong::test::shellQuote(PHONG_BINARY) + " " + args);
-}
-
 TEST(Terrain, CorpusNhan1989HeightMapApplied) {
   REQUIRE_CORPUS("Nhan1989__SimpleOpenGLESFramework");
-  const auto r =
-      runPhong("Nhan1989__SimpleOpenGLESFramework", "check Resources/SM.txt --rm Resources/RM.txt");
+  const auto r = runPhongInCorpus("Nhan1989__SimpleOpenGLESFramework",
+                                  "check Resources/SM.txt --rm Resources/RM.txt");
   EXPECT_EQ(r.exitCode, 0) << r.output;
   EXPECT_TRUE(r.has("ok: 0 errors")) << r.output;
   // 7 models and the terrain's displaced copy.
   EXPECT_TRUE(r.has("resources: 8 models,")) << r.output;
-  EXPECT_TRUE(r.lineHas({"model 5:", "Terrain.nfg", "1089 vertices", "height map heightmap.raw 128x128"}))
+  EXPECT_TRUE(
+      r.lineHas({"model 5:", "Terrain.nfg", "1089 vertices", "height map heightmap.raw 128x128"}))
       << r.output;
 }
 
 TEST(Terrain, CorpusGameGlTerrainFileApplied) {
   REQUIRE_CORPUS("precision19__Game-GL");
-  const auto r = runPhong("precision19__Game-GL",
-                          "check TrainingFramework/Managers/SM.txt --rm TrainingFramework/Managers/RM.txt");
+  const auto r = runPhongInCorpus(
+      "precision19__Game-GL",
+      "check TrainingFramework/Managers/SM.txt --rm TrainingFramework/Managers/RM.txt");
   EXPECT_EQ(r.exitCode, 0) << r.output;
   EXPECT_TRUE(r.has("ok: 0 errors")) << r.output;
   EXPECT_TRUE(r.has("resources: 7 models,")) << r.output;
-  EXPECT_TRUE(r.lineHas({"model 3:", "Terrain.nfg", "height map heightmap.tga 128x128"})) << r.output;
+  EXPECT_TRUE(r.lineHas({"model 3:", "Terrain.nfg", "height map heightmap.tga 128x128"}))
+      << r.output;
 }
 
 // The two corpus copies of the course's height map (Nhan1989's RAW, Game-GL's TGA) agree once
@@ -454,27 +403,8 @@ TEST(Terrain, CorpusRawAndTgaCopiesAgree) {
 
 constexpr int kSize = 64;
 constexpr float kTolerance = 2.0f;
-const fs::path kEngineShaders = fs::path(PHONG_SOURCE_DIR) / "shaders";
 
 using Rgba = glm::u8vec4;
-
-// The plane y = 0 from -half to half in X and Z, facing +Y; u = (x + half) / 2 half,
-// v = (half - z) / 2 half.
-phong::NfgMesh planeMesh(float half) {
-  phong::NfgMesh m;
-  const float xz[4][2] = {{-half, -half}, {-half, half}, {half, half}, {half, -half}};
-  for (const auto& c : xz) {
-    phong::NfgVertex v;
-    v.pos = {c[0], 0.0f, c[1]};
-    v.norm = {0.0f, 1.0f, 0.0f};
-    v.binorm = {0.0f, 0.0f, -1.0f};
-    v.tgt = {1.0f, 0.0f, 0.0f};
-    v.uv = {c[0] > 0 ? 1.0f : 0.0f, c[1] > 0 ? 0.0f : 1.0f};
-    m.vertices.push_back(v);
-  }
-  m.indices = {0, 1, 2, 0, 2, 3};
-  return m;
-}
 
 // A w x 1 image of the given colours, left to right.
 phong::Image strip(const std::vector<Rgba>& colours) {
@@ -489,7 +419,8 @@ struct TerrainProbe {
   std::vector<Rgba> blend{{255, 0, 0, 255}};  // strip, NEAREST, CLAMP
   std::vector<Rgba> t1{{200, 60, 40, 255}}, t2{{50, 180, 70, 255}}, t3{{40, 70, 200, 255}};
   float tiling = 1.0f;
-  std::vector<std::string> lights = {"POS/DIR 0.3, -1.0, 0.2\nTYPE DIRECTIONAL\nCOLOR 0.9, 0.85, 0.8"};
+  std::vector<std::string> lights = {
+      "POS/DIR 0.3, -1.0, 0.2\nTYPE DIRECTIONAL\nCOLOR 0.9, 0.85, 0.8"};
   glm::vec3 ambientColor{0.5f, 0.6f, 0.7f};
   float ambientWeight = 0.2f;
   std::optional<std::string> fog;  // the #FOG block's lines
@@ -498,81 +429,46 @@ struct TerrainProbe {
 };
 
 fs::path writeProbe(const fs::path& dir, const TerrainProbe& p) {
-  writeText(dir / "plane.nfg", phong::writeNfg(planeMesh(p.half)));
-  writeBytes(dir / "blend.tga", phong::writeTga(strip(p.blend)));
-  writeBytes(dir / "t1.tga", phong::writeTga(strip(p.t1)));
-  writeBytes(dir / "t2.tga", phong::writeTga(strip(p.t2)));
-  writeBytes(dir / "t3.tga", phong::writeTga(strip(p.t3)));
+  writeFile(dir / "plane.nfg", phong::writeNfg(planeMesh(p.half, -1.0f)));
+  writeImage(dir / "blend.tga", strip(p.blend));
+  writeImage(dir / "t1.tga", strip(p.t1));
+  writeImage(dir / "t2.tga", strip(p.t2));
+  writeImage(dir / "t3.tga", strip(p.t3));
   std::string rm = "#Models: 1\nID 0\nFILE plane.nfg\n#2D Textures: 4\n";
   rm += "ID 0\nFILE blend.tga\nTILING CLAMP\nFILTER NEAREST NEAREST\n";
   for (int i = 1; i <= 3; ++i)
     rm += "ID " + std::to_string(i) + "\nFILE t" + std::to_string(i) +
           ".tga\nTILING REPEAT\nFILTER NEAREST NEAREST\n";
-  rm += "#Shaders: 1\nID 0\nVS terrain.vs\nFS terrain.fs\nSTATES 2\nSTATE CULLING\nSTATE DEPTH_TEST\n";
-  writeText(dir / "RM.txt", rm);
+  rm +=
+      "#Shaders: 1\nID 0\nVS terrain.vs\nFS terrain.fs\nSTATES 2\nSTATE CULLING\nSTATE "
+      "DEPTH_TEST\n";
+  writeFile(dir / "RM.txt", rm);
   std::ostringstream sm;
   sm << "#Objects: 1\nID 0\nMODEL 0\nNUM_TEXTURES 4\nTEXTURE 0\nTEXTURE 1\nTEXTURE 2\nTEXTURE "
         "3\nSHADER 0\nNUM_LIGHTS "
      << p.lights.size() << "\n";
   for (size_t i = 0; i < p.lights.size(); ++i) sm << "LIGHT " << i << "\n";
-  sm << "TILING_FACTOR " << p.tiling << "\n\n#LIGHTS: " << p.lights.size() << "\nAMBIENTCOLOR "
-     << vec(p.ambientColor) << "\nAMBIENTWEIGHT " << p.ambientWeight << "\n";
-  for (size_t i = 0; i < p.lights.size(); ++i) sm << "\nID " << i << "\n" << p.lights[i] << "\n";
+  sm << "TILING_FACTOR " << p.tiling << "\n\n";
+  writeLightsBlock(sm, p.ambientColor, p.ambientWeight, p.lights);
   if (p.fog) sm << "\n#FOG\n" << *p.fog << "\n";
-  sm << "\n#CAMERA\nNEAR 0.1\nFAR 100.0\nFOV 0.9\nPOSITION " << vec(p.camera) << "\nTARGET "
-     << vec(p.target) << "\nUP 0.0, 1.0, 0.0\n";
-  writeText(dir / "SM.txt", sm.str());
+  writeCameraBlock(sm, 0.9f, p.camera, p.target);
+  writeFile(dir / "SM.txt", sm.str());
   return dir / "SM.txt";
 }
 
-class TerrainRender : public ::testing::Test {
+class TerrainRender : public HeadlessScene {
  protected:
-  void SetUp() override {
-    std::string error;
-    context_ = phong::GlContext::createHeadless(kSize, kSize, error);
-    ASSERT_TRUE(context_) << "no headless OpenGL ES context, so no terrain probe can run: " << error;
-  }
-  void TearDown() override {
-    renderer_.reset();
-    context_.reset();
-  }
+  TerrainRender() : HeadlessScene(kSize, "terrain probe") {}
 
   ::testing::AssertionResult load(const TerrainProbe& p) {
-    renderer_.reset();
-    phong::LoadOptions o;
-    o.sm = writeProbe(dir_.path(), p);
-    o.engineShaders = kEngineShaders;
-    phong::Diagnostics d;
-    scene_ = phong::loadScene(o, d);
-    if (!scene_) return ::testing::AssertionFailure() << "the probe does not load:\n" << phong::format(d);
-    renderer_ = phong::Renderer::create(*scene_, d);
-    if (!renderer_)
-      return ::testing::AssertionFailure() << "the renderer refused the probe:\n" << phong::format(d);
-    if (d.items().size() > 0)
-      return ::testing::AssertionFailure() << "unexpected messages:\n" << phong::format(d);
-    probe_ = p;
-    return ::testing::AssertionSuccess();
-  }
-
-  phong::Pixels render() {
-    renderer_->draw(scene_->camera, 0.0, kSize, kSize);
-    return renderer_->readPixels(kSize, kSize);
+    ::testing::AssertionResult loaded = loadAndUpload(writeProbe(dir_.path(), p), true);
+    if (loaded) probe_ = p;
+    return loaded;
   }
 
   // Where the ray through (px, py) in pixels (0, 0 the top-left corner) meets the plane.
   std::optional<glm::vec3> planeAt(float px, float py) const {
-    const phong::Camera& c = scene_->camera;
-    const glm::mat4 inverse = glm::inverse(glm::perspective(c.fovY, 1.0f, c.nearPlane, c.farPlane) *
-                                           glm::lookAt(c.position, c.target, c.up));
-    const float nx = px / kSize * 2.0f - 1.0f, ny = 1.0f - py / kSize * 2.0f;
-    const glm::vec4 a = inverse * glm::vec4(nx, ny, -1.0f, 1.0f), b = inverse * glm::vec4(nx, ny, 1.0f, 1.0f);
-    const glm::vec3 from = glm::vec3(a) / a.w, dir = glm::vec3(b) / b.w - from;
-    if (std::abs(dir.y) < 1e-6f) return std::nullopt;
-    const float s = -from.y / dir.y;
-    if (s <= 0.0f || s >= 1.0f) return std::nullopt;
-    const glm::vec3 p = from + s * dir;
-    if (std::abs(p.x) > probe_.half - 0.1f || std::abs(p.z) > probe_.half - 0.1f) return std::nullopt;
-    return p;
+    return onPlane(pixelRay(px, py), probe_.half);
   }
 
   glm::vec2 uvOf(glm::vec3 p) const {
@@ -605,14 +501,11 @@ class TerrainRender : public ::testing::Test {
 
   // Ambient + diffuse: the lighting model with every specular colour zero.
   glm::vec4 litAt(glm::vec3 p, glm::vec4 texel) const {
-    std::vector<phong::LightState> lights;
-    for (int i : scene_->objects.at(0).lights) {
-      phong::LightState l = phong::lightAt(scene_->lights.at(size_t(i)), 0.0);
-      l.specularColor = glm::vec3(0.0f);
-      lights.push_back(l);
-    }
+    std::vector<phong::LightState> lights = lightsOf(0, 0.0);
+    for (phong::LightState& l : lights) l.specularColor = glm::vec3(0.0f);
     const phong::Fragment f{p, {0.0f, 1.0f, 0.0f}, texel};
-    const phong::Surroundings s{scene_->camera.position, scene_->ambientColor, scene_->ambientWeight, 10.0f};
+    const phong::Surroundings s{scene_->camera.position, scene_->ambientColor,
+                                scene_->ambientWeight, 10.0f};
     return phong::shade(f, s, lights);
   }
 
@@ -625,47 +518,24 @@ class TerrainRender : public ::testing::Test {
   // Every pixel whose centre falls on the plane, and whose corners fall in the same texels,
   // against the reference; returns how many were compared.
   int compareWithReference(const phong::Pixels& got) {
-    int checked = 0, bad = 0;
-    float worst = 0.0f;
-    std::string worstAt;
+    PixelTally tally{kTolerance};
     for (int y = 0; y < kSize; ++y)
       for (int x = 0; x < kSize; ++x) {
         const std::optional<glm::vec3> p = planeAt(float(x) + 0.5f, float(y) + 0.5f);
         if (!p) continue;
         bool straddles = false;
-        for (glm::vec2 corner : {glm::vec2(0, 0), glm::vec2(1, 0), glm::vec2(0, 1), glm::vec2(1, 1)}) {
+        for (glm::vec2 corner :
+             {glm::vec2(0, 0), glm::vec2(1, 0), glm::vec2(0, 1), glm::vec2(1, 1)}) {
           const std::optional<glm::vec3> q = planeAt(float(x) + corner.x, float(y) + corner.y);
           straddles |= !q || texelIndices(uvOf(*q)) != texelIndices(uvOf(*p));
         }
         if (straddles) continue;
-        const glm::vec4 want = expectedAt(*p);
-        const uint8_t* px = got.at(x, y);
-        float diff = 0.0f;
-        for (int c = 0; c < 4; ++c) diff = std::max(diff, std::abs(float(px[c]) - want[c]));
-        ++checked;
-        if (diff > kTolerance) ++bad;
-        if (diff > worst) {
-          worst = diff;
-          std::ostringstream s;
-          s << "pixel (" << x << ", " << y << ") at (" << vec(*p) << "): got " << int(px[0]) << " "
-            << int(px[1]) << " " << int(px[2]) << " " << int(px[3]) << ", expected " << want.r << " "
-            << want.g << " " << want.b << " " << want.a;
-          worstAt = s.str();
-        }
+        tally.add(x, y, got.at(x, y), expectedAt(*p), *p);
       }
-    EXPECT_EQ(bad, 0) << bad << " of " << checked << " pixels differ by more than " << kTolerance
-                      << "/255; the worst, by " << worst << ": " << worstAt;
+    const int checked = tally.checked;
+    EXPECT_EQ(tally.bad, 0) << tally.summary();
     EXPECT_GT(checked, 300) << "too few pixels fall on the probe plane";
     return checked;
-  }
-
-  // The pixel a world point falls in.
-  glm::ivec2 pixelOf(glm::vec3 world) const {
-    const phong::Camera& c = scene_->camera;
-    const glm::vec4 q = glm::perspective(c.fovY, 1.0f, c.nearPlane, c.farPlane) *
-                        glm::lookAt(c.position, c.target, c.up) * glm::vec4(world, 1.0f);
-    const glm::vec2 ndc = glm::vec2(q) / q.w;
-    return {int(std::floor((ndc.x + 1.0f) * 0.5f * kSize)), int(std::floor((1.0f - ndc.y) * 0.5f * kSize))};
   }
 
   glm::vec3 colourAt(const phong::Pixels& got, glm::vec3 world) const {
@@ -678,10 +548,6 @@ class TerrainRender : public ::testing::Test {
     return {c[0], c[1], c[2]};
   }
 
-  TempDir dir_;
-  std::optional<phong::GlContext> context_;
-  std::optional<phong::Scene> scene_;
-  std::optional<phong::Renderer> renderer_;
   TerrainProbe probe_;
 };
 
@@ -719,9 +585,11 @@ TEST_F(TerrainRender, MixedWeightsAreNormalised) {
   const phong::Pixels got = render();
   compareWithReference(got);
   const glm::vec4 mean = (unit(p.t1[0]) + unit(p.t2[0]) + unit(p.t3[0])) / 3.0f;
-  EXPECT_NEAR(phong::terrainTexel({0.5f, 0.25f, 0.0f}, unit(p.t1[0]), unit(p.t2[0]), unit(p.t3[0])).r,
-              (2.0f * 200.0f + 50.0f) / 3.0f / 255.0f, 1e-6f);
-  const glm::vec4 all = phong::terrainTexel({1.0f, 1.0f, 1.0f}, unit(p.t1[0]), unit(p.t2[0]), unit(p.t3[0]));
+  EXPECT_NEAR(
+      phong::terrainTexel({0.5f, 0.25f, 0.0f}, unit(p.t1[0]), unit(p.t2[0]), unit(p.t3[0])).r,
+      (2.0f * 200.0f + 50.0f) / 3.0f / 255.0f, 1e-6f);
+  const glm::vec4 all =
+      phong::terrainTexel({1.0f, 1.0f, 1.0f}, unit(p.t1[0]), unit(p.t2[0]), unit(p.t3[0]));
   for (int k = 0; k < 4; ++k) EXPECT_NEAR(all[k], mean[k], 1e-6f);
   EXPECT_EQ(phong::terrainTexel({0.0f, 0.0f, 0.0f}, unit(p.t1[0]), unit(p.t2[0]), unit(p.t3[0])),
             glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
@@ -762,7 +630,8 @@ TEST_F(TerrainRender, AmbientAndDiffuseWithoutSpecular) {
   p.t1 = {{180, 180, 180, 255}};
   p.lights = {"POS/DIR " + vec(light) + "\nTYPE DIRECTIONAL\nCOLOR 1.0, 1.0, 1.0",
               "POS/DIR 1.0, 1.0, -1.0\nTYPE POINT\nCOLOR 0.2, 0.3, 0.4",
-              "POS/DIR -1.0, 2.0, 0.0\nTYPE SPOT\nCOLOR 0.3, 0.2, 0.1\nSPOT_DIRECTION 0, -1, 0\nSPOT_ANGLE 20, 30"};
+              "POS/DIR -1.0, 2.0, 0.0\nTYPE SPOT\nCOLOR 0.3, 0.2, 0.1\nSPOT_DIRECTION 0, -1, "
+              "0\nSPOT_ANGLE 20, 30"};
   p.ambientWeight = 0.1f;
   // The camera where the plane mirrors the sun into it: phong.fs would be brightest at the centre.
   p.target = {0.0f, 0.0f, 0.0f};
@@ -773,8 +642,7 @@ TEST_F(TerrainRender, AmbientAndDiffuseWithoutSpecular) {
   // At the centre pixel phong.fs's model has its highlight: well above what is drawn.
   const std::optional<glm::vec3> at = planeAt(kSize / 2 + 0.5f, kSize / 2 + 0.5f);
   ASSERT_TRUE(at);
-  std::vector<phong::LightState> lights;
-  for (int i : scene_->objects.at(0).lights) lights.push_back(phong::lightAt(scene_->lights.at(size_t(i)), 0.0));
+  const std::vector<phong::LightState> lights = lightsOf(0, 0.0);
   const glm::vec4 phongColour = phong::toPixel(phong::shade(
       {*at, {0, 1, 0}, unit(p.t1[0])},
       {scene_->camera.position, scene_->ambientColor, scene_->ambientWeight, 10.0f}, lights));
@@ -842,24 +710,26 @@ TEST_F(TerrainRender, LinearFog) {
 // brighter on the flank facing the light than on the one turned away.
 TEST_F(TerrainRender, DisplacedTerrainIsShadedByItsSlopes) {
   TempDir dir;
-  writeText(dir / "grid.nfg", phong::writeNfg(flatGrid(32, 8.0f, 8.0f)));
+  writeFile(dir / "grid.nfg", phong::writeNfg(flatGrid(32, 8.0f, 8.0f)));
   // One ridge along v at u = 0.5 (x = 0): a tent profile in u.
   std::vector<uint8_t> raw;
   for (int r = 0; r < 33; ++r)
     for (int c = 0; c < 33; ++c) raw.push_back(uint8_t(255 - std::abs(c - 16) * 15));
   writeBytes(dir / "ridge.raw", raw);
-  writeBytes(dir / "white.tga", phong::writeTga(strip({{255, 255, 255, 255}})));
-  writeBytes(dir / "red.tga", phong::writeTga(strip({kRed})));
-  writeText(dir / "RM.txt",
-            "#Models: 1\nID 0\nFILE grid.nfg\n#2D Textures: 2\nID 0\nFILE red.tga\nTILING REPEAT\nID 1\n"
-            "FILE white.tga\nTILING REPEAT\n"
-            "#Shaders: 1\nID 0\nVS terrain.vs\nFS terrain.fs\n#Height Map: 1\nID 0\nFILE ridge.raw\n");
-  writeText(dir / "SM.txt",
-            "#Objects: 1\nID 0\nMODEL 0\nNUM_TEXTURES 4\nTEXTURE 0\nTEXTURE 1\nTEXTURE 1\nTEXTURE 1\n"
-            "SHADER 0\nNUM_LIGHTS 1\nLIGHT 0\nNUM_SPECIFIC_PARAMETER 1\nHEIGHT_SCALE 2.0\nHEIGHTMAP 0\n"
-            "#LIGHTS: 1\nAMBIENTCOLOR 1, 1, 1\nAMBIENTWEIGHT 0.1\nID 0\nPOS/DIR 1.0, -0.5, 0.0\nTYPE "
-            "DIRECTIONAL\nCOLOR 1, 1, 1\n"
-            "#CAMERA\nPOSITION 0.0, 6.0, 8.0\nTARGET 0.0, 0.5, 0.0\nFOV 0.9\n");
+  writeImage(dir / "white.tga", strip({{255, 255, 255, 255}}));
+  writeImage(dir / "red.tga", strip({kRed}));
+  writeFile(
+      dir / "RM.txt",
+      "#Models: 1\nID 0\nFILE grid.nfg\n#2D Textures: 2\nID 0\nFILE red.tga\nTILING REPEAT\nID 1\n"
+      "FILE white.tga\nTILING REPEAT\n"
+      "#Shaders: 1\nID 0\nVS terrain.vs\nFS terrain.fs\n#Height Map: 1\nID 0\nFILE ridge.raw\n");
+  writeFile(
+      dir / "SM.txt",
+      "#Objects: 1\nID 0\nMODEL 0\nNUM_TEXTURES 4\nTEXTURE 0\nTEXTURE 1\nTEXTURE 1\nTEXTURE 1\n"
+      "SHADER 0\nNUM_LIGHTS 1\nLIGHT 0\nNUM_SPECIFIC_PARAMETER 1\nHEIGHT_SCALE 2.0\nHEIGHTMAP 0\n"
+      "#LIGHTS: 1\nAMBIENTCOLOR 1, 1, 1\nAMBIENTWEIGHT 0.1\nID 0\nPOS/DIR 1.0, -0.5, 0.0\nTYPE "
+      "DIRECTIONAL\nCOLOR 1, 1, 1\n"
+      "#CAMERA\nPOSITION 0.0, 6.0, 8.0\nTARGET 0.0, 0.5, 0.0\nFOV 0.9\n");
   phong::LoadOptions o;
   o.sm = dir / "SM.txt";
   o.engineShaders = kEngineShaders;
