@@ -69,7 +69,10 @@ std::string summarize(const Scene& s) {
     for (int l : o.lights)
       lights += (lights.empty() ? "" : ", ") + std::to_string(s.lights[static_cast<size_t>(l)].id);
     out += "    lights: " + (lights.empty() ? std::string("none (ambient only)") : lights) +
-           "; specular power " + num(o.specularPower) + "\n";
+           "; specular power " + num(o.specularPower);
+    for (const auto& [name, value] : o.parameters)
+      if (name != "SPECULAR_POWER") out += "; " + name + " " + num(value);
+    out += "\n";
     out += "    position " + vec(o.position) + ", rotation " + vec(o.rotation) + " rad, scale " +
            vec(o.scale) + (o.tiling != 1.0f ? ", tiling " + num(o.tiling) : "") +
            (o.visible ? "" : ", hidden") + "\n";
