@@ -27,6 +27,8 @@ TEST(Corpus, Nhan1989SimpleOpenGLESFramework) {
   EXPECT_TRUE(
       r.lineHas({"Resources/SM.txt:108:", "warning:", "directional light 0", "MOVING CIRCLE"}))
       << r.output;
+  EXPECT_TRUE(r.lineHas({"Resources/SM.txt:125:", "warning:", "POSITION without a TARGET"}))
+      << r.output;
 }
 
 TEST(Corpus, HyperdiXxOPenGLReportsItsRealDefects) {

@@ -907,5 +907,16 @@ TEST(Motion, LoadedLightsMove) {
   expectNear(lightAt(l.scene->lights[0], 90.0 / 25.0).position, {0, 2, 100});
 }
 
+TEST(Scene, PositionWithoutTargetWarnsWhereTheCameraLooks) {
+  TempDir dir;
+  writeMinimal(dir.path(), "#CAMERA\nPOS 0.0 0.7 0.7\n#Objects: 1\nID 0\nMODEL 0\nSHADER 0\n");
+  Loaded l = load(options(dir / "SM.txt"));
+  ASSERT_TRUE(l.scene) << l.text();
+  EXPECT_EQ(l.scene->camera.target, glm::vec3(0.0f, 1.0f, 0.0f));
+  EXPECT_TRUE(l.has(Severity::Warning,
+                    {"SM.txt:2:1", "POSITION without a TARGET", "default target (0, 1, 0)"}))
+      << l.text();
+}
+
 }  // namespace
 }  // namespace phong

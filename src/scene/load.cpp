@@ -504,6 +504,11 @@ class Loader {
                        " is not greater than NEAR " + num(cam.nearPlane) +
                        ": expected the far plane beyond the near plane");
     }
+    if (c.positionPlace.line > 0 && c.targetPlace.line == 0)
+      report.warning(c.positionPlace.line, c.positionPlace.col, c.positionPlace.length,
+                     "camera POSITION without a TARGET: looking at the default target (" +
+                         num(cam.target.x) + ", " + num(cam.target.y) + ", " + num(cam.target.z) +
+                         "); add a TARGET line to aim it");
     glm::vec3 view = cam.target - cam.position;
     if (glm::length(view) < 1e-6f) {
       const Place at = given({&c.targetPlace, &c.positionPlace});
