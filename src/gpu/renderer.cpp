@@ -4,28 +4,22 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdio>
-#include <deque>
 #include <glm/gtc/matrix_inverse.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
-#include <map>
 #include <span>
 #include <string>
 #include <vector>
 
 #include "gpu/gl.h"
 #include "gpu/program.h"
+#include "gpu/renderer_impl.h"
 
 namespace phong {
 
 namespace {
 
 // ---- Uploads -------------------------------------------------------------------------------
-
-struct Mesh {
-  gl::Buffer vertices, indices;
-  GLsizei indexCount = 0;
-};
 
 Mesh uploadMesh(const NfgMesh& mesh) {
   Mesh m;
@@ -424,42 +418,6 @@ glm::mat4 projectionMatrix(const Camera& camera, int width, int height) {
 
 // ---- Renderer ------------------------------------------------------------------------------
 
-struct Renderer::Impl {
-  struct Item {
-    Object object;
-    const ShaderProgram* program = nullptr;  // programs[object.shader] or one of its variants
-    gl::VertexArray vao;
-    size_t sceneIndex = 0;                   // in Scene::objects
-    glm::vec3 boundsMin{0.0f}, boundsMax{0.0f};  // its mesh's, in model space
-  };
-  // What frameStats changes in drawObject's states: no blending (so a pixel's alpha is its
-  // front fragment's), and depth test or culling off to find why an object has no pixel.
-  struct DrawOverride {
-    bool stats = false, depthTest = true, culling = true;
-  };
-  DrawOverride drawOverride;
-  size_t objectCount = 0;
-  std::vector<Mesh> meshes;
-  std::vector<gl::Texture> textures, cubes;
-  std::vector<std::optional<ShaderProgram>> programs;
-  // Programs specialised per light signature, by shader index and PHONG_LIGHTS definition;
-  // nullopt where that build failed and the object falls back to programs[shader]. A deque, so
-  // that the items' pointers stay valid as it grows.
-  std::deque<std::optional<ShaderProgram>> variants;
-  std::map<std::pair<int, std::string>, std::optional<ShaderProgram>*> variantOf;
-  std::vector<RenderStates> states;
-  gl::Texture blank2D, blankCube;  // for samplers an object has no texture for
-  std::vector<Item> items;
-  std::vector<Light> lights;
-  glm::vec3 ambientColor{0.0f};
-  float ambientWeight = 0.0f;
-  std::optional<Fog> fog;
-  float farPlane = 500.0f;
-
-  void drawObject(const Item& item, const glm::mat4& view, const glm::mat4& projection,
-                  const glm::vec3& eye, double seconds);
-};
-
 Renderer::Renderer(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 Renderer::Renderer(Renderer&&) noexcept = default;
 Renderer& Renderer::operator=(Renderer&&) noexcept = default;
@@ -654,9 +612,8 @@ void Renderer::Impl::drawObject(const Item& item, const glm::mat4& view,
     if (index < 0 || index >= static_cast<int>(lights.size())) continue;
     const LightState l = lightAt(lights[static_cast<size_t>(index)], seconds);
     if (v.lightCount == 0)
-      v.lightPosition = l.type == LightType::Directional
-                            ? lights[static_cast<size_t>(index)].posDir
-                            : l.position;
+      v.lightPosition =
+          l.type == LightType::Directional ? lights[static_cast<size_t>(index)].posDir : l.position;
     v.type.push_back(lightTypeCode(l.type));
     pack(v.posDir, l.type == LightType::Directional ? l.direction : l.position);
     pack(v.color, l.color);
@@ -699,258 +656,6 @@ void Renderer::Impl::drawObject(const Item& item, const glm::mat4& view,
   glBindVertexArray(item.vao.get());
   glDrawElements(GL_TRIANGLES, meshes[static_cast<size_t>(o.model)].indexCount, GL_UNSIGNED_INT,
                  nullptr);
-}
-
-// ---- Frame statistics ----------------------------------------------------------------------
-
-const char* describe(Hidden h) {
-  switch (h) {
-    case Hidden::No:
-      return "visible";
-    case Hidden::NotVisible:
-      return "hidden by VISIBLE 0";
-    case Hidden::NotDrawn:
-      return "not drawn: it has no model";
-    case Hidden::BehindCamera:
-      return "behind the camera";
-    case Hidden::TooNear:
-      return "nearer to the camera than NEAR";
-    case Hidden::BeyondFar:
-      return "beyond the camera's FAR";
-    case Hidden::OutsideView:
-      return "outside the view (beside, above or below it)";
-    case Hidden::Culled:
-      return "every face toward the camera is culled (CULLING on: clockwise winding, or the "
-             "camera is inside it)";
-    case Hidden::Discarded:
-      return "its shaders give no fragment even drawn alone (discard, or the vertex shader moves "
-             "it out of view)";
-    case Hidden::Covered:
-      return "covered by other objects";
-    case Hidden::Transparent:
-      return "every pixel it draws has alpha 0 (BLEND on: its texture's alpha)";
-  }
-  return "?";
-}
-
-namespace {
-
-void genQueries(GLsizei n, GLuint* ids) { glGenQueries(n, ids); }
-void deleteQueries(GLsizei n, const GLuint* ids) { glDeleteQueries(n, ids); }
-using Query = gl::Handle<gl::detail::Batched<genQueries, deleteQueries>>;
-
-// A full-screen triangle writing u_id / 255 into red: where the stencil test lets it.
-constexpr const char* kIdVs =
-    "#version 300 es\n"
-    "void main() {\n"
-    "  float x = gl_VertexID == 1 ? 3.0 : -1.0, y = gl_VertexID == 2 ? 3.0 : -1.0;\n"
-    "  gl_Position = vec4(x, y, 0.0, 1.0);\n"
-    "}\n";
-constexpr const char* kIdFs =
-    "#version 300 es\n"
-    "precision highp float;\n"
-    "uniform float u_id;\n"
-    "out vec4 colour;\n"
-    "void main() { colour = vec4(u_id / 255.0, 0.0, 0.0, 1.0); }\n";
-
-// Where the axis-aligned box lo..hi, placed by `world`, lies for the camera, when it is wholly
-// outside the view volume; Hidden::No when some of it may be inside.
-Hidden whereOutside(glm::vec3 lo, glm::vec3 hi, const glm::mat4& worldView,
-                    const glm::mat4& projection, float nearPlane, float farPlane) {
-  bool behind = true, tooNear = true, beyond = true;
-  bool left = true, right = true, below = true, above = true;
-  for (int i = 0; i < 8; ++i) {
-    const glm::vec3 corner((i & 1) ? hi.x : lo.x, (i & 2) ? hi.y : lo.y, (i & 4) ? hi.z : lo.z);
-    const glm::vec4 v = worldView * glm::vec4(corner, 1.0f);
-    const float distance = -v.z;  // along the view direction
-    behind &= distance <= 0.0f;
-    tooNear &= distance < nearPlane;
-    beyond &= distance > farPlane;
-    const glm::vec4 c = projection * v;
-    left &= c.x < -c.w;
-    right &= c.x > c.w;
-    below &= c.y < -c.w;
-    above &= c.y > c.w;
-  }
-  if (behind) return Hidden::BehindCamera;
-  if (tooNear) return Hidden::TooNear;
-  if (beyond) return Hidden::BeyondFar;
-  if (left || right || below || above) return Hidden::OutsideView;
-  return Hidden::No;
-}
-
-}  // namespace
-
-std::vector<ObjectStats> Renderer::frameStats(const Camera& camera, double seconds, int width,
-                                              int height) {
-  Impl& r = *impl_;
-  const glm::mat4 view = viewMatrix(camera);
-  const glm::mat4 projection = projectionMatrix(camera, width, height);
-  std::vector<ObjectStats> stats(r.objectCount);
-  for (size_t i = 0; i < stats.size(); ++i) {
-    stats[i].object = i;
-    stats[i].hidden = Hidden::NotDrawn;  // until an item says otherwise
-  }
-
-  GLint previousFramebuffer = 0;
-  glGetIntegerv(GL_FRAMEBUFFER_BINDING, &previousFramebuffer);
-  gl::Framebuffer framebuffer = gl::Framebuffer::create();
-  gl::Renderbuffer colour = gl::Renderbuffer::create(), depthStencil = gl::Renderbuffer::create();
-  glBindRenderbuffer(GL_RENDERBUFFER, colour.get());
-  glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
-  glBindRenderbuffer(GL_RENDERBUFFER, depthStencil.get());
-  glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, width, height);
-  glBindRenderbuffer(GL_RENDERBUFFER, 0);
-  glBindFramebuffer(GL_FRAMEBUFFER, framebuffer.get());
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour.get());
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER,
-                            depthStencil.get());
-
-  Diagnostics ignored;
-  Shader idShader;
-  idShader.vsPath = "stats.vs";
-  idShader.fsPath = "stats.fs";
-  idShader.vsSource = kIdVs;
-  idShader.fsSource = kIdFs;
-  std::optional<ShaderProgram> idProgram = ShaderProgram::build(idShader, ignored);
-  gl::VertexArray emptyVao = gl::VertexArray::create();
-  const size_t pixelCount = static_cast<size_t>(width) * static_cast<size_t>(height);
-
-  // Red of each pixel after one full-screen pass per stencil value 1..count: the value there.
-  auto readStencil = [&](int count) {
-    std::vector<uint8_t> values(pixelCount, 0);
-    if (!idProgram) return values;
-    glDisable(GL_DEPTH_TEST);
-    glDisable(GL_CULL_FACE);
-    glDisable(GL_BLEND);
-    glDepthMask(GL_FALSE);
-    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-    glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
-    glClear(GL_COLOR_BUFFER_BIT);
-    glEnable(GL_STENCIL_TEST);
-    glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
-    glUseProgram(idProgram->id());
-    const GLint idLocation = glGetUniformLocation(idProgram->id(), "u_id");
-    glBindVertexArray(emptyVao.get());
-    for (int k = 1; k <= count; ++k) {
-      glStencilFunc(GL_EQUAL, k, 0xFF);
-      glUniform1f(idLocation, static_cast<float>(k));
-      glDrawArrays(GL_TRIANGLES, 0, 3);
-    }
-    const Pixels p = readFramebuffer(width, height);
-    for (size_t i = 0; i < pixelCount; ++i) values[i] = p.rgba[i * 4];
-    return values;
-  };
-  auto clearAll = [&] {
-    glViewport(0, 0, width, height);
-    glDepthMask(GL_TRUE);
-    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-    glStencilMask(0xFF);
-    glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
-    glClearDepthf(1.0f);
-    glClearStencil(0);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
-  };
-  // Whether any sample of `item` passes, drawn with its states as overridden.
-  auto anySample = [&](const Impl::Item& item) {
-    Query query = Query::create();
-    glBeginQuery(GL_ANY_SAMPLES_PASSED, query.get());
-    r.drawObject(item, view, projection, camera.position, seconds);
-    glEndQuery(GL_ANY_SAMPLES_PASSED);
-    GLuint passed = 0;
-    glGetQueryObjectuiv(query.get(), GL_QUERY_RESULT, &passed);
-    return passed != 0;
-  };
-
-  // The front object per pixel (index into items, or -1), in batches of 255 stencil values;
-  // every other object still draws (stencil 0) so that it hides what is behind it.
-  std::vector<int> front(pixelCount, -1);
-  std::vector<uint8_t> alpha(pixelCount, 0);
-  r.drawOverride = {true, true, true};
-  const size_t itemCount = r.items.size();
-  for (size_t base = 0; base == 0 || base < itemCount; base += 255) {
-    clearAll();
-    glEnable(GL_STENCIL_TEST);
-    glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
-    for (size_t i = 0; i < itemCount; ++i) {
-      const Impl::Item& item = r.items[i];
-      if (!item.object.visible) continue;
-      const bool inBatch = i >= base && i < base + 255;
-      glStencilFunc(GL_ALWAYS, inBatch ? static_cast<GLint>(i - base + 1) : 0, 0xFF);
-      if (base == 0)
-        stats[item.sceneIndex].anySamplePassed = anySample(item);
-      else
-        r.drawObject(item, view, projection, camera.position, seconds);
-    }
-    const Pixels drawn = readFramebuffer(width, height);
-    const int batch =
-        static_cast<int>(std::min<size_t>(255, itemCount - std::min(base, itemCount)));
-    const std::vector<uint8_t> ids = readStencil(batch);
-    for (size_t p = 0; p < pixelCount; ++p)
-      if (ids[p] != 0) {
-        front[p] = static_cast<int>(base) + ids[p] - 1;
-        alpha[p] = drawn.rgba[p * 4 + 3];
-      }
-  }
-  for (size_t p = 0; p < pixelCount; ++p) {
-    if (front[p] < 0) continue;
-    const Impl::Item& item = r.items[static_cast<size_t>(front[p])];
-    ObjectStats& s = stats[item.sceneIndex];
-    ++s.pixels;
-    if (!r.states[static_cast<size_t>(item.object.shader)].blend || alpha[p] > 0) ++s.visiblePixels;
-  }
-
-  // Why each object without a visible pixel has none.
-  for (size_t i = 0; i < itemCount; ++i) {
-    const Impl::Item& item = r.items[i];
-    ObjectStats& s = stats[item.sceneIndex];
-    s.hidden = Hidden::No;
-    if (!item.object.visible) {
-      s.hidden = Hidden::NotVisible;
-      continue;
-    }
-    if (s.pixels > 0) {
-      if (s.visiblePixels == 0) s.hidden = Hidden::Transparent;
-      continue;
-    }
-    const RenderStates& states = r.states[static_cast<size_t>(item.object.shader)];
-    if (!s.anySamplePassed) {
-      s.hidden = whereOutside(item.boundsMin, item.boundsMax, view * item.object.world(),
-                              projection, camera.nearPlane, camera.farPlane);
-      if (s.hidden != Hidden::No) continue;
-    }
-    // Drawn alone, without the depth test: does it give samples, and where?
-    clearAll();
-    glEnable(GL_STENCIL_TEST);
-    glStencilFunc(GL_ALWAYS, 1, 0xFF);
-    glStencilOp(GL_REPLACE, GL_REPLACE, GL_REPLACE);
-    r.drawOverride = {true, false, true};
-    if (anySample(item)) {
-      s.hidden = Hidden::Covered;
-      const std::vector<uint8_t> mask = readStencil(1);
-      std::map<size_t, long> by;
-      for (size_t p = 0; p < pixelCount; ++p)
-        if (mask[p] != 0 && front[p] >= 0)
-          ++by[r.items[static_cast<size_t>(front[p])].sceneIndex];
-      s.coveredBy.assign(by.begin(), by.end());
-      std::stable_sort(s.coveredBy.begin(), s.coveredBy.end(),
-                       [](const auto& a, const auto& b) { return a.second > b.second; });
-    } else {
-      r.drawOverride = {true, false, false};
-      s.hidden = states.culling && anySample(item) ? Hidden::Culled : Hidden::Discarded;
-    }
-    r.drawOverride = {true, true, true};
-  }
-
-  r.drawOverride = {};
-  glDepthMask(GL_TRUE);
-  glDisable(GL_STENCIL_TEST);
-  glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
-  glStencilFunc(GL_ALWAYS, 0, 0xFF);
-  glBindVertexArray(0);
-  glUseProgram(0);
-  glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(previousFramebuffer));
-  return stats;
 }
 
 }  // namespace phong

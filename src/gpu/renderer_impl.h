@@ -1,0 +1,62 @@
+// The renderer's state, shared by renderer.cpp (uploads, drawing) and frame_stats.cpp.
+#pragma once
+
+#include <cstddef>
+#include <deque>
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+#include <map>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "gpu/gl.h"
+#include "gpu/program.h"
+#include "gpu/renderer.h"
+#include "scene/scene.h"
+
+namespace phong {
+
+struct Mesh {
+  gl::Buffer vertices, indices;
+  GLsizei indexCount = 0;
+};
+
+struct Renderer::Impl {
+  struct Item {
+    Object object;
+    const ShaderProgram* program = nullptr;  // programs[object.shader] or one of its variants
+    gl::VertexArray vao;
+    size_t sceneIndex = 0;                       // in Scene::objects
+    glm::vec3 boundsMin{0.0f}, boundsMax{0.0f};  // its mesh's, in model space
+  };
+  // What frameStats changes in drawObject's states: no blending (so a pixel's alpha is its
+  // front fragment's), and depth test or culling off to find why an object has no pixel.
+  struct DrawOverride {
+    bool stats = false, depthTest = true, culling = true;
+  };
+  DrawOverride drawOverride;
+  size_t objectCount = 0;
+  std::vector<Mesh> meshes;
+  std::vector<gl::Texture> textures, cubes;
+  std::vector<std::optional<ShaderProgram>> programs;
+  // Programs specialised per light signature, by shader index and PHONG_LIGHTS definition;
+  // nullopt where that build failed and the object falls back to programs[shader]. A deque, so
+  // that the items' pointers stay valid as it grows.
+  std::deque<std::optional<ShaderProgram>> variants;
+  std::map<std::pair<int, std::string>, std::optional<ShaderProgram>*> variantOf;
+  std::vector<RenderStates> states;
+  gl::Texture blank2D, blankCube;  // for samplers an object has no texture for
+  std::vector<Item> items;
+  std::vector<Light> lights;
+  glm::vec3 ambientColor{0.0f};
+  float ambientWeight = 0.0f;
+  std::optional<Fog> fog;
+  float farPlane = 500.0f;
+
+  void drawObject(const Item& item, const glm::mat4& view, const glm::mat4& projection,
+                  const glm::vec3& eye, double seconds);
+};
+
+}  // namespace phong
