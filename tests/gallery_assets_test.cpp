@@ -21,6 +21,7 @@
 #include "formats/tga.h"
 #include "generated_assets.h"
 #include "scene/cube.h"
+#include "shading/shading.h"
 
 namespace fs = std::filesystem;
 
@@ -103,53 +104,23 @@ TEST_F(GalleryAssets, MeshesAreWellFormed) {
     }
 }
 
-// OpenGL's cube map rules: the face and (s, t) a direction lands on; t = 0 is a face's first row,
-// the loader's bottom row, which the engine uploads first.
+// The texel of a size x size cube face that a direction samples (NEAREST), by OpenGL's cube map
+// rules (shading::cubeCoord); t = 0 is a face's first row, the loader's bottom row.
 struct CubeTexel {
   int face, x, y;
 };
-CubeTexel cubeTexel(glm::dvec3 d, int size) {
-  const glm::dvec3 a = glm::abs(d);
-  int face;
-  double sc, tc, ma;
-  if (a.x >= a.y && a.x >= a.z) {
-    face = d.x > 0 ? 0 : 1;
-    sc = d.x > 0 ? -d.z : d.z;
-    tc = -d.y;
-    ma = a.x;
-  } else if (a.y >= a.z) {
-    face = d.y > 0 ? 2 : 3;
-    sc = d.x;
-    tc = d.y > 0 ? d.z : -d.z;
-    ma = a.y;
-  } else {
-    face = d.z > 0 ? 4 : 5;
-    sc = d.z > 0 ? d.x : -d.x;
-    tc = -d.y;
-    ma = a.z;
-  }
-  auto texel = [size](double c) {
-    return std::clamp(static_cast<int>(std::floor((c + 1.0) * 0.5 * size)), 0, size - 1);
+CubeTexel cubeTexel(glm::vec3 d, int size) {
+  const phong::CubeCoord c = phong::cubeCoord(d);
+  auto texel = [size](float st) {
+    return std::clamp(static_cast<int>(std::floor(st * static_cast<float>(size))), 0, size - 1);
   };
-  return {face, texel(sc / ma), texel(tc / ma)};
+  return {c.face, texel(c.st.x), texel(c.st.y)};
 }
 // The direction of a face's texel centre (the inverse of cubeTexel).
-glm::dvec3 texelDirection(int face, double x, double y, int size) {
-  const double a = 2.0 * (x + 0.5) / size - 1.0, b = 2.0 * (y + 0.5) / size - 1.0;
-  switch (face) {
-    case 0:
-      return {1.0, -b, -a};
-    case 1:
-      return {-1.0, -b, a};
-    case 2:
-      return {a, 1.0, b};
-    case 3:
-      return {a, -1.0, -b};
-    case 4:
-      return {a, -b, 1.0};
-    default:
-      return {-a, -b, -1.0};
-  }
+glm::vec3 texelDirection(int face, int x, int y, int size) {
+  const float n = static_cast<float>(size);
+  return phong::cubeDirection(
+      face, {(static_cast<float>(x) + 0.5f) / n, (static_cast<float>(y) + 0.5f) / n});
 }
 
 std::array<phong::Image, 6> skyFaces(const fs::path& dir) {
@@ -197,12 +168,12 @@ TEST_F(GalleryAssets, SkyFacesJoinWithoutSeamsSkyAboveGroundBelow) {
   const uint8_t* nadir = faces[3].at(n / 2, n / 2);
   EXPECT_GT(zenith[2], zenith[0] + 60);
   EXPECT_GT(phong::meanLuminance(faces[2]), phong::meanLuminance(faces[3]) + 40.0);
-  const CubeTexel horizon = cubeTexel({0.0, 0.01, -1.0}, n);
+  const CubeTexel horizon = cubeTexel({0.0f, 0.01f, -1.0f}, n);
   const uint8_t* h = faces[static_cast<size_t>(horizon.face)].at(horizon.x, horizon.y);
   EXPECT_GT(h[0] + h[1] + h[2], zenith[0] + zenith[1] + zenith[2]);
   EXPECT_LT(nadir[0] + nadir[1] + nadir[2], h[0] + h[1] + h[2]);
   // The sun stands opposite the scenes' sun light (POS/DIR 0.3, -1, -0.4): a white texel there.
-  const CubeTexel sun = cubeTexel(-glm::dvec3(0.3, -1.0, -0.4), n);
+  const CubeTexel sun = cubeTexel(-glm::vec3(0.3f, -1.0f, -0.4f), n);
   const uint8_t* s = faces[static_cast<size_t>(sun.face)].at(sun.x, sun.y);
   EXPECT_GE(std::min({s[0], s[1], s[2]}), 235);
 }
