@@ -206,38 +206,34 @@ inline double hash01(uint32_t x, uint32_t y) {
   return double(h & 0xffffu) / 65536.0;
 }
 
-// Fills a w x h RGB image from colour(x, y) in [0, 1]^3; y = 0 is the bottom row.
-template <class Colour>
-Image paint(int w, int h, Colour colour) {
+// Fills a w x h image of `channels` channels from colour(x, y), whose first `channels`
+// components are in [0, 1]; y = 0 is the bottom row.
+template <int channels, class Colour>
+Image paintChannels(int w, int h, Colour colour) {
   Image img;
   img.width = w;
   img.height = h;
-  img.channels = 3;
-  img.pixels.reserve(static_cast<size_t>(w) * static_cast<size_t>(h) * 3);
+  img.channels = channels;
+  img.pixels.reserve(static_cast<size_t>(w) * static_cast<size_t>(h) * channels);
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
-      const dvec3 c = colour(x, y);
-      for (int k = 0; k < 3; ++k)
+      const auto c = colour(x, y);
+      for (int k = 0; k < channels; ++k)
         img.pixels.push_back(static_cast<uint8_t>(std::lround(clamp01(c[k]) * 255.0)));
     }
   return img;
 }
 
-// The same with an alpha channel: colour(x, y) gives r, g, b, a in [0, 1].
+// An RGB image from colour(x, y) -> dvec3.
+template <class Colour>
+Image paint(int w, int h, Colour colour) {
+  return paintChannels<3>(w, h, colour);
+}
+
+// The same with an alpha channel: colour(x, y) gives r, g, b, a as a dvec4.
 template <class Colour>
 Image paintRgba(int w, int h, Colour colour) {
-  Image img;
-  img.width = w;
-  img.height = h;
-  img.channels = 4;
-  img.pixels.reserve(static_cast<size_t>(w) * static_cast<size_t>(h) * 4);
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) {
-      const glm::dvec4 c = colour(x, y);
-      for (int k = 0; k < 4; ++k)
-        img.pixels.push_back(static_cast<uint8_t>(std::lround(clamp01(c[k]) * 255.0)));
-    }
-  return img;
+  return paintChannels<4>(w, h, colour);
 }
 
 constexpr int kSize = 256;
