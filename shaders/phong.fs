@@ -1,162 +1,27 @@
 #version 300 es
 // Phong lighting, fragment stage: the lighting model of DESIGN.md, in world space, then the
-// scene's linear fog. src/shading/ evaluates the same formulas on the CPU (shade, fogged); keep
-// the two in step.
+// scene's linear fog (lighting.fs.glsl, which also says what the marker line below asks for).
 //
 // phong:specialise-lights
-// The marker line above asks the renderer to compile this shader once per light signature of
-// the objects drawn with it (Renderer::create, lightDefines). After the #version line of both
-// stages it defines:
-//   PHONG_LIGHTS: one entry per light of the object, in order,
-//     LIGHT(type, ranged, smoothCone, posDir, range, color, specularColor, spotDir, spotCos)
-//     with constants type (0 directional, 1 point, 2 spot), ranged (RANGE > 0) and smoothCone
-//     (inner > outer), and the light's values, each a constant, a uniform, or a flat input;
-//   PHONG_INTEGER_POWER: the object's SPECULAR_POWER, where it is a whole number up to 255;
-//   PHONG_FLAT_INPUTS, PHONG_LIGHT_VECTORS, PHONG_PASS_LIGHTS: where the vertex shader is one
-//     that copies uniforms into the flat varyings v_surroundings and v_light (phong.vs).
-// So each light costs only its own maths: no loop, no indexing, no branch on its type, and on
-// llvmpipe, where a uniform read in this stage is slow, no uniform read. Without PHONG_LIGHTS
-// (the shader as written, which the renderer also builds, for its messages and for objects
-// whose variant failed to build) the loop below reads every light from the uniforms. Both give
-// the same colour.
 precision highp float;
 
-const int MAX_LIGHTS = 16;
-const int DIRECTIONAL = 0;
-const int POINT = 1;
-const int SPOT = 2;
+#include "lighting.fs.glsl"
 
-in vec3 v_posW;
 in vec3 v_normW;
 in vec2 v_uv;
 
 uniform sampler2D u_texture0;
-uniform vec3 u_posCamW;
-uniform vec3 u_ambient_color;
-uniform float u_ambient_weight;
-uniform float u_specular_power;
-
-uniform int u_numLights;
-uniform int u_light_type[MAX_LIGHTS];      // 0 directional, 1 point, 2 spot
-uniform vec3 u_pos_dir[MAX_LIGHTS];        // directional: unit direction of travel; else position
-uniform vec3 u_color[MAX_LIGHTS];          // diffuse colour
-uniform vec3 u_specular_color[MAX_LIGHTS];
-uniform vec3 u_spot_dir[MAX_LIGHTS];       // unit
-uniform vec2 u_spot_cos[MAX_LIGHTS];       // cos(inner angle), cos(outer angle)
-uniform float u_range[MAX_LIGHTS];         // 0: infinite
-
-// The scene's linear fog; without one the renderer starts it far beyond anything drawn. With
-// PHONG_FLAT_INPUTS phong.vs hands them over in v_fog.
-uniform vec3 u_fogColor;
-uniform float u_fogStart;
-uniform float u_fogRange;
-
-#ifdef PHONG_FLAT_INPUTS
-// Copied by phong.vs from the uniforms of the same names.
-// (u_posCamW, u_specular_power), (u_ambient_color, u_ambient_weight)
-flat in vec4 v_surroundings[2];
-#define CAMERA v_surroundings[0].xyz
-#define SPECULAR_POWER v_surroundings[0].w
-#define AMBIENT_COLOR v_surroundings[1].xyz
-#define AMBIENT_WEIGHT v_surroundings[1].w
-// (u_fogColor, u_fogStart), (u_fogRange, unused)
-flat in vec4 v_fog[2];
-#define FOG_COLOR v_fog[0].xyz
-#define FOG_START v_fog[0].w
-#define FOG_RANGE v_fog[1].x
-#if PHONG_LIGHT_VECTORS > 0
-flat in vec4 v_light[PHONG_LIGHT_VECTORS];
-#endif
-#else
-#define CAMERA u_posCamW
-#define SPECULAR_POWER u_specular_power
-#define AMBIENT_COLOR u_ambient_color
-#define AMBIENT_WEIGHT u_ambient_weight
-#define FOG_COLOR u_fogColor
-#define FOG_START u_fogStart
-#define FOG_RANGE u_fogRange
-#endif
 
 out vec4 o_color;
-
-// pow(x, SPECULAR_POWER). With PHONG_INTEGER_POWER by repeated squaring, keeping the factors
-// the power's bits ask for (the tests are constant and fold away): a few multiplications
-// instead of an exp2 and a log2.
-float specularPow(float x) {
-#ifdef PHONG_INTEGER_POWER
-  float r = 1.0;
-#define PHONG_FACTOR(bit)                           \
-  if ((PHONG_INTEGER_POWER / bit) % 2 == 1) r *= x; \
-  x *= x;
-  PHONG_FACTOR(1) PHONG_FACTOR(2) PHONG_FACTOR(4) PHONG_FACTOR(8)
-  PHONG_FACTOR(16) PHONG_FACTOR(32) PHONG_FACTOR(64) PHONG_FACTOR(128)
-  return r;
-#else
-  return pow(x, SPECULAR_POWER);
-#endif
-}
-
-// Adds one light's diffuse and specular terms, for a fragment with unit normal N and
-// R = reflect(V, N), V its unit view vector. The engine sets directions as unit vectors.
-void addLight(int type, bool ranged, bool smoothCone, vec3 posDir, float range, vec3 color,
-              vec3 specularColor, vec3 spotDir, vec2 spotCos, vec3 N, vec3 R,
-              inout vec3 diffuse, inout vec3 specular) {
-  // L, the incident direction from the light towards the fragment, is toward * scale; the dot
-  // products take `toward` and are scaled afterwards, which saves normalising it.
-  vec3 toward = posDir;
-  float scale = 1.0;
-  float distance2 = 0.0;
-  if (type != DIRECTIONAL) {
-    toward = v_posW - posDir;
-    distance2 = dot(toward, toward);
-    scale = inversesqrt(distance2);
-  }
-  float lambert = -dot(N, toward) * scale;  // dot(N, -L)
-  // dot(reflect(L, N), V) = dot(L, reflect(V, N)): both are dot(L, V) - 2 dot(N, L) dot(N, V).
-  float RdotV = dot(toward, R) * scale;
-
-  // The spot cone and the range falloff scale both terms.
-  float a = 1.0;
-  if (type == SPOT) {
-    float cosAngle = dot(toward, spotDir) * scale;  // dot(L, spotDir)
-    // smoothstep needs edge0 < edge1: a cone with inner == outer has a hard edge.
-    a = smoothCone ? smoothstep(spotCos.y, spotCos.x, cosAngle) : step(spotCos.y, cosAngle);
-  }
-  if (type != DIRECTIONAL && ranged) {
-    // (distance / range)^2, without the square root.
-    float f = clamp(1.0 - distance2 / (range * range), 0.0, 1.0);
-    a *= f * f;
-  }
-
-  // A face turned away (lambert <= 0) gets neither term.
-  diffuse += color * (max(lambert, 0.0) * a);
-  specular += specularColor * ((lambert > 0.0 ? specularPow(max(RdotV, 0.0)) : 0.0) * a);
-}
 
 void main() {
   vec3 N = normalize(v_normW);
   vec3 toCamera = CAMERA - v_posW;
   vec3 V = normalize(toCamera);
-  vec3 R = reflect(V, N);
-  vec3 diffuse = vec3(0.0);
-  vec3 specular = vec3(0.0);
-#ifdef PHONG_LIGHTS
-#define LIGHT(type, ranged, smoothCone, posDir, range, color, specularColor, spotDir, spotCos) \
-  addLight(type, ranged, smoothCone, posDir, range, color, specularColor, spotDir, spotCos, N, R, \
-           diffuse, specular);
-  PHONG_LIGHTS
-#else
-  for (int i = 0; i < u_numLights && i < MAX_LIGHTS; ++i) {
-    vec2 c = u_spot_cos[i];
-    addLight(u_light_type[i], u_range[i] > 0.0, c.x > c.y, u_pos_dir[i], u_range[i], u_color[i],
-             u_specular_color[i], u_spot_dir[i], c, N, R, diffuse, specular);
-  }
-#endif
+  vec3 diffuse, specular;
+  sumLights(N, reflect(V, N), diffuse, specular);
   vec4 T = texture(u_texture0, v_uv);
-  float w = AMBIENT_WEIGHT;
   // Ambient and diffuse tint the texture, specular does not; the framebuffer clamps, no gamma.
-  vec3 lit = (AMBIENT_COLOR * w + diffuse * (1.0 - w)) * T.rgb + specular;
-  // Linear fog: none before u_fogStart, all of it from u_fogStart + u_fogRange on.
-  float fog = clamp((length(toCamera) - FOG_START) / FOG_RANGE, 0.0, 1.0);
-  o_color = vec4(mix(lit, FOG_COLOR, fog), T.a);
+  vec3 lit = ambientAndDiffuse(diffuse, T.rgb) + specular;
+  o_color = vec4(fogged(lit, length(toCamera)), T.a);
 }

@@ -1,7 +1,10 @@
 #version 300 es
 // The course's terrain, vertex stage: world-space position and normal, and the mesh's own uv
-// (the fragment stage tiles it for the ground textures, not for the blend map).
+// (the fragment stage tiles it for the ground textures, not for the blend map); with
+// PHONG_FLAT_INPUTS the draw's lighting values (lighting.vs.glsl).
 precision highp float;
+
+#include "lighting.vs.glsl"
 
 in vec3 a_posL;
 in vec2 a_uv;
@@ -21,4 +24,7 @@ void main() {
   v_normW = u_normalMatrix * a_normL;
   v_uv = a_uv;
   gl_Position = u_WVP * vec4(a_posL, 1.0);
+#ifdef PHONG_FLAT_INPUTS
+  passLighting(0.0);
+#endif
 }

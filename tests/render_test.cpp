@@ -538,14 +538,18 @@ TEST_F(RenderCommand, FramesWriteASequence) {
   EXPECT_FALSE(fs::exists(dir_.path() / "seq" / "f_0003.png"));
 }
 
+// `text` with `statement` turned into a syntax error, and the line it stands on.
+std::pair<std::string, int> breakStatement(std::string text, const std::string& statement) {
+  const size_t at = text.find(statement);
+  if (at == std::string::npos) return {text, 0};
+  text.replace(at, statement.size(), statement.substr(0, statement.size() - 1) + " +;");
+  return {text, 1 + static_cast<int>(std::count(text.begin(), text.begin() + long(at), '\n'))};
+}
+
 TEST_F(RenderCommand, ShaderSyntaxErrorNamesFileAndLine) {
-  std::string fs = readFile(kEngineShaders / "phong.fs");
-  const std::string statement = "vec3 diffuse = vec3(0.0);";
-  ASSERT_NE(fs.find(statement), std::string::npos);
-  fs.replace(fs.find(statement), statement.size(), "vec3 diffuse = vec3(0.0) +;");
-  const int line =
-      1 + static_cast<int>(std::count(
-              fs.begin(), fs.begin() + static_cast<long>(fs.find("vec3(0.0) +;")), '\n'));
+  const auto [fs, line] =
+      breakStatement(readFile(kEngineShaders / "phong.fs"), "vec3 N = normalize(v_normW);");
+  ASSERT_GT(line, 0);
   writeFile(dir_.path() / "broken.fs", fs);
   ProbeScene p;
   p.fs = "broken.fs";
@@ -554,10 +558,30 @@ TEST_F(RenderCommand, ShaderSyntaxErrorNamesFileAndLine) {
   const CommandResult r =
       runPhong("render '" + sm.string() + "' -o '" + (dir_.path() / "x.png").string() + "'");
   EXPECT_EQ(r.exitCode, 3) << r.output;
-  EXPECT_NE(r.output.find("broken.fs:" + std::to_string(line) + ":"), std::string::npos)
-      << r.output;
-  EXPECT_NE(r.output.find("error"), std::string::npos) << r.output;
+  EXPECT_TRUE(r.lineHas({"broken.fs:" + std::to_string(line) + ":", "error"})) << r.output;
   EXPECT_FALSE(fs::exists(dir_.path() / "x.png"));
+}
+
+// phong.fs includes lighting.fs.glsl: a copy beside it is found first, and the compiler's
+// message names that file and its own line.
+TEST_F(RenderCommand, ErrorInAnIncludedFileNamesThatFile) {
+  const auto [glsl, line] =
+      breakStatement(readFile(kEngineShaders / "lighting.fs.glsl"), "float scale = 1.0;");
+  ASSERT_GT(line, 0);
+  writeFile(dir_.path() / "lighting.fs.glsl", glsl);
+  writeFile(dir_.path() / "mine.fs", readFile(kEngineShaders / "phong.fs"));
+  ProbeScene p;
+  p.fs = "mine.fs";
+  p.lights = {kSun};
+  const fs::path sm = writeProbe(dir_.path(), p);
+  const CommandResult r =
+      runPhong("render '" + sm.string() + "' -o '" + (dir_.path() / "x.png").string() + "'");
+  EXPECT_EQ(r.exitCode, 3) << r.output;
+  const std::string place =
+      (dir_.path() / "lighting.fs.glsl").string() + ":" + std::to_string(line) + ":";
+  EXPECT_TRUE(r.lineHas({place, "error"})) << r.output;
+  EXPECT_TRUE(r.has("float scale = 1.0 +;")) << "the excerpt is the included file's line\n"
+                                             << r.output;
 }
 
 TEST_F(RenderCommand, ExitCodes) {

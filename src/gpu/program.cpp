@@ -47,7 +47,7 @@ std::string infoLog(GLuint object, bool isProgram) {
 }
 
 gl::Shader compile(GLenum stage, const std::string& file, const std::string& source,
-                   Diagnostics& out) {
+                   const SourceMap& map, Diagnostics& out) {
   gl::Shader shader(glCreateShader(stage));
   const char* text = source.c_str();
   const GLint length = static_cast<GLint>(source.size());
@@ -60,7 +60,7 @@ gl::Shader compile(GLenum stage, const std::string& file, const std::string& sou
   if (failed && trim(log).empty())
     log = std::string(stage == GL_VERTEX_SHADER ? "vertex" : "fragment") +
           " shader compilation failed";
-  reportInfoLog(log, file, source, failed, out);
+  reportInfoLog(log, file, source, failed, out, map);
   if (failed) shader.reset();
   return shader;
 }
@@ -230,8 +230,8 @@ std::string regexEscape(std::string_view s) {
 }
 
 struct Declaration {
-  const std::string* file = nullptr;
-  std::string_view source;
+  std::string file;
+  std::string_view source;  // the whole of that file
   int line = 0, col = 0;
 };
 
@@ -240,27 +240,30 @@ Declaration findDeclaration(const Shader& shader, std::string_view keyword,
                             const std::string& name) {
   const std::regex pattern("\\b" + std::string(keyword) + "\\b[^;]*\\b(" + regexEscape(name) +
                            ")\\b");
-  for (const auto& stage : {std::pair{&shader.vsPath, std::string_view(shader.vsSource)},
-                            std::pair{&shader.fsPath, std::string_view(shader.fsSource)}}) {
-    // Named variables, not a structured binding: clang 14 cannot capture those in a lambda.
-    const std::string* file = stage.first;
-    const std::string_view source = stage.second;
-    Declaration found;
-    forEachLine(source, [&](int number, std::string_view text) {
+  struct Stage {
+    const std::string& path;
+    const std::string& source;
+    const SourceMap& map;
+  };
+  for (const Stage& stage : {Stage{shader.vsPath, shader.vsSource, shader.vsMap},
+                             Stage{shader.fsPath, shader.fsSource, shader.fsMap}}) {
+    std::optional<Declaration> found;
+    forEachLine(stage.source, [&](int number, std::string_view text) {
       std::match_results<std::string_view::const_iterator> m;
       if (!std::regex_search(text.begin(), text.end(), m, pattern)) return false;
-      found = {file, source, number, static_cast<int>(m.position(1)) + 1};
+      const SourcePlace at = placeOf(stage.path, stage.source, stage.map, number);
+      found = Declaration{at.path, at.text, at.line, static_cast<int>(m.position(1)) + 1};
       return true;
     });
-    if (found.file != nullptr) return found;
+    if (found) return *found;
   }
-  return {&shader.vsPath, shader.vsSource, 0, 0};
+  return {shader.vsPath, shader.vsSource, 0, 0};
 }
 
 void warnAt(const Shader& shader, std::string_view keyword, const std::string& name,
             const std::string& message, Diagnostics& out) {
   Declaration d = findDeclaration(shader, keyword, name);
-  SourceReporter(out, *d.file, d.source)
+  SourceReporter(out, d.file, d.source)
       .warning(d.line, d.col, static_cast<int>(name.size()), message);
 }
 
@@ -269,18 +272,21 @@ void warnAt(const Shader& shader, std::string_view keyword, const std::string& n
 // ---- Info logs -----------------------------------------------------------------------------
 
 void reportInfoLog(std::string_view log, const std::string& file, std::string_view source,
-                   bool failed, Diagnostics& out) {
+                   bool failed, Diagnostics& out, const SourceMap& map) {
   static const std::regex mesa(R"(^\s*\d+:(\d+)\((\d+)\):\s*(error|warning|note|info)\s*:\s*(.*)$)",
                                std::regex::icase);
   static const std::regex khronos(R"(^\s*(error|warning)\s*:\s*\d+:(\d+):\s*(.*)$)",
                                   std::regex::icase);
   static const std::regex nvidia(R"(^\s*\d+\((\d+)\)\s*:\s*(error|warning)\s*\w*\s*:\s*(.*)$)",
                                  std::regex::icase);
-  SourceReporter report(out, file, source);
+  SourceReporter whole(out, file, source);
   bool reportedError = false;
   auto add = [&](std::string severity, int line, int col, std::string message) {
     std::transform(severity.begin(), severity.end(), severity.begin(),
                    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    const SourcePlace at = placeOf(file, source, map, line);
+    SourceReporter report(out, at.path, at.text);
+    line = at.line;
     if (severity == "error") {
       report.error(line, col, 1, std::move(message));
       reportedError = true;
@@ -307,7 +313,7 @@ void reportInfoLog(std::string_view log, const std::string& file, std::string_vi
     else if (failed)
       add("error", 0, 0, line);
   }
-  if (failed && !reportedError) report.error("compilation failed");
+  if (failed && !reportedError) whole.error("compilation failed");
 }
 
 bool isGlsl100(std::string_view source) {
@@ -370,8 +376,8 @@ std::string insertAfterVersion(std::string_view source, std::string_view lines) 
 
 std::optional<ShaderProgram> ShaderProgram::build(const Shader& shader, Diagnostics& out) {
   const size_t errorsBefore = out.errorCount();
-  gl::Shader vs = compile(GL_VERTEX_SHADER, shader.vsPath, shader.vsSource, out);
-  gl::Shader fs = compile(GL_FRAGMENT_SHADER, shader.fsPath, shader.fsSource, out);
+  gl::Shader vs = compile(GL_VERTEX_SHADER, shader.vsPath, shader.vsSource, shader.vsMap, out);
+  gl::Shader fs = compile(GL_FRAGMENT_SHADER, shader.fsPath, shader.fsSource, shader.fsMap, out);
   if (!vs || !fs) return std::nullopt;
 
   ShaderProgram p;
@@ -547,7 +553,7 @@ std::optional<ShaderProgram> ShaderProgram::build(const Shader& shader, Diagnost
   for (UniformSlot& s : samplers) {
     if (s.unit >= maxUnits) {
       Declaration d = findDeclaration(shader, "uniform", s.name);
-      SourceReporter(out, *d.file, d.source)
+      SourceReporter(out, d.file, d.source)
           .error(d.line, d.col, static_cast<int>(s.name.size()),
                  "sampler '" + s.name + "' needs texture unit " + std::to_string(s.unit) +
                      "; this GL has " + std::to_string(maxUnits));

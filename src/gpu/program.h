@@ -98,11 +98,12 @@ class ShaderProgram {
   int unitCount_ = 0;
 };
 
-// Maps one GL info log to diagnostics against `file` (whose text is `source`). Understands
-// Mesa's "0:12(5): error: ...", and "ERROR: 0:12: ..." and "0(12) : error C0000: ..." of others;
-// a line of none of these forms is reported against the file as a whole. Exposed for tests.
+// Maps one GL info log to diagnostics against `file` (whose text, its includes expanded as
+// `map` records, is `source`). Understands Mesa's "0:12(5): error: ...", and "ERROR: 0:12: ..."
+// and "0(12) : error C0000: ..." of others; a line of none of these forms is reported against
+// the file as a whole. Exposed for tests.
 void reportInfoLog(std::string_view log, const std::string& file, std::string_view source,
-                   bool failed, Diagnostics& out);
+                   bool failed, Diagnostics& out, const SourceMap& map = {});
 
 // True when the source has no "#version 300 es" (or later) directive: GLSL ES 1.00.
 bool isGlsl100(std::string_view source);

@@ -237,9 +237,23 @@ class Loader {
           ok = false;
         }
       }
-      if (ok)
-        scene_.shaders.push_back(
-            {s.head, vs->string(), fs->string(), std::move(*vsText), std::move(*fsText), s.states});
+      if (!ok) continue;
+      Shader shader{s.head, vs->string(), fs->string(), {}, {}, {}, {}, s.states};
+      auto expand = [&](const fs::path& file, const std::string& text, const PathRef& ref,
+                        const char* stage, SourceMap& map) {
+        std::optional<std::string> code = expandIncludes(file, text, opt_.engineShaders, map, out_);
+        if (!code)
+          report.note(ref.place.line, ref.place.col, ref.place.length,
+                      "shader " + std::to_string(s.head.id) + "'s " + stage +
+                          " shader is read from here");
+        return code;
+      };
+      std::optional<std::string> vsCode = expand(*vs, *vsText, s.vs, "vertex", shader.vsMap);
+      std::optional<std::string> fsCode = expand(*fs, *fsText, s.fs, "fragment", shader.fsMap);
+      if (!vsCode || !fsCode) continue;
+      shader.vsSource = std::move(*vsCode);
+      shader.fsSource = std::move(*fsCode);
+      scene_.shaders.push_back(std::move(shader));
     }
     for (const HeightMapDesc& h : rm.heightMaps)
       if (auto hm = loadRaw(h.file, report)) {

@@ -17,6 +17,7 @@
 #include "formats/rm.h"
 #include "formats/sm.h"
 #include "formats/tga.h"
+#include "scene/shader_source.h"
 
 namespace phong {
 
@@ -63,7 +64,8 @@ struct CubeTexture {
 struct Shader {
   RecordHead head;
   std::string vsPath, fsPath;
-  std::string vsSource, fsSource;
+  std::string vsSource, fsSource;  // with #include lines replaced by the files they name
+  SourceMap vsMap, fsMap;          // where the lines of vsSource and fsSource were written
   RenderStates states;
 };
 

@@ -1,0 +1,2 @@
+#include "a.glsl" // a mistake: a.glsl includes this file
+float half(float x) { return 0.5 * x; }
