@@ -918,5 +918,37 @@ TEST(Scene, PositionWithoutTargetWarnsWhereTheCameraLooks) {
       << l.text();
 }
 
+// REFLECTIVITY, REFRACTION_INDEX and FIRE_DMAX land in Object's fields at load: the value an
+// object gives, else the default (docs/SHADERS.md), each independently of the others.
+TEST(Scene, MaterialParametersResolvedAtLoad) {
+  TempDir dir;
+  writeMinimal(dir.path(),
+               "#Objects: 4\n"
+               "ID 0\nMODEL 0\nSHADER 0\n"
+               "ID 1\nMODEL 0\nSHADER 0\nNUM_SPECIFIC_PARAMETER 1\nREFLECTIVITY 0.25\n"
+               "ID 2\nMODEL 0\nSHADER 0\nNUM_SPECIFIC_PARAMETER 1\nREFRACTION_INDEX 1.5\n"
+               "ID 3\nMODEL 0\nSHADER 0\nNUM_SPECIFIC_PARAMETER 2\nFIRE_DMAX 0.3\n"
+               "SPECULAR_POWER 20\n");
+  Loaded l = load(options(dir / "SM.txt"));
+  ASSERT_TRUE(l.scene) << l.text();
+  EXPECT_EQ(l.diags.items().size(), 0u) << l.text();
+  const std::vector<Object>& o = l.scene->objects;
+  ASSERT_EQ(o.size(), 4u);
+  struct Want {
+    float reflectivity, refractionIndex, fireDmax, specularPower;
+  };
+  const Want want[] = {{0.5f, 1.33f, 0.1f, 10.0f},
+                       {0.25f, 1.33f, 0.1f, 10.0f},
+                       {0.5f, 1.5f, 0.1f, 10.0f},
+                       {0.5f, 1.33f, 0.3f, 20.0f}};
+  for (size_t i = 0; i < o.size(); ++i) {
+    SCOPED_TRACE("object " + std::to_string(i));
+    EXPECT_FLOAT_EQ(o[i].reflectivity, want[i].reflectivity);
+    EXPECT_FLOAT_EQ(o[i].refractionIndex, want[i].refractionIndex);
+    EXPECT_FLOAT_EQ(o[i].fireDmax, want[i].fireDmax);
+    EXPECT_FLOAT_EQ(o[i].specularPower, want[i].specularPower);
+  }
+}
+
 }  // namespace
 }  // namespace phong

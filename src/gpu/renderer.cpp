@@ -157,7 +157,7 @@ struct ObjectValues {
   float time = 0.0f, tiling = 1.0f;
   glm::vec3 ambientColor{0.0f};
   float ambientWeight = 0.0f, specularPower = 10.0f;
-  float reflectivity = 0.5f, refractionIndex = 1.33f, fireDmax = 0.1f;
+  float reflectivity = 0.0f, refractionIndex = 0.0f, fireDmax = 0.0f;  // the Object's
   Fog fog;
   glm::vec3 lightPosition{0.0f};  // the first light's
   int lightCount = 0;
@@ -599,13 +599,9 @@ void Renderer::Impl::drawObject(const Item& item, const glm::mat4& view,
   v.ambientColor = ambientColor;
   v.ambientWeight = ambientWeight;
   v.specularPower = o.specularPower;
-  auto parameter = [&](const char* name, float fallback) {
-    auto it = o.parameters.find(name);
-    return it == o.parameters.end() ? fallback : it->second;
-  };
-  v.reflectivity = parameter("REFLECTIVITY", 0.5f);
-  v.refractionIndex = parameter("REFRACTION_INDEX", 1.33f);
-  v.fireDmax = parameter("FIRE_DMAX", 0.1f);
+  v.reflectivity = o.reflectivity;
+  v.refractionIndex = o.refractionIndex;
+  v.fireDmax = o.fireDmax;
   // No fog: it starts far beyond anything drawn.
   v.fog = o.fog ? *o.fog : fog ? *fog : Fog{kClearColour, farPlane * 1000.0f, 1.0f};
   for (int index : o.lights) {

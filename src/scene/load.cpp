@@ -455,6 +455,13 @@ class Loader {
       }
       o.parameters = d.parameters;
       o.specularPower = d.specularPower();
+      // A parameter the object gives replaces Object's default.
+      auto resolve = [&d](const char* name, float& field) {
+        if (auto it = d.parameters.find(name); it != d.parameters.end()) field = it->second;
+      };
+      resolve("REFLECTIVITY", o.reflectivity);
+      resolve("REFRACTION_INDEX", o.refractionIndex);
+      resolve("FIRE_DMAX", o.fireDmax);
       o.position = d.position;
       o.rotation = degrees ? glm::radians(d.rotation) : d.rotation;
       o.scale = d.scale;

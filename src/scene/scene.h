@@ -114,8 +114,13 @@ struct Object {
   int shader = -1;                // index into Scene::shaders
   std::vector<int> lights;        // indices into Scene::lights
   int heightMap = -1;             // index into Scene::heightMaps
+  // The specific parameters as written; those the renderer reads are also resolved at load into
+  // the fields below, whose initial values are the defaults.
   std::map<std::string, float> parameters;
-  float specularPower = 10.0f;
+  float specularPower = 10.0f;    // SPECULAR_POWER
+  float reflectivity = 0.5f;      // REFLECTIVITY (paint)
+  float refractionIndex = 1.33f;  // REFRACTION_INDEX (glass)
+  float fireDmax = 0.1f;          // FIRE_DMAX (fire)
   glm::vec3 position{0.0f};
   glm::vec3 rotation{0.0f};  // radians
   glm::vec3 scale{1.0f};
