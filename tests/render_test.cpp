@@ -614,4 +614,32 @@ TEST_F(RenderCommand, DefaultScene) {
   EXPECT_GT(got.at(48, 71)[0] + got.at(48, 71)[1], 100) << "the lit ground is at the bottom";
 }
 
+// The renderer compiles one program per light signature of a marked shader's objects. A whole
+// SPECULAR_POWER is part of the signature only where the program reads the power (phong raises
+// it by multiplications); paint has no specular term, so two paint objects that differ only in
+// SPECULAR_POWER share one program.
+TEST_F(Render, SpecularPowerSplitsProgramsOnlyWhereTheShaderUsesIt) {
+  for (const auto& [shader, programs] : {std::pair{"phong", 2u}, std::pair{"paint", 1u}}) {
+    SCOPED_TRACE(shader);
+    ProbeScene p;
+    p.lights = {kSun};
+    p.vs = std::string(shader) + ".vs";
+    p.fs = std::string(shader) + ".fs";
+    p.specularPower = 8.0f;
+    std::string messages;
+    scene_ = loadProbe(writeProbe(dir_.path(), p), messages);
+    ASSERT_TRUE(scene_) << messages;
+    ASSERT_EQ(scene_->objects.size(), 1u);
+    phong::Object twin = scene_->objects[0];
+    twin.head.id = 1;
+    twin.specularPower = 20.0f;
+    scene_->objects.push_back(twin);
+    phong::Diagnostics d;
+    std::optional<phong::Renderer> r = phong::Renderer::create(*scene_, d);
+    ASSERT_TRUE(r) << phong::format(d);
+    EXPECT_EQ(d.warningCount(), 0u) << phong::format(d);
+    EXPECT_EQ(r->variantCount(), programs);
+  }
+}
+
 }  // namespace

@@ -340,16 +340,28 @@ class VaryingPacker {
   int used_ = 0;
 };
 
+// Whether `program` reads the specular power: u_specular_power is active in it. Only then is a
+// whole SPECULAR_POWER (PHONG_INTEGER_POWER, a compile-time copy of the uniform) part of a
+// variant. Paint computes no specular term, so the compiler drops the uniform and paint objects
+// share a program whatever their SPECULAR_POWER. (The shaders' text cannot tell: paint includes
+// the same lighting code as phong, specularPow and its #ifdef PHONG_INTEGER_POWER too.)
+bool readsSpecularPower(const ShaderProgram& program) {
+  for (const UniformSlot& u : program.uniforms())
+    if (u.role == UniformRole::SpecularPower) return true;
+  return false;
+}
+
 // The defines that specialise the engine's phong shader for `o` (see shaders/phong.fs):
-// PHONG_LIGHTS, one LIGHT(...) per light in the order drawObject sets them, and
-// PHONG_INTEGER_POWER for a whole SPECULAR_POWER. With `flatInputs` (a vertex shader that
-// copies uniforms into flat varyings, as phong.vs does) also PHONG_FLAT_INPUTS,
-// PHONG_LIGHT_VECTORS and PHONG_PASS_LIGHTS: the lights' values travel as flat varyings while
-// `varyingComponents` last, the rest are read from the uniforms. The defines depend only on
-// what lightAt keeps fixed over time (the type, the colours being equal, RANGE > 0, inner >
-// outer), so objects that match in these and in SPECULAR_POWER share one program.
-std::string lightDefines(const Object& o, const std::vector<Light>& lights, bool flatInputs,
-                         int varyingComponents) {
+// PHONG_LIGHTS, one LIGHT(...) per light in the order drawObject sets them, and with
+// `integerPower` (a program that reads the power) PHONG_INTEGER_POWER for a whole
+// SPECULAR_POWER. With `flatInputs` (a vertex shader that copies uniforms into flat varyings, as
+// phong.vs does) also PHONG_FLAT_INPUTS, PHONG_LIGHT_VECTORS and PHONG_PASS_LIGHTS: the lights'
+// values travel as flat varyings while `varyingComponents` last, the rest are read from the
+// uniforms. The defines depend only on what lightAt keeps fixed over time (the type, the
+// colours being equal, RANGE > 0, inner > outer), so objects that match in these (and, with
+// `integerPower`, in SPECULAR_POWER) share one program.
+std::string lightDefines(const Object& o, const std::vector<Light>& lights, bool integerPower,
+                         bool flatInputs, int varyingComponents) {
   VaryingPacker packer(flatInputs ? varyingComponents : 0);
   std::string list, copies;
   int index = 0;
@@ -390,9 +402,9 @@ std::string lightDefines(const Object& o, const std::vector<Light>& lights, bool
     defines += "#define PHONG_FLAT_INPUTS\n#define PHONG_LIGHT_VECTORS " +
                std::to_string((packer.used() + 3) / 4) + "\n#define PHONG_PASS_LIGHTS" + copies +
                "\n";
-  // A whole SPECULAR_POWER is raised by multiplications (see specularPow in phong.fs).
+  // A whole SPECULAR_POWER is raised by multiplications (see specularPow in the shaders).
   const float power = o.specularPower;
-  if (power >= 1.0f && power <= 255.0f && power == std::floor(power))
+  if (integerPower && power >= 1.0f && power <= 255.0f && power == std::floor(power))
     defines += "#define PHONG_INTEGER_POWER " + std::to_string(static_cast<int>(power)) + "\n";
   return defines;
 }
@@ -456,7 +468,8 @@ std::optional<Renderer> Renderer::create(const Scene& scene, Diagnostics& out) {
     // With flat inputs where the vertex shader may be one that writes them (phong.vs or a copy),
     // else (or when that does not link) with every value read from the uniforms.
     const bool mayPass = shader.vsSource.find("PHONG_PASS_LIGHTS") != std::string::npos;
-    std::string defines = lightDefines(o, scene.lights, mayPass, lightComponents);
+    const bool integerPower = readsSpecularPower(*own);
+    std::string defines = lightDefines(o, scene.lights, integerPower, mayPass, lightComponents);
     auto [at, added] = r->variantOf.try_emplace({o.shader, defines}, nullptr);
     if (added) {
       Diagnostics messages;
@@ -467,7 +480,7 @@ std::optional<Renderer> Renderer::create(const Scene& scene, Diagnostics& out) {
         return ShaderProgram::build(variant, messages);
       };
       std::optional<ShaderProgram> built = build(defines);
-      if (!built && mayPass) built = build(lightDefines(o, scene.lights, false, 0));
+      if (!built && mayPass) built = build(lightDefines(o, scene.lights, integerPower, false, 0));
       if (!built) {
         std::string why = "no message";
         for (const Diagnostic& m : messages.items())
@@ -540,6 +553,8 @@ std::optional<Renderer> Renderer::create(const Scene& scene, Diagnostics& out) {
   if (out.errorCount() > errorsBefore) return std::nullopt;
   return Renderer(std::move(r));
 }
+
+size_t Renderer::variantCount() const { return impl_->variants.size(); }
 
 void Renderer::draw(const Camera& camera, double seconds, int width, int height) {
   draw(viewMatrix(camera), projectionMatrix(camera, width, height), camera.position, seconds, width,

@@ -79,6 +79,10 @@ class Renderer {
   // is left as it was.
   std::vector<ObjectStats> frameStats(const Camera& camera, double seconds, int width, int height);
 
+  // How many programs create() compiled per light signature (built or not): objects that
+  // share a signature share one.
+  size_t variantCount() const;
+
   // The bound framebuffer's pixels, top row first.
   Pixels readPixels(int width, int height) const { return readFramebuffer(width, height); }
 
