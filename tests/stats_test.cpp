@@ -167,6 +167,26 @@ TEST_F(Stats, LeavesTheFrameAndItsFramebufferAlone) {
   EXPECT_EQ(renderer_->readPixels(kSize, kSize).rgba, before_.rgba);
 }
 
+// The id pass is built at the first call and kept: later calls, with frames drawn between them,
+// count the same.
+TEST_F(Stats, RepeatedCallsCountTheSame) {
+  const auto first = statsOf({{"front"}, {"behind", 0, 0, -3, 0.5f}, {"right", 1.5f, 0, 0}});
+  ASSERT_EQ(first.size(), 3u);
+  ASSERT_GT(first[0].pixels, 0);
+  for (int call = 0; call < 2; ++call) {
+    SCOPED_TRACE("call " + std::to_string(call + 2));
+    renderer_->draw(scene_->camera, 0.0, kSize, kSize);
+    const auto again = renderer_->frameStats(scene_->camera, 0.0, kSize, kSize);
+    ASSERT_EQ(again.size(), first.size());
+    for (size_t i = 0; i < first.size(); ++i) {
+      EXPECT_EQ(again[i].pixels, first[i].pixels) << i;
+      EXPECT_EQ(again[i].visiblePixels, first[i].visiblePixels) << i;
+      EXPECT_EQ(again[i].hidden, first[i].hidden) << i;
+      EXPECT_EQ(again[i].coveredBy, first[i].coveredBy) << i;
+    }
+  }
+}
+
 TEST_F(Stats, RenderCommandPrintsALinePerObject) {
   const fs::path sm =
       writeScene(dir_.path(), {{"front"}, {"behind", 0, 0, -3, 0.5f}, {"away", 40, 0, 0}});

@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <glm/mat4x4.hpp>
+#include <utility>
 #include <vector>
 
 #include "gpu/gl.h"
@@ -115,20 +116,24 @@ std::vector<ObjectStats> Renderer::frameStats(const Camera& camera, double secon
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER,
                             depthStencil.get());
 
-  Diagnostics ignored;
-  Shader idShader;
-  idShader.vsPath = "stats.vs";
-  idShader.fsPath = "stats.fs";
-  idShader.vsSource = kIdVs;
-  idShader.fsSource = kIdFs;
-  std::optional<ShaderProgram> idProgram = ShaderProgram::build(idShader, ignored);
-  gl::VertexArray emptyVao = gl::VertexArray::create();
+  if (!r.idPass) {
+    Diagnostics ignored;
+    Shader idShader;
+    idShader.vsPath = "stats.vs";
+    idShader.fsPath = "stats.fs";
+    idShader.vsSource = kIdVs;
+    idShader.fsSource = kIdFs;
+    Impl::IdPass pass{ShaderProgram::build(idShader, ignored), -1, gl::VertexArray::create()};
+    if (pass.program) pass.idLocation = glGetUniformLocation(pass.program->id(), "u_id");
+    r.idPass = std::move(pass);
+  }
+  const Impl::IdPass& idPass = *r.idPass;
   const size_t pixelCount = static_cast<size_t>(width) * static_cast<size_t>(height);
 
   // Red of each pixel after one full-screen pass per stencil value 1..count: the value there.
   auto readStencil = [&](int count) {
     std::vector<uint8_t> values(pixelCount, 0);
-    if (!idProgram) return values;
+    if (!idPass.program) return values;
     glDisable(GL_DEPTH_TEST);
     glDisable(GL_CULL_FACE);
     glDisable(GL_BLEND);
@@ -138,12 +143,11 @@ std::vector<ObjectStats> Renderer::frameStats(const Camera& camera, double secon
     glClear(GL_COLOR_BUFFER_BIT);
     glEnable(GL_STENCIL_TEST);
     glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
-    glUseProgram(idProgram->id());
-    const GLint idLocation = glGetUniformLocation(idProgram->id(), "u_id");
-    glBindVertexArray(emptyVao.get());
+    glUseProgram(idPass.program->id());
+    glBindVertexArray(idPass.vao.get());
     for (int k = 1; k <= count; ++k) {
       glStencilFunc(GL_EQUAL, k, 0xFF);
-      glUniform1f(idLocation, static_cast<float>(k));
+      glUniform1f(idPass.idLocation, static_cast<float>(k));
       glDrawArrays(GL_TRIANGLES, 0, 3);
     }
     const Pixels p = readFramebuffer(width, height);

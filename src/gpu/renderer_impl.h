@@ -37,6 +37,14 @@ struct Renderer::Impl {
     bool stats = false, depthTest = true, culling = true;
   };
   DrawOverride drawOverride;
+  // frameStats's full-screen pass writing an object's number, built at its first call (no
+  // program where that build fails).
+  struct IdPass {
+    std::optional<ShaderProgram> program;
+    GLint idLocation = -1;  // u_id
+    gl::VertexArray vao;    // empty: the vertices come from gl_VertexID
+  };
+  std::optional<IdPass> idPass;
   size_t objectCount = 0;
   std::vector<Mesh> meshes;
   std::vector<gl::Texture> textures, cubes;
