@@ -24,4 +24,30 @@ TEST(CheckSummary, NamesEachObjectsShaderAndParameters) {
     EXPECT_NE(r.output.find(line), std::string::npos) << "missing: " << line << "\n" << r.output;
 }
 
+// --angles says how to read ROTATION: auto (radians here: no angle exceeds 2 pi), deg, rad.
+TEST(CheckCommand, AnglesOptionPicksTheUnitOfRotations) {
+  phong::test::TempDir dir;
+  phong::NfgMesh mesh;
+  mesh.vertices.resize(3);
+  mesh.indices = {0, 1, 2};
+  phong::test::writeFile(dir / "m.nfg", phong::writeNfg(mesh));
+  phong::test::writeFile(dir / "s.vs", "void main() { gl_Position = vec4(0.0); }\n");
+  phong::test::writeFile(dir / "s.fs", "void main() { gl_FragColor = vec4(1.0); }\n");
+  phong::test::writeFile(dir / "RM.txt",
+                         "#Models: 1\nID 0\nFILE m.nfg\n#Shaders: 1\nID 0\nVS s.vs\nFS s.fs\n");
+  phong::test::writeFile(dir / "SM.txt",
+                         "#Objects: 1\nID 0\nMODEL 0\nSHADER 0\nROTATION 0, 1.5, 0\n");
+  auto check = [&](const std::string& args) {
+    return runCommand(shellQuote(PHONG_BINARY) + " check " + shellQuote((dir / "SM.txt").string()) +
+                      " " + args);
+  };
+  EXPECT_TRUE(check("").has("rotation (0, 1.5, 0) rad"));
+  EXPECT_TRUE(check("--angles rad").has("rotation (0, 1.5, 0) rad"));
+  EXPECT_TRUE(check("--angles deg").has("rotation (0, 0.0261799, 0) rad"));
+  EXPECT_TRUE(check("--angles DEG").has("rotation (0, 0.0261799, 0) rad"));
+  const auto bad = check("--angles 1");
+  EXPECT_EQ(bad.exitCode, 1) << bad.output;
+  EXPECT_TRUE(bad.has("--angles: expected auto, deg or rad, found '1'")) << bad.output;
+}
+
 }  // namespace

@@ -1,13 +1,13 @@
 // phong: load, check and render scenes written as RM.txt + SM.txt.
+#include <CLI/CLI.hpp>
+#include <cctype>
 #include <cstdio>
 #include <iostream>
 
-#include <CLI/CLI.hpp>
-
 #include "app/engine_paths.h"
 #include "app/render_cmd.h"
-#include "app/view_cmd.h"
 #include "app/summary.h"
+#include "app/view_cmd.h"
 #include "scene/scene.h"
 
 namespace {
@@ -18,18 +18,26 @@ struct SceneArgs {
   std::string sm;
   std::string rm;
   std::vector<std::string> bases;
-  phong::AngleUnit angles = phong::AngleUnit::Auto;
+  std::string angles = "auto";  // auto, deg or rad
 };
+
+std::string lowercase(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
 
 void addSceneOptions(CLI::App* cmd, SceneArgs& a) {
   cmd->add_option("scene", a.sm, "the scene's SM.txt (default: the bundled scenes/tarea10)");
   cmd->add_option("--rm", a.rm, "the resource file (default: RM.txt beside the SM.txt)");
   cmd->add_option("--base", a.bases, "an extra folder to look for asset paths in (repeatable)");
-  const std::map<std::string, phong::AngleUnit> units = {{"auto", phong::AngleUnit::Auto},
-                                                         {"deg", phong::AngleUnit::Degrees},
-                                                         {"rad", phong::AngleUnit::Radians}};
-  cmd->add_option("--angles", a.angles, "ROTATION units: auto (degrees when any exceeds 2*pi), deg or rad")
-      ->transform(CLI::CheckedTransformer(units, CLI::ignore_case));
+  cmd->add_option("--angles", a.angles,
+                  "ROTATION units: auto (degrees when any exceeds 2*pi), deg or rad")
+      ->option_text("auto|deg|rad")
+      ->check([](const std::string& v) -> std::string {
+        const std::string unit = lowercase(v);
+        if (unit == "auto" || unit == "deg" || unit == "rad") return "";
+        return "expected auto, deg or rad, found '" + v + "'";
+      });
 }
 
 phong::LoadOptions loadOptions(const SceneArgs& a) {
@@ -37,7 +45,10 @@ phong::LoadOptions loadOptions(const SceneArgs& a) {
   o.sm = a.sm.empty() ? phong::defaultScene() : std::filesystem::path(a.sm);
   o.rm = a.rm;
   for (const std::string& b : a.bases) o.bases.emplace_back(b);
-  o.angles = a.angles;
+  const std::string unit = lowercase(a.angles);
+  o.angles = unit == "deg"   ? phong::AngleUnit::Degrees
+             : unit == "rad" ? phong::AngleUnit::Radians
+                             : phong::AngleUnit::Auto;
   o.engineShaders = phong::engineShaderDir();
   return o;
 }
@@ -72,7 +83,8 @@ int main(int argc, char** argv) {
   addSceneOptions(checkCmd, checkArgs);
   SceneArgs renderScene;
   phong::RenderArgs renderArgs;
-  CLI::App* renderCmd = app.add_subcommand("render", "render a frame (or --frames) headless to PNG");
+  CLI::App* renderCmd =
+      app.add_subcommand("render", "render a frame (or --frames) headless to PNG");
   addSceneOptions(renderCmd, renderScene);
   phong::addRenderOptions(renderCmd, renderArgs);
   SceneArgs viewScene;
