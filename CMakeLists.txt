@@ -78,7 +78,7 @@ install(DIRECTORY scenes/ DESTINATION ${CMAKE_INSTALL_DATADIR}/phong/scenes)
 file(GLOB PHONG_TOOL_SOURCES CONFIGURE_DEPENDS tools/*.cpp)
 if(PHONG_TOOL_SOURCES)
   add_executable(phong_make_assets ${PHONG_TOOL_SOURCES})
-  target_link_libraries(phong_make_assets PRIVATE phong_formats phong_warnings)
+  target_link_libraries(phong_make_assets PRIVATE phong_formats phong_shading phong_warnings)
 endif()
 
 if(PHONG_TESTS)

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "asset_kit.h"
+#include "shading/shading.h"
 
 namespace phong::assets {
 
@@ -92,33 +93,15 @@ dvec3 skyColour(dvec3 d) {
   return mix(c, rgb(255, 252, 240), disc);
 }
 
-// Direction of the texel at (x, y) of cube face f (0..5: +X, -X, +Y, -Y, +Z, -Z), y counted from
-// the first row in memory, the row OpenGL puts at t = 0 (the TGA loader's bottom row). The
-// engine uploads each face's rows as they are and samples with the world direction, so these are
-// the OpenGL cube map rules (major axis, then s and t) solved for the direction.
-dvec3 faceDirection(int f, int x, int y) {
-  const double a = 2.0 * (x + 0.5) / kSkyFace - 1.0, b = 2.0 * (y + 0.5) / kSkyFace - 1.0;
-  switch (f) {
-    case 0:
-      return {1.0, -b, -a};
-    case 1:
-      return {-1.0, -b, a};
-    case 2:
-      return {a, 1.0, b};
-    case 3:
-      return {a, -1.0, -b};
-    case 4:
-      return {a, -b, 1.0};
-    default:
-      return {-a, -b, -1.0};
-  }
-}
-
+// Each texel painted from its centre's direction by OpenGL's cube map rules (cubeDirection, in
+// src/shading); y counts from a face's first row in memory, the one OpenGL puts at t = 0. The
+// engine uploads each face's rows as they are and samples with the world direction.
 std::array<Image, 6> skyFaces() {
+  auto centre = [](int i) { return (static_cast<float>(i) + 0.5f) / static_cast<float>(kSkyFace); };
   std::array<Image, 6> faces;
   for (int f = 0; f < 6; ++f)
-    faces[static_cast<size_t>(f)] = paint(kSkyFace, kSkyFace, [f](int x, int y) {
-      return skyColour(glm::normalize(faceDirection(f, x, y)));
+    faces[static_cast<size_t>(f)] = paint(kSkyFace, kSkyFace, [&centre, f](int x, int y) {
+      return skyColour(glm::normalize(dvec3(phong::cubeDirection(f, {centre(x), centre(y)}))));
     });
   return faces;
 }
