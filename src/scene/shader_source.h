@@ -24,7 +24,7 @@ struct SourceMap {
 
 // Where line `line` of a stage's expanded text was written.
 struct SourcePlace {
-  const std::string& path;
+  std::string path;
   std::string_view text;  // the whole of that file
   int line;
 };
