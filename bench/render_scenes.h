@@ -38,6 +38,7 @@ inline void makeUnlit(phong::Scene& s) {
   for (phong::Shader& sh : s.shaders) {
     sh.vsSource = *vs;
     sh.fsSource = *fs;
+    sh.vsMap = sh.fsMap = {};  // no includes
   }
 }
 

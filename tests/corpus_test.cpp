@@ -64,6 +64,13 @@ TEST(Corpus, Precision19GameGL) {
       << r.output;
   EXPECT_TRUE(r.lineHas({"TrainingFramework/Managers/SM.txt:41:", "warning:", "degrees"}))
       << r.output;
+  // Its two lights are listed by no object.
+  EXPECT_TRUE(
+      r.lineHas({"TrainingFramework/Managers/SM.txt:13:", "warning:", "light 0 lights nothing"}))
+      << r.output;
+  EXPECT_TRUE(
+      r.lineHas({"TrainingFramework/Managers/SM.txt:17:", "warning:", "light 1 lights nothing"}))
+      << r.output;
 }
 
 TEST(Corpus, Precision19Kien3DTraining) {

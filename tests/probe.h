@@ -199,10 +199,20 @@ class HeadlessScene : public ::testing::Test {
     if (!renderer_)
       return ::testing::AssertionFailure() << "the renderer refused the " << what_ << " scene:\n"
                                            << format(d);
-    if (anyMessageFails ? !d.items().empty() : d.warningCount() > 0)
+    size_t expected = 0;
+    for (const Diagnostic& m : d.items())
+      expected += !expectedWarning_.empty() && m.severity == Severity::Warning &&
+                  m.message.find(expectedWarning_) != std::string::npos;
+    if (!expectedWarning_.empty() && expected == 0)
+      return ::testing::AssertionFailure()
+             << "no warning holding '" << expectedWarning_ << "':\n" << format(d);
+    if (anyMessageFails ? d.items().size() > expected : d.warningCount() > expected)
       return ::testing::AssertionFailure() << "unexpected messages:\n" << format(d);
     return ::testing::AssertionSuccess();
   }
+
+  // Warnings holding this text are expected (at least one), not failures.
+  std::string expectedWarning_;
 
   Pixels render(const Camera& c, double t = 0.0) {
     renderer_->draw(c, t, size_, size_);

@@ -260,6 +260,7 @@ TEST_F(Render, AmbientOnlyWithoutLights) {
   p.ambientColor = {0.6f, 0.5f, 0.4f};
   p.ambientWeight = 0.5f;
   p.texel = {255, 204, 102, 255};
+  expectedWarning_ = "light 0 lights nothing: no object lists it";
   ASSERT_TRUE(load(p));
   const phong::Pixels got = render(0.0);
   compareWithReference(got, 0.0);
@@ -301,6 +302,7 @@ TEST_F(Render, TwoLightsAreSummed) {
   for (std::vector<int> lights :
        {std::vector<int>{0, 1}, std::vector<int>{0}, std::vector<int>{1}, std::vector<int>{}}) {
     p.objectLights = lights;
+    expectedWarning_ = lights.size() == 2 ? "" : "lights nothing";  // a light the object lacks
     ASSERT_TRUE(load(p));
     frames.push_back(render(0.0));
     compareWithReference(frames.back(), 0.0);

@@ -751,6 +751,21 @@ TEST(Scene, UndefinedLightIsAnError) {
   EXPECT_TRUE(l.has(Severity::Note, {"light IDs defined: 0"})) << l.text();
 }
 
+// Lights belong to objects: a light no object lists is a warning at its ID line.
+TEST(Scene, LightNoObjectListsWarns) {
+  TempDir dir;
+  writeMinimal(dir.path(),
+               "#Objects: 2\nID 0\nMODEL 0\nSHADER 0\nLIGHT 7\nID 1\nMODEL 0\nSHADER 0\n"
+               "#LIGHTS\nID 3 spare\nPOS/DIR 0 -1 0\nTYPE DIRECTIONAL\nCOLOR 1 1 1\n"
+               "ID 7\nPOS/DIR 0 2 0\nTYPE POINT\nCOLOR 1 1 1\n");
+  Loaded l = load(options(dir / "SM.txt"));
+  ASSERT_TRUE(l.scene) << l.text();
+  EXPECT_EQ(l.diags.warningCount(), 1u) << l.text();
+  EXPECT_TRUE(l.has(Severity::Warning,
+                    {"SM.txt:10:1", "light 3 lights nothing: no object lists it", "LIGHT 3"}))
+      << l.text();
+}
+
 TEST(Scene, NoLightsNoCameraNoFog) {
   TempDir dir;
   writeMinimal(dir.path(), "#Objects: 1\nID 0\nMODEL 0\nSHADER 0\n");

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <span>
@@ -81,6 +82,7 @@ class Loader {
     if (rmOk) resolveObjects(sm, rm, smReport);
     if (rmOk) applyHeightMaps(scene_, smReport);  // scene/terrain.h
     resolveLights(sm);
+    if (!out_.hasErrors()) warnUnusedLights(sm, smReport);
     resolveCamera(sm, smReport);
     if (sm.fog) scene_.fog = Fog{glm::vec3(sm.fog->color), sm.fog->start, sm.fog->range};
 
@@ -491,6 +493,23 @@ class Loader {
       l.spotOuter = d.spotOuter;
       l.range = d.range.value_or(0.0f);
       scene_.lights.push_back(l);
+    }
+  }
+
+  // Lights belong to objects: one that no object lists lights nothing.
+  void warnUnusedLights(const SmFile& sm, SourceReporter& report) {
+    for (size_t i = 0; i < sm.lights.size(); ++i) {
+      const int index = static_cast<int>(i);
+      const bool used =
+          std::any_of(scene_.objects.begin(), scene_.objects.end(), [index](const Object& o) {
+            return std::find(o.lights.begin(), o.lights.end(), index) != o.lights.end();
+          });
+      if (used) continue;
+      const RecordHead& h = sm.lights[i].head;
+      const std::string id = std::to_string(h.id);
+      report.warning(h.place.line, h.place.col, h.place.length,
+                     "light " + id + " lights nothing: no object lists it (lights belong to " +
+                         "objects; add LIGHT " + id + " to those it should light)");
     }
   }
 
