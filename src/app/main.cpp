@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <iostream>
 
+#include "app/bench_cmd.h"
 #include "app/engine_paths.h"
 #include "app/render_cmd.h"
 #include "app/summary.h"
@@ -92,6 +93,12 @@ int main(int argc, char** argv) {
   CLI::App* viewCmd = app.add_subcommand("view", "show the scene live in a window");
   addSceneOptions(viewCmd, viewScene);
   phong::addViewOptions(viewCmd, viewArgs);
+  SceneArgs benchScene;
+  phong::BenchArgs benchArgs;
+  CLI::App* benchCmd =
+      app.add_subcommand("bench", "time loading the scene and drawing frames, lit and unlit");
+  addSceneOptions(benchCmd, benchScene);
+  phong::addBenchOptions(benchCmd, benchArgs);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -103,5 +110,6 @@ int main(int argc, char** argv) {
   if (*checkCmd) return check(checkArgs);
   if (*renderCmd) return phong::runRender(loadOptions(renderScene), renderArgs);
   if (*viewCmd) return phong::runView(loadOptions(viewScene), viewArgs);
+  if (*benchCmd) return phong::runBench(loadOptions(benchScene), benchArgs);
   return kUsage;
 }

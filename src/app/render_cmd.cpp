@@ -8,8 +8,6 @@
 #include <vector>
 
 #include "app/summary.h"
-#include "gpu/context.h"
-#include "gpu/renderer.h"
 
 namespace phong {
 
@@ -127,7 +125,7 @@ void addRenderOptions(CLI::App* cmd, RenderArgs& a) {
   cmd->add_option("-o,--output", a.output,
                   "the PNG to write; with --frames a pattern like out/frame_%04d.png")
       ->required();
-  cmd->add_option("--size", a.size, "WxH pixels (default 960x720)");
+  addSizeOption(cmd, a.size);
   CLI::Option* time =
       cmd->add_option("--time", a.time, "seconds into the scene (moving lights), default 0");
   cmd->add_option("--frames", a.frames, "A:B:STEP: a frame every STEP seconds from A to B")
@@ -136,11 +134,39 @@ void addRenderOptions(CLI::App* cmd, RenderArgs& a) {
                 "after each frame, print per object the pixels it shows, and why none");
 }
 
+void addSizeOption(CLI::App* cmd, std::string& size) {
+  cmd->add_option("--size", size, "WxH pixels (default 960x720)");
+}
+
+std::optional<Size> sizeOrComplain(const std::string& size, const char* verb) {
+  std::optional<Size> parsed = parseSize(size);
+  if (!parsed)
+    std::cerr << "phong " << verb << ": bad --size '" << size
+              << "': expected WxH, two whole numbers from 1 to " << kMaxSide << ", like 960x720\n";
+  return parsed;
+}
+
+std::optional<GlContext> headlessContext(Size size, const char* verb) {
+  std::string error;
+  std::optional<GlContext> context = GlContext::createHeadless(size.width, size.height, error);
+  if (!context) std::cerr << "phong " << verb << ": " << error << "\n";
+  return context;
+}
+
+std::optional<Renderer> rendererOrComplain(const Scene& scene, const GlContext& context,
+                                           const char* verb) {
+  Diagnostics diags;
+  std::optional<Renderer> renderer = Renderer::create(scene, diags);
+  std::cerr << format(diags);
+  if (!renderer)
+    std::cerr << "phong " << verb << ": cannot draw the scene with " << context.description()
+              << "\n";
+  return renderer;
+}
+
 int runRender(const LoadOptions& options, const RenderArgs& args) {
-  const std::optional<Size> size = parseSize(args.size);
-  if (!size)
-    return usage("bad --size '" + args.size + "': expected WxH, two whole numbers from 1 to " +
-                 std::to_string(kMaxSide) + ", like 960x720");
+  const std::optional<Size> size = sizeOrComplain(args.size, "render");
+  if (!size) return kUsage;
   std::optional<FrameRange> frames;
   if (!args.frames.empty()) {
     frames = parseFrames(args.frames);
@@ -161,19 +187,10 @@ int runRender(const LoadOptions& options, const RenderArgs& args) {
     return kBadInput;
   }
 
-  std::string error;
-  std::optional<GlContext> context = GlContext::createHeadless(size->width, size->height, error);
-  if (!context) {
-    std::cerr << "phong render: " << error << "\n";
-    return kGraphics;
-  }
-  Diagnostics gpuDiags;
-  std::optional<Renderer> renderer = Renderer::create(*scene, gpuDiags);
-  std::cerr << format(gpuDiags);
-  if (!renderer) {
-    std::cerr << "phong render: cannot draw the scene with " << context->description() << "\n";
-    return kGraphics;
-  }
+  std::optional<GlContext> context = headlessContext(*size, "render");
+  if (!context) return kGraphics;
+  std::optional<Renderer> renderer = rendererOrComplain(*scene, *context, "render");
+  if (!renderer) return kGraphics;
 
   if (!frames)
     return writeFrame(*renderer, *scene, args.time, *size, args.output, args.stats) ? kOk : kUsage;

@@ -5,6 +5,8 @@
 #include <optional>
 #include <string>
 
+#include "gpu/context.h"
+#include "gpu/renderer.h"
 #include "scene/scene.h"
 
 namespace phong {
@@ -27,6 +29,18 @@ struct Size {
   int width = 0, height = 0;
 };
 std::optional<Size> parseSize(const std::string& text);
+
+// ---- Shared by the headless verbs (render, bench); `verb` prefixes their messages. ----------
+
+// --size WxH into `size` (which holds the default).
+void addSizeOption(CLI::App* cmd, std::string& size);
+// `size` parsed, or nothing after printing "phong VERB: bad --size ...".
+std::optional<Size> sizeOrComplain(const std::string& size, const char* verb);
+// A headless context of `size`, or nothing after printing why.
+std::optional<GlContext> headlessContext(Size size, const char* verb);
+// The renderer of `scene` on `context` (current), its diagnostics printed; nothing on failure.
+std::optional<Renderer> rendererOrComplain(const Scene& scene, const GlContext& context,
+                                           const char* verb);
 struct FrameRange {
   double from = 0.0, to = 0.0, step = 1.0;
   int count() const;  // frames at from, from + step, ... up to `to` (inclusive)

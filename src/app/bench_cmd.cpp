@@ -1,0 +1,160 @@
+#include "app/bench_cmd.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <optional>
+#include <vector>
+
+#include "app/render_cmd.h"
+#include "gpu/pixels.h"
+#include "scene/paths.h"
+
+namespace phong {
+
+namespace {
+
+// The exit statuses of main.cpp.
+constexpr int kOk = 0, kUsage = 1, kBadInput = 2, kGraphics = 3;
+constexpr int kMaxFrames = 100000;
+constexpr size_t kMaxShaderBytes = 1 << 20;
+
+using Clock = std::chrono::steady_clock;
+
+double msSince(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+// Three significant figures or so: 0.412, 8.13, 35.2, 410.
+std::string ms(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, v < 1 ? "%.3f" : v < 10 ? "%.2f" : v < 100 ? "%.1f" : "%.0f", v);
+  return text;
+}
+
+std::string number(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", v);
+  return text;
+}
+
+std::string ratio(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.2f", v);
+  return text;
+}
+
+// One frame, waited for: reading a pixel back finishes it.
+double timeFrame(Renderer& renderer, const Camera& camera, double t, Size size) {
+  const Clock::time_point start = Clock::now();
+  renderer.draw(camera, t, size.width, size.height);
+  (void)readFramebuffer(1, 1);
+  return msSince(start);
+}
+
+struct Times {
+  double median = 0, fastest = 0;
+};
+
+Times summarize(std::vector<double> frames) {
+  std::sort(frames.begin(), frames.end());
+  const size_t n = frames.size();
+  const double median = n % 2 ? frames[n / 2] : (frames[n / 2 - 1] + frames[n / 2]) / 2;
+  return {median, frames.front()};
+}
+
+// `scene` with every shader replaced by the engine's bare textured one; nothing after printing
+// why when its files cannot be read.
+std::optional<Scene> unlitCopy(const Scene& scene, const std::filesystem::path& engineShaders) {
+  std::string why;
+  std::optional<std::string> vs, fs;
+  if (!engineShaders.empty()) {
+    vs = readFile(engineShaders / "unlit.vs", kMaxShaderBytes, why);
+    if (vs) fs = readFile(engineShaders / "unlit.fs", kMaxShaderBytes, why);
+  } else {
+    why = "the engine's shader folder was not found";
+  }
+  if (!vs || !fs) {
+    std::cerr << "phong bench: cannot read the unlit baseline's shaders: " << why << "\n";
+    return std::nullopt;
+  }
+  Scene unlit = scene;
+  for (Shader& shader : unlit.shaders) {
+    shader.vsSource = *vs;
+    shader.fsSource = *fs;
+    shader.vsMap = shader.fsMap = {};  // no included lines
+  }
+  return unlit;
+}
+
+}  // namespace
+
+void addBenchOptions(CLI::App* cmd, BenchArgs& a) {
+  addSizeOption(cmd, a.size);
+  cmd->add_option("--frames", a.frames, "timed frames, lit and unlit each (default 60)");
+  cmd->add_option("--time", a.time, "the moment of the scene drawn, seconds (default 0)");
+}
+
+int runBench(const LoadOptions& options, const BenchArgs& args) {
+  const std::optional<Size> size = sizeOrComplain(args.size, "bench");
+  if (!size) return kUsage;
+  if (args.frames < 1 || args.frames > kMaxFrames) {
+    std::cerr << "phong bench: bad --frames " << args.frames
+              << ": expected a whole number from 1 to " << kMaxFrames << "\n";
+    return kUsage;
+  }
+  if (!std::isfinite(args.time)) {
+    std::cerr << "phong bench: bad --time: expected a number of seconds\n";
+    return kUsage;
+  }
+
+  Diagnostics diags;
+  Clock::time_point start = Clock::now();
+  std::optional<Scene> scene = loadScene(options, diags);
+  const double loadMs = msSince(start);
+  std::cerr << format(diags);
+  if (!scene) {
+    std::cerr << "phong bench: the scene is not valid\n";
+    return kBadInput;
+  }
+
+  std::optional<GlContext> context = headlessContext(*size, "bench");
+  if (!context) return kGraphics;
+  start = Clock::now();
+  std::optional<Renderer> lit = rendererOrComplain(*scene, *context, "bench");
+  const double rendererMs = msSince(start);
+  if (!lit) return kGraphics;
+
+  std::optional<Scene> unlitScene = unlitCopy(*scene, options.engineShaders);
+  if (!unlitScene) return kGraphics;
+  std::optional<Renderer> unlit = rendererOrComplain(*unlitScene, *context, "bench");
+  if (!unlit) return kGraphics;
+
+  // The first frame of each is not counted: the driver compiles its own code at a shader's first
+  // draw. Then the two alternate, so that both see the same load on the machine.
+  const Camera& camera = scene->camera;
+  const double firstMs = timeFrame(*lit, camera, args.time, *size);
+  timeFrame(*unlit, camera, args.time, *size);
+  std::vector<double> litMs, unlitMs;
+  for (int i = 0; i < args.frames; ++i) {
+    litMs.push_back(timeFrame(*lit, camera, args.time, *size));
+    unlitMs.push_back(timeFrame(*unlit, camera, args.time, *size));
+  }
+  const Times l = summarize(litMs), u = summarize(unlitMs);
+
+  std::cout << "scene " << options.sm.string() << ", " << size->width << "x" << size->height << ", "
+            << args.frames << (args.frames == 1 ? " frame" : " frames")
+            << " at t = " << number(args.time) << "\n"
+            << "load: " << ms(loadMs) << " ms (files read, parsed, resolved)\n"
+            << "renderer: " << ms(rendererMs) << " ms (uploads, shader compiles)\n"
+            << "first frame: " << ms(firstMs) << " ms (the driver's compiles at first draw)\n"
+            << "frame: median " << ms(l.median) << " ms (" << ms(1000.0 / l.median)
+            << " fps), fastest " << ms(l.fastest) << " ms\n"
+            << "unlit baseline: median " << ms(u.median) << " ms; lit / unlit "
+            << ratio(l.median / u.median) << "x\n";
+  return kOk;
+}
+
+}  // namespace phong
