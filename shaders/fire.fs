@@ -15,9 +15,8 @@ uniform sampler2D u_texture2;  // the alpha mask: r
 uniform float u_time;          // seconds
 uniform float u_dMax;          // FIRE_DMAX, default 0.1
 uniform vec3 u_posCamW;
-uniform vec3 u_fogColor;
-uniform float u_fogStart;
-uniform float u_fogRange;
+
+#include "fog.fs.glsl"
 
 out vec4 o_color;
 
@@ -26,7 +25,5 @@ void main() {
   vec2 offset = (2.0 * disp - 1.0) * u_dMax;
   vec4 colour = texture(u_texture0, v_uv + offset);
   float alpha = colour.a * texture(u_texture2, v_uv).r;
-  // Linear fog: none before u_fogStart, all of it from u_fogStart + u_fogRange on.
-  float fog = clamp((distance(u_posCamW, v_posW) - u_fogStart) / u_fogRange, 0.0, 1.0);
-  o_color = vec4(mix(colour.rgb, u_fogColor, fog), alpha);
+  o_color = vec4(fogged(colour.rgb, distance(u_posCamW, v_posW)), alpha);
 }

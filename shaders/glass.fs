@@ -12,9 +12,7 @@ uniform samplerCube u_cubeTexture;
 uniform vec3 u_posCamW;
 uniform float u_refractionIndex;
 
-uniform vec3 u_fogColor;
-uniform float u_fogStart;
-uniform float u_fogRange;
+#include "fog.fs.glsl"
 
 out vec4 o_color;
 
@@ -37,7 +35,5 @@ void main() {
     F = 1.0;
   }
   vec3 rgb = mix(texture(u_cubeTexture, refracted).rgb, texture(u_cubeTexture, reflected).rgb, F);
-  // Linear fog: none before u_fogStart, all of it from u_fogStart + u_fogRange on.
-  float fog = clamp((length(toCamera) - u_fogStart) / u_fogRange, 0.0, 1.0);
-  o_color = vec4(mix(rgb, u_fogColor, fog), 1.0);
+  o_color = vec4(fogged(rgb, length(toCamera)), 1.0);
 }

@@ -1,6 +1,7 @@
 // The lighting model of DESIGN.md for the fragment stage of the engine's lit shaders (phong.fs,
 // paint.fs, normalmap.fs include it): the object's lights and the scene's ambient and linear
-// fog. src/shading/ evaluates the same formulas on the CPU (shade, fogged); keep them in step.
+// fog (fog.fs.glsl). src/shading/ evaluates the same formulas on the CPU (shade, fogged); keep
+// them in step.
 //
 // A fragment shader with the line "// phong:specialise-lights" is compiled by the renderer once
 // per light signature of the objects drawn with it (Renderer::create, lightDefines). After the
@@ -41,11 +42,6 @@ uniform vec3 u_spot_dir[MAX_LIGHTS];       // unit
 uniform vec2 u_spot_cos[MAX_LIGHTS];       // cos(inner angle), cos(outer angle)
 uniform float u_range[MAX_LIGHTS];         // 0: infinite
 
-// The scene's linear fog; without one the renderer starts it far beyond anything drawn.
-uniform vec3 u_fogColor;
-uniform float u_fogStart;
-uniform float u_fogRange;
-
 #ifdef PHONG_FLAT_INPUTS
 // Copied by lighting.vs.glsl from the uniforms of the same names.
 // (u_posCamW, u_specular_power), (u_ambient_color, u_ambient_weight)
@@ -67,10 +63,9 @@ flat in vec4 v_light[PHONG_LIGHT_VECTORS];
 #define SPECULAR_POWER u_specular_power
 #define AMBIENT_COLOR u_ambient_color
 #define AMBIENT_WEIGHT u_ambient_weight
-#define FOG_COLOR u_fogColor
-#define FOG_START u_fogStart
-#define FOG_RANGE u_fogRange
 #endif
+
+#include "fog.fs.glsl"
 
 // pow(x, SPECULAR_POWER). With PHONG_INTEGER_POWER by repeated squaring, keeping the factors
 // the power's bits ask for (the tests are constant and fold away): a few multiplications
@@ -152,11 +147,4 @@ void sumLights(vec3 N, vec3 R, out vec3 diffuse, out vec3 specular) {
 vec3 ambientAndDiffuse(vec3 diffuse, vec3 texel) {
   float w = AMBIENT_WEIGHT;
   return (AMBIENT_COLOR * w + diffuse * (1.0 - w)) * texel;
-}
-
-// `rgb` seen through the scene's linear fog from `distance` away: none before FOG_START, all of
-// it from FOG_START + FOG_RANGE on.
-vec3 fogged(vec3 rgb, float distance) {
-  float fog = clamp((distance - FOG_START) / FOG_RANGE, 0.0, 1.0);
-  return mix(rgb, FOG_COLOR, fog);
 }
