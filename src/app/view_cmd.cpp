@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "app/fly_camera.h"
+#include "app/live_scene.h"
 #include "gpu/markers.h"
 #include "gpu/pixels.h"
 #include "gpu/renderer.h"
@@ -67,18 +68,19 @@ int runView(const LoadOptions& options, const ViewArgs& args) {
   std::optional<Renderer> renderer = Renderer::create(*scene, gpuDiags);
   std::cerr << format(gpuDiags);
   if (!renderer) return 3;
+  LiveScene live(options, std::move(*scene), std::move(*renderer));
   std::optional<MarkerPainter> markers = MarkerPainter::create(error);
   if (!markers) {
     std::cerr << "phong view: " << error << "\n";
     return 3;
   }
 
-  FlyCamera camera(scene->camera);
+  FlyCamera camera(live.scene().camera);
   bool paused = false, showLights = args.showLights;
   double sceneTime = 0.0, last = window->time(), fpsStart = last;
   int frames = 0, fpsFrames = 0;
   std::cerr << "phong view: W/S A/D Q/E move, arrows or mouse drag look, P pause, L lights, "
-               "F12 screenshot, Esc quit\n";
+               "R reload the files, F12 screenshot, Esc quit\n";
   while (!window->shouldClose()) {
     window->pollEvents();
     const double now = window->time();
@@ -87,6 +89,12 @@ int runView(const LoadOptions& options, const ViewArgs& args) {
     if (window->wasPressed(Key::Escape)) window->requestClose();
     if (window->wasPressed(Key::P)) paused = !paused;
     if (window->wasPressed(Key::L)) showLights = !showLights;
+    if (window->wasPressed(Key::R)) {
+      // The camera stays where the user took it, and time goes on.
+      std::cerr << "phong view: reloading " << options.sm.string() << "\n";
+      if (!live.reload(std::cerr))
+        std::cerr << "phong view: the files have errors; still showing the scene as it was\n";
+    }
 
     FlyInput in;
     in.forward = axis(*window, Key::W, Key::S);
@@ -109,9 +117,9 @@ int runView(const LoadOptions& options, const ViewArgs& args) {
     window->bindFramebuffer();
     const Camera cam = camera.camera();
     const glm::mat4 view = camera.view(), projection = projectionMatrix(cam, width, height);
-    renderer->draw(view, projection, camera.position(), sceneTime, width, height);
+    live.renderer().draw(view, projection, camera.position(), sceneTime, width, height);
     if (showLights) {
-      std::vector<Marker> m = lightMarkers(*scene, sceneTime, camera.position());
+      std::vector<Marker> m = lightMarkers(live.scene(), sceneTime, camera.position());
       markers->draw(projection * view, m);
     }
     ++frames;

@@ -34,6 +34,7 @@ int glfwKey(Key k) {
     case Key::Right: return GLFW_KEY_RIGHT;
     case Key::P: return GLFW_KEY_P;
     case Key::L: return GLFW_KEY_L;
+    case Key::R: return GLFW_KEY_R;
     case Key::F12: return GLFW_KEY_F12;
     case Key::Escape: return GLFW_KEY_ESCAPE;
     case Key::Count: break;

@@ -7,7 +7,7 @@
 
 namespace phong {
 
-enum class Key { W, A, S, D, Q, E, Up, Down, Left, Right, P, L, F12, Escape, Count };
+enum class Key { W, A, S, D, Q, E, Up, Down, Left, Right, P, L, R, F12, Escape, Count };
 
 class Window {
  public:

@@ -1,0 +1,93 @@
+// phong view's R: the scene read again from its files, or, on any error, kept as it was.
+#include "app/live_scene.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <sstream>
+#include <string>
+
+#include "gpu/context.h"
+#include "support.h"
+
+namespace phong {
+namespace {
+namespace fs = std::filesystem;
+
+using test::TempDir;
+
+// `text` with its first `from` replaced by `to`.
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  const size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  return text;
+}
+
+class Reload : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    std::string error;
+    context_ = GlContext::createHeadless(16, 16, error);
+    ASSERT_TRUE(context_) << "no headless OpenGL ES context: " << error;
+    // The spot gallery scene, with a copy of the engine's phong.fs beside it, found first.
+    fs::copy(fs::path(PHONG_SOURCE_DIR) / "scenes" / "spot", dir_.path(),
+             fs::copy_options::recursive);
+    test::writeFile(dir_ / "phong.fs",
+                    test::readFile(fs::path(PHONG_SOURCE_DIR) / "shaders" / "phong.fs"));
+    sm_ = test::readFile(dir_ / "SM.txt");
+    options_.sm = dir_ / "SM.txt";
+    options_.engineShaders = fs::path(PHONG_SOURCE_DIR) / "shaders";
+    Diagnostics d;
+    std::optional<Scene> scene = loadScene(options_, d);
+    ASSERT_TRUE(scene) << format(d);
+    std::optional<Renderer> renderer = Renderer::create(*scene, d);
+    ASSERT_TRUE(renderer) << format(d);
+    live_.emplace(options_, std::move(*scene), std::move(*renderer));
+  }
+  void TearDown() override {
+    live_.reset();  // before the context
+    context_.reset();
+  }
+
+  glm::vec3 spotColour() const { return live_->scene().lights.at(0).color; }
+
+  TempDir dir_;
+  std::optional<GlContext> context_;
+  LoadOptions options_;
+  std::string sm_;
+  std::optional<LiveScene> live_;
+};
+
+TEST_F(Reload, AChangedFileIsShown) {
+  ASSERT_EQ(spotColour(), glm::vec3(1.0f, 0.9f, 0.72f));
+  test::writeFile(dir_ / "SM.txt", replaced(sm_, "COLOR 1.0, 0.9, 0.72", "COLOR 0.2, 0.4, 0.6"));
+  std::ostringstream out;
+  EXPECT_TRUE(live_->reload(out)) << out.str();
+  EXPECT_EQ(spotColour(), glm::vec3(0.2f, 0.4f, 0.6f));
+  live_->renderer().draw(live_->scene().camera, 0.0, 16, 16);  // the new renderer draws
+}
+
+TEST_F(Reload, ABrokenSceneKeepsTheOldOne) {
+  test::writeFile(dir_ / "SM.txt", replaced(sm_, "COLOR 1.0, 0.9, 0.72", "COLOR 0.2, 0.4"));
+  std::ostringstream out;
+  EXPECT_FALSE(live_->reload(out));
+  EXPECT_NE(out.str().find("SM.txt:102:"), std::string::npos) << out.str();
+  EXPECT_NE(out.str().find("error: expected 3"), std::string::npos) << out.str();
+  EXPECT_EQ(spotColour(), glm::vec3(1.0f, 0.9f, 0.72f));
+}
+
+TEST_F(Reload, AShaderThatDoesNotCompileKeepsTheOldOne) {
+  test::writeFile(dir_ / "phong.fs",
+                  replaced(test::readFile(dir_ / "phong.fs"), "vec3 N = normalize(v_normW);",
+                           "vec3 N = normalize(v_normW) +;"));
+  test::writeFile(dir_ / "SM.txt", replaced(sm_, "COLOR 1.0, 0.9, 0.72", "COLOR 0.2, 0.4, 0.6"));
+  std::ostringstream out;
+  EXPECT_FALSE(live_->reload(out));
+  EXPECT_NE(out.str().find("phong.fs:"), std::string::npos) << out.str();
+  EXPECT_EQ(spotColour(), glm::vec3(1.0f, 0.9f, 0.72f));
+  live_->renderer().draw(live_->scene().camera, 0.0, 16, 16);  // the old renderer still draws
+}
+
+}  // namespace
+}  // namespace phong
