@@ -50,4 +50,37 @@ TEST(CheckCommand, AnglesOptionPicksTheUnitOfRotations) {
   EXPECT_TRUE(bad.has("--angles: expected auto, deg or rad, found '1'")) << bad.output;
 }
 
+// check compiles the shaders on a headless context, as render would: a syntax error is found
+// without drawing anything. --no-compile checks the files alone.
+TEST(CheckCommand, CompilesTheShaders) {
+  phong::test::TempDir dir;
+  phong::NfgMesh mesh;
+  mesh.vertices.resize(3);
+  mesh.indices = {0, 1, 2};
+  phong::test::writeFile(dir / "m.nfg", phong::writeNfg(mesh));
+  phong::test::writeFile(
+      dir / "s.vs", "attribute vec3 a_posL;\nvoid main() { gl_Position = vec4(a_posL, 1.0); }\n");
+  phong::test::writeFile(dir / "s.fs",
+                         "precision mediump float;\nvoid main() { gl_FragColor = vec4(1.0) +; }\n");
+  phong::test::writeFile(dir / "RM.txt",
+                         "#Models: 1\nID 0\nFILE m.nfg\n#Shaders: 1\nID 0\nVS s.vs\nFS s.fs\n");
+  phong::test::writeFile(dir / "SM.txt", "#Objects: 1\nID 0\nMODEL 0\nSHADER 0\n");
+  const std::string command =
+      shellQuote(PHONG_BINARY) + " check " + shellQuote((dir / "SM.txt").string());
+  const auto compiled = runCommand(command);
+  EXPECT_EQ(compiled.exitCode, 2) << compiled.output;
+  EXPECT_TRUE(compiled.lineHas({"s.fs:2:", "error"})) << compiled.output;
+  EXPECT_TRUE(compiled.has("phong check: the scene is not valid")) << compiled.output;
+
+  const auto filesOnly = runCommand(command + " --no-compile");
+  EXPECT_EQ(filesOnly.exitCode, 0) << filesOnly.output;
+  EXPECT_TRUE(filesOnly.has("shaders: not compiled (--no-compile)")) << filesOnly.output;
+
+  phong::test::writeFile(dir / "s.fs",
+                         "precision mediump float;\nvoid main() { gl_FragColor = vec4(1.0); }\n");
+  const auto fixed = runCommand(command);
+  EXPECT_EQ(fixed.exitCode, 0) << fixed.output;
+  EXPECT_TRUE(fixed.has("shaders: compiled and linked with OpenGL ES")) << fixed.output;
+}
+
 }  // namespace

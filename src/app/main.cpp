@@ -9,6 +9,8 @@
 #include "app/render_cmd.h"
 #include "app/summary.h"
 #include "app/view_cmd.h"
+#include "gpu/context.h"
+#include "gpu/renderer.h"
 #include "scene/scene.h"
 
 namespace {
@@ -61,15 +63,28 @@ std::string counts(const phong::Diagnostics& d) {
   return plural(d.errorCount(), "error") + ", " + plural(d.warningCount(), "warning");
 }
 
-int check(const SceneArgs& args) {
+// Builds the scene's shader programs as render would (compile, link, and the engine's checks
+// of their uniforms), on a headless context; what the summary says of them.
+std::string compileShaders(const phong::Scene& scene, phong::Diagnostics& diags) {
+  std::string error;
+  std::optional<phong::GlContext> context = phong::GlContext::createHeadless(1, 1, error);
+  if (!context) return "not compiled: no OpenGL ES context (" + error + ")";
+  phong::Renderer::create(scene, diags);
+  return "compiled and linked with " + context->description();
+}
+
+int check(const SceneArgs& args, bool compile) {
   phong::Diagnostics diags;
   std::optional<phong::Scene> scene = phong::loadScene(loadOptions(args), diags);
+  std::string shaders = "not compiled (--no-compile)";
+  if (scene && compile) shaders = compileShaders(*scene, diags);
   std::cerr << phong::format(diags);
-  if (!scene) {
+  if (!scene || diags.hasErrors()) {
     std::cerr << "phong check: the scene is not valid (" << counts(diags) << ")\n";
     return kBadInput;
   }
   std::cout << phong::summarize(*scene);
+  std::cout << "shaders: " << shaders << "\n";
   std::cout << "ok: " << counts(diags) << "\n";
   return kOk;
 }
@@ -82,6 +97,9 @@ int main(int argc, char** argv) {
   SceneArgs checkArgs;
   CLI::App* checkCmd = app.add_subcommand("check", "load and validate a scene, print a summary");
   addSceneOptions(checkCmd, checkArgs);
+  bool noCompile = false;
+  checkCmd->add_flag("--no-compile", noCompile,
+                     "check the files only: do not compile the shaders (needs no OpenGL)");
   SceneArgs renderScene;
   phong::RenderArgs renderArgs;
   CLI::App* renderCmd =
@@ -107,7 +125,7 @@ int main(int argc, char** argv) {
     app.exit(e);
     return kUsage;
   }
-  if (*checkCmd) return check(checkArgs);
+  if (*checkCmd) return check(checkArgs, !noCompile);
   if (*renderCmd) return phong::runRender(loadOptions(renderScene), renderArgs);
   if (*viewCmd) return phong::runView(loadOptions(viewScene), viewArgs);
   if (*benchCmd) return phong::runBench(loadOptions(benchScene), benchArgs);
