@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <filesystem>
 #include <sstream>
 #include <string>
@@ -87,6 +88,47 @@ TEST_F(Reload, AShaderThatDoesNotCompileKeepsTheOldOne) {
   EXPECT_NE(out.str().find("phong.fs:"), std::string::npos) << out.str();
   EXPECT_EQ(spotColour(), glm::vec3(1.0f, 0.9f, 0.72f));
   live_->renderer().draw(live_->scene().camera, 0.0, 16, 16);  // the old renderer still draws
+}
+
+// A file's modification time moved on by a second, as an editor's save would (file systems
+// with coarse times would otherwise see no change within a test).
+void touch(const fs::path& p) {
+  fs::last_write_time(p, fs::last_write_time(p) + std::chrono::seconds(1));
+}
+
+TEST_F(Reload, ChangedFilesAreNoticed) {
+  EXPECT_EQ(live_->changedFile(), fs::path());
+  for (const fs::path& file : {dir_ / "SM.txt", fs::path(live_->scene().textures.at(0).path)}) {
+    touch(file);
+    EXPECT_EQ(live_->changedFile(), file);
+    std::ostringstream out;
+    EXPECT_TRUE(live_->reload(out)) << out.str();
+    EXPECT_EQ(live_->changedFile(), fs::path());
+  }
+}
+
+TEST_F(Reload, AnIncludedFileIsWatched) {
+  // From now on phong.fs includes a copy of lighting.fs.glsl beside it (found first).
+  const fs::path included = dir_ / "lighting.fs.glsl";
+  test::writeFile(included, test::readFile(options_.engineShaders / "lighting.fs.glsl"));
+  std::ostringstream out;
+  ASSERT_TRUE(live_->reload(out)) << out.str();
+  touch(included);
+  EXPECT_EQ(live_->changedFile(), included);
+}
+
+TEST_F(Reload, AFailedReloadWaitsForTheNextChange) {
+  test::writeFile(dir_ / "SM.txt", replaced(sm_, "COLOR 1.0, 0.9, 0.72", "COLOR 0.2, 0.4"));
+  touch(dir_ / "SM.txt");
+  EXPECT_EQ(live_->changedFile(), dir_ / "SM.txt");
+  std::ostringstream out;
+  EXPECT_FALSE(live_->reload(out));
+  EXPECT_EQ(live_->changedFile(), fs::path()) << "not retried until the file changes again";
+  test::writeFile(dir_ / "SM.txt", replaced(sm_, "COLOR 1.0, 0.9, 0.72", "COLOR 0.2, 0.4, 0.6"));
+  touch(dir_ / "SM.txt");
+  EXPECT_EQ(live_->changedFile(), dir_ / "SM.txt");
+  EXPECT_TRUE(live_->reload(out)) << out.str();
+  EXPECT_EQ(spotColour(), glm::vec3(0.2f, 0.4f, 0.6f));
 }
 
 }  // namespace

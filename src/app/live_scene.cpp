@@ -1,6 +1,38 @@
 #include "app/live_scene.h"
 
 namespace phong {
+namespace fs = std::filesystem;
+
+namespace {
+
+std::vector<fs::path> filesOf(const Scene& s) {
+  std::vector<fs::path> files{s.smPath, s.rmPath};
+  for (const Model& m : s.models) files.emplace_back(m.path);
+  for (const Texture& t : s.textures) files.emplace_back(t.path);
+  for (const CubeTexture& c : s.cubeTextures)
+    files.insert(files.end(), c.paths.begin(), c.paths.end());
+  for (const HeightMap& h : s.heightMaps) files.emplace_back(h.path);
+  for (const Shader& sh : s.shaders) {
+    files.emplace_back(sh.vsPath);
+    files.emplace_back(sh.fsPath);
+    for (const SourceMap* map : {&sh.vsMap, &sh.fsMap})
+      for (const SourceMap::File& f : map->files) files.emplace_back(f.path);
+  }
+  return files;
+}
+
+fs::file_time_type timeOf(const fs::path& p) {
+  std::error_code ec;
+  const fs::file_time_type t = fs::last_write_time(p, ec);
+  return ec ? fs::file_time_type::min() : t;
+}
+
+}  // namespace
+
+LiveScene::LiveScene(LoadOptions options, Scene scene, Renderer renderer)
+    : options_(std::move(options)), scene_(std::move(scene)), renderer_(std::move(renderer)) {
+  noteFileTimes();
+}
 
 bool LiveScene::reload(std::ostream& out) {
   Diagnostics diags;
@@ -8,10 +40,23 @@ bool LiveScene::reload(std::ostream& out) {
   std::optional<Renderer> renderer;
   if (scene) renderer = Renderer::create(*scene, diags);
   out << format(diags);
-  if (!renderer) return false;
-  scene_ = std::move(*scene);
-  renderer_ = std::move(*renderer);
-  return true;
+  if (renderer) {
+    scene_ = std::move(*scene);
+    renderer_ = std::move(*renderer);
+  }
+  noteFileTimes();  // a failed attempt is not retried until a file changes again
+  return renderer.has_value();
+}
+
+fs::path LiveScene::changedFile() const {
+  for (const auto& [path, time] : files_)
+    if (timeOf(path) != time) return path;
+  return {};
+}
+
+void LiveScene::noteFileTimes() {
+  files_.clear();
+  for (const fs::path& p : filesOf(scene_)) files_.emplace_back(p, timeOf(p));
 }
 
 }  // namespace phong

@@ -14,6 +14,7 @@ namespace phong {
 namespace {
 
 constexpr int kWidth = 960, kHeight = 720;
+constexpr double kWatchSeconds = 0.5;  // how often the scene's files are looked at
 
 float axis(const Window& w, Key plus, Key minus) {
   return (w.isDown(plus) ? 1.0f : 0.0f) - (w.isDown(minus) ? 1.0f : 0.0f);
@@ -48,6 +49,8 @@ void addViewOptions(CLI::App* cmd, ViewArgs& args) {
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--screenshot", args.screenshot, "save the last frame as this PNG");
   cmd->add_flag("--show-lights", args.showLights, "start with markers at the lights (L toggles)");
+  cmd->add_flag("--no-watch", args.noWatch,
+                "do not reload the scene when one of its files changes (R still does)");
 }
 
 int runView(const LoadOptions& options, const ViewArgs& args) {
@@ -77,7 +80,7 @@ int runView(const LoadOptions& options, const ViewArgs& args) {
 
   FlyCamera camera(live.scene().camera);
   bool paused = false, showLights = args.showLights;
-  double sceneTime = 0.0, last = window->time(), fpsStart = last;
+  double sceneTime = 0.0, last = window->time(), fpsStart = last, nextWatch = last;
   int frames = 0, fpsFrames = 0;
   std::cerr << "phong view: W/S A/D Q/E move, arrows or mouse drag look, P pause, L lights, "
                "R reload the files, F12 screenshot, Esc quit\n";
@@ -89,7 +92,16 @@ int runView(const LoadOptions& options, const ViewArgs& args) {
     if (window->wasPressed(Key::Escape)) window->requestClose();
     if (window->wasPressed(Key::P)) paused = !paused;
     if (window->wasPressed(Key::L)) showLights = !showLights;
-    if (window->wasPressed(Key::R)) {
+    bool reload = window->wasPressed(Key::R);
+    if (!args.noWatch && now >= nextWatch) {
+      nextWatch = now + kWatchSeconds;
+      const std::filesystem::path changed = live.changedFile();
+      if (!changed.empty()) {
+        std::cerr << "phong view: " << changed.string() << " changed\n";
+        reload = true;
+      }
+    }
+    if (reload) {
       // The camera stays where the user took it, and time goes on.
       std::cerr << "phong view: reloading " << options.sm.string() << "\n";
       if (!live.reload(std::cerr))

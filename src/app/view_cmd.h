@@ -13,6 +13,7 @@ struct ViewArgs {
   int exitAfter = 0;       // --exit-after N: close after N frames (0: run until Esc)
   std::string screenshot;  // --screenshot file.png: saved from the last frame
   bool showLights = false; // --show-lights: start with the light markers on (L toggles)
+  bool noWatch = false;    // --no-watch: do not reload when a file of the scene changes
 };
 
 void addViewOptions(CLI::App* cmd, ViewArgs& args);
