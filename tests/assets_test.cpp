@@ -33,9 +33,8 @@ class Assets : public GeneratedAssetsTest<Assets> {
 TEST_F(Assets, GeneratorWritesExactlyTheCommittedFiles) {
   const std::set<std::string> generated = assetFiles(out_);
   const std::set<std::string> expected = {
-      "models/ground.nfg",   "models/sphere.nfg", "models/torus.nfg",     "models/cube.nfg",
-      "models/cylinder.nfg", "models/skybox.nfg", "textures/ground.tga",  "textures/marble.tga",
-      "textures/bricks.tga", "textures/wood.tga", "textures/plastic.tga", "textures/white.tga"};
+      "models/ground.nfg", "models/sphere.nfg",   "models/torus.nfg",    "models/cylinder.nfg",
+      "models/skybox.nfg", "textures/ground.tga", "textures/bricks.tga", "textures/plastic.tga"};
   EXPECT_EQ(generated, expected);
   EXPECT_EQ(assetFiles(kCommitted), generated)
       << "the committed assets differ from the generator's list: run phong_make_assets "
@@ -92,9 +91,8 @@ TEST_F(Assets, TexturesAreRgbImages) {
     const phong::Image image = loadTga(out_ / name, diags);
     if (image.empty() && diags.items().empty()) continue;  // the parser's stub
     ASSERT_FALSE(diags.hasErrors()) << phong::format(diags);
-    const int side = name == "textures/white.tga" ? 8 : 256;
-    EXPECT_EQ(image.width, side);
-    EXPECT_EQ(image.height, side);
+    EXPECT_EQ(image.width, 256);
+    EXPECT_EQ(image.height, 256);
     EXPECT_EQ(image.channels, 3);
   }
 }
@@ -103,7 +101,7 @@ TEST_F(Assets, TexturesAreRgbImages) {
 TEST(AssetsScene, FilesNamedInRmExistAndTextIsLf) {
   ASSERT_NO_FATAL_FAILURE(expectLfText(kCommitted, {"RM.txt", "SM.txt"}));
   const int files = expectRmFilesExist(kCommitted);
-  EXPECT_EQ(files, 19);  // 6 models, 6 textures, the sky's 6 faces and the paint's colour
+  EXPECT_EQ(files, 15);  // 5 models, 3 textures, the sky's 6 faces and the paint's colour
 }
 
 }  // namespace

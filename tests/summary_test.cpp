@@ -17,11 +17,35 @@ TEST(CheckSummary, NamesEachObjectsShaderAndParameters) {
   const auto r = runCommand(shellQuote(PHONG_BINARY) + " check " + shellQuote(sm.string()));
   ASSERT_EQ(r.exitCode, 0) << r.output;
   for (const char* line :
-       {"shader 2: sky.vs + sky.fs", "shader 5: glass.vs + glass.fs",
+       {"shader 1: sky.vs + sky.fs", "shader 4: glass.vs + glass.fs",
         "lights: 0, 1, 2; specular power 10; REFLECTIVITY 0.35",
         "lights: none (ambient only); specular power 10; REFRACTION_INDEX 1.5",
         "lights: 0, 1, 2; specular power 48\n", "cube texture 0: six files, faces 256x256"})
     EXPECT_NE(r.output.find(line), std::string::npos) << "missing: " << line << "\n" << r.output;
+  EXPECT_FALSE(r.has("listed by no object")) << "the default scene uses all it loads\n" << r.output;
+}
+
+// The resources that no object names are listed once, by ID: often a wrong ID in SM.txt.
+TEST(CheckSummary, ListsResourcesNoObjectNames) {
+  phong::test::TempDir dir;
+  phong::NfgMesh mesh;
+  mesh.vertices.resize(3);
+  mesh.indices = {0, 1, 2};
+  phong::test::writeFile(dir / "m.nfg", phong::writeNfg(mesh));
+  phong::test::writeFile(dir / "spare.nfg", phong::writeNfg(mesh));
+  phong::test::writeImage(dir / "t.tga", phong::Image{1, 1, 3, {255, 255, 255}});
+  phong::test::writeFile(dir / "s.vs", "void main() { gl_Position = vec4(0.0); }\n");
+  phong::test::writeFile(dir / "s.fs", "void main() { gl_FragColor = vec4(1.0); }\n");
+  phong::test::writeFile(dir / "RM.txt",
+                         "#Models: 2\nID 0\nFILE m.nfg\nID 7\nFILE spare.nfg\n"
+                         "#2D Textures: 1\nID 3 wall\nFILE t.tga\n"
+                         "#Shaders: 1\nID 0\nVS s.vs\nFS s.fs\n");
+  phong::test::writeFile(dir / "SM.txt", "#Objects: 1\nID 0\nMODEL 0\nSHADER 0\n");
+  const auto r = runCommand(shellQuote(PHONG_BINARY) + " check --no-compile " +
+                            shellQuote((dir / "SM.txt").string()));
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_TRUE(r.has("  listed by no object: model 7 (spare.nfg), texture 3 \"wall\" (t.tga)\n"))
+      << r.output;
 }
 
 // --angles says how to read ROTATION: auto (radians here: no angle exceeds 2 pi), deg, rad.

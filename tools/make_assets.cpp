@@ -64,23 +64,6 @@ Image groundTexture() {
   });
 }
 
-// White marble with grey veins: a diagonal sine warped by a sum of sines (integer frequencies,
-// so it tiles).
-Image marbleTexture() {
-  return paint(kSize, kSize, [](int x, int y) {
-    const double s = double(x) / kSize, t = double(y) / kSize;
-    const double warp = 0.50 * std::sin(kTwoPi * (1.0 * s + 2.0 * t) + 0.3) +
-                        0.25 * std::sin(kTwoPi * (3.0 * s - 1.0 * t) + 1.7) +
-                        0.12 * std::sin(kTwoPi * (5.0 * s + 4.0 * t) + 4.1) +
-                        0.06 * std::sin(kTwoPi * (9.0 * s - 7.0 * t) + 2.3);
-    const double phase = kTwoPi * (2.0 * s + 1.0 * t) + 3.0 * warp;
-    const double vein = std::pow(1.0 - std::fabs(std::sin(phase)), 5.0);  // 1 on a vein, thin
-    const double cloud = 0.5 + 0.5 * std::sin(kTwoPi * (1.0 * s - 1.0 * t) + 2.0 * warp);
-    const dvec3 base = mix(rgb(244, 243, 240), rgb(222, 222, 224), cloud);
-    return mix(base, rgb(110, 114, 122), 0.85 * vein);
-  });
-}
-
 // Red-brown bricks of 64 x 32 px, every other course shifted by half a brick, 4 px light mortar;
 // each brick's tone varies a little.
 Image bricksTexture() {
@@ -97,28 +80,11 @@ Image bricksTexture() {
   });
 }
 
-// Warm brown wood: wavy growth rings running along v, with a fine grain.
-Image woodTexture() {
-  return paint(kSize, kSize, [](int x, int y) {
-    const double s = double(x) / kSize, t = double(y) / kSize;
-    const double r = 5.0 * s + 0.22 * std::sin(kTwoPi * (1.0 * t + 1.0 * s)) +
-                     0.07 * std::sin(kTwoPi * (3.0 * t + 2.0 * s) + 1.3);
-    const double ring = std::pow(0.5 + 0.5 * std::sin(kTwoPi * r), 0.6);
-    const double grain = 0.04 * std::sin(kTwoPi * (48.0 * s + 0.8 * std::sin(kTwoPi * 3.0 * t)));
-    return mix(rgb(112, 62, 30), rgb(194, 130, 74), ring) * (1.0 + grain);
-  });
-}
-
 // Off-white plastic with a subtle 32 px grid.
 Image plasticTexture() {
   return paint(kSize, kSize, [](int x, int y) {
     return (x % 32 == 0 || y % 32 == 0) ? rgb(222, 220, 213) : rgb(238, 236, 230);
   });
-}
-
-// 8 x 8 pure white: shows the lighting alone.
-Image whiteTexture() {
-  return paint(8, 8, [](int, int) { return dvec3(1.0); });
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -307,17 +273,13 @@ void writeTarea10(const fs::path& out) {
   writeMesh(models, "ground.nfg", groundMesh());
   writeMesh(models, "sphere.nfg", sphereMesh());
   writeMesh(models, "torus.nfg", torusMesh());
-  writeMesh(models, "cube.nfg", cubeMesh());
   writeMesh(models, "cylinder.nfg", cylinderMesh());
   writeMesh(models, "skybox.nfg", skyboxMesh());
 
   // RLE where the pattern has long runs; the noisy ones stay uncompressed.
   writeImage(textures, "ground.tga", groundTexture(), true);
-  writeImage(textures, "marble.tga", marbleTexture(), false);
   writeImage(textures, "bricks.tga", bricksTexture(), true);
-  writeImage(textures, "wood.tga", woodTexture(), false);
   writeImage(textures, "plastic.tga", plasticTexture(), true);
-  writeImage(textures, "white.tga", whiteTexture(), true);
 }
 
 int usage(const char* self) {

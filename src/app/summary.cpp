@@ -1,6 +1,8 @@
 #include "app/summary.h"
 
 #include <cstdio>
+#include <set>
+#include <utility>
 
 namespace phong {
 namespace {
@@ -24,6 +26,35 @@ std::string label(const RecordHead& h) {
   return out;
 }
 
+// The models, textures, cube textures and shaders of RM.txt that no object names, by ID (a
+// terrain's displaced copy of a model counts as the model): "model 4 (x.nfg), texture 9 (y.tga)".
+std::string unusedResources(const Scene& s) {
+  using Key = std::pair<Purpose, int>;
+  std::set<Key> models, textures, cubes, shaders;
+  auto key = [](const RecordHead& h) { return Key{h.purpose, h.id}; };
+  for (const Object& o : s.objects) {
+    models.insert(key(s.models[static_cast<size_t>(o.model)].head));
+    shaders.insert(key(s.shaders[static_cast<size_t>(o.shader)].head));
+    for (int t : o.textures) textures.insert(key(s.textures[static_cast<size_t>(t)].head));
+    for (int c : o.cubeTextures) cubes.insert(key(s.cubeTextures[static_cast<size_t>(c)].head));
+  }
+  std::string out;
+  auto list = [&](const char* kind, const std::set<Key>& used, const auto& resources, auto file) {
+    std::set<Key> listed;  // a displaced model shares its head with the model
+    for (const auto& r : resources)
+      if (!used.count(key(r.head)) && listed.insert(key(r.head)).second)
+        out += (out.empty() ? "" : ", ") + std::string(kind) + " " + label(r.head) + " (" +
+               file(r) + ")";
+  };
+  list("model", models, s.models, [](const Model& m) { return fileName(m.path); });
+  list("texture", textures, s.textures, [](const Texture& t) { return fileName(t.path); });
+  list("cube texture", cubes, s.cubeTextures, [](const CubeTexture& c) {
+    return c.paths.empty() ? std::string() : fileName(c.paths.front());
+  });
+  list("shader", shaders, s.shaders, [](const Shader& sh) { return fileName(sh.fsPath); });
+  return out;
+}
+
 }  // namespace
 
 std::string summarize(const Scene& s) {
@@ -32,6 +63,8 @@ std::string summarize(const Scene& s) {
          std::to_string(s.textures.size()) + " textures, " + std::to_string(s.cubeTextures.size()) +
          " cube textures, " + std::to_string(s.shaders.size()) + " shaders, " +
          std::to_string(s.heightMaps.size()) + " height maps\n";
+  if (const std::string unused = unusedResources(s); !unused.empty())
+    out += "  listed by no object: " + unused + "\n";
   out += "objects (" + std::to_string(s.objects.size()) + "):\n";
   for (const Object& o : s.objects) {
     const Model& m = s.models[static_cast<size_t>(o.model)];
