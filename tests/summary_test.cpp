@@ -1,4 +1,4 @@
-// `phong check`'s summary of the default scene: what a user reads to see how each object is drawn.
+// `phong check`: the summary a user reads to see how each object is drawn, and its options.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -10,6 +10,26 @@ namespace {
 
 using phong::test::runCommand;
 using phong::test::shellQuote;
+using phong::test::writeFile;
+
+// A scene in `dir`: model 0 (m.nfg, one triangle), shader 0 (s.vs, s.fs) and object 0 drawn
+// with them, its further lines `sm`.
+void writeScene(const phong::test::TempDir& dir, const std::string& sm,
+                const std::string& fs = "void main() { gl_FragColor = vec4(1.0); }\n") {
+  phong::NfgMesh mesh;
+  mesh.vertices.resize(3);
+  mesh.indices = {0, 1, 2};
+  writeFile(dir / "m.nfg", phong::writeNfg(mesh));
+  writeFile(dir / "s.vs",
+            "attribute vec3 a_posL;\nvoid main() { gl_Position = vec4(a_posL, 1.0); }\n");
+  writeFile(dir / "s.fs", fs);
+  writeFile(dir / "RM.txt", "#Models\nID 0\nFILE m.nfg\n#Shaders\nID 0\nVS s.vs\nFS s.fs\n");
+  writeFile(dir / "SM.txt", "#Objects: 1\nID 0\nMODEL 0\nSHADER 0\n" + sm);
+}
+
+std::string check(const phong::test::TempDir& dir) {
+  return shellQuote(PHONG_BINARY) + " check " + shellQuote((dir / "SM.txt").string());
+}
 
 TEST(CheckSummary, NamesEachObjectsShaderAndParameters) {
   const std::filesystem::path sm =
@@ -28,21 +48,13 @@ TEST(CheckSummary, NamesEachObjectsShaderAndParameters) {
 // The resources that no object names are listed once, by ID: often a wrong ID in SM.txt.
 TEST(CheckSummary, ListsResourcesNoObjectNames) {
   phong::test::TempDir dir;
-  phong::NfgMesh mesh;
-  mesh.vertices.resize(3);
-  mesh.indices = {0, 1, 2};
-  phong::test::writeFile(dir / "m.nfg", phong::writeNfg(mesh));
-  phong::test::writeFile(dir / "spare.nfg", phong::writeNfg(mesh));
+  writeScene(dir, "");
+  writeFile(dir / "RM.txt",
+            "#Models: 2\nID 0\nFILE m.nfg\nID 7\nFILE spare.nfg\n#2D Textures: 1\nID 3 wall\n"
+            "FILE t.tga\n#Shaders: 1\nID 0\nVS s.vs\nFS s.fs\n");
+  std::filesystem::copy_file(dir / "m.nfg", dir / "spare.nfg");
   phong::test::writeImage(dir / "t.tga", phong::Image{1, 1, 3, {255, 255, 255}});
-  phong::test::writeFile(dir / "s.vs", "void main() { gl_Position = vec4(0.0); }\n");
-  phong::test::writeFile(dir / "s.fs", "void main() { gl_FragColor = vec4(1.0); }\n");
-  phong::test::writeFile(dir / "RM.txt",
-                         "#Models: 2\nID 0\nFILE m.nfg\nID 7\nFILE spare.nfg\n"
-                         "#2D Textures: 1\nID 3 wall\nFILE t.tga\n"
-                         "#Shaders: 1\nID 0\nVS s.vs\nFS s.fs\n");
-  phong::test::writeFile(dir / "SM.txt", "#Objects: 1\nID 0\nMODEL 0\nSHADER 0\n");
-  const auto r = runCommand(shellQuote(PHONG_BINARY) + " check --no-compile " +
-                            shellQuote((dir / "SM.txt").string()));
+  const auto r = runCommand(check(dir) + " --no-compile");
   ASSERT_EQ(r.exitCode, 0) << r.output;
   EXPECT_TRUE(r.has("  listed by no object: model 7 (spare.nfg), texture 3 \"wall\" (t.tga)\n"))
       << r.output;
@@ -51,25 +63,13 @@ TEST(CheckSummary, ListsResourcesNoObjectNames) {
 // --angles says how to read ROTATION: auto (radians here: no angle exceeds 2 pi), deg, rad.
 TEST(CheckCommand, AnglesOptionPicksTheUnitOfRotations) {
   phong::test::TempDir dir;
-  phong::NfgMesh mesh;
-  mesh.vertices.resize(3);
-  mesh.indices = {0, 1, 2};
-  phong::test::writeFile(dir / "m.nfg", phong::writeNfg(mesh));
-  phong::test::writeFile(dir / "s.vs", "void main() { gl_Position = vec4(0.0); }\n");
-  phong::test::writeFile(dir / "s.fs", "void main() { gl_FragColor = vec4(1.0); }\n");
-  phong::test::writeFile(dir / "RM.txt",
-                         "#Models: 1\nID 0\nFILE m.nfg\n#Shaders: 1\nID 0\nVS s.vs\nFS s.fs\n");
-  phong::test::writeFile(dir / "SM.txt",
-                         "#Objects: 1\nID 0\nMODEL 0\nSHADER 0\nROTATION 0, 1.5, 0\n");
-  auto check = [&](const std::string& args) {
-    return runCommand(shellQuote(PHONG_BINARY) + " check " + shellQuote((dir / "SM.txt").string()) +
-                      " " + args);
-  };
-  EXPECT_TRUE(check("").has("rotation (0, 1.5, 0) rad"));
-  EXPECT_TRUE(check("--angles rad").has("rotation (0, 1.5, 0) rad"));
-  EXPECT_TRUE(check("--angles deg").has("rotation (0, 0.0261799, 0) rad"));
-  EXPECT_TRUE(check("--angles DEG").has("rotation (0, 0.0261799, 0) rad"));
-  const auto bad = check("--angles 1");
+  writeScene(dir, "ROTATION 0, 1.5, 0\n");
+  auto checkWith = [&](const std::string& args) { return runCommand(check(dir) + " " + args); };
+  EXPECT_TRUE(checkWith("").has("rotation (0, 1.5, 0) rad"));
+  EXPECT_TRUE(checkWith("--angles rad").has("rotation (0, 1.5, 0) rad"));
+  EXPECT_TRUE(checkWith("--angles deg").has("rotation (0, 0.0261799, 0) rad"));
+  EXPECT_TRUE(checkWith("--angles DEG").has("rotation (0, 0.0261799, 0) rad"));
+  const auto bad = checkWith("--angles 1");
   EXPECT_EQ(bad.exitCode, 1) << bad.output;
   EXPECT_TRUE(bad.has("--angles: expected auto, deg or rad, found '1'")) << bad.output;
 }
@@ -78,19 +78,8 @@ TEST(CheckCommand, AnglesOptionPicksTheUnitOfRotations) {
 // without drawing anything. --no-compile checks the files alone.
 TEST(CheckCommand, CompilesTheShaders) {
   phong::test::TempDir dir;
-  phong::NfgMesh mesh;
-  mesh.vertices.resize(3);
-  mesh.indices = {0, 1, 2};
-  phong::test::writeFile(dir / "m.nfg", phong::writeNfg(mesh));
-  phong::test::writeFile(
-      dir / "s.vs", "attribute vec3 a_posL;\nvoid main() { gl_Position = vec4(a_posL, 1.0); }\n");
-  phong::test::writeFile(dir / "s.fs",
-                         "precision mediump float;\nvoid main() { gl_FragColor = vec4(1.0) +; }\n");
-  phong::test::writeFile(dir / "RM.txt",
-                         "#Models: 1\nID 0\nFILE m.nfg\n#Shaders: 1\nID 0\nVS s.vs\nFS s.fs\n");
-  phong::test::writeFile(dir / "SM.txt", "#Objects: 1\nID 0\nMODEL 0\nSHADER 0\n");
-  const std::string command =
-      shellQuote(PHONG_BINARY) + " check " + shellQuote((dir / "SM.txt").string());
+  writeScene(dir, "", "precision mediump float;\nvoid main() { gl_FragColor = vec4(1.0) +; }\n");
+  const std::string command = check(dir);
   const auto compiled = runCommand(command);
   EXPECT_EQ(compiled.exitCode, 2) << compiled.output;
   EXPECT_TRUE(compiled.lineHas({"s.fs:2:", "error"})) << compiled.output;
@@ -100,8 +89,7 @@ TEST(CheckCommand, CompilesTheShaders) {
   EXPECT_EQ(filesOnly.exitCode, 0) << filesOnly.output;
   EXPECT_TRUE(filesOnly.has("shaders: not compiled (--no-compile)")) << filesOnly.output;
 
-  phong::test::writeFile(dir / "s.fs",
-                         "precision mediump float;\nvoid main() { gl_FragColor = vec4(1.0); }\n");
+  writeFile(dir / "s.fs", "precision mediump float;\nvoid main() { gl_FragColor = vec4(1.0); }\n");
   const auto fixed = runCommand(command);
   EXPECT_EQ(fixed.exitCode, 0) << fixed.output;
   EXPECT_TRUE(fixed.has("shaders: compiled and linked with OpenGL ES")) << fixed.output;
