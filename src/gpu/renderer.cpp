@@ -409,6 +409,26 @@ std::string lightDefines(const Object& o, const std::vector<Light>& lights, bool
   return defines;
 }
 
+bool passesLights(const Shader& shader) {
+  return shader.vsSource.find("PHONG_PASS_LIGHTS") != std::string::npos;
+}
+
+// The light signature create() compiles `o`'s program for (`own`: its shader's general
+// program); empty when its shader is not specialised per light signature.
+std::string signatureOf(const Object& o, const Scene& scene, const ShaderProgram& own,
+                        int lightComponents) {
+  const Shader& shader = scene.shaders[static_cast<size_t>(o.shader)];
+  if (!specialisesLights(shader.fsSource)) return {};
+  return lightDefines(o, scene.lights, readsSpecularPower(own), passesLights(shader),
+                      lightComponents);
+}
+
+// Whether `a` and `b` draw the same things: only their per-frame values may differ.
+bool sameStructure(const Object& a, const Object& b) {
+  return a.model == b.model && a.textures == b.textures && a.cubeTextures == b.cubeTextures &&
+         a.shader == b.shader && a.lights == b.lights && a.heightMap == b.heightMap;
+}
+
 std::string objectName(const Object& o) {
   return "object " + std::to_string(o.head.id) +
          (o.head.label.empty() ? "" : " ('" + o.head.label + "')");
@@ -461,15 +481,16 @@ std::optional<Renderer> Renderer::create(const Scene& scene, Diagnostics& out) {
   glGetIntegerv(GL_MAX_VARYING_VECTORS, &maxVaryings);
   // Left for lights: phong.vs's own three varyings (unpacked, at worst), v_surroundings, v_fog.
   const int lightComponents = 4 * std::max(0, maxVaryings - 7);
-  auto programFor = [&](const Object& o) -> const ShaderProgram* {
+  r->lightComponents = lightComponents;
+  auto programFor = [&](const Object& o, std::string& defines) -> const ShaderProgram* {
     const Shader& shader = scene.shaders[static_cast<size_t>(o.shader)];
     const ShaderProgram* own = &*r->programs[static_cast<size_t>(o.shader)];
-    if (!specialisesLights(shader.fsSource)) return own;
+    defines = signatureOf(o, scene, *own, lightComponents);
+    if (defines.empty()) return own;
     // With flat inputs where the vertex shader may be one that writes them (phong.vs or a copy),
     // else (or when that does not link) with every value read from the uniforms.
-    const bool mayPass = shader.vsSource.find("PHONG_PASS_LIGHTS") != std::string::npos;
+    const bool mayPass = passesLights(shader);
     const bool integerPower = readsSpecularPower(*own);
-    std::string defines = lightDefines(o, scene.lights, integerPower, mayPass, lightComponents);
     auto [at, added] = r->variantOf.try_emplace({o.shader, defines}, nullptr);
     if (added) {
       Diagnostics messages;
@@ -523,7 +544,8 @@ std::optional<Renderer> Renderer::create(const Scene& scene, Diagnostics& out) {
       out.add(std::move(d));
       continue;
     }
-    const ShaderProgram* drawn = programFor(o);
+    std::string defines;
+    const ShaderProgram* drawn = programFor(o, defines);
     const std::vector<NfgVertex>& vertices =
         scene.models[static_cast<size_t>(o.model)].mesh.vertices;
     glm::vec3 lo(0.0f), hi(0.0f);
@@ -533,9 +555,15 @@ std::optional<Renderer> Renderer::create(const Scene& scene, Diagnostics& out) {
       hi = i == 0 ? p : glm::max(hi, p);
     }
     r->items.push_back({o, drawn, makeVertexArray(r->meshes[static_cast<size_t>(o.model)], *drawn),
-                        static_cast<size_t>(&o - scene.objects.data()), lo, hi});
+                        static_cast<size_t>(&o - scene.objects.data()), lo, hi,
+                        std::move(defines)});
   }
   r->objectCount = scene.objects.size();
+  r->objects = scene.objects;
+  r->modelCount = scene.models.size();
+  r->textureCount = scene.textures.size();
+  r->cubeCount = scene.cubeTextures.size();
+  for (const Shader& s : scene.shaders) r->shaderSources.emplace_back(s.vsSource, s.fsSource);
   r->lights = scene.lights;
   r->ambientColor = scene.ambientColor;
   r->ambientWeight = scene.ambientWeight;
@@ -552,6 +580,52 @@ std::optional<Renderer> Renderer::create(const Scene& scene, Diagnostics& out) {
   }
   if (out.errorCount() > errorsBefore) return std::nullopt;
   return Renderer(std::move(r));
+}
+
+bool Renderer::setValues(const Scene& scene) {
+  Impl& r = *impl_;
+  if (scene.objects.size() != r.objectCount || scene.models.size() != r.modelCount ||
+      scene.textures.size() != r.textureCount || scene.cubeTextures.size() != r.cubeCount ||
+      scene.shaders.size() != r.shaderSources.size() || scene.lights.size() != r.lights.size())
+    return false;
+  for (size_t i = 0; i < scene.shaders.size(); ++i)
+    if (scene.shaders[i].vsSource != r.shaderSources[i].first ||
+        scene.shaders[i].fsSource != r.shaderSources[i].second)
+      return false;
+  for (size_t i = 0; i < scene.lights.size(); ++i)
+    if (scene.lights[i].type != r.lights[i].type) return false;
+  for (size_t i = 0; i < scene.objects.size(); ++i)
+    if (!sameStructure(scene.objects[i], r.objects[i])) return false;
+  for (const Impl::Item& item : r.items) {
+    const Object& o = scene.objects[item.sceneIndex];
+    const ShaderProgram& own = *r.programs[static_cast<size_t>(o.shader)];
+    if (signatureOf(o, scene, own, r.lightComponents) != item.lightDefines) return false;
+  }
+  for (Impl::Item& item : r.items) item.object = scene.objects[item.sceneIndex];
+  r.objects = scene.objects;
+  r.lights = scene.lights;
+  r.ambientColor = scene.ambientColor;
+  r.ambientWeight = scene.ambientWeight;
+  r.fog = scene.fog;
+  r.farPlane = scene.camera.farPlane;
+  return true;
+}
+
+Renderer::ReadValues Renderer::readValues(size_t object) const {
+  ReadValues out;
+  for (const Impl::Item& item : impl_->items) {
+    if (item.sceneIndex != object) continue;
+    // The shader's general program: a variant may have a value compiled in (a whole power).
+    const ShaderProgram& general = *impl_->programs[static_cast<size_t>(item.object.shader)];
+    for (const UniformSlot& u : general.uniforms()) {
+      out.specularPower |= u.role == UniformRole::SpecularPower;
+      out.reflectivity |= u.role == UniformRole::Reflectivity;
+      out.refractionIndex |= u.role == UniformRole::RefractionIndex;
+      out.fireDmax |= u.role == UniformRole::FireDmax;
+      out.tiling |= u.role == UniformRole::Tiling;
+    }
+  }
+  return out;
 }
 
 size_t Renderer::variantCount() const { return impl_->variants.size(); }

@@ -42,9 +42,9 @@ const char* describe(Hidden h);
 
 // What one object gives to a frame.
 struct ObjectStats {
-  size_t object = 0;       // index into Scene::objects
-  long pixels = 0;         // samples that passed the depth test and are not drawn over
-  long visiblePixels = 0;  // of those, not fully transparent (blending objects: alpha > 0)
+  size_t object = 0;             // index into Scene::objects
+  long pixels = 0;               // samples that passed the depth test and are not drawn over
+  long visiblePixels = 0;        // of those, not fully transparent (blending objects: alpha > 0)
   bool anySamplePassed = false;  // GL_ANY_SAMPLES_PASSED while it was drawn
   Hidden hidden = Hidden::No;
   // Covered: the objects (scene indices) in front of it, with how many of its pixels each hides,
@@ -78,6 +78,20 @@ class Renderer {
   // the depth test), read back through one full-screen pass per object; the bound framebuffer
   // is left as it was.
   std::vector<ObjectStats> frameStats(const Camera& camera, double seconds, int width, int height);
+
+  // Takes `scene`'s per-frame values (ambient, fog, the lights' colours, positions, motion, spots
+  // and ranges, the objects' materials, transforms and tiling) when it has the same resources,
+  // objects, shaders and light signatures as the scene the renderer was made from, without
+  // compiling anything; otherwise changes nothing and returns false (then create() a new one).
+  bool setValues(const Scene& scene);
+
+  // Which of scene object `object`'s values its program reads (its uniform is active); all
+  // false for an object that is not drawn.
+  struct ReadValues {
+    bool specularPower = false, reflectivity = false, refractionIndex = false, fireDmax = false,
+         tiling = false;
+  };
+  ReadValues readValues(size_t object) const;
 
   // How many programs create() compiled per light signature (built or not): objects that
   // share a signature share one.

@@ -30,6 +30,7 @@ struct Renderer::Impl {
     gl::VertexArray vao;
     size_t sceneIndex = 0;                       // in Scene::objects
     glm::vec3 boundsMin{0.0f}, boundsMax{0.0f};  // its mesh's, in model space
+    std::string lightDefines;  // its program's light signature; empty for an unspecialised one
   };
   // What frameStats changes in drawObject's states: no blending (so a pixel's alpha is its
   // front fragment's), and depth test or culling off to find why an object has no pixel.
@@ -58,6 +59,10 @@ struct Renderer::Impl {
   gl::Texture blank2D, blankCube;  // for samplers an object has no texture for
   std::vector<Item> items;
   std::vector<Light> lights;
+  std::vector<std::pair<std::string, std::string>> shaderSources;  // vs, fs: what setValues keeps
+  std::vector<Object> objects;  // the scene's, drawn or not: what setValues compares with
+  size_t modelCount = 0, textureCount = 0, cubeCount = 0;
+  int lightComponents = 0;  // the lights' share of the flat varyings, as lightDefines takes it
   glm::vec3 ambientColor{0.0f};
   float ambientWeight = 0.0f;
   std::optional<Fog> fog;
