@@ -48,6 +48,26 @@ bool LiveScene::reload(std::ostream& out) {
   return renderer.has_value();
 }
 
+bool LiveScene::apply(const Scene& edited, std::ostream& out) {
+  if (renderer_.setValues(edited)) {
+    // Only the values setValues takes can differ: the meshes and images need no copy.
+    scene_.lights = edited.lights;
+    scene_.objects = edited.objects;
+    scene_.ambientColor = edited.ambientColor;
+    scene_.ambientWeight = edited.ambientWeight;
+    scene_.fog = edited.fog;
+    scene_.camera = edited.camera;
+    return true;
+  }
+  Diagnostics diags;
+  std::optional<Renderer> renderer = Renderer::create(edited, diags);
+  out << format(diags);
+  if (!renderer) return false;
+  scene_ = edited;
+  renderer_ = std::move(*renderer);
+  return true;
+}
+
 fs::path LiveScene::changedFile() const {
   for (const auto& [path, time] : files_)
     if (timeOf(path) != time) return path;

@@ -22,6 +22,11 @@ class LiveScene {
   // replaced it. Warnings go to `out` too.
   bool reload(std::ostream& out);
 
+  // Shows `edited`, a copy of scene() with other values: the renderer takes them as they are
+  // when only per-frame values changed, else it is made again. On failure the messages go to
+  // `out` and the scene shown stays as it was; true when `edited` replaced it.
+  bool apply(const Scene& edited, std::ostream& out);
+
   // The first file the scene was read from (SM.txt, RM.txt, meshes, images, shaders and the
   // files they include) that has changed or gone since the last load or reload; empty if none.
   std::filesystem::path changedFile() const;

@@ -5,7 +5,9 @@
 
 #include "app/fly_camera.h"
 #include "app/live_scene.h"
+#include "app/panel_ui.h"
 #include "gpu/markers.h"
+#include "gpu/panel.h"
 #include "gpu/pixels.h"
 #include "gpu/renderer.h"
 #include "gpu/window.h"
@@ -51,6 +53,8 @@ void addViewOptions(CLI::App* cmd, ViewArgs& args) {
   cmd->add_flag("--show-lights", args.showLights, "start with markers at the lights (L toggles)");
   cmd->add_flag("--no-watch", args.noWatch,
                 "do not reload the scene when one of its files changes (R still does)");
+  cmd->add_flag("--panel", args.panel,
+                "start with the panel that edits the lights and materials open (Tab toggles)");
 }
 
 int runView(const LoadOptions& options, const ViewArgs& args) {
@@ -78,21 +82,31 @@ int runView(const LoadOptions& options, const ViewArgs& args) {
     return 3;
   }
 
+  // Without a panel the viewer still runs, only without Tab.
+  std::optional<Panel> panel = Panel::create(*window, error);
+  if (!panel) std::cerr << "phong view: no panel: " << error << "\n";
+  Scene edited = live.scene();  // what the panel changes; applied each frame it changes
+
   FlyCamera camera(live.scene().camera);
-  bool paused = false, showLights = args.showLights;
+  bool paused = false, showLights = args.showLights, panelOpen = args.panel && panel;
   double sceneTime = 0.0, last = window->time(), fpsStart = last, nextWatch = last;
   int frames = 0, fpsFrames = 0;
   std::cerr << "phong view: W/S A/D Q/E move, arrows or mouse drag look, P pause, L lights, "
-               "R reload the files, F12 screenshot, Esc quit\n";
+               "R reload the files, Tab panel, F12 screenshot, Esc quit\n";
   while (!window->shouldClose()) {
     window->pollEvents();
+    if (panel) panel->newFrame();
     const double now = window->time();
     const float dt = static_cast<float>(now - last);
     last = now;
+    // While the panel takes the keyboard or the mouse, the viewer's controls do not see them.
+    const bool keys = !(panelOpen && panel->wantsKeyboard());
+    const bool mouse = !(panelOpen && panel->wantsMouse());
+    if (panel && panelTogglePressed()) panelOpen = !panelOpen;
     if (window->wasPressed(Key::Escape)) window->requestClose();
-    if (window->wasPressed(Key::P)) paused = !paused;
-    if (window->wasPressed(Key::L)) showLights = !showLights;
-    bool reload = window->wasPressed(Key::R);
+    if (window->wasPressed(Key::P) && keys) paused = !paused;
+    if (window->wasPressed(Key::L) && keys) showLights = !showLights;
+    bool reload = window->wasPressed(Key::R) && keys;
     if (!args.noWatch && now >= nextWatch) {
       nextWatch = now + kWatchSeconds;
       const std::filesystem::path changed = live.changedFile();
@@ -106,17 +120,23 @@ int runView(const LoadOptions& options, const ViewArgs& args) {
       std::cerr << "phong view: reloading " << options.sm.string() << "\n";
       if (!live.reload(std::cerr))
         std::cerr << "phong view: the files have errors; still showing the scene as it was\n";
+      edited = live.scene();  // the panel's edits give way to the files
     }
+    if (panelOpen && scenePanel(edited, live.renderer(), sceneTime) &&
+        !live.apply(edited, std::cerr))
+      std::cerr << "phong view: the edited scene does not build; still showing it as it was\n";
 
     FlyInput in;
-    in.forward = axis(*window, Key::W, Key::S);
-    in.right = axis(*window, Key::D, Key::A);
-    in.up = axis(*window, Key::E, Key::Q);
-    in.turn = axis(*window, Key::Right, Key::Left);
-    in.tilt = axis(*window, Key::Up, Key::Down);
+    if (keys) {
+      in.forward = axis(*window, Key::W, Key::S);
+      in.right = axis(*window, Key::D, Key::A);
+      in.up = axis(*window, Key::E, Key::Q);
+      in.turn = axis(*window, Key::Right, Key::Left);
+      in.tilt = axis(*window, Key::Up, Key::Down);
+    }
     double mx = 0, my = 0;
     window->mouseDelta(mx, my);
-    if (window->mouseDragging()) {
+    if (window->mouseDragging() && mouse) {
       in.mouseDx = static_cast<float>(mx);
       in.mouseDy = static_cast<float>(my);
     }
@@ -125,7 +145,10 @@ int runView(const LoadOptions& options, const ViewArgs& args) {
 
     int width = 0, height = 0;
     window->framebufferSize(width, height);
-    if (width <= 0 || height <= 0) continue;  // minimised
+    if (width <= 0 || height <= 0) {  // minimised
+      if (panel) panel->render();     // every ImGui frame begun is ended
+      continue;
+    }
     window->bindFramebuffer();
     const Camera cam = camera.camera();
     const glm::mat4 view = camera.view(), projection = projectionMatrix(cam, width, height);
@@ -134,6 +157,7 @@ int runView(const LoadOptions& options, const ViewArgs& args) {
       std::vector<Marker> m = lightMarkers(live.scene(), sceneTime, camera.position());
       markers->draw(projection * view, m);
     }
+    if (panel) panel->render();
     ++frames;
     ++fpsFrames;
     const bool lastFrame = args.exitAfter > 0 && frames >= args.exitAfter;
@@ -148,8 +172,8 @@ int runView(const LoadOptions& options, const ViewArgs& args) {
     if (now - fpsStart >= 0.5) {
       char title[128];
       std::snprintf(title, sizeof title, "phong - %s - %.0f FPS, t = %.1f s%s",
-                    (options.sm.parent_path().filename() / options.sm.filename()).string().c_str(), fpsFrames / (now - fpsStart), sceneTime,
-                    paused ? " (paused)" : "");
+                    (options.sm.parent_path().filename() / options.sm.filename()).string().c_str(),
+                    fpsFrames / (now - fpsStart), sceneTime, paused ? " (paused)" : "");
       window->setTitle(title);
       fpsStart = now;
       fpsFrames = 0;

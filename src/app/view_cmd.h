@@ -1,19 +1,19 @@
 // phong view: the scene live in a window, with the course's camera controls.
 #pragma once
 
-#include <string>
-
 #include <CLI/CLI.hpp>
+#include <string>
 
 #include "scene/scene.h"
 
 namespace phong {
 
 struct ViewArgs {
-  int exitAfter = 0;       // --exit-after N: close after N frames (0: run until Esc)
-  std::string screenshot;  // --screenshot file.png: saved from the last frame
-  bool showLights = false; // --show-lights: start with the light markers on (L toggles)
-  bool noWatch = false;    // --no-watch: do not reload when a file of the scene changes
+  int exitAfter = 0;        // --exit-after N: close after N frames (0: run until Esc)
+  std::string screenshot;   // --screenshot file.png: saved from the last frame
+  bool showLights = false;  // --show-lights: start with the light markers on (L toggles)
+  bool noWatch = false;     // --no-watch: do not reload when a file of the scene changes
+  bool panel = false;       // --panel: start with the light and material panel open (Tab toggles)
 };
 
 void addViewOptions(CLI::App* cmd, ViewArgs& args);
