@@ -90,6 +90,29 @@ TEST_F(Reload, AShaderThatDoesNotCompileKeepsTheOldOne) {
   live_->renderer().draw(live_->scene().camera, 0.0, 16, 16);  // the old renderer still draws
 }
 
+// The panel's edits: values the renderer takes as they are, a changed light type (a new
+// renderer), and a scene that does not build (the old one stays).
+TEST_F(Reload, EditsAreAppliedOrRefused) {
+  std::ostringstream out;
+  Scene edited = live_->scene();
+  edited.lights.at(0).color = {0.2f, 0.4f, 0.6f};
+  edited.lights.at(0).specularColor = edited.lights.at(0).color;
+  EXPECT_TRUE(live_->apply(edited, out)) << out.str();
+  EXPECT_EQ(spotColour(), glm::vec3(0.2f, 0.4f, 0.6f));
+
+  edited.lights.at(0).type = LightType::Point;
+  EXPECT_TRUE(live_->apply(edited, out)) << out.str();
+  EXPECT_EQ(live_->scene().lights.at(0).type, LightType::Point);
+  live_->renderer().draw(live_->scene().camera, 0.0, 16, 16);
+
+  Scene broken = live_->scene();
+  broken.shaders.at(0).fsSource = "#version 300 es\nvoid main() { +; }\n";
+  broken.lights.at(0).color = {1.0f, 0.0f, 0.0f};
+  EXPECT_FALSE(live_->apply(broken, out));
+  EXPECT_NE(out.str().find("error"), std::string::npos) << out.str();
+  EXPECT_EQ(spotColour(), glm::vec3(0.2f, 0.4f, 0.6f));
+}
+
 // A file's modification time moved on by a second, as an editor's save would (file systems
 // with coarse times would otherwise see no change within a test).
 void touch(const fs::path& p) {
