@@ -8,6 +8,7 @@
 #include <optional>
 #include <vector>
 
+#include "app/exit_status.h"
 #include "app/render_cmd.h"
 #include "gpu/pixels.h"
 #include "scene/paths.h"
@@ -16,8 +17,6 @@ namespace phong {
 
 namespace {
 
-// The exit statuses of main.cpp.
-constexpr int kOk = 0, kUsage = 1, kBadInput = 2, kGraphics = 3;
 constexpr int kMaxFrames = 100000;
 constexpr size_t kMaxShaderBytes = 1 << 20;
 

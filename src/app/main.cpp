@@ -6,6 +6,7 @@
 
 #include "app/bench_cmd.h"
 #include "app/engine_paths.h"
+#include "app/exit_status.h"
 #include "app/render_cmd.h"
 #include "app/summary.h"
 #include "app/view_cmd.h"
@@ -15,7 +16,9 @@
 
 namespace {
 
-enum Exit { kOk = 0, kUsage = 1, kBadInput = 2, kGraphics = 3 };
+using phong::kBadInput;
+using phong::kOk;
+using phong::kUsage;
 
 struct SceneArgs {
   std::string sm;

@@ -7,14 +7,13 @@
 #include <system_error>
 #include <vector>
 
+#include "app/exit_status.h"
 #include "app/summary.h"
 
 namespace phong {
 
 namespace {
 
-// The exit statuses of main.cpp.
-constexpr int kOk = 0, kUsage = 1, kBadInput = 2, kGraphics = 3;
 constexpr int kMaxSide = 16384;
 constexpr int kMaxFrames = 100000;
 

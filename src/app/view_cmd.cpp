@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <iostream>
 
+#include "app/exit_status.h"
 #include "app/fly_camera.h"
 #include "app/live_scene.h"
 #include "app/panel_ui.h"
@@ -61,7 +62,7 @@ int runView(const LoadOptions& options, const ViewArgs& args) {
   Diagnostics diags;
   std::optional<Scene> scene = loadScene(options, diags);
   std::cerr << format(diags);
-  if (!scene) return 2;
+  if (!scene) return kBadInput;
 
   std::string error;
   std::optional<Window> window = Window::open(kWidth, kHeight, "phong", error);
@@ -69,17 +70,17 @@ int runView(const LoadOptions& options, const ViewArgs& args) {
     std::cerr << "phong view: " << error << "\n"
               << "phong view: without a display, draw to a file instead: phong render "
               << options.sm.string() << " -o frame.png\n";
-    return 3;
+    return kGraphics;
   }
   Diagnostics gpuDiags;
   std::optional<Renderer> renderer = Renderer::create(*scene, gpuDiags);
   std::cerr << format(gpuDiags);
-  if (!renderer) return 3;
+  if (!renderer) return kGraphics;
   LiveScene live(options, std::move(*scene), std::move(*renderer));
   std::optional<MarkerPainter> markers = MarkerPainter::create(error);
   if (!markers) {
     std::cerr << "phong view: " << error << "\n";
-    return 3;
+    return kGraphics;
   }
 
   // Without a panel the viewer still runs, only without Tab.
@@ -167,7 +168,7 @@ int runView(const LoadOptions& options, const ViewArgs& args) {
       saveScreenshot(name, width, height);
     }
     if (lastFrame && !args.screenshot.empty() && !saveScreenshot(args.screenshot, width, height))
-      return 3;
+      return kGraphics;
     window->swapBuffers();
     if (now - fpsStart >= 0.5) {
       char title[128];
@@ -180,7 +181,7 @@ int runView(const LoadOptions& options, const ViewArgs& args) {
     }
     if (lastFrame) break;
   }
-  return 0;
+  return kOk;
 }
 
 }  // namespace phong
