@@ -335,7 +335,10 @@ class RmParser {
         (kw == "VS" ? r.vs : r.fs) = *p;
         return true;
       }
-      if (kw == "STATES" || (kw == "STATE" && args.peek() && std::isdigit(static_cast<unsigned char>(args.peek()->text[0])))) {
+      const Token* next = args.peek();
+      const bool countFollows = next && !next->text.empty() &&
+                                std::isdigit(static_cast<unsigned char>(next->text[0]));
+      if (kw == "STATES" || (kw == "STATE" && countFollows)) {
         Place at = args.keywordPlace();
         std::optional<long long> n = args.integer("the number of state lines");
         if (!n) return false;
