@@ -479,8 +479,7 @@ std::optional<Renderer> Renderer::create(const Scene& scene, Diagnostics& out) {
   // only slower), with a warning.
   GLint maxVaryings = 0;
   glGetIntegerv(GL_MAX_VARYING_VECTORS, &maxVaryings);
-  // Left for lights: phong.vs's own three varyings (unpacked, at worst), v_surroundings, v_fog.
-  const int lightComponents = 4 * std::max(0, maxVaryings - 7);
+  const int lightComponents = 4 * std::max(0, maxVaryings - kLightPassingStageVaryings - 4);
   r->lightComponents = lightComponents;
   auto programFor = [&](const Object& o, std::string& defines) -> const ShaderProgram* {
     const Shader& shader = scene.shaders[static_cast<size_t>(o.shader)];

@@ -18,6 +18,10 @@
 
 namespace phong {
 
+// Varyings of its own (each a whole vector, at worst) an engine vertex stage that passes lights
+// may declare; lighting.vs.glsl adds four (v_surroundings, v_fog) and lights take the rest.
+constexpr int kLightPassingStageVaryings = 5;
+
 struct Mesh {
   gl::Buffer vertices, indices;
   GLsizei indexCount = 0;
