@@ -9,7 +9,6 @@
 #include <optional>
 #include <string>
 
-#include "scene/paths.h"
 #include "scene/scene.h"
 
 namespace phong_bench {
@@ -32,13 +31,9 @@ inline phong::Scene defaultScene() {
 
 // Every object drawn with the bare textured shader instead.
 inline void makeUnlit(phong::Scene& s) {
-  std::string why;
-  auto vs = phong::readFile(kSource / "shaders/unlit.vs", 1 << 20, why);
-  auto fs = phong::readFile(kSource / "shaders/unlit.fs", 1 << 20, why);
-  for (phong::Shader& sh : s.shaders) {
-    sh.vsSource = *vs;
-    sh.fsSource = *fs;
-    sh.vsMap = sh.fsMap = {};  // no includes
+  if (std::string why; !phong::drawUnlit(s, kSource / "shaders", why)) {
+    std::cerr << "cannot read the unlit shaders: " << why << "\n";
+    std::exit(1);
   }
 }
 

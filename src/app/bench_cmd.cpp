@@ -18,7 +18,6 @@ namespace phong {
 namespace {
 
 constexpr int kMaxFrames = 100000;
-constexpr size_t kMaxShaderBytes = 1 << 20;
 
 using Clock = std::chrono::steady_clock;
 
@@ -66,28 +65,6 @@ Times summarize(std::vector<double> frames) {
 
 // `scene` with every shader replaced by the engine's bare textured one; nothing after printing
 // why when its files cannot be read.
-std::optional<Scene> unlitCopy(const Scene& scene, const std::filesystem::path& engineShaders) {
-  std::string why;
-  std::optional<std::string> vs, fs;
-  if (!engineShaders.empty()) {
-    vs = readFile(engineShaders / "unlit.vs", kMaxShaderBytes, why);
-    if (vs) fs = readFile(engineShaders / "unlit.fs", kMaxShaderBytes, why);
-  } else {
-    why = "the engine's shader folder was not found";
-  }
-  if (!vs || !fs) {
-    std::cerr << "phong bench: cannot read the unlit baseline's shaders: " << why << "\n";
-    return std::nullopt;
-  }
-  Scene unlit = scene;
-  for (Shader& shader : unlit.shaders) {
-    shader.vsSource = *vs;
-    shader.fsSource = *fs;
-    shader.vsMap = shader.fsMap = {};  // no included lines
-  }
-  return unlit;
-}
-
 }  // namespace
 
 void addBenchOptions(CLI::App* cmd, BenchArgs& a) {
@@ -126,9 +103,12 @@ int runBench(const LoadOptions& options, const BenchArgs& args) {
   const double rendererMs = msSince(start);
   if (!lit) return kGraphics;
 
-  std::optional<Scene> unlitScene = unlitCopy(*scene, options.engineShaders);
-  if (!unlitScene) return kGraphics;
-  std::optional<Renderer> unlit = rendererOrComplain(*unlitScene, *context, "bench");
+  Scene unlitScene = *scene;
+  if (std::string why; !drawUnlit(unlitScene, options.engineShaders, why)) {
+    std::cerr << "phong bench: cannot read the unlit baseline's shaders: " << why << "\n";
+    return kGraphics;
+  }
+  std::optional<Renderer> unlit = rendererOrComplain(unlitScene, *context, "bench");
   if (!unlit) return kGraphics;
 
   // The first frame of each is not counted: the driver compiles its own code at a shader's first

@@ -578,4 +578,20 @@ std::optional<Scene> loadScene(const LoadOptions& options, Diagnostics& out) {
   return Loader(options, out).run();
 }
 
+bool drawUnlit(Scene& scene, const fs::path& engineShaders, std::string& why) {
+  if (engineShaders.empty()) {
+    why = "the engine's shader folder was not found";
+    return false;
+  }
+  std::optional<std::string> vs = readFile(engineShaders / "unlit.vs", kMaxTextFile, why);
+  std::optional<std::string> fs = vs ? readFile(engineShaders / "unlit.fs", kMaxTextFile, why) : std::nullopt;
+  if (!fs) return false;
+  for (Shader& shader : scene.shaders) {
+    shader.vsSource = *vs;
+    shader.fsSource = *fs;
+    shader.vsMap = shader.fsMap = {};  // no included lines
+  }
+  return true;
+}
+
 }  // namespace phong

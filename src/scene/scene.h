@@ -161,4 +161,8 @@ struct Scene {
 // Loads and validates everything. Returns nothing when there are errors (all in `out`).
 std::optional<Scene> loadScene(const LoadOptions& options, Diagnostics& out);
 
+// Every shader of `scene` made the engine's unlit.vs / unlit.fs, read from `engineShaders`: the
+// baseline a lit scene's cost is measured against. False, with `why`, when they cannot be read.
+bool drawUnlit(Scene& scene, const std::filesystem::path& engineShaders, std::string& why);
+
 }  // namespace phong
