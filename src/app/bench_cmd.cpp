@@ -11,7 +11,6 @@
 #include "app/exit_status.h"
 #include "app/render_cmd.h"
 #include "gpu/pixels.h"
-#include "scene/paths.h"
 
 namespace phong {
 
@@ -63,8 +62,6 @@ Times summarize(std::vector<double> frames) {
   return {median, frames.front()};
 }
 
-// `scene` with every shader replaced by the engine's bare textured one; nothing after printing
-// why when its files cannot be read.
 }  // namespace
 
 void addBenchOptions(CLI::App* cmd, BenchArgs& a) {
