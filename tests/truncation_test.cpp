@@ -48,7 +48,7 @@ void everyPrefix(const std::string& text, const std::string& file, Parse parse) 
       Diagnostics diags;
       parseExact(prefix, [&](std::string_view view) { parse(view, file, diags); });
       for (const Diagnostic& d : diags.items())
-        ASSERT_TRUE(d.line == 0 || (d.line >= 1 && d.line <= lineCount(prefix)))
+        ASSERT_TRUE(d.line >= 0 && d.line <= lineCount(prefix))
             << file << " cut at byte " << n << (openQuote ? " with an open quote" : "")
             << ": diagnostic on line " << d.line << ": " << d.message;
     }
