@@ -96,7 +96,7 @@ std::vector<ObjectStats> Renderer::frameStats(const Camera& camera, double secon
   Impl& r = *impl_;
   const glm::mat4 view = viewMatrix(camera);
   const glm::mat4 projection = projectionMatrix(camera, width, height);
-  std::vector<ObjectStats> stats(r.objectCount);
+  std::vector<ObjectStats> stats(r.objects.size());
   for (size_t i = 0; i < stats.size(); ++i) {
     stats[i].object = i;
     stats[i].hidden = Hidden::NotDrawn;  // until an item says otherwise

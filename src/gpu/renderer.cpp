@@ -557,7 +557,6 @@ std::optional<Renderer> Renderer::create(const Scene& scene, Diagnostics& out) {
                         static_cast<size_t>(&o - scene.objects.data()), lo, hi,
                         std::move(defines)});
   }
-  r->objectCount = scene.objects.size();
   r->objects = scene.objects;
   r->modelCount = scene.models.size();
   r->textureCount = scene.textures.size();
@@ -583,7 +582,7 @@ std::optional<Renderer> Renderer::create(const Scene& scene, Diagnostics& out) {
 
 bool Renderer::setValues(const Scene& scene) {
   Impl& r = *impl_;
-  if (scene.objects.size() != r.objectCount || scene.models.size() != r.modelCount ||
+  if (scene.objects.size() != r.objects.size() || scene.models.size() != r.modelCount ||
       scene.textures.size() != r.textureCount || scene.cubeTextures.size() != r.cubeCount ||
       scene.shaders.size() != r.shaderSources.size() || scene.lights.size() != r.lights.size())
     return false;

@@ -50,7 +50,6 @@ struct Renderer::Impl {
     gl::VertexArray vao;    // empty: the vertices come from gl_VertexID
   };
   std::optional<IdPass> idPass;
-  size_t objectCount = 0;
   std::vector<Mesh> meshes;
   std::vector<gl::Texture> textures, cubes;
   std::vector<std::optional<ShaderProgram>> programs;
@@ -64,7 +63,7 @@ struct Renderer::Impl {
   std::vector<Item> items;
   std::vector<Light> lights;
   std::vector<std::pair<std::string, std::string>> shaderSources;  // vs, fs: what setValues keeps
-  std::vector<Object> objects;  // the scene's, drawn or not: what setValues compares with
+  std::vector<Object> objects;  // the scene's, drawn or not: what setValues and frameStats use
   size_t modelCount = 0, textureCount = 0, cubeCount = 0;
   int lightComponents = 0;  // the lights' share of the flat varyings, as lightDefines takes it
   glm::vec3 ambientColor{0.0f};
