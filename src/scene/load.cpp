@@ -584,7 +584,8 @@ bool drawUnlit(Scene& scene, const fs::path& engineShaders, std::string& why) {
     return false;
   }
   std::optional<std::string> vs = readFile(engineShaders / "unlit.vs", kMaxTextFile, why);
-  std::optional<std::string> fs = vs ? readFile(engineShaders / "unlit.fs", kMaxTextFile, why) : std::nullopt;
+  if (!vs) return false;
+  std::optional<std::string> fs = readFile(engineShaders / "unlit.fs", kMaxTextFile, why);
   if (!fs) return false;
   for (Shader& shader : scene.shaders) {
     shader.vsSource = *vs;
