@@ -2,16 +2,13 @@
 
 #include <imgui.h>
 
-#include <filesystem>
 #include <glm/trigonometric.hpp>
 #include <string>
 
+#include "scene/paths.h"
+
 namespace phong {
 namespace {
-
-std::string fileName(const std::string& path) {
-  return std::filesystem::path(path).filename().string();
-}
 
 std::string title(const char* kind, int id, const std::string& label) {
   return std::string(kind) + " " + std::to_string(id) + (label.empty() ? "" : " " + label);

@@ -4,6 +4,8 @@
 #include <set>
 #include <utility>
 
+#include "scene/paths.h"
+
 namespace phong {
 namespace {
 
@@ -14,10 +16,6 @@ std::string num(float v) {
 }
 
 std::string vec(glm::vec3 v) { return "(" + num(v.x) + ", " + num(v.y) + ", " + num(v.z) + ")"; }
-
-std::string fileName(const std::string& path) {
-  return std::filesystem::path(path).filename().string();
-}
 
 std::string label(const RecordHead& h) {
   std::string out = std::to_string(h.id);

@@ -68,6 +68,8 @@ std::optional<Resolved> resolvePath(const std::string& written, const std::vecto
   return std::nullopt;
 }
 
+std::string fileName(const std::string& path) { return fs::path(path).filename().string(); }
+
 std::optional<std::string> readFile(const fs::path& p, size_t limit, std::string& why) {
   std::error_code ec;
   auto size = fs::file_size(p, ec);

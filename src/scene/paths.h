@@ -19,6 +19,9 @@ std::optional<Resolved> resolvePath(const std::string& written,
                                     const std::vector<std::filesystem::path>& roots, bool wantFolder,
                                     std::vector<std::filesystem::path>& tried);
 
+// The last component of `path`: "textures/wood.tga" is "wood.tga".
+std::string fileName(const std::string& path);
+
 // Reads a whole file; nothing when it cannot be opened or is larger than `limit` bytes.
 std::optional<std::string> readFile(const std::filesystem::path& p, size_t limit, std::string& why);
 
