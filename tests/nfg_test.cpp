@@ -363,29 +363,61 @@ TEST(NfgErrors, WrongCountOfNumbers) {
               {"vertex 3: uv has more than 2 numbers"});
 }
 
-TEST(NfgErrors, VertexNumberGap) {
-  const Parsed p = parse(replaceOnce(kQuad, "   2. pos", "   3. pos"));
-  expectError(p, 4, {"vertex record numbered 3, expected 2"});
-  EXPECT_EQ(firstError(p).col, 4);
+// The course loaders skipped the record numbers: one warning per section, the records in order.
+void expectNumberingWarning(const Parsed& p, int line, const std::string& words) {
+  expectQuad(p);
+  ASSERT_EQ(p.diags.warningCount(), 1u) << format(p.diags);
+  const Diagnostic& d = p.diags.items()[0];
+  EXPECT_EQ(d.line, line) << format(p.diags);
+  EXPECT_EQ(d.col, 4);
+  EXPECT_NE(d.message.find(words), std::string::npos) << d.message;
+  EXPECT_NE(d.message.find("records are read in file order"), std::string::npos) << d.message;
 }
 
-TEST(NfgErrors, VertexNumberRepeat) {
-  expectError(parse(replaceOnce(kQuad, "   2. pos", "   1. pos")), 4,
-              {"vertex record numbered 1, expected 2"});
-  expectError(parse(replaceOnce(kQuad, "   0. pos", "   1. pos")), 2,
-              {"vertex record numbered 1, expected 0"});
+TEST(NfgNumbering, VertexNumberGapIsAWarning) {
+  expectNumberingWarning(parse(replaceOnce(kQuad, "   2. pos", "   3. pos")), 4,
+                         "vertex record numbered 3, expected 2");
+}
+
+TEST(NfgNumbering, VertexNumberRepeatIsAWarning) {
+  expectNumberingWarning(parse(replaceOnce(kQuad, "   2. pos", "   1. pos")), 4,
+                         "vertex record numbered 1, expected 2");
+  expectNumberingWarning(parse(replaceOnce(kQuad, "   0. pos", "   1. pos")), 2,
+                         "vertex record numbered 1, expected 0");
+}
+
+TEST(NfgNumbering, TrianglesNumberedFromTwoWarnOnce) {
+  std::string s = replaceOnce(kQuad, "   0.    0,    1", "   2.    0,    1");
+  s = replaceOnce(s, "   1.    0,    2", "   3.    0,    2");
+  expectNumberingWarning(parse(s), 7, "triangle record numbered 2, expected 0");
+}
+
+TEST(NfgNumbering, VerticesAndTrianglesEachWarnOnce) {
+  std::string s = replaceAll(kQuad, "   1. pos", "   7. pos");
+  s = replaceOnce(s, "   3. pos", "   9. pos");
+  s = replaceOnce(s, "   1.    0,    2", "   0.    0,    2");
+  const Parsed p = parse(s);
+  expectQuad(p);
+  EXPECT_EQ(p.diags.warningCount(), 2u) << format(p.diags);
+}
+
+// A gap with a count that does not match is still the count's error, at the place it shows.
+TEST(NfgNumbering, GapWithAShortCountIsTheCountsError) {
+  std::string s = kQuad;
+  const size_t from = s.find("   2. pos");
+  s.erase(from, s.find("   3. pos") - from);
+  const Parsed p = parse(s);
+  ASSERT_EQ(p.diags.errorCount(), 1u) << format(p.diags);
+  EXPECT_EQ(p.diags.warningCount(), 1u) << format(p.diags);
+  EXPECT_NE(firstError(p).message.find("NrVertices: 4 but 'NrIndices' follows after 3 vertex"),
+            std::string::npos)
+      << firstError(p).message;
+  EXPECT_TRUE(p.mesh.vertices.empty());
 }
 
 TEST(NfgErrors, VertexRecordWithoutDot) {
   expectError(parse(replaceOnce(kQuad, "   2. pos", "   2 pos")), 4,
               {"expected '.' after vertex record number 2", "'pos:['"});
-}
-
-TEST(NfgErrors, TriangleNumberGapOrRepeat) {
-  expectError(parse(replaceOnce(kQuad, "   1.    0,    2", "   2.    0,    2")), 8,
-              {"triangle record numbered 2, expected 1"});
-  expectError(parse(replaceOnce(kQuad, "   1.    0,    2", "   0.    0,    2")), 8,
-              {"triangle record numbered 0, expected 1"});
 }
 
 TEST(NfgErrors, NegativeCounts) {
@@ -578,7 +610,9 @@ TEST(NfgCorpus, EveryMeshLoadsExceptTheHandMadeCube) {
     if (rel == "HyperdiXx__OPenGL/Resources/Models/Cube.nfg") {
       sawCube = true;
       ASSERT_EQ(diags.errorCount(), 1u) << format(diags);
-      const Diagnostic& d = diags.items()[0];
+      const Diagnostic& d =
+          *std::find_if(diags.items().begin(), diags.items().end(),
+                        [](const Diagnostic& x) { return x.severity == Severity::Error; });
       EXPECT_NE(d.message.find("expected 'NrIndices:' after 36 vertex records, found end of file"),
                 std::string::npos)
           << d.message;

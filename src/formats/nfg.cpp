@@ -75,6 +75,8 @@ class Parser {
   void place(const char* q, int& line, int& col) const;
   bool fail(const char* at, std::string message);
   void note(const char* at, int length, std::string message);
+  void warnNumbering(const char* at, const Integer& id, const char* noun, size_t expected,
+                     bool& warned);
 
   const char* begin_;
   const char* p_;
@@ -88,6 +90,8 @@ class Parser {
   size_t record_ = 0;
   Integer vertexCount_;
   Integer indexCount_;
+  bool vertexNumberingWarned_ = false;
+  bool triangleNumberingWarned_ = false;
 };
 
 // ---- Scanning ----
@@ -208,9 +212,7 @@ bool Parser::parseVertex(size_t k, NfgVertex& v) {
                         ". pos:[...') after " + std::to_string(k) + " vertex records, found " +
                         found(at));
   const Integer id = readInteger();
-  if (id.saturated || id.value != k)
-    return fail(
-        at, "vertex record numbered " + std::string(id.text) + ", expected " + std::to_string(k));
+  if (id.saturated || id.value != k) warnNumbering(at, id, "vertex", k, vertexNumberingWarned_);
   p_ = skipBlank(p_);
   if (p_ == end_ || *p_ != '.')
     return fail(p_, "expected '.' after vertex record number " + std::to_string(k) + ", found " +
@@ -287,8 +289,7 @@ bool Parser::parseTriangle(size_t t, uint32_t vertexCount, uint32_t* out) {
     return fail(at, "expected triangle record " + ts() + " ('" + ts() + ". a, b, c') after " +
                         ts() + " triangle records, found " + found(at));
   const Integer id = readInteger();
-  if (id.saturated || id.value != t)
-    return fail(at, "triangle record numbered " + std::string(id.text) + ", expected " + ts());
+  if (id.saturated || id.value != t) warnNumbering(at, id, "triangle", t, triangleNumberingWarned_);
   p_ = skipBlank(p_);
   if (p_ == end_ || *p_ != '.')
     return fail(p_, "expected '.' after triangle record number " + ts() + ", found " + found(p_));
@@ -472,6 +473,21 @@ void Parser::note(const char* at, int length, std::string message) {
   place(at, line, col);
   SourceReporter r(out_, std::string(file_), text_);
   r.note(line, col, length, std::move(message));
+}
+
+// The course loaders skipped the record numbers: a misnumbered record is read in file order, and
+// the counts decide where each section ends. Said once per section.
+void Parser::warnNumbering(const char* at, const Integer& id, const char* noun, size_t expected,
+                           bool& warned) {
+  if (warned) return;
+  warned = true;
+  int line = 0, col = 0;
+  place(at, line, col);
+  SourceReporter r(out_, std::string(file_), text_);
+  r.warning(line, col, static_cast<int>(id.text.size()),
+            std::string(noun) + " record numbered " + std::string(id.text) + ", expected " +
+                std::to_string(expected) + ": record numbers are ignored, records are read in " +
+                "file order (further misnumbered " + noun + " records are not reported)");
 }
 
 }  // namespace
