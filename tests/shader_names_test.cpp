@@ -61,17 +61,11 @@ TEST_F(ShaderNames, AnyNamedSamplerCubeIsTheObjectsCubeTexture) {
   const phong::UniformSlot* b = slot("uTextureCube1");
   ASSERT_TRUE(a && b);
   EXPECT_EQ(a->role, phong::UniformRole::CubeTexture);
-  EXPECT_EQ(a->index, 0);
+  EXPECT_EQ(a->index, 0);  // by order: the cube that numbered samplers leave
   EXPECT_EQ(b->role, phong::UniformRole::CubeTexture);
-  EXPECT_EQ(b->index, 1);
+  EXPECT_EQ(b->index, 1);  // by its number
   EXPECT_NE(a->unit, b->unit);
-  // Each guess is a warning at its declaration, saying what was assumed.
-  EXPECT_NE(text_.find("names.fs:3:21: warning: samplerCube 'u_samplerCubeMap' is not a name the "
-                       "engine knows (u_cubeTexture): assumed to be the object's cube texture 0"),
-            std::string::npos)
-      << text_;
-  EXPECT_NE(text_.find("names.fs:4:21: warning: samplerCube 'uTextureCube1'"), std::string::npos)
-      << text_;
+  EXPECT_EQ(diags_.warningCount(), 0u) << text_;
 }
 
 TEST_F(ShaderNames, UTextureDeclaredAsSamplerCubeIsTheCubeTexture) {
@@ -79,12 +73,10 @@ TEST_F(ShaderNames, UTextureDeclaredAsSamplerCubeIsTheCubeTexture) {
   const phong::UniformSlot* u = slot("u_texture");
   ASSERT_TRUE(u);
   EXPECT_EQ(u->role, phong::UniformRole::CubeTexture);
-  EXPECT_EQ(text_.find("should be a sampler2D"), std::string::npos) << text_;
-  EXPECT_NE(text_.find("names.fs:3:21: warning: samplerCube 'u_texture'"), std::string::npos)
-      << text_;
+  EXPECT_EQ(diags_.warningCount(), 0u) << text_;
 }
 
-TEST_F(ShaderNames, UnknownSampler2DEndingInANumberIsThatTexture) {
+TEST_F(ShaderNames, SamplersByNumberThenByDeclarationOrder) {
   build("uniform sampler2D u_s_texture;\nuniform sampler2D text2;\nuniform sampler2D mask;\n",
         "texture2D(u_s_texture, v_uv) + texture2D(text2, v_uv) + texture2D(mask, v_uv)");
   const phong::UniformSlot* first = slot("u_s_texture");
@@ -96,30 +88,77 @@ TEST_F(ShaderNames, UnknownSampler2DEndingInANumberIsThatTexture) {
   EXPECT_EQ(second->role, phong::UniformRole::Texture);
   EXPECT_EQ(second->index, 2);
   EXPECT_EQ(second->unit, 2);
-  EXPECT_EQ(other->role, phong::UniformRole::Unknown);
-  EXPECT_NE(text_.find("names.fs:4:19: warning: sampler2D 'text2' is not a name the engine knows "
-                       "(u_texture0..N): assumed to be the object's texture 2"),
-            std::string::npos)
-      << text_;
-  EXPECT_NE(text_.find("names.fs:5:19: warning: uniform 'mask' is not one the engine sets: it "
-                       "reads a white texture"),
-            std::string::npos)
-      << text_;
-  EXPECT_EQ(text_.find("'u_s_texture'"), std::string::npos) << text_;
+  // 'mask' names nothing: it takes the texture the others leave, 1.
+  EXPECT_EQ(other->role, phong::UniformRole::Texture);
+  EXPECT_EQ(other->index, 1);
+  EXPECT_EQ(other->unit, 1);
+  EXPECT_EQ(diags_.warningCount(), 0u) << text_;
 }
 
 TEST_F(ShaderNames, ShadowMapInputsAreWarnedAsUnsupported) {
   build("uniform sampler2D u_ShadowMap;\nuniform mat4 u_LightSpaceMatrix;\n",
         "texture2D(u_ShadowMap, v_uv) + u_LightSpaceMatrix * vec4(1.0)");
   EXPECT_EQ(slot("u_ShadowMap")->role, phong::UniformRole::Unknown);
-  EXPECT_NE(text_.find("names.fs:3:19: warning: uniform 'u_ShadowMap' is not one the engine sets: "
-                       "shadow maps are not supported, so it reads a white texture"),
+  EXPECT_NE(text_.find("names.fs:3:19: warning: uniform 'u_ShadowMap' is left unset: shadow maps "
+                       "are not supported: it reads a white texture"),
             std::string::npos)
       << text_;
-  EXPECT_NE(text_.find("names.fs:4:14: warning: uniform 'u_LightSpaceMatrix' is not one the "
-                       "engine sets: shadow maps are not supported"),
+  EXPECT_NE(text_.find("names.fs:4:14: warning: uniform 'u_LightSpaceMatrix' is left unset: a "
+                       "light's or shadow map's transform: shadow maps are not supported"),
             std::string::npos)
       << text_;
+  EXPECT_EQ(text_.find("UNIFORM u_ShadowMap"), std::string::npos) << text_;
+}
+
+TEST_F(ShaderNames, AnUnsetMatrixIsAWarningWithTheFix) {
+  build("uniform mat4 u_matT;\n", "u_matT * vec4(1.0)");
+  EXPECT_EQ(slot("u_matT"), nullptr);
+  EXPECT_NE(text_.find("names.fs:3:14: warning: uniform 'u_matT' is left unset: its words name "
+                       "nothing the engine sets (if it is one the engine has, say which in shader "
+                       "0's record of RM.txt: UNIFORM u_matT <MEANING>"),
+            std::string::npos)
+      << text_;
+}
+
+TEST_F(ShaderNames, StructArrayMembersAreLightFieldsPerElement) {
+  build(
+      "struct L { vec4 color; vec3 position; bool isDirection; };\nuniform L u_light[3];\n",
+      "u_light[0].color + u_light[1].color + u_light[2].color + vec4(u_light[0].position + "
+      "u_light[1].position + u_light[2].position, float(u_light[0].isDirection || "
+      "u_light[1].isDirection || u_light[2].isDirection))");
+  for (int i = 0; i < 3; ++i) {
+    const std::string e = "u_light[" + std::to_string(i) + "].";
+    ASSERT_TRUE(slot(e + "color") && slot(e + "position") && slot(e + "isDirection")) << i;
+    EXPECT_EQ(slot(e + "color")->role, phong::UniformRole::LightColor);
+    EXPECT_EQ(slot(e + "color")->element, i);
+    EXPECT_EQ(slot(e + "position")->role, phong::UniformRole::LightPosDir);
+    EXPECT_EQ(slot(e + "isDirection")->role, phong::UniformRole::LightIsDirectional);
+  }
+  EXPECT_EQ(program_->maxLights(), 3);
+  EXPECT_EQ(diags_.warningCount(), 0u) << text_;
+}
+
+TEST_F(ShaderNames, AttributesByWords) {
+  phong::Shader s;
+  s.vsPath = "names.vs";
+  s.fsPath = "names.fs";
+  s.vsSource =
+      "attribute vec3 inPosition;\nattribute vec2 a_texCoord;\nattribute vec3 aNormalL;\n"
+      "attribute vec4 a_color;\nvarying vec4 v;\n"
+      "void main() { v = vec4(a_texCoord, aNormalL.x, a_color.x); gl_Position = "
+      "vec4(inPosition, 1.0); }\n";
+  s.fsSource = "precision mediump float;\nvarying vec4 v;\nvoid main() { gl_FragColor = v; }\n";
+  program_ = phong::ShaderProgram::build(s, diags_);
+  ASSERT_TRUE(program_) << phong::format(diags_);
+  const std::string text = phong::format(diags_);
+  EXPECT_GE(program_->attribute(phong::AttributeRole::Position), 0);
+  EXPECT_GE(program_->attribute(phong::AttributeRole::Uv), 0);
+  EXPECT_GE(program_->attribute(phong::AttributeRole::Normal), 0);
+  EXPECT_EQ(diags_.warningCount(), 1u) << text;
+  EXPECT_NE(text.find("names.vs:4:16: warning: attribute 'a_color' is not fed: meshes carry no "
+                      "vertex colours"),
+            std::string::npos)
+      << text;
 }
 
 TEST_F(ShaderNames, CameraFogAndLightAliases) {

@@ -32,6 +32,7 @@ class Args {
   size_t position() const { return next_; }
   const Token* peek() const { return atEnd() ? nullptr : &line_.tokens[next_]; }
   const Token& keyword() const { return keyword_; }
+  const Line& line() const { return line_; }
   Place placeOf(const Token& t) const { return {line_.number, t.col, t.width()}; }
   Place keywordPlace() const { return placeOf(keyword_); }
 

@@ -129,7 +129,7 @@ bool isKeyword(Kind kind, std::string_view w) {
              faceIndex(w) >= 0 || wrapFromWord(w).has_value();
     case Kind::Shader:
       return any({"VS", "FS", "STATES", "STATE", "GL_CULL_FACE", "GL_DEPTH_TEST", "GL_BLEND",
-                  "GL_SRC_ALPHA"});
+                  "GL_SRC_ALPHA", "UNIFORM", "ATTRIBUTE"});
   }
   return false;
 }
@@ -141,7 +141,7 @@ const char* expectedKeywords(Kind kind) {
     case Kind::Texture: return "FILE, TILING, WRAP, FILTER, MINFILTER or MAGFILTER";
     case Kind::Cube:
       return "FILE, COMPONENT, RIGHT, LEFT, TOP, BOTTOM, FRONT, BACK, TILING, WRAP or FILTER";
-    case Kind::Shader: return "VS, FS, STATES or STATE";
+    case Kind::Shader: return "VS, FS, STATES, STATE, UNIFORM or ATTRIBUTE";
   }
   return "";
 }
@@ -163,6 +163,7 @@ struct Pending {
   bool statesListed = false;
   bool blendLine = false;  // a GL_BLEND line was read: blend factors may follow
   RenderStates states{false, false, false, false};
+  std::vector<BindingLine> bindings;
 };
 
 class RmParser {
@@ -333,6 +334,24 @@ class RmParser {
         std::optional<PathRef> p = readPath(args, kw == "VS" ? "a vertex shader path" : "a fragment shader path");
         if (!p) return false;
         (kw == "VS" ? r.vs : r.fs) = *p;
+        return true;
+      }
+      if (kw == "UNIFORM" || kw == "ATTRIBUTE") {
+        const Token* name = args.peek();
+        if (!args.word(kw == "UNIFORM" ? "a uniform name" : "an attribute name")) return false;
+        const Token* first = args.peek();
+        if (!first) {
+          args.missing("a meaning (see docs/SHADERS.md)");
+          return false;
+        }
+        const Line& line = args.line();
+        const Token& last = line.tokens.back();
+        BindingLine b{kw == "ATTRIBUTE", std::string(name->text),
+                      std::string(line.span(args.position(), line.tokens.size() - 1)),
+                      args.placeOf(*name),
+                      {line.number, first->col, last.col + last.width() - first->col}};
+        r.bindings.push_back(std::move(b));
+        args.skipToEnd();
         return true;
       }
       const Token* next = args.peek();
@@ -574,7 +593,7 @@ class RmParser {
           return;
         }
         ShaderDesc d{r.head, *r.vs, *r.fs, r.statesListed,
-                     r.statesListed ? r.states : RenderStates{}};
+                     r.statesListed ? r.states : RenderStates{}, std::move(r.bindings)};
         if (checkUnique(rm_.shaders, d.head)) rm_.shaders.push_back(std::move(d));
         return;
       }

@@ -78,12 +78,21 @@ struct RenderStates {
   bool alphaTest = false;
 };
 
+// "UNIFORM name MEANING" / "ATTRIBUTE name MEANING": a shader input's meaning, set by hand.
+struct BindingLine {
+  bool attribute = false;
+  std::string name;
+  std::string meaning;  // the rest of the line: "WORLD", "TEXTURE 2"
+  Place namePlace, meaningPlace;
+};
+
 struct ShaderDesc {
   RecordHead head;
   PathRef vs;
   PathRef fs;
   bool statesListed = false;
   RenderStates states;
+  std::vector<BindingLine> bindings;
 };
 
 struct HeightMapDesc {

@@ -5,6 +5,7 @@
 #include <charconv>
 #include <cstring>
 #include <regex>
+#include <set>
 
 #include "scene/paths.h"
 
@@ -62,146 +63,44 @@ gl::Shader compile(GLenum stage, const std::string& file, const std::string& sou
   return shader;
 }
 
-// ---- The interface: names the engine knows -----------------------------------------------
+// ---- The interface ---------------------------------------------------------------------
 
-// How a uniform's value is shaped, to check the shader's declaration against.
-enum class Shape { Mat4, Mat3, Vector, Float, Int, Sampler2D, SamplerCube };
-
-struct KnownName {
-  const char* name;
-  UniformRole role;
-  Shape shape;
-  bool array;
-};
-
-constexpr KnownName kKnown[] = {
-    {"u_WVP", UniformRole::WorldViewProjection, Shape::Mat4, false},
-    {"u_MVP", UniformRole::WorldViewProjection, Shape::Mat4, false},
-    {"MVP", UniformRole::WorldViewProjection, Shape::Mat4, false},
-    {"u_mvp", UniformRole::WorldViewProjection, Shape::Mat4, false},
-    {"u_wvp", UniformRole::WorldViewProjection, Shape::Mat4, false},
-    {"u_W", UniformRole::World, Shape::Mat4, false},
-    {"u_modelMatrix", UniformRole::World, Shape::Mat4, false},
-    {"u_model", UniformRole::World, Shape::Mat4, false},
-    {"u_world", UniformRole::World, Shape::Mat4, false},
-    {"u_V", UniformRole::View, Shape::Mat4, false},
-    {"u_view", UniformRole::View, Shape::Mat4, false},
-    {"u_P", UniformRole::Projection, Shape::Mat4, false},
-    {"u_projection", UniformRole::Projection, Shape::Mat4, false},
-    {"u_VP", UniformRole::ViewProjection, Shape::Mat4, false},
-    {"u_viewProjection", UniformRole::ViewProjection, Shape::Mat4, false},
-    {"u_normalMatrix", UniformRole::NormalMatrix, Shape::Mat3, false},
-    {"u_posCamW", UniformRole::CameraPosition, Shape::Vector, false},
-    {"u_camPos", UniformRole::CameraPosition, Shape::Vector, false},
-    {"u_camPosition", UniformRole::CameraPosition, Shape::Vector, false},
-    {"u_cameraPosition", UniformRole::CameraPosition, Shape::Vector, false},
-    {"viewPos", UniformRole::CameraPosition, Shape::Vector, false},
-    {"camPos", UniformRole::CameraPosition, Shape::Vector, false},
-    {"u_lightPosition", UniformRole::LightPosition, Shape::Vector, false},
-    {"u_time", UniformRole::Time, Shape::Float, false},
-    {"u_tilingFactor", UniformRole::Tiling, Shape::Float, false},
-    {"u_tiling", UniformRole::Tiling, Shape::Float, false},
-    {"u_cubeTexture", UniformRole::CubeTexture, Shape::SamplerCube, false},
-    {"u_fogColor", UniformRole::FogColor, Shape::Vector, false},
-    {"fogColor", UniformRole::FogColor, Shape::Vector, false},
-    {"u_fogStart", UniformRole::FogStart, Shape::Float, false},
-    {"u_fogRange", UniformRole::FogRange, Shape::Float, false},
-    {"u_fogLength", UniformRole::FogRange, Shape::Float, false},
-    {"u_ambient_color", UniformRole::AmbientColor, Shape::Vector, false},
-    {"u_ambientColor", UniformRole::AmbientColor, Shape::Vector, false},
-    {"u_ambient_weight", UniformRole::AmbientWeight, Shape::Float, false},
-    {"u_ambientWeight", UniformRole::AmbientWeight, Shape::Float, false},
-    {"u_specular_power", UniformRole::SpecularPower, Shape::Float, false},
-    {"u_specularPower", UniformRole::SpecularPower, Shape::Float, false},
-    {"u_reflectivity", UniformRole::Reflectivity, Shape::Float, false},
-    {"u_refractionIndex", UniformRole::RefractionIndex, Shape::Float, false},
-    {"u_dMax", UniformRole::FireDmax, Shape::Float, false},
-    {"u_fireDmax", UniformRole::FireDmax, Shape::Float, false},
-    {"u_numLights", UniformRole::NumLights, Shape::Int, false},
-    {"u_light_type", UniformRole::LightType, Shape::Int, true},
-    {"u_pos_dir", UniformRole::LightPosDir, Shape::Vector, true},
-    {"u_color", UniformRole::LightColor, Shape::Vector, true},
-    {"u_specular_color", UniformRole::LightSpecularColor, Shape::Vector, true},
-    {"u_spot_dir", UniformRole::LightSpotDirection, Shape::Vector, true},
-    {"u_spot_cos", UniformRole::LightSpotCos, Shape::Vector, true},
-    {"u_range", UniformRole::LightRange, Shape::Float, true},
-};
-
-bool isLightArray(UniformRole r) {
-  return r >= UniformRole::LightType && r <= UniformRole::LightRange;
-}
-
-bool fits(Shape shape, GLenum type) {
-  switch (shape) {
-    case Shape::Mat4:
-      return type == GL_FLOAT_MAT4;
-    case Shape::Mat3:
-      return type == GL_FLOAT_MAT3 || type == GL_FLOAT_MAT4;
-    case Shape::Vector:
-      return type == GL_FLOAT_VEC2 || type == GL_FLOAT_VEC3 || type == GL_FLOAT_VEC4;
-    case Shape::Float:
-    case Shape::Int:
-      return type == GL_FLOAT || type == GL_INT;
-    case Shape::Sampler2D:
-      return type == GL_SAMPLER_2D;
-    case Shape::SamplerCube:
-      return type == GL_SAMPLER_CUBE;
+InputType inputType(GLenum type) {
+  switch (type) {
+    case GL_FLOAT:
+      return InputType::Float;
+    case GL_INT:
+      return InputType::Int;
+    case GL_BOOL:
+      return InputType::Bool;
+    case GL_FLOAT_VEC2:
+      return InputType::Vec2;
+    case GL_FLOAT_VEC3:
+      return InputType::Vec3;
+    case GL_FLOAT_VEC4:
+      return InputType::Vec4;
+    case GL_FLOAT_MAT3:
+      return InputType::Mat3;
+    case GL_FLOAT_MAT4:
+      return InputType::Mat4;
+    case GL_SAMPLER_2D:
+      return InputType::Sampler2D;
+    case GL_SAMPLER_CUBE:
+      return InputType::SamplerCube;
+    case GL_SAMPLER_3D:
+    case GL_SAMPLER_2D_ARRAY:
+    case GL_SAMPLER_2D_SHADOW:
+      return InputType::OtherSampler;
+    default:
+      return InputType::Other;
   }
-  return false;
 }
 
-const char* shapeName(Shape shape) {
-  switch (shape) {
-    case Shape::Mat4:
-      return "a mat4";
-    case Shape::Mat3:
-      return "a mat3";
-    case Shape::Vector:
-      return "a vector";
-    case Shape::Float:
-      return "a float";
-    case Shape::Int:
-      return "an int";
-    case Shape::Sampler2D:
-      return "a sampler2D";
-    case Shape::SamplerCube:
-      return "a samplerCube";
-  }
-  return "?";
-}
+bool isSampler(GLenum type) { return inputType(type) >= InputType::Sampler2D &&
+                                     inputType(type) <= InputType::OtherSampler; }
 
-// u_texture<k>, u_s_texture<k>, u_texture and u_s_texture (k = 0): the object's k-th texture.
-std::optional<int> textureIndex(std::string_view name) {
-  if (name == "u_texture" || name == "u_s_texture") return 0;
-  for (std::string_view prefix : {std::string_view("u_texture"), std::string_view("u_s_texture")}) {
-    if (name.size() <= prefix.size() || name.substr(0, prefix.size()) != prefix) continue;
-    std::string_view digits = name.substr(prefix.size());
-    if (digits.size() > 3 ||
-        !std::all_of(digits.begin(), digits.end(), [](char c) { return c >= '0' && c <= '9'; }))
-      continue;
-    return toInt(std::string(digits));
-  }
-  return std::nullopt;
-}
-
-// The number a name ends in ("text2": 2, "uTextureCube0": 0), if it ends in one.
-std::optional<int> trailingNumber(std::string_view name) {
-  size_t digits = 0;
-  while (digits < name.size() && digits < 3 && name[name.size() - 1 - digits] >= '0' &&
-         name[name.size() - 1 - digits] <= '9')
-    ++digits;
-  if (digits == 0 || digits == name.size()) return std::nullopt;
-  return toInt(std::string(name.substr(name.size() - digits)));
-}
-
-// Names of shadow-mapping inputs seen in course shaders: the engine renders no shadow maps.
-bool isShadowInput(std::string_view name) {
-  std::string lower(name);
-  std::transform(lower.begin(), lower.end(), lower.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return lower.find("shadowmap") != std::string::npos ||
-         lower.find("lightspace") != std::string::npos;
-}
+// "u_light[2].color" is declared as "u_light".
+std::string declaredName(const std::string& name) { return name.substr(0, name.find('[')); }
 
 // Calls fn(number, text) for each line of `source` until it returns true.
 template <class Fn>
@@ -230,6 +129,7 @@ struct Declaration {
   std::string file;
   std::string_view source;  // the whole of that file
   int line = 0, col = 0;
+  int order = 0;  // across both stages, vertex first
 };
 
 // Where `keyword ... name` is declared in either stage, for pointing a message at it.
@@ -242,6 +142,7 @@ Declaration findDeclaration(const Shader& shader, std::string_view keyword,
     const std::string& source;
     const SourceMap& map;
   };
+  int stageIndex = 0;
   for (const Stage& stage : {Stage{shader.vsPath, shader.vsSource, shader.vsMap},
                              Stage{shader.fsPath, shader.fsSource, shader.fsMap}}) {
     std::optional<Declaration> found;
@@ -249,19 +150,22 @@ Declaration findDeclaration(const Shader& shader, std::string_view keyword,
       std::match_results<std::string_view::const_iterator> m;
       if (!std::regex_search(text.begin(), text.end(), m, pattern)) return false;
       const SourcePlace at = placeOf(stage.path, stage.source, stage.map, number);
-      found = Declaration{at.path, at.text, at.line, static_cast<int>(m.position(1)) + 1};
+      const int col = static_cast<int>(m.position(1)) + 1;
+      found = Declaration{at.path, at.text, at.line, col, (stageIndex << 24) + (number << 8) + col};
       return true;
     });
     if (found) return *found;
+    ++stageIndex;
   }
-  return {shader.vsPath, shader.vsSource, 0, 0};
+  return {shader.vsPath, shader.vsSource, 0, 0, 1 << 30};
 }
 
 void warnAt(const Shader& shader, std::string_view keyword, const std::string& name,
             const std::string& message, Diagnostics& out) {
-  Declaration d = findDeclaration(shader, keyword, name);
+  const std::string declared = declaredName(name);
+  Declaration d = findDeclaration(shader, keyword, declared);
   SourceReporter(out, d.file, d.source)
-      .warning(d.line, d.col, static_cast<int>(name.size()), message);
+      .warning(d.line, d.col, static_cast<int>(declared.size()), message);
 }
 
 }  // namespace
@@ -371,6 +275,12 @@ std::string insertAfterVersion(std::string_view source, std::string_view lines) 
 
 // ---- ShaderProgram -------------------------------------------------------------------------
 
+GLint ShaderProgram::attribute(AttributeRole role) const {
+  for (const AttributeSlot& a : attributes_)
+    if (a.role == role) return a.location;
+  return -1;
+}
+
 std::optional<ShaderProgram> ShaderProgram::build(const Shader& shader, Diagnostics& out) {
   const size_t errorsBefore = out.errorCount();
   gl::Shader vs = compile(GL_VERTEX_SHADER, shader.vsPath, shader.vsSource, shader.vsMap, out);
@@ -395,140 +305,111 @@ std::optional<ShaderProgram> ShaderProgram::build(const Shader& shader, Diagnost
   }
   p.glsl100_ = isGlsl100(shader.vsSource) || isGlsl100(shader.fsSource);
 
-  // Attributes.
+  // The active inputs, as GL reports them.
   GLint count = 0, longest = 0;
   glGetProgramiv(p.id(), GL_ACTIVE_ATTRIBUTES, &count);
   glGetProgramiv(p.id(), GL_ACTIVE_ATTRIBUTE_MAX_LENGTH, &longest);
   std::string buffer(static_cast<size_t>(std::max(longest, 1)) + 1, '\0');
-  static constexpr std::pair<const char*, AttributeRole> kAttributes[] = {
-      {"a_posL", AttributeRole::Position},
-      {"a_position", AttributeRole::Position},
-      {"a_uv", AttributeRole::Uv},
-      {"a_UV", AttributeRole::Uv},
-      {"a_normL", AttributeRole::Normal},
-      {"a_norm", AttributeRole::Normal},
-      {"a_normal", AttributeRole::Normal},
-      {"a_binormL", AttributeRole::Binormal},
-      {"a_binorm", AttributeRole::Binormal},
-      {"a_bitangent", AttributeRole::Binormal},
-      {"a_tangentL", AttributeRole::Tangent},
-      {"a_tgt", AttributeRole::Tangent},
-      {"a_tangent", AttributeRole::Tangent},
-  };
+  std::vector<ShaderInput> attributes, uniforms;
+  std::vector<GLenum> uniformTypes;
   for (GLint i = 0; i < count; ++i) {
     GLsizei length = 0;
     GLint size = 0;
     GLenum type = 0;
     glGetActiveAttrib(p.id(), static_cast<GLuint>(i), static_cast<GLsizei>(buffer.size()), &length,
                       &size, &type, buffer.data());
-    const std::string name(buffer.data(), static_cast<size_t>(length));
+    std::string name(buffer.data(), static_cast<size_t>(length));
     if (name.rfind("gl_", 0) == 0) continue;
-    auto known = std::find_if(std::begin(kAttributes), std::end(kAttributes),
-                              [&](const auto& k) { return name == k.first; });
-    if (known == std::end(kAttributes)) {
-      warnAt(shader, "(attribute|in)", name,
-             "attribute '" + name +
-                 "' is not one the engine feeds (a_posL, a_uv, a_normL, a_binormL, a_tangentL): it "
-                 "reads a constant",
-             out);
-      continue;
-    }
-    p.attributes_[static_cast<size_t>(known->second)] = glGetAttribLocation(p.id(), name.c_str());
+    attributes.push_back({std::move(name), inputType(type), size, 0});
   }
-
-  // Uniforms.
   glGetProgramiv(p.id(), GL_ACTIVE_UNIFORMS, &count);
   glGetProgramiv(p.id(), GL_ACTIVE_UNIFORM_MAX_LENGTH, &longest);
   buffer.assign(static_cast<size_t>(std::max(longest, 1)) + 1, '\0');
-  std::vector<UniformSlot> samplers;
-  bool takesLights = false;
   for (GLint i = 0; i < count; ++i) {
     GLsizei length = 0;
-    UniformSlot u;
+    GLint size = 0;
+    GLenum type = 0;
     glGetActiveUniform(p.id(), static_cast<GLuint>(i), static_cast<GLsizei>(buffer.size()), &length,
-                       &u.size, &u.type, buffer.data());
-    u.name.assign(buffer.data(), static_cast<size_t>(length));
-    if (u.name.size() > 3 && u.name.ends_with("[0]")) u.name.resize(u.name.size() - 3);
-    if (u.name.rfind("gl_", 0) == 0) continue;
-    u.location = glGetUniformLocation(p.id(), u.name.c_str());
-    const bool sampler = u.type == GL_SAMPLER_2D || u.type == GL_SAMPLER_CUBE ||
-                         u.type == GL_SAMPLER_3D || u.type == GL_SAMPLER_2D_ARRAY ||
-                         u.type == GL_SAMPLER_2D_SHADOW;
+                       &size, &type, buffer.data());
+    std::string name(buffer.data(), static_cast<size_t>(length));
+    if (name.size() > 3 && name.ends_with("[0]")) name.resize(name.size() - 3);
+    if (name.rfind("gl_", 0) == 0) continue;
+    // Samplers that name nothing take the object's textures in declaration order.
+    const int declared =
+        isSampler(type) ? findDeclaration(shader, "uniform", declaredName(name)).order : 0;
+    uniforms.push_back({std::move(name), inputType(type), size, declared});
+    uniformTypes.push_back(type);
+  }
+  p.bindings_ = bindShaderInputs(uniforms, attributes, shader.bindings);
 
-    std::optional<Shape> shape;
-    bool array = false;
-    if (u.type == GL_SAMPLER_CUBE && u.name != "u_cubeTexture") {
-      // A cube sampler of any other name: the object's cube texture, by its trailing number.
-      u.role = UniformRole::CubeTexture;
-      u.index = trailingNumber(u.name).value_or(0);
-      warnAt(shader, "uniform", u.name,
-             "samplerCube '" + u.name +
-                 "' is not a name the engine knows (u_cubeTexture): "
-                 "assumed to be the object's cube texture " +
-                 std::to_string(u.index) + (u.index > 0 ? " (its first when it has fewer)" : "") +
-                 ", or the scene's first when the object has none",
+  const std::string fix = " (if it is one the engine has, say which in shader " +
+                          std::to_string(shader.head.id) + "'s record of RM.txt: ";
+  for (const AttributeBinding& a : p.bindings_.attributes) {
+    if (a.rule == BindRule::Unset)
+      warnAt(shader, "(?:attribute|in)", a.input.name,
+             "attribute '" + a.input.name + "' is not fed: " +
+                 (a.why.empty() ? "its words name no vertex field" : a.why) +
+                 ", so it reads a constant" + fix + "ATTRIBUTE " + a.input.name +
+                 " POSITION|UV|NORMAL|BINORMAL|TANGENT)",
              out);
-      samplers.push_back(std::move(u));
-      continue;
-    }
-    if (auto k = textureIndex(u.name)) {
-      u.role = UniformRole::Texture;
-      u.index = *k;
-      shape = Shape::Sampler2D;
-    } else if (auto number = trailingNumber(u.name);
-               number && u.type == GL_SAMPLER_2D && !isShadowInput(u.name)) {
-      // An unknown 2D sampler ending in a number k ("text1"): the object's texture k.
-      u.role = UniformRole::Texture;
-      u.index = *number;
+    if (a.role == AttributeRole::Unknown || a.role == AttributeRole::VertexColor) continue;
+    p.attributes_.push_back({a.role, glGetAttribLocation(p.id(), a.input.name.c_str())});
+  }
+
+  std::vector<UniformSlot> samplers;
+  std::set<std::string> warned;  // a struct array's member once, not once per element
+  bool takesLights = false;
+  for (size_t i = 0; i < p.bindings_.uniforms.size(); ++i) {
+    const UniformBinding& b = p.bindings_.uniforms[i];
+    const auto typeAt = std::find_if(uniforms.begin(), uniforms.end(),
+                                     [&](const ShaderInput& u) { return u.name == b.input.name; });
+    UniformSlot u;
+    u.role = b.role;
+    u.name = b.input.name;
+    u.location = glGetUniformLocation(p.id(), u.name.c_str());
+    u.type = uniformTypes[static_cast<size_t>(typeAt - uniforms.begin())];
+    u.size = b.input.size;
+    u.index = b.index;
+    u.element = b.element;
+    if (b.rule == BindRule::Unset && warned.insert(withoutIndices(u.name)).second)
       warnAt(shader, "uniform", u.name,
-             "sampler2D '" + u.name +
-                 "' is not a name the engine knows (u_texture0..N): "
-                 "assumed to be the object's texture " +
-                 std::to_string(u.index) + " (white when it has fewer)",
+             "uniform '" + u.name + "' is left unset: " + b.why +
+                 (b.unsupported ? std::string()
+                                : fix + "UNIFORM " + withoutIndices(u.name) +
+                                      " <MEANING>, see docs/SHADERS.md)"),
              out);
-      samplers.push_back(std::move(u));
-      continue;
-    } else if (auto known = std::find_if(std::begin(kKnown), std::end(kKnown),
-                                         [&](const KnownName& n) { return u.name == n.name; });
-               known != std::end(kKnown)) {
-      u.role = known->role;
-      shape = known->shape;
-      array = known->array;
-    }
-    if (!shape) {
-      std::string what = "it keeps its default";
-      if (isShadowInput(u.name))
-        what = "shadow maps are not supported, so " +
-               std::string(sampler ? "it reads a white texture (nothing in shadow)"
-                                   : "it keeps its default (zero)");
-      else if (sampler)
-        what = "it reads a white texture";
-      warnAt(shader, "uniform", u.name,
-             "uniform '" + u.name + "' is not one the engine sets: " + what, out);
-      if (sampler)
-        samplers.push_back(std::move(u));  // still needs a unit of its own, and a texture
+    if (isSampler(u.type)) {
+      samplers.push_back(std::move(u));  // every sampler needs a unit of its own
       continue;
     }
-    if (!fits(*shape, u.type) || (u.size > 1 && !array)) {
-      warnAt(shader, "uniform", u.name,
-             "uniform '" + u.name + "' should be " + shapeName(*shape) + (array ? " array" : "") +
-                 ": the engine leaves it unset",
-             out);
-      u.role = UniformRole::Unknown;
-      if (sampler) samplers.push_back(std::move(u));
-      continue;
-    }
-    if (isLightArray(u.role)) {
-      p.maxLights_ = std::min(p.maxLights_, static_cast<int>(u.size));
+    if (u.role == UniformRole::Unknown) continue;
+    if (isLightField(u.role) && u.role != UniformRole::LightPosition) {
+      if (u.element < 0) p.maxLights_ = std::min(p.maxLights_, static_cast<int>(u.size));
       takesLights = true;
     }
-    if (sampler)
-      samplers.push_back(std::move(u));
-    else
-      p.uniforms_.push_back(std::move(u));
+    p.uniforms_.push_back(std::move(u));
   }
+  // A struct array holds as many lights as its highest element.
+  int structLights = 0;
+  for (const UniformSlot& u : p.uniforms_) structLights = std::max(structLights, u.element + 1);
+  if (structLights > 0) p.maxLights_ = std::min(p.maxLights_, structLights);
   // The lesson's arrays hold 10: a course shader takes no more, whatever it declares.
   if (p.glsl100_ && takesLights) p.maxLights_ = std::min(p.maxLights_, kGlsl100MaxLights);
+
+  // Explicit bindings that name nothing active: misspelt, or optimised away.
+  for (const ExplicitBinding& e : shader.bindings) {
+    const bool used = std::any_of(
+        uniforms.begin(), uniforms.end(),
+        [&](const ShaderInput& u) { return !e.attribute && withoutIndices(u.name) == withoutIndices(e.name); }) ||
+        std::any_of(attributes.begin(), attributes.end(),
+                    [&](const ShaderInput& a) { return e.attribute && a.name == e.name; });
+    if (!used)
+      SourceReporter(out, shader.rmPath, shader.rmText)
+          .warning(e.line, e.col, e.length,
+                   std::string(e.attribute ? "attribute" : "uniform") + " '" + e.name +
+                       "' is not an active input of " + p.name_ +
+                       " (misspelt, or unused so the compiler removed it): the line does nothing");
+  }
 
   // Texture units: u_texture<k> reads unit k, the cube the unit after the last of those, and
   // samplers the engine does not know the units after that (each its own: two sampler types on

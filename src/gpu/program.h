@@ -1,8 +1,7 @@
 // A linked shader program and what the engine knows of its interface: every active uniform and
-// attribute, mapped by name (with the aliases of DESIGN.md "Shader interface") to what it feeds.
+// attribute, bound to what it feeds by scene/shader_binding (exact name, words, order, RM.txt).
 #pragma once
 
-#include <array>
 #include <limits>
 #include <optional>
 #include <span>
@@ -16,57 +15,21 @@
 
 namespace phong {
 
-// What the engine puts in a uniform.
-enum class UniformRole {
-  WorldViewProjection,  // u_WVP, u_MVP, MVP, u_mvp, u_wvp
-  World,                // u_W, u_modelMatrix, u_model, u_world
-  View,                 // u_V, u_view
-  Projection,           // u_P, u_projection
-  ViewProjection,       // u_VP, u_viewProjection
-  NormalMatrix,         // u_normalMatrix: transpose(inverse(mat3(W)))
-  CameraPosition,       // u_posCamW, u_camPos, u_camPosition, u_cameraPosition, viewPos, camPos
-  Time,                 // u_time, seconds
-  Tiling,               // u_tilingFactor, u_tiling
-  // u_texture0..N, u_texture, u_s_texture(0..N) (index: the object's texture); also, with a
-  // warning, any other sampler2D whose name ends in a number k (text1: texture 1)
-  Texture,
-  // u_cubeTexture; with a warning, a samplerCube of any other name (u_samplerCubeMap,
-  // uTextureCube0, u_texture): index from a trailing number, the first cube when it has fewer,
-  // the scene's first when the object names none
-  CubeTexture,
-  FogColor,            // u_fogColor, fogColor
-  FogStart,            // u_fogStart
-  FogRange,            // u_fogRange, u_fogLength
-  AmbientColor,        // u_ambient_color, u_ambientColor
-  AmbientWeight,       // u_ambient_weight, u_ambientWeight
-  SpecularPower,       // u_specular_power, u_specularPower
-  Reflectivity,        // u_reflectivity: the object's REFLECTIVITY (default 0.5)
-  RefractionIndex,     // u_refractionIndex: its REFRACTION_INDEX (default 1.33)
-  FireDmax,            // u_dMax, u_fireDmax: its FIRE_DMAX (default 0.1)
-  NumLights,           // u_numLights
-  LightPosition,       // u_lightPosition: the first light's position (directional: its POS/DIR)
-  LightType,           // u_light_type[]: 0 directional, 1 point, 2 spot
-  LightPosDir,         // u_pos_dir[]: directional: unit direction of travel; else the position
-  LightColor,          // u_color[]
-  LightSpecularColor,  // u_specular_color[]
-  LightSpotDirection,  // u_spot_dir[]
-  LightSpotCos,        // u_spot_cos[]: cos(inner), cos(outer)
-  LightRange,          // u_range[]: 0 is infinite
-  Unknown,             // a sampler the engine does not know: it gets a blank texture
-};
-
 struct UniformSlot {
   UniformRole role = UniformRole::Unknown;
   std::string name;  // as GL reports it, without a trailing "[0]"
   GLint location = -1;
-  GLenum type = 0;  // GL_FLOAT_VEC3, GL_SAMPLER_2D...
-  GLint size = 1;   // array length
-  int index = 0;    // Texture: which of the object's textures
-  int unit = -1;    // samplers: the texture unit it reads
+  GLenum type = 0;   // GL_FLOAT_VEC3, GL_SAMPLER_2D...
+  GLint size = 1;    // array length
+  int index = 0;     // Texture, CubeTexture: which of the object's
+  int element = -1;  // a member of a struct array: the light it holds
+  int unit = -1;     // samplers: the texture unit it reads
 };
 
-enum class AttributeRole { Position, Uv, Normal, Binormal, Tangent };
-inline constexpr size_t kAttributeRoles = 5;
+struct AttributeSlot {
+  AttributeRole role = AttributeRole::Unknown;
+  GLint location = -1;
+};
 
 // The GLSL ES 1.00 course shaders' light arrays: an object lit by one takes at most this many.
 inline constexpr int kGlsl100MaxLights = 10;
@@ -80,8 +43,12 @@ class ShaderProgram {
   GLuint id() const { return program_.get(); }
   const std::string& name() const { return name_; }  // "phong.vs + phong.fs"
   std::span<const UniformSlot> uniforms() const { return uniforms_; }
-  // The attribute's location, or -1 when the program has none.
-  GLint attribute(AttributeRole role) const { return attributes_[static_cast<size_t>(role)]; }
+  // The attributes the engine feeds from the mesh.
+  std::span<const AttributeSlot> attributes() const { return attributes_; }
+  // The location of the first attribute of `role`, or -1 when the program has none.
+  GLint attribute(AttributeRole role) const;
+  // What each active uniform and attribute was bound to, and how: phong check's table.
+  const ShaderBindings& bindings() const { return bindings_; }
   // The most lights one object drawn with this program can take.
   int maxLights() const { return maxLights_; }
   bool glsl100() const { return glsl100_; }
@@ -92,7 +59,8 @@ class ShaderProgram {
   gl::Program program_;
   std::string name_;
   std::vector<UniformSlot> uniforms_;
-  std::array<GLint, kAttributeRoles> attributes_{-1, -1, -1, -1, -1};
+  std::vector<AttributeSlot> attributes_;
+  ShaderBindings bindings_;
   int maxLights_ = std::numeric_limits<int>::max();
   bool glsl100_ = false;
   int unitCount_ = 0;

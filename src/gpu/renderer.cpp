@@ -134,12 +134,14 @@ gl::VertexArray makeVertexArray(const Mesh& mesh, const ShaderProgram& program) 
   gl::VertexArray vao = gl::VertexArray::create();
   glBindVertexArray(vao.get());
   glBindBuffer(GL_ARRAY_BUFFER, mesh.vertices.get());
-  for (const AttributeLayout& a : kLayout) {
-    const GLint location = program.attribute(a.role);
-    if (location < 0) continue;
-    glEnableVertexAttribArray(static_cast<GLuint>(location));
-    glVertexAttribPointer(static_cast<GLuint>(location), a.components, GL_FLOAT, GL_FALSE,
-                          sizeof(NfgVertex), reinterpret_cast<const void*>(a.offset));
+  for (const AttributeSlot& slot : program.attributes()) {
+    const auto a = std::find_if(std::begin(kLayout), std::end(kLayout),
+                                [&](const AttributeLayout& l) { return l.role == slot.role; });
+    if (slot.location < 0 || a == std::end(kLayout)) continue;
+    const auto location = static_cast<GLuint>(slot.location);
+    glEnableVertexAttribArray(location);
+    glVertexAttribPointer(location, a->components, GL_FLOAT, GL_FALSE, sizeof(NfgVertex),
+                          reinterpret_cast<const void*>(a->offset));
   }
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, mesh.indices.get());
   glBindVertexArray(0);
@@ -152,6 +154,7 @@ gl::VertexArray makeVertexArray(const Mesh& mesh, const ShaderProgram& program) 
 // Everything one object's uniforms take, computed before any is set.
 struct ObjectValues {
   glm::mat4 wvp{1.0f}, world{1.0f}, view{1.0f}, projection{1.0f}, viewProjection{1.0f};
+  glm::mat4 worldView{1.0f};
   glm::mat3 normal{1.0f};
   glm::vec3 eye{0.0f};
   float time = 0.0f, tiling = 1.0f;
@@ -162,21 +165,23 @@ struct ObjectValues {
   glm::vec3 lightPosition{0.0f};  // the first light's
   int lightCount = 0;
   // Per light, packed: 1, 3 or 2 floats each.
-  std::vector<float> type, posDir, color, specularColor, spotDirection, spotCos, range;
+  std::vector<float> type, posDir, color, specularColor, spotDirection, spotCos, range, directional;
 };
 
 void pack(std::vector<float>& to, glm::vec3 v) { to.insert(to.end(), {v.x, v.y, v.z}); }
 
-// Sets a float/int/vector uniform (or array) from `count` values of `components` floats each,
-// adapting to how the shader declared it: a vec4 gets w = 1, an int is rounded.
+// Sets a float/int/vector uniform (or array) from values of `components` floats each, adapting
+// to how the shader declared it: a vec4 gets w = 1, an int is rounded. An array's elements past
+// the data are zero (no light), so nothing is left over from the object drawn before.
 void setValues(const UniformSlot& u, std::span<const float> data, int components) {
-  const int count =
-      std::min(u.size, static_cast<GLint>(data.size() / static_cast<size_t>(components)));
-  if (count <= 0) return;
+  const auto given = static_cast<int>(data.size() / static_cast<size_t>(components));
+  const int count = u.size;
   auto at = [&](int i, int c) {
+    if (i >= given) return 0.0f;
     return c < components ? data[static_cast<size_t>(i * components + c)] : (c == 3 ? 1.0f : 0.0f);
   };
   switch (u.type) {
+    case GL_BOOL:
     case GL_INT: {
       std::vector<GLint> v;
       for (int i = 0; i < count; ++i)
@@ -214,12 +219,18 @@ void setValue(const UniformSlot& u, float v) { setValues(u, std::span<const floa
 void setValue(const UniformSlot& u, glm::vec3 v) {
   setValues(u, std::span<const float>(&v.x, 3), 3);
 }
-void setValues(const UniformSlot& u, const std::vector<float>& v, int components) {
-  setValues(u, std::span<const float>(v), components);
-}
 
 void setMatrix(const UniformSlot& u, const glm::mat4& m) {
   if (u.type == GL_FLOAT_MAT4) glUniformMatrix4fv(u.location, 1, GL_FALSE, glm::value_ptr(m));
+}
+
+// A light field: the whole array, or the one light a struct array's member holds.
+void setLightValues(const UniformSlot& u, const std::vector<float>& v, int components) {
+  if (u.element < 0) return setValues(u, std::span<const float>(v), components);
+  const auto from = static_cast<size_t>(u.element * components);
+  const std::span<const float> all(v);
+  setValues(u, from < v.size() ? all.subspan(from, static_cast<size_t>(components)) : all.first(0),
+            components);
 }
 
 void setUniform(const UniformSlot& u, const ObjectValues& v) {
@@ -234,6 +245,8 @@ void setUniform(const UniformSlot& u, const ObjectValues& v) {
       return setMatrix(u, v.projection);
     case UniformRole::ViewProjection:
       return setMatrix(u, v.viewProjection);
+    case UniformRole::WorldView:
+      return setMatrix(u, v.worldView);
     case UniformRole::NormalMatrix:
       if (u.type == GL_FLOAT_MAT3)
         glUniformMatrix3fv(u.location, 1, GL_FALSE, glm::value_ptr(v.normal));
@@ -252,6 +265,8 @@ void setUniform(const UniformSlot& u, const ObjectValues& v) {
       return setValue(u, v.fog.start);
     case UniformRole::FogRange:
       return setValue(u, v.fog.range);
+    case UniformRole::FogEnd:
+      return setValue(u, v.fog.start + v.fog.range);
     case UniformRole::AmbientColor:
       return setValue(u, v.ambientColor);
     case UniformRole::AmbientWeight:
@@ -269,19 +284,21 @@ void setUniform(const UniformSlot& u, const ObjectValues& v) {
     case UniformRole::LightPosition:
       return setValue(u, v.lightPosition);
     case UniformRole::LightType:
-      return setValues(u, v.type, 1);
+      return setLightValues(u, v.type, 1);
     case UniformRole::LightPosDir:
-      return setValues(u, v.posDir, 3);
+      return setLightValues(u, v.posDir, 3);
     case UniformRole::LightColor:
-      return setValues(u, v.color, 3);
+      return setLightValues(u, v.color, 3);
     case UniformRole::LightSpecularColor:
-      return setValues(u, v.specularColor, 3);
+      return setLightValues(u, v.specularColor, 3);
     case UniformRole::LightSpotDirection:
-      return setValues(u, v.spotDirection, 3);
+      return setLightValues(u, v.spotDirection, 3);
     case UniformRole::LightSpotCos:
-      return setValues(u, v.spotCos, 2);
+      return setLightValues(u, v.spotCos, 2);
     case UniformRole::LightRange:
-      return setValues(u, v.range, 1);
+      return setLightValues(u, v.range, 1);
+    case UniformRole::LightIsDirectional:
+      return setLightValues(u, v.directional, 1);
     case UniformRole::Texture:
     case UniformRole::CubeTexture:
     case UniformRole::Unknown:
@@ -679,6 +696,7 @@ void Renderer::Impl::drawObject(const Item& item, const glm::mat4& view,
   v.projection = projection;
   v.viewProjection = projection * view;
   v.wvp = v.viewProjection * v.world;
+  v.worldView = view * v.world;
   v.normal = glm::inverseTranspose(glm::mat3(v.world));
   v.eye = eye;
   v.time = static_cast<float>(seconds);
@@ -704,6 +722,7 @@ void Renderer::Impl::drawObject(const Item& item, const glm::mat4& view,
     pack(v.spotDirection, l.spotDirection);
     v.spotCos.insert(v.spotCos.end(), {l.cosInner, l.cosOuter});
     v.range.push_back(l.range);
+    v.directional.push_back(l.type == LightType::Directional ? 1.0f : 0.0f);
     ++v.lightCount;
   }
 

@@ -240,7 +240,24 @@ class Loader {
         }
       }
       if (!ok) continue;
-      Shader shader{s.head, vs->string(), fs->string(), {}, {}, {}, {}, s.states};
+      Shader shader{s.head, vs->string(), fs->string(), {}, {}, {}, {}, s.states, {}, {}, {}};
+      for (const BindingLine& b : s.bindings) {
+        if (!parseMeaning(b.meaning, b.attribute)) {
+          report.error(b.meaningPlace.line, b.meaningPlace.col, b.meaningPlace.length,
+                       "unknown " + std::string(b.attribute ? "attribute" : "uniform") +
+                           " meaning '" + b.meaning + "' for '" + b.name + "': expected " +
+                           meaningList(b.attribute));
+          ok = false;
+          continue;
+        }
+        shader.bindings.push_back({b.attribute, b.name, b.meaning, b.namePlace.line,
+                                   b.namePlace.col, b.namePlace.length});
+      }
+      if (!ok) continue;
+      if (!shader.bindings.empty()) {
+        shader.rmPath = report.file();
+        shader.rmText = std::string(rmText_);
+      }
       auto expand = [&](const fs::path& file, const std::string& text, const PathRef& ref,
                         const char* stage, SourceMap& map) {
         std::optional<std::string> code = expandIncludes(file, text, opt_.engineShaders, map, out_);

@@ -17,6 +17,7 @@
 #include "formats/rm.h"
 #include "formats/sm.h"
 #include "formats/tga.h"
+#include "scene/shader_binding.h"
 #include "scene/shader_source.h"
 
 namespace phong {
@@ -67,6 +68,8 @@ struct Shader {
   std::string vsSource, fsSource;  // with #include lines replaced by the files they name
   SourceMap vsMap, fsMap;          // where the lines of vsSource and fsSource were written
   RenderStates states;
+  std::vector<ExplicitBinding> bindings;  // UNIFORM / ATTRIBUTE lines of its record
+  std::string rmPath, rmText;             // where those lines are (set only when there are some)
 };
 
 struct Light {
