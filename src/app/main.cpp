@@ -67,27 +67,30 @@ std::string counts(const phong::Diagnostics& d) {
 }
 
 // Builds the scene's shader programs as render would (compile, link, and the engine's checks
-// of their uniforms), on a headless context; what the summary says of them.
-std::string compileShaders(const phong::Scene& scene, phong::Diagnostics& diags) {
+// of their uniforms), on a headless context; what the summary says of them, and how each
+// shader's inputs were bound.
+std::string compileShaders(const phong::Scene& scene, phong::Diagnostics& diags,
+                           std::string& bindings) {
   std::string error;
   std::optional<phong::GlContext> context = phong::GlContext::createHeadless(1, 1, error);
   if (!context) return "not compiled: no OpenGL ES context (" + error + ")";
-  phong::Renderer::create(scene, diags);
+  if (std::optional<phong::Renderer> r = phong::Renderer::create(scene, diags))
+    bindings = phong::formatBindings(scene, *r);
   return "compiled and linked with " + context->description();
 }
 
 int check(const SceneArgs& args, bool compile) {
   phong::Diagnostics diags;
   std::optional<phong::Scene> scene = phong::loadScene(loadOptions(args), diags);
-  std::string shaders = "not compiled (--no-compile)";
-  if (scene && compile) shaders = compileShaders(*scene, diags);
+  std::string shaders = "not compiled (--no-compile)", bindings;
+  if (scene && compile) shaders = compileShaders(*scene, diags, bindings);
   std::cerr << phong::format(diags);
   if (!scene || diags.hasErrors()) {
     std::cerr << "phong check: the scene is not valid (" << counts(diags) << ")\n";
     return kBadInput;
   }
   std::cout << phong::summarize(*scene);
-  std::cout << "shaders: " << shaders << "\n";
+  std::cout << "shaders: " << shaders << "\n" << bindings;
   std::cout << "ok: " << counts(diags) << "\n";
   return kOk;
 }

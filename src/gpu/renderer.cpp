@@ -645,6 +645,11 @@ Renderer::ReadValues Renderer::readValues(size_t object) const {
 
 size_t Renderer::variantCount() const { return impl_->variants.size(); }
 
+const ShaderBindings* Renderer::bindings(size_t shader) const {
+  if (shader >= impl_->programs.size() || !impl_->programs[shader]) return nullptr;
+  return &impl_->programs[shader]->bindings();
+}
+
 void Renderer::draw(const Camera& camera, double seconds, int width, int height) {
   draw(viewMatrix(camera), projectionMatrix(camera, width, height), camera.position, seconds, width,
        height);

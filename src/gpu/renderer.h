@@ -93,6 +93,9 @@ class Renderer {
   };
   ReadValues readValues(size_t object) const;
 
+  // How scene shader `shader`'s inputs were bound; nothing when it was not built.
+  const ShaderBindings* bindings(size_t shader) const;
+
   // How many programs create() compiled per light signature (built or not): objects that
   // share a signature share one.
   size_t variantCount() const;
