@@ -559,6 +559,33 @@ TEST(RmShaders, OrphanStatesAfterTheLastShaderWarns) {
   EXPECT_EQ(p.rm.heightMaps.size(), 1u);
 }
 
+TEST(RmShaders, UniformAndAttributeLinesNameAMeaning) {
+  Parsed p = parse(
+      "#Shaders: 1\nID 0\nVS a.vs\nFS a.fs\nUNIFORM u_matT WORLD_VIEW_PROJECTION\n"
+      "uniform  sDetail  TEXTURE 2\nATTRIBUTE inQ NORMAL\nSTATES 1\nSTATE DEPTH_TEST\n");
+  expectClean(p);
+  ASSERT_EQ(p.rm.shaders.size(), 1u);
+  const std::vector<BindingLine>& b = p.rm.shaders[0].bindings;
+  ASSERT_EQ(b.size(), 3u);
+  EXPECT_FALSE(b[0].attribute);
+  EXPECT_EQ(b[0].name, "u_matT");
+  EXPECT_EQ(b[0].meaning, "WORLD_VIEW_PROJECTION");
+  EXPECT_EQ(b[0].namePlace.line, 5);
+  EXPECT_EQ(b[0].namePlace.col, 9);
+  EXPECT_EQ(b[1].meaning, "TEXTURE 2");
+  EXPECT_EQ(b[1].meaningPlace.col, 19);
+  EXPECT_EQ(b[1].meaningPlace.length, 9);
+  EXPECT_TRUE(b[2].attribute);
+  EXPECT_EQ(b[2].meaning, "NORMAL");
+}
+
+TEST(RmShaders, UniformLineWithoutAMeaningIsAnError) {
+  expectError(parse("#Shaders: 1\nID 0\nVS a.vs\nFS a.fs\nUNIFORM u_x\n"), 5,
+              {"expected a meaning"});
+  expectError(parse("#Shaders: 1\nID 0\nVS a.vs\nFS a.fs\nATTRIBUTE\n"), 5,
+              {"expected an attribute name"});
+}
+
 TEST(RmShaders, MissingFsIsAnError) {
   Parsed p = parse("#Shaders: 1\nID 0\nVS a.vs\n");
   expectError(p, 2, {"shader 0", "FS"});

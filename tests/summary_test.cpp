@@ -95,4 +95,58 @@ TEST(CheckCommand, CompilesTheShaders) {
   EXPECT_TRUE(fixed.has("shaders: compiled and linked with OpenGL ES")) << fixed.output;
 }
 
+// A course shader with names the engine has never seen: the table says how each was bound, and a
+// UNIFORM line of the shader record settles the one the words cannot.
+TEST(CheckBindings, TheTableSaysHowEachInputWasBound) {
+  phong::test::TempDir dir;
+  writeScene(dir, "");
+  writeFile(dir / "s.vs",
+            "attribute vec3 inPosition;\nuniform mat4 u_mvpMatrix;\nuniform mat4 u_matT;\n"
+            "void main() { gl_Position = u_matT * u_mvpMatrix * vec4(inPosition, 1.0); }\n");
+  writeFile(dir / "s.fs",
+            "precision mediump float;\nuniform sampler2D u_Texture1;\nuniform float u_glow;\n"
+            "void main() { gl_FragColor = texture2D(u_Texture1, vec2(0.5)) * u_glow; }\n");
+  auto r = runCommand(check(dir));
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  for (const char* row :
+       {"shader 0 (s.vs + s.fs) binds:\n", "  attribute  inPosition   vec3       POSITION               by words\n",
+        "  uniform    u_mvpMatrix  mat4       WORLD_VIEW_PROJECTION  by words\n",
+        "  uniform    u_Texture1   sampler2D  TEXTURE 0              by words (numbered from 1)\n",
+        "  uniform    u_matT       mat4       unset                  unset\n",
+        "s.vs:3:14: warning: uniform 'u_matT' is left unset: its words name nothing the engine "
+        "sets (if it is one the engine has, say which in shader 0's record of RM.txt: UNIFORM "
+        "u_matT <MEANING>",
+        "s.fs:3:15: warning: uniform 'u_glow' is left unset"})
+    EXPECT_TRUE(r.has(row)) << "missing: " << row << "\n" << r.output;
+
+  writeFile(dir / "RM.txt",
+            "#Models\nID 0\nFILE m.nfg\n#Shaders\nID 0\nVS s.vs\nFS s.fs\n"
+            "UNIFORM u_matT VIEW\nUNIFORM u_glow NONE\nUNIFORM u_gone TIME\n");
+  r = runCommand(check(dir));
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_TRUE(r.has("  uniform    u_matT       mat4       VIEW                   explicit\n"))
+      << r.output;
+  EXPECT_FALSE(r.has("'u_matT' is left unset")) << r.output;
+  EXPECT_FALSE(r.has("'u_glow' is left unset")) << r.output;
+  EXPECT_TRUE(r.has("RM.txt:10:9: warning: uniform 'u_gone' is not an active input of s.vs + "
+                    "s.fs (misspelt, or unused so the compiler removed it)"))
+      << r.output;
+}
+
+TEST(CheckBindings, AnUnknownMeaningIsAnErrorAtItsPlace) {
+  phong::test::TempDir dir;
+  writeScene(dir, "");
+  writeFile(dir / "RM.txt",
+            "#Models\nID 0\nFILE m.nfg\n#Shaders\nID 0\nVS s.vs\nFS s.fs\n"
+            "UNIFORM u_x SHININESS\nATTRIBUTE a_q WORLD\n");
+  const auto r = runCommand(check(dir) + " --no-compile");
+  EXPECT_EQ(r.exitCode, 2) << r.output;
+  EXPECT_TRUE(r.has("RM.txt:8:13: error: unknown uniform meaning 'SHININESS' for 'u_x': expected "
+                    "WORLD_VIEW_PROJECTION, WORLD, VIEW"))
+      << r.output;
+  EXPECT_TRUE(r.has("RM.txt:9:15: error: unknown attribute meaning 'WORLD' for 'a_q': expected "
+                    "POSITION, UV, NORMAL, BINORMAL, TANGENT, NONE"))
+      << r.output;
+}
+
 }  // namespace
