@@ -149,4 +149,35 @@ TEST(CheckBindings, AnUnknownMeaningIsAnErrorAtItsPlace) {
       << r.output;
 }
 
+// A frame with nothing in it says so, and why per object: here the matrix its shader leaves unset.
+TEST(RenderWarnings, NoPixelAtAllIsAWarningNamingTheUnsetInputs) {
+  phong::test::TempDir dir;
+  writeScene(dir, "");
+  phong::NfgMesh mesh;
+  mesh.vertices.resize(3);
+  mesh.vertices[0].pos = {-1.0f, -1.0f, 0.0f};
+  mesh.vertices[1].pos = {1.0f, -1.0f, 0.0f};
+  mesh.vertices[2].pos = {0.0f, 1.0f, 0.0f};
+  mesh.indices = {0, 1, 2};
+  writeFile(dir / "m.nfg", phong::writeNfg(mesh));
+  const std::string png = shellQuote((dir / "a.png").string());
+  const std::string render =
+      shellQuote(PHONG_BINARY) + " render " + shellQuote((dir / "SM.txt").string()) + " -o " + png;
+  auto r = runCommand(render);
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_FALSE(r.has("no object shows")) << r.output;
+
+  writeFile(dir / "s.vs",
+            "attribute vec3 a_posL;\nuniform mat4 u_matT;\n"
+            "void main() { gl_Position = u_matT * vec4(a_posL, 1.0); }\n");
+  r = runCommand(render);
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_TRUE(r.has("phong render: warning: no object shows a single pixel at t = 0.00")) << r.output;
+  EXPECT_TRUE(r.has("object 0 (model 0 m.nfg, shader 0 s.vs + s.fs): 0 pixels: "))
+      << r.output;
+  EXPECT_TRUE(r.has("; its shader leaves u_matT (mat4) unset (see phong check)")) << r.output;
+  r = runCommand(render + " --stats");
+  EXPECT_TRUE(r.has("its shader leaves u_matT (mat4) unset")) << r.output;
+}
+
 }  // namespace

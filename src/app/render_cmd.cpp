@@ -36,8 +36,19 @@ std::string formatTime(double t) {
   return text;
 }
 
+// Whether every pixel is the clear colour: no object shows anything.
+bool onlyBackground(const Pixels& pixels) {
+  const glm::vec3 c = kClearColour * 255.0f;
+  for (size_t i = 0; i + 3 < pixels.rgba.size(); i += 4)
+    for (int k = 0; k < 3; ++k)
+      if (std::abs(static_cast<float>(pixels.rgba[i + static_cast<size_t>(k)]) - c[k]) > 1.0f)
+        return false;
+  return true;
+}
+
+// Writes one frame; `warnEmpty` (cleared once used) says why when no object shows a pixel.
 bool writeFrame(Renderer& renderer, const Scene& scene, double t, Size size,
-                const std::string& path, bool stats) {
+                const std::string& path, bool stats, bool& warnEmpty) {
   const Camera& camera = scene.camera;
   renderer.draw(camera, t, size.width, size.height);
   Pixels pixels = renderer.readPixels(size.width, size.height);
@@ -49,10 +60,18 @@ bool writeFrame(Renderer& renderer, const Scene& scene, double t, Size size,
     std::cerr << "phong render: " << error << "\n";
     return false;
   }
-  if (stats)
-    std::cout << formatStats(scene, renderer.frameStats(camera, t, size.width, size.height),
-                             size.width, size.height)
-              << std::flush;
+  const bool empty = warnEmpty && !scene.objects.empty() && onlyBackground(pixels);
+  if (!stats && !empty) return true;
+  const std::string why = formatStats(
+      scene, renderer, renderer.frameStats(camera, t, size.width, size.height), size.width,
+      size.height);
+  if (stats) std::cout << why << std::flush;
+  if (empty) {
+    std::cerr << "phong render: warning: no object shows a single pixel at t = " << formatTime(t)
+              << " (" << path << " is the background only); per object, why:\n"
+              << why.substr(why.find('\n') + 1);
+    warnEmpty = false;
+  }
   return true;
 }
 
@@ -191,13 +210,16 @@ int runRender(const LoadOptions& options, const RenderArgs& args) {
   std::optional<Renderer> renderer = rendererOrComplain(*scene, *context, "render");
   if (!renderer) return kGraphics;
 
+  bool warnEmpty = true;
   if (!frames)
-    return writeFrame(*renderer, *scene, args.time, *size, args.output, args.stats) ? kOk : kUsage;
+    return writeFrame(*renderer, *scene, args.time, *size, args.output, args.stats, warnEmpty)
+               ? kOk
+               : kUsage;
   const int count = frames->count();
   for (int i = 0; i < count; ++i) {
     const double t = frames->at(i);
     const std::string path = *frameName(args.output, i);
-    if (!writeFrame(*renderer, *scene, t, *size, path, args.stats)) return kUsage;
+    if (!writeFrame(*renderer, *scene, t, *size, path, args.stats, warnEmpty)) return kUsage;
     std::cout << "frame " << i << "/" << count << " t=" << formatTime(t) << " -> " << path << "\n"
               << std::flush;
   }

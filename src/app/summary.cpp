@@ -197,8 +197,19 @@ std::string formatBindings(const Scene& scene, const Renderer& renderer) {
   return out;
 }
 
-std::string formatStats(const Scene& s, const std::vector<ObjectStats>& stats, int width,
-                        int height) {
+std::string unsetInputs(const Renderer& renderer, size_t shader) {
+  const ShaderBindings* b = renderer.bindings(shader);
+  if (!b) return {};
+  std::string out;
+  std::set<std::string> named;
+  for (const UniformBinding& u : b->uniforms)
+    if (u.rule == BindRule::Unset && u.matters && named.insert(withoutIndices(u.input.name)).second)
+      out += (out.empty() ? "" : ", ") + withoutIndices(u.input.name) + " (" + typeName(u.input.type) + ")";
+  return out;
+}
+
+std::string formatStats(const Scene& s, const Renderer& renderer,
+                        const std::vector<ObjectStats>& stats, int width, int height) {
   const double total = static_cast<double>(width) * static_cast<double>(height);
   auto objectName = [&](size_t i) { return "object " + label(s.objects[i].head); };
   std::string out =
@@ -223,6 +234,10 @@ std::string formatStats(const Scene& s, const std::vector<ObjectStats>& stats, i
     line += "): " + std::to_string(st.pixels) + " pixels";
     if (st.pixels > 0) line += std::string(" (") + share + ")";
     if (st.hidden != Hidden::No) line += std::string(": ") + describe(st.hidden);
+    if (st.pixels == 0 && o.shader >= 0)
+      if (const std::string unset = unsetInputs(renderer, static_cast<size_t>(o.shader));
+          !unset.empty())
+        line += "; its shader leaves " + unset + " unset (see phong check)";
     for (size_t i = 0; i < st.coveredBy.size() && i < 3; ++i)
       line += (i == 0 ? std::string(": ") : std::string(", ")) + objectName(st.coveredBy[i].first) +
               " hides " + std::to_string(st.coveredBy[i].second) + " of its pixels";

@@ -14,8 +14,12 @@ std::string summarize(const Scene& scene);
 std::string formatBindings(const Scene& scene, const Renderer& renderer);
 
 // What `phong render --stats` prints: a line per object with its pixels in the frame (width x
-// height), and for one with none, why.
-std::string formatStats(const Scene& scene, const std::vector<ObjectStats>& stats, int width,
-                        int height);
+// height), and for one with none, why (with the inputs its shader leaves unset that matter).
+std::string formatStats(const Scene& scene, const Renderer& renderer,
+                        const std::vector<ObjectStats>& stats, int width, int height);
+
+// The inputs of scene shader `shader` left unset that matter to the picture (a matrix, a
+// sampler, a light field): "u_matT (mat4), u_glow (float)"; empty when none.
+std::string unsetInputs(const Renderer& renderer, size_t shader);
 
 }  // namespace phong
