@@ -9,7 +9,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo)
 endif()
 
-option(PHONG_WERROR "Treat warnings as errors" ON)
+option(PHONG_WERROR "Treat warnings as errors (CI turns it on; a user's build warns only)" OFF)
 option(PHONG_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(PHONG_FUZZ "Build libFuzzer targets (clang only)" OFF)
 option(PHONG_BENCH "Build benchmarks" OFF)

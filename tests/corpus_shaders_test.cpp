@@ -77,6 +77,13 @@ const std::vector<CorpusShader> kShaders = {
       {"light_diffuse", {UniformRole::LightColor}},
       {"light_specular", {UniformRole::LightSpecularColor}},
       {"material_shininess", {UniformRole::SpecularPower}}}},
+    // The program bound texture ID 39 to u_normalMap whatever the object listed; by meaning it
+    // is the object's texture after its colour texture.
+    {"xinbat007__TrainingFramework",
+     "Resources/Shaders/NormalMappingVS.vs",
+     "Resources/Shaders/NormalMappingFS.fs",
+     {{"u_Texture1", {UniformRole::Texture, 0}},
+      {"u_normalMap", {UniformRole::Texture, 1}}}},
     {"omyto__tbod",
      "Resources/Shaders/PhongLightingVS.vs",
      "Resources/Shaders/PhongLightingFS.fs",

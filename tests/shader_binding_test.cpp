@@ -188,6 +188,10 @@ TEST(ShaderBinding, OneBasedNumberingIsDetectedFromTheSetOfNames) {
   EXPECT_EQ(indexOf(b, "u_BlendMap"), 0);
   EXPECT_EQ(indexOf(b, "u_Texture1"), 1);
   EXPECT_EQ(indexOf(b, "u_Texture3"), 3);
+  // An unnumbered sampler declared after a lone u_Texture1 takes the texture after it.
+  b = bindSamplers({{"u_Texture1", T::Sampler2D}, {"u_normalMap", T::Sampler2D}});
+  EXPECT_EQ(indexOf(b, "u_Texture1"), 0);
+  EXPECT_EQ(indexOf(b, "u_normalMap"), 1);
   // Numbers from 0 are 0-based; a gap keeps them as written.
   b = bindSamplers({{"tex0", T::Sampler2D}, {"tex1", T::Sampler2D}});
   EXPECT_EQ(indexOf(b, "tex1"), 1);

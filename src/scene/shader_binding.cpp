@@ -606,16 +606,17 @@ ShaderBindings bindShaderInputs(std::span<const ShaderInput> uniforms,
     out.uniforms.push_back(std::move(b));
   }
 
-  // Samplers: numbered names are the object's texture k (1-based where the numbers of one stem
-  // run 1..n and no other sampler of that kind is unnumbered); the rest take the textures left,
-  // in declaration order.
+  // Samplers: numbered names are the object's texture k, 1-based where the numbers of one stem
+  // run 1..n, no other sampler holds texture 0 and the first declared is numbered (a blend map
+  // declared before u_Texture1..3 is texture 0; a normal map after a lone u_Texture1 is texture
+  // 1); the rest take the textures left, in declaration order.
   std::sort(samplers.begin(), samplers.end(), [](const UniformBinding& a, const UniformBinding& b) {
     return a.input.declared < b.input.declared;
   });
   for (const InputType kind : {InputType::Sampler2D, InputType::SamplerCube}) {
     const UniformRole role = kind == InputType::Sampler2D ? UniformRole::Texture : UniformRole::CubeTexture;
     std::map<std::string, std::set<int>> numbersByStem;
-    int unnumbered = 0;
+    std::optional<bool> firstIsNumbered;  // of those left to the words, in declaration order
     std::set<int> claimed;
     for (UniformBinding& b : samplers) {
       if (b.input.type != kind || b.rule == BindRule::Explicit) {
@@ -642,10 +643,9 @@ ShaderBindings bindShaderInputs(std::span<const ShaderInput> uniforms,
         claimed.insert(0);
         continue;
       }
-      if (auto k = trailingNumber(b.input.name))
-        numbersByStem[stemOf(b.input.name)].insert(*k);
-      else
-        ++unnumbered;
+      const auto k = trailingNumber(b.input.name);
+      if (!firstIsNumbered) firstIsNumbered = k.has_value();
+      if (k) numbersByStem[stemOf(b.input.name)].insert(*k);
     }
     const bool zeroTaken = claimed.count(0) > 0;
     for (UniformBinding& b : samplers) {
@@ -653,7 +653,7 @@ ShaderBindings bindShaderInputs(std::span<const ShaderInput> uniforms,
       const auto k = trailingNumber(b.input.name);
       if (!k) continue;
       const std::set<int>& numbers = numbersByStem[stemOf(b.input.name)];
-      const bool oneBased = unnumbered == 0 && !zeroTaken && *numbers.begin() == 1 &&
+      const bool oneBased = firstIsNumbered.value_or(false) && !zeroTaken && *numbers.begin() == 1 &&
                             *numbers.rbegin() == static_cast<int>(numbers.size());
       b.role = role;
       b.index = oneBased ? *k - 1 : *k;
