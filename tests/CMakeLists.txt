@@ -7,6 +7,10 @@ target_include_directories(phong_tests PRIVATE ${CMAKE_SOURCE_DIR}/src)
 target_sources(phong_tests PRIVATE ${CMAKE_SOURCE_DIR}/src/app/fly_camera.cpp
                                    ${CMAKE_SOURCE_DIR}/src/app/live_scene.cpp)
 target_link_libraries(phong_tests PRIVATE phong_gpu phong_shading phong_scene GTest::gtest GTest::gtest_main phong_warnings)
+# GCC 12 at -O3 warns falsely inside libstdc++ when a test fills an empty std::vector by insert
+# (-Wstringop-overflow, -Warray-bounds on memmove/memset of a zero-sized region).
+target_compile_options(phong_tests PRIVATE
+  $<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>>:-Wno-stringop-overflow -Wno-array-bounds>)
 target_compile_definitions(phong_tests PRIVATE
   PHONG_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   PHONG_CORPUS_DIR="${CMAKE_SOURCE_DIR}/../shared/corpus"

@@ -3,9 +3,9 @@
 // picture as with a copy whose names the test rewrote to the engine's own.
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <cstring>
 #include <map>
 #include <regex>
 #include <string>
@@ -82,8 +82,7 @@ const std::vector<CorpusShader> kShaders = {
     {"xinbat007__TrainingFramework",
      "Resources/Shaders/NormalMappingVS.vs",
      "Resources/Shaders/NormalMappingFS.fs",
-     {{"u_Texture1", {UniformRole::Texture, 0}},
-      {"u_normalMap", {UniformRole::Texture, 1}}}},
+     {{"u_Texture1", {UniformRole::Texture, 0}}, {"u_normalMap", {UniformRole::Texture, 1}}}},
     {"omyto__tbod",
      "Resources/Shaders/PhongLightingVS.vs",
      "Resources/Shaders/PhongLightingFS.fs",
@@ -173,8 +172,11 @@ class CorpusShaderPictures : public HeadlessScene {
   Pixels draw(const std::string& vs, const std::string& fs, const std::string& warning) {
     const std::filesystem::path d = dir_.path();
     writeFile(d / "plane.nfg", writeNfg(planeMesh(2.0f)));
-    const glm::u8vec4 colours[] = {{200, 60, 40, 255}, {40, 180, 60, 255}, {50, 70, 220, 255},
-                                   {230, 210, 40, 255}, {120, 30, 160, 255}};
+    const glm::u8vec4 colours[] = {{200, 60, 40, 255},
+                                   {40, 180, 60, 255},
+                                   {50, 70, 220, 255},
+                                   {230, 210, 40, 255},
+                                   {120, 30, 160, 255}};
     for (int i = 0; i < 5; ++i)
       writeImage(d / ("t" + std::to_string(i) + ".tga"), flatImage(colours[i]));
     writeFile(d / "a.vs", vs);

@@ -222,11 +222,11 @@ TEST(ShaderBinding, SamplersThatNameNothingTakeTheTexturesLeftInDeclarationOrder
 
 TEST(ShaderBinding, AttributesByWords) {
   const std::vector<ShaderInput> in{
-      {"a_posL", T::Vec3, 1, 0},      {"inPosition", T::Vec3, 1, 0}, {"aVertex", T::Vec4, 1, 0},
-      {"a_texCoord", T::Vec2, 1, 0},  {"a_uv0", T::Vec2, 1, 0},      {"a_normalL", T::Vec3, 1, 0},
-      {"attrNorm", T::Vec3, 1, 0},    {"a_binormL", T::Vec3, 1, 0},  {"a_bitangentL", T::Vec3, 1, 0},
-      {"a_tangentL", T::Vec3, 1, 0},  {"inTangent", T::Vec3, 1, 0},  {"a_color", T::Vec4, 1, 0},
-      {"a_posNorm", T::Vec3, 1, 0},   {"a_weights", T::Vec4, 1, 0}};
+      {"a_posL", T::Vec3, 1, 0},     {"inPosition", T::Vec3, 1, 0}, {"aVertex", T::Vec4, 1, 0},
+      {"a_texCoord", T::Vec2, 1, 0}, {"a_uv0", T::Vec2, 1, 0},      {"a_normalL", T::Vec3, 1, 0},
+      {"attrNorm", T::Vec3, 1, 0},   {"a_binormL", T::Vec3, 1, 0},  {"a_bitangentL", T::Vec3, 1, 0},
+      {"a_tangentL", T::Vec3, 1, 0}, {"inTangent", T::Vec3, 1, 0},  {"a_color", T::Vec4, 1, 0},
+      {"a_posNorm", T::Vec3, 1, 0},  {"a_weights", T::Vec4, 1, 0}};
   const std::vector<AttributeRole> want{
       AttributeRole::Position, AttributeRole::Position, AttributeRole::Position,
       AttributeRole::Uv,       AttributeRole::Uv,       AttributeRole::Normal,
@@ -235,19 +235,15 @@ TEST(ShaderBinding, AttributesByWords) {
       AttributeRole::Unknown,  AttributeRole::Unknown};
   const ShaderBindings b = bindShaderInputs({}, in, {});
   ASSERT_EQ(b.attributes.size(), in.size());
-  for (size_t i = 0; i < in.size(); ++i)
-    EXPECT_EQ(b.attributes[i].role, want[i]) << in[i].name;
+  for (size_t i = 0; i < in.size(); ++i) EXPECT_EQ(b.attributes[i].role, want[i]) << in[i].name;
   EXPECT_EQ(b.attributes[11].rule, BindRule::Unset);
   EXPECT_NE(b.attributes[12].why.find("ambiguous"), std::string::npos);
 }
 
 TEST(ShaderBinding, ExplicitLinesSettleWhatTheWordsCannot) {
-  const std::vector<ShaderInput> uniforms{{"u_matT", T::Mat4, 1, 0},
-                                          {"sA", T::Sampler2D, 1, 1},
-                                          {"sB", T::Sampler2D, 1, 2},
-                                          {"u_L[0].c", T::Vec3, 1, 0},
-                                          {"u_L[1].c", T::Vec3, 1, 0},
-                                          {"u_glow", T::Float, 1, 0}};
+  const std::vector<ShaderInput> uniforms{{"u_matT", T::Mat4, 1, 0},   {"sA", T::Sampler2D, 1, 1},
+                                          {"sB", T::Sampler2D, 1, 2},  {"u_L[0].c", T::Vec3, 1, 0},
+                                          {"u_L[1].c", T::Vec3, 1, 0}, {"u_glow", T::Float, 1, 0}};
   const std::vector<ShaderInput> attributes{{"q", T::Vec3, 1, 0}};
   const std::vector<ExplicitBinding> lines{{false, "u_matT", "WORLD_VIEW_PROJECTION", 1, 1, 1},
                                            {false, "sA", "TEXTURE 1", 2, 1, 1},

@@ -121,11 +121,10 @@ TEST_F(ShaderNames, AnUnsetMatrixIsAWarningWithTheFix) {
 }
 
 TEST_F(ShaderNames, StructArrayMembersAreLightFieldsPerElement) {
-  build(
-      "struct L { vec4 color; vec3 position; bool isDirection; };\nuniform L u_light[3];\n",
-      "u_light[0].color + u_light[1].color + u_light[2].color + vec4(u_light[0].position + "
-      "u_light[1].position + u_light[2].position, float(u_light[0].isDirection || "
-      "u_light[1].isDirection || u_light[2].isDirection))");
+  build("struct L { vec4 color; vec3 position; bool isDirection; };\nuniform L u_light[3];\n",
+        "u_light[0].color + u_light[1].color + u_light[2].color + vec4(u_light[0].position + "
+        "u_light[1].position + u_light[2].position, float(u_light[0].isDirection || "
+        "u_light[1].isDirection || u_light[2].isDirection))");
   for (int i = 0; i < 3; ++i) {
     const std::string e = "u_light[" + std::to_string(i) + "].";
     ASSERT_TRUE(slot(e + "color") && slot(e + "position") && slot(e + "isDirection")) << i;

@@ -109,7 +109,8 @@ TEST(CheckBindings, TheTableSaysHowEachInputWasBound) {
   auto r = runCommand(check(dir));
   ASSERT_EQ(r.exitCode, 0) << r.output;
   for (const char* row :
-       {"shader 0 (s.vs + s.fs) binds:\n", "  attribute  inPosition   vec3       POSITION               by words\n",
+       {"shader 0 (s.vs + s.fs) binds:\n",
+        "  attribute  inPosition   vec3       POSITION               by words\n",
         "  uniform    u_mvpMatrix  mat4       WORLD_VIEW_PROJECTION  by words\n",
         "  uniform    u_Texture1   sampler2D  TEXTURE 0              by words (numbered from 1)\n",
         "  uniform    u_matT       mat4       unset                  unset\n",
@@ -128,8 +129,9 @@ TEST(CheckBindings, TheTableSaysHowEachInputWasBound) {
       << r.output;
   EXPECT_FALSE(r.has("'u_matT' is left unset")) << r.output;
   EXPECT_FALSE(r.has("'u_glow' is left unset")) << r.output;
-  EXPECT_TRUE(r.has("RM.txt:10:9: warning: uniform 'u_gone' is not an active input of s.vs + "
-                    "s.fs (misspelt, or unused so the compiler removed it)"))
+  EXPECT_TRUE(
+      r.has("RM.txt:10:9: warning: uniform 'u_gone' is not an active input of s.vs + "
+            "s.fs (misspelt, or unused so the compiler removed it)"))
       << r.output;
 }
 
@@ -141,11 +143,13 @@ TEST(CheckBindings, AnUnknownMeaningIsAnErrorAtItsPlace) {
             "UNIFORM u_x SHININESS\nATTRIBUTE a_q WORLD\n");
   const auto r = runCommand(check(dir) + " --no-compile");
   EXPECT_EQ(r.exitCode, 2) << r.output;
-  EXPECT_TRUE(r.has("RM.txt:8:13: error: unknown uniform meaning 'SHININESS' for 'u_x': expected "
-                    "WORLD_VIEW_PROJECTION, WORLD, VIEW"))
+  EXPECT_TRUE(
+      r.has("RM.txt:8:13: error: unknown uniform meaning 'SHININESS' for 'u_x': expected "
+            "WORLD_VIEW_PROJECTION, WORLD, VIEW"))
       << r.output;
-  EXPECT_TRUE(r.has("RM.txt:9:15: error: unknown attribute meaning 'WORLD' for 'a_q': expected "
-                    "POSITION, UV, NORMAL, BINORMAL, TANGENT, NONE"))
+  EXPECT_TRUE(
+      r.has("RM.txt:9:15: error: unknown attribute meaning 'WORLD' for 'a_q': expected "
+            "POSITION, UV, NORMAL, BINORMAL, TANGENT, NONE"))
       << r.output;
 }
 
@@ -172,9 +176,9 @@ TEST(RenderWarnings, NoPixelAtAllIsAWarningNamingTheUnsetInputs) {
             "void main() { gl_Position = u_matT * vec4(a_posL, 1.0); }\n");
   r = runCommand(render);
   ASSERT_EQ(r.exitCode, 0) << r.output;
-  EXPECT_TRUE(r.has("phong render: warning: no object shows a single pixel at t = 0.00")) << r.output;
-  EXPECT_TRUE(r.has("object 0 (model 0 m.nfg, shader 0 s.vs + s.fs): 0 pixels: "))
+  EXPECT_TRUE(r.has("phong render: warning: no object shows a single pixel at t = 0.00"))
       << r.output;
+  EXPECT_TRUE(r.has("object 0 (model 0 m.nfg, shader 0 s.vs + s.fs): 0 pixels: ")) << r.output;
   EXPECT_TRUE(r.has("; its shader leaves u_matT (mat4) unset (see phong check)")) << r.output;
   r = runCommand(render + " --stats");
   EXPECT_TRUE(r.has("its shader leaves u_matT (mat4) unset")) << r.output;

@@ -62,9 +62,9 @@ bool writeFrame(Renderer& renderer, const Scene& scene, double t, Size size,
   }
   const bool empty = warnEmpty && !scene.objects.empty() && onlyBackground(pixels);
   if (!stats && !empty) return true;
-  const std::string why = formatStats(
-      scene, renderer, renderer.frameStats(camera, t, size.width, size.height), size.width,
-      size.height);
+  const std::string why =
+      formatStats(scene, renderer, renderer.frameStats(camera, t, size.width, size.height),
+                  size.width, size.height);
   if (stats) std::cout << why << std::flush;
   if (empty) {
     std::cerr << "phong render: warning: no object shows a single pixel at t = " << formatTime(t)

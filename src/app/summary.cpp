@@ -189,7 +189,9 @@ std::string formatBindings(const Scene& scene, const Renderer& renderer) {
       width[2] = std::max(width[2], r.type.size());
       width[3] = std::max(width[3], r.meaning.size());
     }
-    auto pad = [](const std::string& t, size_t w) { return t + std::string(w - t.size() + 2, ' '); };
+    auto pad = [](const std::string& t, size_t w) {
+      return t + std::string(w - t.size() + 2, ' ');
+    };
     for (const Row& r : rows)
       out += "  " + pad(r.kind, width[0]) + pad(r.name, width[1]) + pad(r.type, width[2]) +
              pad(r.meaning, width[3]) + r.rule + "\n";
@@ -204,7 +206,8 @@ std::string unsetInputs(const Renderer& renderer, size_t shader) {
   std::set<std::string> named;
   for (const UniformBinding& u : b->uniforms)
     if (u.rule == BindRule::Unset && u.matters && named.insert(withoutIndices(u.input.name)).second)
-      out += (out.empty() ? "" : ", ") + withoutIndices(u.input.name) + " (" + typeName(u.input.type) + ")";
+      out += (out.empty() ? "" : ", ") + withoutIndices(u.input.name) + " (" +
+             typeName(u.input.type) + ")";
   return out;
 }
 

@@ -96,8 +96,9 @@ InputType inputType(GLenum type) {
   }
 }
 
-bool isSampler(GLenum type) { return inputType(type) >= InputType::Sampler2D &&
-                                     inputType(type) <= InputType::OtherSampler; }
+bool isSampler(GLenum type) {
+  return inputType(type) >= InputType::Sampler2D && inputType(type) <= InputType::OtherSampler;
+}
 
 // "u_light[2].color" is declared as "u_light".
 std::string declaredName(const std::string& name) { return name.substr(0, name.find('[')); }
@@ -347,8 +348,8 @@ std::optional<ShaderProgram> ShaderProgram::build(const Shader& shader, Diagnost
   for (const AttributeBinding& a : p.bindings_.attributes) {
     if (a.rule == BindRule::Unset)
       warnAt(shader, "(?:attribute|in)", a.input.name,
-             "attribute '" + a.input.name + "' is not fed: " +
-                 (a.why.empty() ? "its words name no vertex field" : a.why) +
+             "attribute '" + a.input.name +
+                 "' is not fed: " + (a.why.empty() ? "its words name no vertex field" : a.why) +
                  ", so it reads a constant" + fix + "ATTRIBUTE " + a.input.name +
                  " POSITION|UV|NORMAL|BINORMAL|TANGENT)",
              out);
@@ -398,9 +399,11 @@ std::optional<ShaderProgram> ShaderProgram::build(const Shader& shader, Diagnost
 
   // Explicit bindings that name nothing active: misspelt, or optimised away.
   for (const ExplicitBinding& e : shader.bindings) {
-    const bool used = std::any_of(
-        uniforms.begin(), uniforms.end(),
-        [&](const ShaderInput& u) { return !e.attribute && withoutIndices(u.name) == withoutIndices(e.name); }) ||
+    const bool used =
+        std::any_of(uniforms.begin(), uniforms.end(),
+                    [&](const ShaderInput& u) {
+                      return !e.attribute && withoutIndices(u.name) == withoutIndices(e.name);
+                    }) ||
         std::any_of(attributes.begin(), attributes.end(),
                     [&](const ShaderInput& a) { return e.attribute && a.name == e.name; });
     if (!used)

@@ -97,7 +97,6 @@ const char* shapeName(Shape shape) {
   return "?";
 }
 
-
 bool isMatrix(InputType t) { return t == InputType::Mat3 || t == InputType::Mat4; }
 bool isSampler(InputType t) {
   return t == InputType::Sampler2D || t == InputType::SamplerCube || t == InputType::OtherSampler;
@@ -215,12 +214,18 @@ constexpr ExactUniform kExactUniforms[] = {
 };
 
 constexpr std::pair<const char*, AttributeRole> kExactAttributes[] = {
-    {"a_posL", AttributeRole::Position},     {"a_position", AttributeRole::Position},
-    {"a_uv", AttributeRole::Uv},             {"a_UV", AttributeRole::Uv},
-    {"a_normL", AttributeRole::Normal},      {"a_norm", AttributeRole::Normal},
-    {"a_normal", AttributeRole::Normal},     {"a_binormL", AttributeRole::Binormal},
-    {"a_binorm", AttributeRole::Binormal},   {"a_bitangent", AttributeRole::Binormal},
-    {"a_tangentL", AttributeRole::Tangent},  {"a_tgt", AttributeRole::Tangent},
+    {"a_posL", AttributeRole::Position},
+    {"a_position", AttributeRole::Position},
+    {"a_uv", AttributeRole::Uv},
+    {"a_UV", AttributeRole::Uv},
+    {"a_normL", AttributeRole::Normal},
+    {"a_norm", AttributeRole::Normal},
+    {"a_normal", AttributeRole::Normal},
+    {"a_binormL", AttributeRole::Binormal},
+    {"a_binorm", AttributeRole::Binormal},
+    {"a_bitangent", AttributeRole::Binormal},
+    {"a_tangentL", AttributeRole::Tangent},
+    {"a_tgt", AttributeRole::Tangent},
     {"a_tangent", AttributeRole::Tangent},
 };
 
@@ -313,13 +318,33 @@ bool isShadowInput(const Words& w) {
 
 // The factors of a transform a word names: 'W' world, 'V' view, 'P' projection.
 std::string matrixFactors(const std::string& word) {
-  static const std::map<std::string, std::string> kWords = {
-      {"world", "W"}, {"model", "W"}, {"mdl", "W"},  {"object", "W"}, {"obj", "W"}, {"w", "W"},
-      {"m", "W"},     {"view", "V"},  {"v", "V"},    {"camera", "V"}, {"cam", "V"}, {"look", "V"},
-      {"lookat", "V"}, {"eye", "V"}, {"projection", "P"}, {"proj", "P"}, {"p", "P"},
-      {"perspective", "P"}, {"persp", "P"}, {"modelview", "WV"}, {"worldview", "WV"},
-      {"viewproj", "VP"}, {"viewprojection", "VP"}, {"modelviewprojection", "WVP"},
-      {"worldviewprojection", "WVP"}, {"modelviewproj", "WVP"}, {"worldviewproj", "WVP"}};
+  static const std::map<std::string, std::string> kWords = {{"world", "W"},
+                                                            {"model", "W"},
+                                                            {"mdl", "W"},
+                                                            {"object", "W"},
+                                                            {"obj", "W"},
+                                                            {"w", "W"},
+                                                            {"m", "W"},
+                                                            {"view", "V"},
+                                                            {"v", "V"},
+                                                            {"camera", "V"},
+                                                            {"cam", "V"},
+                                                            {"look", "V"},
+                                                            {"lookat", "V"},
+                                                            {"eye", "V"},
+                                                            {"projection", "P"},
+                                                            {"proj", "P"},
+                                                            {"p", "P"},
+                                                            {"perspective", "P"},
+                                                            {"persp", "P"},
+                                                            {"modelview", "WV"},
+                                                            {"worldview", "WV"},
+                                                            {"viewproj", "VP"},
+                                                            {"viewprojection", "VP"},
+                                                            {"modelviewprojection", "WVP"},
+                                                            {"worldviewprojection", "WVP"},
+                                                            {"modelviewproj", "WVP"},
+                                                            {"worldviewproj", "WVP"}};
   if (auto it = kWords.find(word); it != kWords.end()) return it->second;
   // Initials run together: mvp, wvp, mv, vp, pvm.
   if (word.size() >= 2 && word.size() <= 3) {
@@ -341,10 +366,13 @@ struct Guess {
 };
 
 Guess matrixByWords(const Words& w) {
-  if (w.has({"normal", "norm", "nrm", "normalmatrix", "normalmat"})) return {UniformRole::NormalMatrix, {}};
+  if (w.has({"normal", "norm", "nrm", "normalmatrix", "normalmat"}))
+    return {UniformRole::NormalMatrix, {}};
   if (isShadowInput(w) || w.has({"light", "shadow", "bias"}))
-    return {UniformRole::Unknown, "a light's or shadow map's transform: shadow maps are not supported", true};
-  if (w.has({"inverse", "inv", "prev", "previous", "old", "last", "bone", "bones", "texture", "tex"}))
+    return {UniformRole::Unknown,
+            "a light's or shadow map's transform: shadow maps are not supported", true};
+  if (w.has(
+          {"inverse", "inv", "prev", "previous", "old", "last", "bone", "bones", "texture", "tex"}))
     return {UniformRole::Unknown, "no transform the engine computes"};
   if (w.has({"transform", "xform", "trans", "matrix", "mat"}) && w.all().size() == 1)
     return {UniformRole::Unknown, "ambiguous: it could be WORLD or WORLD_VIEW_PROJECTION"};
@@ -358,7 +386,8 @@ Guess matrixByWords(const Words& w) {
   if (world && view && projection) return {UniformRole::WorldViewProjection, {}};
   if (world && view) return {UniformRole::WorldView, {}};
   if (view && projection) return {UniformRole::ViewProjection, {}};
-  if (world && projection) return {UniformRole::Unknown, "ambiguous: world and projection without view"};
+  if (world && projection)
+    return {UniformRole::Unknown, "ambiguous: world and projection without view"};
   if (world) return {UniformRole::World, {}};
   if (view) return {UniformRole::View, {}};
   if (projection) return {UniformRole::Projection, {}};
@@ -382,12 +411,15 @@ Guess lightFieldByWords(const Words& w, InputType type, bool perLight) {
     return {UniformRole::LightIsDirectional, {}};
   if (w.has({"type", "kind", "mode"})) return {UniformRole::LightType, {}};
   if (w.hasPrefix({"att"}) || w.has({"constant", "linear", "quadratic", "falloff"}))
-    return {UniformRole::Unknown, "attenuation is not part of the lesson's lighting model (use RANGE)", true};
+    return {UniformRole::Unknown,
+            "attenuation is not part of the lesson's lighting model (use RANGE)", true};
   if (w.has({"spot", "cone"})) {
-    if (w.has({"cos", "cutoff", "angle", "angles", "cosine"})) return {UniformRole::LightSpotCos, {}};
+    if (w.has({"cos", "cutoff", "angle", "angles", "cosine"}))
+      return {UniformRole::LightSpotCos, {}};
     if (w.has({"dir", "direction"})) return {UniformRole::LightSpotDirection, {}};
   }
-  if (w.has({"range", "radius", "reach", "distance"}) && !vector) return {UniformRole::LightRange, {}};
+  if (w.has({"range", "radius", "reach", "distance"}) && !vector)
+    return {UniformRole::LightRange, {}};
   if (w.has({"specular", "spec"}) && vector) return {UniformRole::LightSpecularColor, {}};
   if (w.has({"color", "colour", "col", "diffuse", "diff", "rgb", "intensity"}) && vector)
     return {UniformRole::LightColor, {}};
@@ -405,10 +437,12 @@ Guess valueByWords(const Words& w, InputType type, bool perLight) {
     if (w.has({"color", "colour", "col", "clr", "rgb"}) || (vector && w.all().size() == 1))
       return {UniformRole::FogColor, {}};
     if (w.has({"start", "begin", "near", "min", "from"})) return {UniformRole::FogStart, {}};
-    if (w.has({"range", "length", "len", "dist", "distance", "size"})) return {UniformRole::FogRange, {}};
+    if (w.has({"range", "length", "len", "dist", "distance", "size"}))
+      return {UniformRole::FogRange, {}};
     if (w.has({"end", "far", "max", "stop", "to"})) return {UniformRole::FogEnd, {}};
     if (w.has({"density", "exp", "exp2"}))
-      return {UniformRole::Unknown, "the engine's fog is linear (START, RANGE), not exponential", true};
+      return {UniformRole::Unknown, "the engine's fog is linear (START, RANGE), not exponential",
+              true};
     return {UniformRole::Unknown, "ambiguous: a fog value, but which one"};
   }
   if (perLight || w.has({"light", "lights", "lamp", "lamps", "lgt"}))
@@ -416,11 +450,14 @@ Guess valueByWords(const Words& w, InputType type, bool perLight) {
   if (w.has({"ambient", "amb"}))
     return {vector ? UniformRole::AmbientColor : UniformRole::AmbientWeight, {}};
   if (vector && (w.has({"eye", "camera", "viewer", "observer"}) ||
-                 (w.has({"cam", "view"}) && w.has({"pos", "position", "loc", "location", "p", "w", "world"}))))
+                 (w.has({"cam", "view"}) &&
+                  w.has({"pos", "position", "loc", "location", "p", "w", "world"}))))
     return {UniformRole::CameraPosition, {}};
   if (!vector) {
-    if (w.has({"time", "timer", "elapsed", "seconds", "sec", "clock"})) return {UniformRole::Time, {}};
-    if (w.has({"tiling", "tile", "tiles", "tilingfactor", "repeat"}) || (w.has({"uv"}) && w.has({"scale"})))
+    if (w.has({"time", "timer", "elapsed", "seconds", "sec", "clock"}))
+      return {UniformRole::Time, {}};
+    if (w.has({"tiling", "tile", "tiles", "tilingfactor", "repeat"}) ||
+        (w.has({"uv"}) && w.has({"scale"})))
       return {UniformRole::Tiling, {}};
     if (w.has({"shininess", "shine", "shiny", "gloss", "glossiness", "exponent", "specpower"}) ||
         (w.has({"power"}) && !w.has({"fire"})))
@@ -437,11 +474,11 @@ Guess valueByWords(const Words& w, InputType type, bool perLight) {
 AttributeRole attributeByWords(const Words& w, std::string& why) {
   std::set<AttributeRole> found;
   for (const std::string& word : w.all()) {
-    if (word == "pos" || word == "position" || word == "posl" || word == "vertex" || word == "vert" ||
-        word == "p" || word == "xyz")
+    if (word == "pos" || word == "position" || word == "posl" || word == "vertex" ||
+        word == "vert" || word == "p" || word == "xyz")
       found.insert(AttributeRole::Position);
-    else if (word.rfind("uv", 0) == 0 || word == "texcoord" || word == "texcoords" || word == "tc" ||
-             word == "st" || word == "coord" || word == "coords")
+    else if (word.rfind("uv", 0) == 0 || word == "texcoord" || word == "texcoords" ||
+             word == "tc" || word == "st" || word == "coord" || word == "coords")
       found.insert(AttributeRole::Uv);
     else if (word == "normal" || word == "norm" || word == "norml" || word == "n" || word == "nrm")
       found.insert(AttributeRole::Normal);
@@ -450,11 +487,13 @@ AttributeRole attributeByWords(const Words& w, std::string& why) {
       found.insert(AttributeRole::Binormal);
     else if (word == "tangent" || word == "tgt" || word == "tan" || word == "t")
       found.insert(AttributeRole::Tangent);
-    else if (word == "color" || word == "colour" || word == "col" || word == "rgb" || word == "rgba")
+    else if (word == "color" || word == "colour" || word == "col" || word == "rgb" ||
+             word == "rgba")
       found.insert(AttributeRole::VertexColor);
   }
   // "texcoord" as two words: tex + coord.
-  if (found.count(AttributeRole::Uv) && w.has({"tex", "texture"})) found.erase(AttributeRole::Tangent);
+  if (found.count(AttributeRole::Uv) && w.has({"tex", "texture"}))
+    found.erase(AttributeRole::Tangent);
   if (found.size() == 1) return *found.begin();
   if (found.size() > 1) why = "ambiguous: its words name more than one vertex field";
   return AttributeRole::Unknown;
@@ -512,171 +551,190 @@ std::vector<std::string> nameWords(std::string_view name) {
   return words;
 }
 
+namespace {
+
+const ExplicitBinding* explicitFor(std::span<const ExplicitBinding> lines, const ShaderInput& in,
+                                   bool attribute) {
+  const std::string plain = withoutIndices(in.name);
+  for (const ExplicitBinding& e : lines)
+    if (e.attribute == attribute && (e.name == in.name || withoutIndices(e.name) == plain))
+      return &e;
+  return nullptr;
+}
+
+AttributeBinding bindAttribute(const ShaderInput& in, const ExplicitBinding* line) {
+  AttributeBinding b;
+  b.input = in;
+  if (line) {
+    b.role = parseMeaning(line->meaning, true).value_or(ParsedMeaning{}).attribute;
+    b.rule = BindRule::Explicit;
+  } else if (auto k = std::find_if(std::begin(kExactAttributes), std::end(kExactAttributes),
+                                   [&](const auto& x) { return in.name == x.first; });
+             k != std::end(kExactAttributes)) {
+    b.role = k->second;
+    b.rule = BindRule::Exact;
+  } else {
+    b.role = attributeByWords(meaningfulWords(in.name), b.why);
+    b.rule = BindRule::Words;
+    if (b.role == AttributeRole::VertexColor) b.why = "meshes carry no vertex colours";
+    if (b.role == AttributeRole::Unknown || b.role == AttributeRole::VertexColor)
+      b.rule = BindRule::Unset;
+  }
+  return b;
+}
+
+// A uniform an RM.txt line names: its meaning, if its type takes it.
+UniformBinding bindExplicit(UniformBinding b, const ExplicitBinding& line) {
+  const ParsedMeaning m = parseMeaning(line.meaning, false).value_or(ParsedMeaning{});
+  b.role = m.uniform;
+  b.index = m.index;
+  b.rule = BindRule::Explicit;
+  if (b.role == UniformRole::Unknown) {
+    b.why = "RM.txt says NONE";
+  } else if (!fits(shapeOf(b.role), b.input.type)) {
+    b.why = "RM.txt binds it to " + meaningName(b.role, b.index) + ", which takes " +
+            shapeName(shapeOf(b.role)) + ", but it is a " + typeName(b.input.type);
+    b.role = UniformRole::Unknown;
+    b.rule = BindRule::Unset;
+    b.matters = true;
+  }
+  return b;
+}
+
+// A uniform that is not a sampler: by its exact name, else by its words and type.
+UniformBinding bindValue(UniformBinding b) {
+  const ShaderInput& in = b.input;
+  Guess g;
+  if (auto exact = std::find_if(std::begin(kExactUniforms), std::end(kExactUniforms),
+                                [&](const ExactUniform& x) { return in.name == x.name; });
+      exact != std::end(kExactUniforms)) {
+    g.role = exact->role;
+    b.rule = BindRule::Exact;
+  } else {
+    const NameParts parts = splitMember(in.name);
+    const Words w = meaningfulWords(b.element >= 0 ? parts.base + "_" + parts.member : in.name);
+    g = isMatrix(in.type) ? matrixByWords(w)
+                          : valueByWords(w, in.type, b.element >= 0 || in.size > 1);
+    // Matrix words on a vector: say what it reads as, for the message below.
+    if (!isMatrix(in.type) && g.role == UniformRole::Unknown && g.why.empty()) g = matrixByWords(w);
+    b.rule = BindRule::Words;
+  }
+  if (g.role == UniformRole::Unknown) {
+    b.why = g.why.empty() ? "its words name nothing the engine sets" : g.why;
+    b.unsupported = g.unsupported;
+    b.rule = BindRule::Unset;
+  } else if (!fits(shapeOf(g.role), in.type) ||
+             (in.size > 1 && !isLightField(g.role) && g.role != UniformRole::LightPosition)) {
+    b.why = "read as " + meaningName(g.role) + ", which takes " + shapeName(shapeOf(g.role)) +
+            (isLightField(g.role) ? " (or an array of them)" : "") + ", but it is a " +
+            typeName(in.type) + (in.size > 1 ? " array" : "");
+    g.role = UniformRole::Unknown;
+    b.rule = BindRule::Unset;
+    b.matters = true;
+  }
+  b.role = g.role;
+  if (b.rule == BindRule::Unset) b.matters = b.matters || matters(b);
+  return b;
+}
+
+// The samplers of one kind, in declaration order, not settled by RM.txt: numbered names are the
+// object's texture (or cube) k, 1-based where the numbers of one stem run 1..n, no other
+// sampler holds 0 and the first declared is numbered (a blend map declared before u_Texture1..3
+// is texture 0; a normal map after a lone u_Texture1 is texture 1); the rest take those left.
+void bindSamplers(std::vector<UniformBinding>& samplers, InputType kind) {
+  const UniformRole role =
+      kind == InputType::Sampler2D ? UniformRole::Texture : UniformRole::CubeTexture;
+  std::map<std::string, std::set<int>> numbersByStem;
+  std::optional<bool> firstIsNumbered;
+  std::set<int> claimed;
+  auto undecided = [&](const UniformBinding& b) {
+    return b.input.type == kind && b.rule == BindRule::Unset && b.why.empty();
+  };
+  for (UniformBinding& b : samplers) {
+    if (b.input.type != kind) continue;
+    if (b.rule == BindRule::Explicit) {
+      if (b.role == role) claimed.insert(b.index);
+      continue;
+    }
+    if (kind == InputType::Sampler2D) {
+      if (auto k = exactTextureIndex(b.input.name)) {
+        b.role = role;
+        b.index = *k;
+        b.rule = BindRule::Exact;
+        claimed.insert(*k);
+        continue;
+      }
+      if (isShadowInput(meaningfulWords(b.input.name))) {
+        b.why = "shadow maps are not supported: it reads a white texture (nothing in shadow)";
+        b.unsupported = true;
+        continue;
+      }
+    } else if (b.input.name == "u_cubeTexture") {
+      b.role = role;
+      b.rule = BindRule::Exact;
+      claimed.insert(0);
+      continue;
+    }
+    const auto k = trailingNumber(b.input.name);
+    if (!firstIsNumbered) firstIsNumbered = k.has_value();
+    if (k) numbersByStem[stemOf(b.input.name)].insert(*k);
+  }
+  const bool zeroTaken = claimed.count(0) > 0;
+  for (UniformBinding& b : samplers) {
+    const auto k = trailingNumber(b.input.name);
+    if (!undecided(b) || !k) continue;
+    const std::set<int>& numbers = numbersByStem[stemOf(b.input.name)];
+    const bool oneBased = firstIsNumbered.value_or(false) && !zeroTaken && *numbers.begin() == 1 &&
+                          *numbers.rbegin() == static_cast<int>(numbers.size());
+    b.role = role;
+    b.index = oneBased ? *k - 1 : *k;
+    b.rule = BindRule::Words;
+    if (oneBased) b.why = "numbered from 1";
+    claimed.insert(b.index);
+  }
+  int next = 0;
+  for (UniformBinding& b : samplers) {
+    if (!undecided(b)) continue;
+    while (claimed.count(next)) ++next;
+    b.role = role;
+    b.index = next;
+    b.rule = BindRule::Order;
+    claimed.insert(next);
+  }
+}
+
+}  // namespace
+
 ShaderBindings bindShaderInputs(std::span<const ShaderInput> uniforms,
                                 std::span<const ShaderInput> attributes,
                                 std::span<const ExplicitBinding> explicitBindings) {
   ShaderBindings out;
-  auto explicitFor = [&](const ShaderInput& in, bool attribute) -> const ExplicitBinding* {
-    const std::string plain = withoutIndices(in.name);
-    for (const ExplicitBinding& e : explicitBindings) {
-      if (e.attribute != attribute) continue;
-      if (e.name == in.name || withoutIndices(e.name) == plain) return &e;
-    }
-    return nullptr;
-  };
+  for (const ShaderInput& in : attributes)
+    out.attributes.push_back(bindAttribute(in, explicitFor(explicitBindings, in, true)));
 
-  // Attributes.
-  for (const ShaderInput& in : attributes) {
-    AttributeBinding b;
-    b.input = in;
-    if (const ExplicitBinding* e = explicitFor(in, true)) {
-      b.role = parseMeaning(e->meaning, true).value_or(ParsedMeaning{}).attribute;
-      b.rule = BindRule::Explicit;
-    } else if (auto k = std::find_if(std::begin(kExactAttributes), std::end(kExactAttributes),
-                                     [&](const auto& x) { return in.name == x.first; });
-               k != std::end(kExactAttributes)) {
-      b.role = k->second;
-      b.rule = BindRule::Exact;
-    } else {
-      b.role = attributeByWords(meaningfulWords(in.name), b.why);
-      b.rule = BindRule::Words;
-      if (b.role == AttributeRole::VertexColor) b.why = "meshes carry no vertex colours";
-      if (b.role == AttributeRole::Unknown || b.role == AttributeRole::VertexColor) b.rule = BindRule::Unset;
-    }
-    out.attributes.push_back(std::move(b));
-  }
-
-  // Uniforms: values first, samplers after (their numbering depends on one another).
+  // Values first; samplers after, as their numbering depends on one another.
   std::vector<UniformBinding> samplers;
   for (const ShaderInput& in : uniforms) {
     UniformBinding b;
     b.input = in;
-    const NameParts parts = splitMember(in.name);
-    if (parts.element >= 0) b.element = parts.element;
-    if (const ExplicitBinding* e = explicitFor(in, false)) {
-      const ParsedMeaning m = parseMeaning(e->meaning, false).value_or(ParsedMeaning{});
-      b.role = m.uniform;
-      b.index = m.index;
-      b.rule = BindRule::Explicit;
-      if (b.role != UniformRole::Unknown && !fits(shapeOf(b.role), in.type)) {
-        b.why = "RM.txt binds it to " + meaningName(b.role, b.index) + ", which takes " +
-                shapeName(shapeOf(b.role)) + ", but it is a " + typeName(in.type);
-        b.role = UniformRole::Unknown;
-        b.rule = BindRule::Unset;
-        b.matters = true;
-      } else if (b.role == UniformRole::Unknown) {
-        b.why = "RM.txt says NONE";
-      }
-      (isSampler(in.type) ? samplers : out.uniforms).push_back(std::move(b));
-      continue;
-    }
-    if (isSampler(in.type)) {
-      samplers.push_back(std::move(b));
-      continue;
-    }
-    Guess g;
-    if (auto exact = std::find_if(std::begin(kExactUniforms), std::end(kExactUniforms),
-                                  [&](const ExactUniform& x) { return in.name == x.name; });
-        exact != std::end(kExactUniforms)) {
-      g.role = exact->role;
-      b.rule = BindRule::Exact;
-    } else {
-      const Words w = meaningfulWords(parts.element >= 0 ? parts.base + "_" + parts.member : in.name);
-      g = isMatrix(in.type) ? matrixByWords(w) : valueByWords(w, in.type, parts.element >= 0 || in.size > 1);
-      // Matrix words on a vector: say what it reads as, for the message below.
-      if (!isMatrix(in.type) && g.role == UniformRole::Unknown && g.why.empty())
-        g = matrixByWords(w);
-      b.rule = BindRule::Words;
-    }
-    if (g.role == UniformRole::Unknown) {
-      b.why = g.why.empty() ? "its words name nothing the engine sets" : g.why;
-      b.unsupported = g.unsupported;
-      b.rule = BindRule::Unset;
-    } else if (!fits(shapeOf(g.role), in.type) ||
-               (in.size > 1 && !isLightField(g.role) && g.role != UniformRole::LightPosition)) {
-      b.why = "read as " + meaningName(g.role) + ", which takes " + shapeName(shapeOf(g.role)) +
-              (isLightField(g.role) ? " (or an array of them)" : "") + ", but it is a " +
-              typeName(in.type) + (in.size > 1 ? " array" : "");
-      g.role = UniformRole::Unknown;
-      b.rule = BindRule::Unset;
-      b.matters = true;
-    }
-    b.role = g.role;
-    if (b.rule == BindRule::Unset) b.matters = b.matters || matters(b);
-    out.uniforms.push_back(std::move(b));
+    b.element = splitMember(in.name).element;
+    if (const ExplicitBinding* line = explicitFor(explicitBindings, in, false))
+      b = bindExplicit(std::move(b), *line);
+    else if (!isSampler(in.type))
+      b = bindValue(std::move(b));
+    (isSampler(in.type) ? samplers : out.uniforms).push_back(std::move(b));
   }
-
-  // Samplers: numbered names are the object's texture k, 1-based where the numbers of one stem
-  // run 1..n, no other sampler holds texture 0 and the first declared is numbered (a blend map
-  // declared before u_Texture1..3 is texture 0; a normal map after a lone u_Texture1 is texture
-  // 1); the rest take the textures left, in declaration order.
-  std::sort(samplers.begin(), samplers.end(), [](const UniformBinding& a, const UniformBinding& b) {
-    return a.input.declared < b.input.declared;
-  });
-  for (const InputType kind : {InputType::Sampler2D, InputType::SamplerCube}) {
-    const UniformRole role = kind == InputType::Sampler2D ? UniformRole::Texture : UniformRole::CubeTexture;
-    std::map<std::string, std::set<int>> numbersByStem;
-    std::optional<bool> firstIsNumbered;  // of those left to the words, in declaration order
-    std::set<int> claimed;
-    for (UniformBinding& b : samplers) {
-      if (b.input.type != kind || b.rule == BindRule::Explicit) {
-        if (b.rule == BindRule::Explicit && b.role == role) claimed.insert(b.index);
-        continue;
-      }
-      if (kind == InputType::Sampler2D) {
-        if (auto k = exactTextureIndex(b.input.name)) {
-          b.role = role;
-          b.index = *k;
-          b.rule = BindRule::Exact;
-          claimed.insert(*k);
-          continue;
-        }
-        if (isShadowInput(meaningfulWords(b.input.name))) {
-          b.why = "shadow maps are not supported: it reads a white texture (nothing in shadow)";
-          b.unsupported = true;
-          b.rule = BindRule::Unset;
-          continue;
-        }
-      } else if (b.input.name == "u_cubeTexture") {
-        b.role = role;
-        b.rule = BindRule::Exact;
-        claimed.insert(0);
-        continue;
-      }
-      const auto k = trailingNumber(b.input.name);
-      if (!firstIsNumbered) firstIsNumbered = k.has_value();
-      if (k) numbersByStem[stemOf(b.input.name)].insert(*k);
-    }
-    const bool zeroTaken = claimed.count(0) > 0;
-    for (UniformBinding& b : samplers) {
-      if (b.input.type != kind || b.rule != BindRule::Unset || !b.why.empty()) continue;
-      const auto k = trailingNumber(b.input.name);
-      if (!k) continue;
-      const std::set<int>& numbers = numbersByStem[stemOf(b.input.name)];
-      const bool oneBased = firstIsNumbered.value_or(false) && !zeroTaken && *numbers.begin() == 1 &&
-                            *numbers.rbegin() == static_cast<int>(numbers.size());
-      b.role = role;
-      b.index = oneBased ? *k - 1 : *k;
-      b.rule = BindRule::Words;
-      if (oneBased) b.why = "numbered from 1";
-      claimed.insert(b.index);
-    }
-    int next = 0;
-    for (UniformBinding& b : samplers) {
-      if (b.input.type != kind || b.rule != BindRule::Unset || !b.why.empty()) continue;
-      while (claimed.count(next)) ++next;
-      b.role = role;
-      b.index = next;
-      b.rule = BindRule::Order;
-      claimed.insert(next);
-    }
-  }
+  std::stable_sort(samplers.begin(), samplers.end(),
+                   [](const UniformBinding& a, const UniformBinding& b) {
+                     return a.input.declared < b.input.declared;
+                   });
+  bindSamplers(samplers, InputType::Sampler2D);
+  bindSamplers(samplers, InputType::SamplerCube);
   for (UniformBinding& b : samplers) {
     if (b.rule == BindRule::Unset && b.why.empty()) {
       b.why = "the engine has no texture of this kind: it reads a blank texture";
       b.unsupported = true;
     }
-    if (b.rule == BindRule::Unset && b.input.type == InputType::OtherSampler) b.matters = true;
     out.uniforms.push_back(std::move(b));
   }
   return out;
@@ -718,7 +776,8 @@ std::optional<ParsedMeaning> parseMeaning(std::string_view text, bool attribute)
 std::string meaningList(bool attribute) {
   std::string out;
   if (attribute) {
-    for (const AttributeMeaningName& a : kAttributeMeanings) out += (out.empty() ? "" : ", ") + std::string(a.name);
+    for (const AttributeMeaningName& a : kAttributeMeanings)
+      out += (out.empty() ? "" : ", ") + std::string(a.name);
     return out;
   }
   for (const UniformMeaningName& u : kUniformMeanings) {

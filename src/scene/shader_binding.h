@@ -54,8 +54,20 @@ enum class AttributeRole { Position, Uv, Normal, Binormal, Tangent, VertexColor,
 inline constexpr size_t kFedAttributeRoles = 5;  // Position..Tangent
 
 // The GLSL type of an input, as far as binding cares.
-enum class InputType { Float, Int, Bool, Vec2, Vec3, Vec4, Mat3, Mat4, Sampler2D, SamplerCube,
-                       OtherSampler, Other };
+enum class InputType {
+  Float,
+  Int,
+  Bool,
+  Vec2,
+  Vec3,
+  Vec4,
+  Mat3,
+  Mat4,
+  Sampler2D,
+  SamplerCube,
+  OtherSampler,
+  Other
+};
 
 // How a binding was decided.
 enum class BindRule { Exact, Words, Order, Explicit, Unset };
@@ -64,8 +76,8 @@ enum class BindRule { Exact, Words, Order, Explicit, Unset };
 struct ShaderInput {
   std::string name;  // as GL reports it, without a trailing "[0]"; "u_light[2].color" for a member
   InputType type = InputType::Other;
-  int size = 1;       // array length
-  int declared = 0;   // declaration order across both stages (for samplers that name nothing)
+  int size = 1;      // array length
+  int declared = 0;  // declaration order across both stages (for samplers that name nothing)
 };
 
 // An explicit `UNIFORM name MEANING` / `ATTRIBUTE name MEANING` of the shader record.
@@ -79,8 +91,8 @@ struct ExplicitBinding {
 struct UniformBinding {
   ShaderInput input;
   UniformRole role = UniformRole::Unknown;
-  int index = 0;         // Texture, CubeTexture: which of the object's
-  int element = -1;      // a struct array member: the light it holds; -1 for a whole array
+  int index = 0;     // Texture, CubeTexture: which of the object's
+  int element = -1;  // a struct array member: the light it holds; -1 for a whole array
   BindRule rule = BindRule::Unset;
   std::string why;           // Unset: why nothing is set; a guess: a remark ("numbered from 1")
   bool matters = false;      // Unset and the picture depends on it: a matrix, a sampler, a light
@@ -117,7 +129,7 @@ std::string meaningList(bool attribute);
 // The RM.txt spelling of a meaning ("WORLD_VIEW_PROJECTION", "TEXTURE 2").
 std::string meaningName(UniformRole role, int index = 0);
 std::string meaningName(AttributeRole role);
-const char* ruleName(BindRule rule);  // "exact", "by words", "by order", "explicit", "unset"
+const char* ruleName(BindRule rule);   // "exact", "by words", "by order", "explicit", "unset"
 const char* typeName(InputType type);  // "mat4", "sampler2D", ...
 
 // Per-light fields: an array, a struct array's member, or a single value for the first light.
