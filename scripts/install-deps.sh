@@ -7,7 +7,7 @@ packages=(
   build-essential cmake ninja-build pkg-config
   clang libclang-rt-14-dev            # libFuzzer and sanitizers
   libgtest-dev libgmock-dev libbenchmark-dev
-  libcli11-dev libglm-dev libstb-dev libtinyobjloader-dev
+  libcli11-dev libglm-dev libstb-dev libtinyobjloader-dev libtinygltf-dev nlohmann-json3-dev
   libegl-dev libgles-dev libegl-mesa0 libgl1-mesa-dri libglfw3-dev libimgui-dev
   xvfb xauth
 )

@@ -6,8 +6,10 @@
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
 
+#include "formats/model_file.h"
 #include "formats/text.h"
 #include "scene/cube.h"
+#include "scene/neighbours.h"
 #include "scene/paths.h"
 #include "scene/scene.h"
 #include "scene/terrain.h"
@@ -205,7 +207,8 @@ class Loader {
       if (!text) continue;
       model.path = p->string();
       const size_t before = out_.errorCount();
-      model.mesh = parseNfg(*text, model.path, out_);
+      model.mesh = parseModel(modelFormatOf(model.path), *text, model.path, out_,
+                              filesBeside(p->parent_path(), kMaxMeshFile));
       if (out_.errorCount() != before) {
         report.note(m.file.place.line, m.file.place.col, m.file.place.length,
                     "model " + std::to_string(m.head.id) + " is read from here");
