@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "app/bench_cmd.h"
+#include "app/convert_cmd.h"
 #include "app/engine_paths.h"
 #include "app/exit_status.h"
 #include "app/render_cmd.h"
@@ -120,6 +121,9 @@ int main(int argc, char** argv) {
       app.add_subcommand("bench", "time loading the scene and drawing frames, lit and unlit");
   addSceneOptions(benchCmd, benchScene);
   phong::addBenchOptions(benchCmd, benchArgs);
+  phong::ConvertArgs convertArgs;
+  CLI::App* convertCmd = app.add_subcommand("convert", "write an OBJ or glTF model as an NFG mesh");
+  phong::addConvertOptions(convertCmd, convertArgs);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -132,5 +136,6 @@ int main(int argc, char** argv) {
   if (*renderCmd) return phong::runRender(loadOptions(renderScene), renderArgs);
   if (*viewCmd) return phong::runView(loadOptions(viewScene), viewArgs);
   if (*benchCmd) return phong::runBench(loadOptions(benchScene), benchArgs);
+  if (*convertCmd) return phong::runConvert(convertArgs);
   return kUsage;
 }
