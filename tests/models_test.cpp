@@ -524,6 +524,20 @@ TEST(GltfModel, GarbageIsAnErrorNotACrash) {
               0, {});
 }
 
+TEST(GltfModel, HostileSizesAreRefusedBeforeReading) {
+  // Nesting that would run tinygltf's recursive reading of "extras" out of stack.
+  const std::string deep =
+      "{\"asset\": {\"version\": \"2.0\"},\n \"extras\": " + std::string(100000, '[') +
+      std::string(100000, ']') + "}";
+  expectError(gltf(deep), 2, {"nested deeper than 64 levels"});
+  // A bufferless accessor (zeros) claiming a billion vertices.
+  const std::string zeros =
+      "{\"asset\": {\"version\": \"2.0\"},\n \"meshes\": [{\"primitives\": [{\"attributes\": "
+      "{\"POSITION\": 0}}]}],\n \"accessors\": [{\"componentType\": 5126, \"count\": "
+      "1000000000, \"type\": \"VEC3\"}]}";
+  expectError(gltf(zeros), 3, {"accessors[0]", "no buffer view", "1000000000 elements"});
+}
+
 // ---- Dispatch, check, render, convert -------------------------------------------------------
 
 TEST(ModelFile, ExtensionChoosesTheFormatInAnyCase) {

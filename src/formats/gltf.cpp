@@ -122,6 +122,32 @@ class JsonLocator {
   std::string_view t_;
 };
 
+// tinygltf reads "extras" and "extensions" recursively: JSON nested deeper than any glTF needs
+// is refused before it is handed over, so that a hostile file cannot exhaust the stack.
+constexpr size_t kMaxJsonDepth = 64;
+
+// The offset of the first bracket past kMaxJsonDepth levels, or npos.
+size_t tooDeep(std::string_view t) {
+  size_t depth = 0;
+  bool inString = false;
+  for (size_t i = 0; i < t.size(); ++i) {
+    const char c = t[i];
+    if (inString) {
+      if (c == '\\')
+        ++i;
+      else if (c == '"')
+        inString = false;
+    } else if (c == '"') {
+      inString = true;
+    } else if (c == '{' || c == '[') {
+      if (++depth > kMaxJsonDepth) return i;
+    } else if ((c == '}' || c == ']') && depth > 0) {
+      --depth;
+    }
+  }
+  return std::string_view::npos;
+}
+
 // Reports against the JSON: at the line of a path's value in a .gltf, without a line in a .glb.
 class Reporter {
  public:
@@ -396,6 +422,9 @@ struct Elements {
   }
 };
 
+// The most elements an accessor without a buffer view (all zeros) may have.
+constexpr size_t kMaxZeroElements = size_t(1) << 20;
+
 struct Expected {
   int type;
   std::vector<int> componentTypes;
@@ -541,7 +570,16 @@ class Flattener {
     e.components = want.type == TINYGLTF_TYPE_SCALAR ? 1 : want.type;  // VECn is n
     e.componentType = a.componentType;
     e.normalized = a.normalized;
-    if (a.bufferView < 0) return e;  // all zeros, as the specification says
+    if (a.bufferView < 0) {
+      // All zeros, as the specification says; a count no buffer backs is kept reasonable.
+      if (e.count > kMaxZeroElements) {
+        r_.error(at, "has no buffer view and " + std::to_string(e.count) +
+                         " elements: more than the " + std::to_string(kMaxZeroElements) +
+                         " zeros it may stand for");
+        return std::nullopt;
+      }
+      return e;
+    }
     if (size_t(a.bufferView) >= m_.bufferViews.size()) {
       r_.error(at, "names buffer view " + std::to_string(a.bufferView) + ", but the file has " +
                        std::to_string(m_.bufferViews.size()));
@@ -780,6 +818,15 @@ NfgMesh parseGltf(std::span<const uint8_t> bytes, std::string_view file, Diagnos
     report.source().error("too large for tinygltf (over 4 GiB)");
     return {};
   }
+  if (const size_t deep = tooDeep(json); deep != std::string_view::npos) {
+    const std::string m =
+        "JSON nested deeper than " + std::to_string(kMaxJsonDepth) + " levels: not a glTF file";
+    if (binary)
+      report.source().error(m);
+    else
+      report.errorAtOffset(deep, 1, m);
+    return {};
+  }
   ExternalFiles files;
   files.options = &options;
   tinygltf::TinyGLTF loader;
@@ -805,7 +852,12 @@ NfgMesh parseGltf(std::span<const uint8_t> bytes, std::string_view file, Diagnos
 
   NfgMesh mesh;
   Flattener flattener(model, report);
-  if (!flattener.run(mesh) || out.errorCount() != errorsBefore) return {};
+  try {
+    if (!flattener.run(mesh) || out.errorCount() != errorsBefore) return {};
+  } catch (const std::exception& e) {
+    report.source().error(std::string("cannot build the mesh: ") + e.what());
+    return {};
+  }
   return mesh;
 }
 

@@ -5,6 +5,7 @@
 
 #include <tiny_obj_loader.h>
 
+#include <cmath>
 #include <cstring>
 #include <exception>
 #include <istream>
@@ -113,8 +114,8 @@ class Checker {
   void check(const ObjLine& l) {
     const std::string_view k = l.words[0].text;
     if (k == "v") {
-      numbers(l, "v", 3, 6, "3 numbers (x, y, z), optionally with w or r, g, b");
-      if (l.words.size() == 6)
+      if (numbers(l, "v", 3, 6, "3 numbers (x, y, z), optionally with w or r, g, b") &&
+          l.words.size() == 6)
         report_.error(l.number, l.words[5].col, 1,
                       "v: found 5 numbers: expected 3 (x, y, z), 4 (with w) or 6 (with r, g, b)");
       ++seen_[kPosition];
@@ -137,7 +138,7 @@ class Checker {
     }
   }
 
-  void numbers(const ObjLine& l, const char* what, size_t least, size_t most,
+  bool numbers(const ObjLine& l, const char* what, size_t least, size_t most,
                const char* expected) {
     const size_t found = l.words.size() - 1;
     for (size_t i = 1; i < l.words.size() && i <= most; ++i) {
@@ -147,13 +148,13 @@ class Checker {
       if (s == NumberStatus::Ok && std::abs(d) > double(std::numeric_limits<float>::max())) {
         report_.error(l.number, w.col, static_cast<int>(w.text.size()),
                       std::string(what) + ": " + quote(w.text) + " is too large for a float");
-        return;
+        return false;
       }
       if (s != NumberStatus::Ok) {
         report_.error(l.number, w.col, static_cast<int>(w.text.size()),
                       std::string(what) + ": expected a number, found " + quote(w.text) +
                           (s == NumberStatus::NotFinite ? " (not finite)" : ""));
-        return;
+        return false;
       }
     }
     if (found < least || found > most) {
@@ -161,7 +162,9 @@ class Checker {
       report_.error(l.number, col, 1,
                     std::string("expected ") + expected + " after " + what + ", found " +
                         std::to_string(found));
+      return false;
     }
+    return true;
   }
 
   static int lineEnd(const ObjLine& l) {
@@ -196,7 +199,7 @@ class Checker {
       if (slash == std::string_view::npos) break;
       from = slash + 1;
     }
-    if (parts[0].empty() || (n == 2 && parts[1].empty())) {
+    if (parts[0].empty() || (n == 2 && parts[1].empty()) || (n == 3 && parts[2].empty())) {
       report_.error(l.number, w.col, static_cast<int>(w.text.size()),
                     "face corner " + quote(w.text) + ": expected v, v/vt, v//vn or v/vt/vn");
       return false;
@@ -233,7 +236,7 @@ class Checker {
                     "face corner " + quote(corner) + ": " + kKindNames[kind] + " index " +
                         std::string(s) +
                         " is out of range: " + (i > 0 ? "the file has " : "defined so far: ") +
-                        std::to_string(available) + (available == 1 ? " of them" : " of them"));
+                        std::to_string(available) + " of them");
       return false;
     }
     return true;
