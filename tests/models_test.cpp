@@ -455,6 +455,18 @@ TEST(ObjModel, BinaryAndOddLineEndingsAreRefused) {
   expectClean(obj("v 0 0 0\r\nv 1 0 0\r\nv 0 1 0\r\nf 1 2 3\r\n"));
 }
 
+TEST(ObjModel, LinesWeDoNotUseNeverReachTinyobjloader) {
+  // Its skin-weight reader turns a huge joint id into an int (undefined behaviour, found by
+  // fuzz_obj); tags allocate what their counts say. Neither is read.
+  const ParsedObj p = obj(
+      readFile(fs::path(PHONG_SOURCE_DIR) / "tests/fuzz-regressions/obj/skin-weight-overflow.obj"));
+  EXPECT_FALSE(p.diags.hasErrors()) << format(p.diags);
+  const ParsedObj q =
+      obj("vw 0 1e30 1\nt crease 999999999/0/0\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+  expectClean(q);
+  EXPECT_EQ(q.mesh.indices.size(), 3u);
+}
+
 // ---- Malformed glTF ---------------------------------------------------------------------
 
 TEST(GltfModel, BadJsonNamesItsLineAndColumn) {

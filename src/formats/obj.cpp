@@ -96,8 +96,10 @@ class Checker {
       return true;
     });
     if (!bytesOk) return false;
+    int lines = 0;
     forEachLine(text_, report_, [&](const ObjLine& l) {
       check(l);
+      keep(l, lines);
       return !report_.tooManyErrors();
     });
     return report_.sink().errorCount() == errorsBefore_;
@@ -110,7 +112,24 @@ class Checker {
   };
   const std::vector<Library>& libraries() const { return libraries_; }
 
+  // What tinyobjloader is given: the checked v, vt, vn and f lines, words one blank apart, on
+  // their own line numbers; every other line empty. Its readers of the lines we do not use
+  // (skin weights, tags, smoothing groups, materials) never see unchecked input.
+  const std::string& checkedText() const { return checked_; }
+
  private:
+  void keep(const ObjLine& l, int& lines) {
+    checked_.append(static_cast<size_t>(l.number - 1 - lines), '\n');
+    lines = l.number;
+    const std::string_view k = l.words[0].text;
+    if (k == "v" || k == "vt" || k == "vn" || k == "f")
+      for (size_t i = 0; i < l.words.size(); ++i) {
+        if (i) checked_ += ' ';
+        checked_ += l.words[i].text;
+      }
+    checked_ += '\n';
+  }
+
   void check(const ObjLine& l) {
     const std::string_view k = l.words[0].text;
     if (k == "v") {
@@ -153,7 +172,7 @@ class Checker {
       if (s != NumberStatus::Ok) {
         report_.error(l.number, w.col, static_cast<int>(w.text.size()),
                       std::string(what) + ": expected a number, found " + quote(w.text) +
-                          (s == NumberStatus::NotFinite ? " (not finite)" : ""));
+                          (s == NumberStatus::NotFinite ? " (out of range)" : ""));
         return false;
       }
     }
@@ -249,15 +268,7 @@ class Checker {
   long long seen_[kKinds] = {0, 0, 0};
   bool warnedLines_ = false;
   std::vector<Library> libraries_;
-};
-
-// Materials are not used: every library "loads", empty, so tinyobjloader reads no file.
-class NoMaterials : public tinyobj::MaterialReader {
- public:
-  bool operator()(const std::string&, std::vector<tinyobj::material_t>*,
-                  std::map<std::string, int>*, std::string*, std::string*) override {
-    return true;
-  }
+  std::string checked_;
 };
 
 // An istream over the text, without copying it.
@@ -435,12 +446,11 @@ NfgMesh parseObj(std::string_view text, std::string_view file, Diagnostics& out,
   std::vector<tinyobj::shape_t> shapes;
   std::vector<tinyobj::material_t> materials;
   std::string warn, err;
-  NoMaterials noMaterials;
-  ViewBuffer buffer(text);
+  ViewBuffer buffer(checker.checkedText());
   std::istream in(&buffer);
   bool ok = false;
   try {
-    ok = tinyobj::LoadObj(&attrib, &shapes, &materials, &warn, &err, &in, &noMaterials,
+    ok = tinyobj::LoadObj(&attrib, &shapes, &materials, &warn, &err, &in, /*readMatFn=*/nullptr,
                           /*triangulate=*/true, /*default_vcols_fallback=*/false);
   } catch (const std::exception& e) {
     report.error(std::string("tinyobjloader failed: ") + e.what());
