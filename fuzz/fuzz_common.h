@@ -6,6 +6,7 @@
 #include <string>
 
 #include "formats/diagnostics.h"
+#include "formats/nfg.h"
 
 namespace phong::fuzz {
 
@@ -31,6 +32,12 @@ inline void checkDiagnostics(const Diagnostics& diags, const std::string& file) 
     for (char c : d.excerpt) PHONG_FUZZ_CHECK(c == '\t' || (c >= 32 && c < 127));
     PHONG_FUZZ_CHECK(!format(d).empty());
   }
+}
+
+// A mesh a loader accepted: whole triangles, every index naming a vertex.
+inline void checkMesh(const NfgMesh& mesh) {
+  PHONG_FUZZ_CHECK(mesh.indices.size() % 3 == 0);
+  for (uint32_t i : mesh.indices) PHONG_FUZZ_CHECK(i < mesh.vertices.size());
 }
 
 }  // namespace phong::fuzz

@@ -1,16 +1,20 @@
 #!/usr/bin/env bash
-# Fuzzes the pure parsers (RM.txt, SM.txt, NFG, TGA) with libFuzzer, one target after another.
+# Fuzzes the pure parsers (RM.txt, SM.txt, NFG, TGA, OBJ, glTF) with libFuzzer, one target after
+# another.
 #
-# Usage: scripts/fuzz.sh [SECONDS_PER_TARGET=60]
+# Usage: scripts/fuzz.sh [SECONDS_PER_TARGET=60] [TARGET...]   (targets: rm sm nfg tga obj gltf)
 #
-# Builds fuzz_rm, fuzz_sm, fuzz_nfg and fuzz_tga in build-fuzz (clang, -DPHONG_FUZZ=ON), seeds each
-# from the shared corpus, scenes/ and tests/bad/, and runs it for SECONDS_PER_TARGET seconds.
+# Builds the fuzz_<target> executables in build-fuzz (clang, -DPHONG_FUZZ=ON), seeds each from the shared corpus, scenes/ and tests/bad/, and runs it for SECONDS_PER_TARGET seconds.
 # Crashes, leaks and timeouts land in fuzz-artifacts/<target>-*. Exits non-zero if any target failed.
 set -euo pipefail
 
 SECONDS_PER_TARGET="${1:-60}"
+# Optional: the targets to run (default all), e.g. scripts/fuzz.sh 60 obj gltf
+shift || true
+TARGETS=("$@")
+[ "${#TARGETS[@]}" -gt 0 ] || TARGETS=(rm sm nfg tga obj gltf)
 if ! [[ "$SECONDS_PER_TARGET" =~ ^[0-9]+$ ]] || [ "$SECONDS_PER_TARGET" -lt 1 ]; then
-  echo "usage: $0 [SECONDS_PER_TARGET=60]" >&2
+  echo "usage: $0 [SECONDS_PER_TARGET=60] [TARGET...]" >&2
   exit 2
 fi
 
@@ -28,7 +32,7 @@ command -v ninja >/dev/null 2>&1 && generator=(-G Ninja)
 if [ -f "$BUILD/CMakeCache.txt" ]; then generator=(); fi
 cmake -S "$ROOT" -B "$BUILD" "${generator[@]}" -DCMAKE_CXX_COMPILER=clang++ -DPHONG_FUZZ=ON \
   -DPHONG_TESTS=OFF >/dev/null
-cmake --build "$BUILD" --target fuzz_rm fuzz_sm fuzz_nfg fuzz_tga
+cmake --build "$BUILD" --target "${TARGETS[@]/#/fuzz_}"
 
 WORK="$(mktemp -d "${TMPDIR:-/tmp}/phong-fuzz.XXXXXX")"
 trap 'rm -rf "$WORK"' EXIT
@@ -72,6 +76,8 @@ copy_seeds rm -name RM.txt
 copy_seeds sm -name SM.txt
 copy_seeds nfg -iname '*.nfg'
 copy_seeds tga -iname '*.tga'
+copy_seeds obj -iname '*.obj'
+copy_seeds gltf \( -iname '*.gltf' -o -iname '*.glb' \)
 
 # Small hand-made seeds, so each target has something to start from even without a corpus.
 cat >"$WORK/seeds-nfg/handmade-triangle.nfg" <<'NFG'
@@ -144,12 +150,40 @@ printf '\0\0\2\0\0\0\0\0\0\0\0\0\2\0\2\0\30\0\377\0\0\0\377\0\0\0\377\377\377\37
 printf '\0\0\12\0\0\0\0\0\0\0\0\0\2\0\2\0\40\50\201\377\0\0\377\201\0\377\0\377' \
   >"$WORK/seeds-tga/handmade-2x2-rle.tga"
 
-declare -A MAX_LEN=([rm]=65536 [sm]=65536 [nfg]=65536 [tga]=1048576)
-declare -A DICT=([rm]=fuzz/rm.dict [sm]=fuzz/sm.dict [nfg]=fuzz/nfg.dict [tga]=)
+# A quad and a glTF triangle (its buffer embedded as a data: uri).
+cat >"$WORK/seeds-obj/handmade-quad.obj" <<'OBJ'
+mtllib quad.mtl
+o quad
+v -1 0 1
+v 1 0 1
+v 1 0 -1
+v -1 0 -1
+vt 0 0
+vt 1 0
+vt 1 1
+vt 0 1
+vn 0 1 0
+usemtl tile
+f 1/1/1 2/2/1 3/3/1 4/4/1
+f -4 -3 -2
+OBJ
+cat >"$WORK/seeds-gltf/handmade-triangle.gltf" <<'GLTF'
+{"asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}],
+ "nodes": [{"mesh": 0, "translation": [1, 0, 0], "children": [1]}, {"mesh": 0, "scale": [-1, 1, 1]}],
+ "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "indices": 1}]}],
+ "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3"},
+               {"bufferView": 1, "componentType": 5123, "count": 3, "type": "SCALAR"}],
+ "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": 36}, {"buffer": 0, "byteOffset": 36, "byteLength": 6}],
+ "buffers": [{"byteLength": 42, "uri": "data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAAAAABAAIA"}]}
+GLTF
+
+declare -A MAX_LEN=([rm]=65536 [sm]=65536 [nfg]=65536 [tga]=1048576 [obj]=65536 [gltf]=65536)
+declare -A DICT=([rm]=fuzz/rm.dict [sm]=fuzz/sm.dict [nfg]=fuzz/nfg.dict [tga]= [obj]=fuzz/obj.dict
+  [gltf]=fuzz/gltf.dict)
 declare -A RESULT SUMMARY
 failed=0
 
-for t in rm sm nfg tga; do
+for t in "${TARGETS[@]}"; do
   echo "== fuzz_$t for ${SECONDS_PER_TARGET}s"
   corpus="$WORK/corpus-$t"
   mkdir -p "$corpus"
@@ -179,7 +213,7 @@ done
 
 echo
 echo "== summary (${SECONDS_PER_TARGET}s per target)"
-for t in rm sm nfg tga; do
+for t in "${TARGETS[@]}"; do
   printf 'fuzz_%-4s %-18s %s\n' "$t" "${RESULT[$t]}" "${SUMMARY[$t]}"
 done
 if [ "$failed" -ne 0 ]; then
