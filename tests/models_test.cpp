@@ -659,6 +659,23 @@ TEST(ModelCheck, ObjWithAMissingMaterialLibraryLoadsWithAWarning) {
   EXPECT_FALSE(found.has("not found")) << found.output;
 }
 
+TEST(ModelCheck, GltfBuffersAreFoundBesideTheGltf) {
+  TempDir dir;
+  const NfgMesh cube = bundledMesh("normalmap/models/cube.nfg");
+  const GltfFile f = gltfOf(cube);
+  writeFile(dir / "Models/crate.gltf", f.json(", \"uri\": \"crate.bin\""));
+  writeBytes(dir / "Models/crate.bin", f.bin);
+  const fs::path sm = writeScene(dir.path(), "Models/crate.gltf");
+  const CommandResult r = runPhong("check --no-compile " + shellQuote(sm.string()));
+  EXPECT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_TRUE(r.lineHas({"crate.gltf", "24 vertices, 12 triangles"})) << r.output;
+  fs::remove(dir / "Models/crate.bin");
+  const CommandResult gone = runPhong("check --no-compile " + shellQuote(sm.string()));
+  EXPECT_EQ(gone.exitCode, 2) << gone.output;
+  EXPECT_TRUE(gone.lineHas({"crate.gltf:", "error: cannot read the buffer file 'crate.bin'"}))
+      << gone.output;
+}
+
 TEST(ModelConvert, RoundTripGivesTheSameMesh) {
   TempDir dir;
   const NfgMesh cube = bundledMesh("normalmap/models/cube.nfg");
