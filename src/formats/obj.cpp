@@ -335,15 +335,13 @@ class MeshBuilder {
       // Written with one index for all three (as NFG-to-OBJ writers do): keep NFG's order.
       const size_t n = a_.vertices.size() / 3;
       mesh.vertices.resize(n);
-      missingNormal_.assign(n, !usesNormals_);
+      missingNormal_.resize(n);
       for (size_t i = 0; i < n; ++i) {
-        CornerKey k{int(i), usesUvs_ ? int(i) : -1, usesNormals_ ? int(i) : -1};
-        if (size_t(k.vt) * 2 + 1 >= a_.texcoords.size()) k.vt = -1;
-        if (size_t(k.vn) * 3 + 2 >= a_.normals.size()) {
-          k.vn = -1;
-          missingNormal_[i] = true;
-        }
-        mesh.vertices[i] = vertexOf(k);
+        // A vertex no face uses may lie past the last vt or vn.
+        const bool uv = usesUvs_ && i < a_.texcoords.size() / 2;
+        const bool normal = usesNormals_ && i < a_.normals.size() / 3;
+        mesh.vertices[i] = vertexOf({int(i), uv ? int(i) : -1, normal ? int(i) : -1});
+        missingNormal_[i] = !normal;
       }
     }
     std::unordered_map<CornerKey, uint32_t, CornerHash> ids;
