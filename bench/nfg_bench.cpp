@@ -7,6 +7,7 @@
 
 #include "formats/diagnostics.h"
 #include "formats/nfg.h"
+#include "formats/obj.h"
 #include "formats/writers.h"
 
 namespace {
@@ -102,5 +103,22 @@ void BM_TinyObjLoader(benchmark::State& state) {
   report(state, text.size());
 }
 BENCHMARK(BM_TinyObjLoader)->Unit(benchmark::kMillisecond)->Iterations(5);
+
+// The scene loader's OBJ path: our checking pass, tinyobjloader, then the NfgMesh with tangents.
+void BM_ParseObj(benchmark::State& state) {
+  const std::string& text = inputs().obj;
+  for (auto _ : state) {
+    phong::Diagnostics diags;
+    phong::NfgMesh mesh = phong::parseObj(text, "grid.obj", diags);
+    if (mesh.vertices.size() != kVertices) {
+      state.SkipWithError(("parseObj failed: " + phong::format(diags)).c_str());
+      break;
+    }
+    benchmark::DoNotOptimize(mesh.vertices.data());
+    benchmark::ClobberMemory();
+  }
+  report(state, text.size());
+}
+BENCHMARK(BM_ParseObj)->Unit(benchmark::kMillisecond)->Iterations(5);
 
 }  // namespace
