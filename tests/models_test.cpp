@@ -17,6 +17,7 @@
 #include "formats/obj.h"
 #include "formats/writers.h"
 #include "gpu/pixels.h"
+#include "scene/scene.h"
 #include "support.h"
 
 namespace fs = std::filesystem;
@@ -674,6 +675,21 @@ TEST(ModelCheck, GltfBuffersAreFoundBesideTheGltf) {
   EXPECT_EQ(gone.exitCode, 2) << gone.output;
   EXPECT_TRUE(gone.lineHas({"crate.gltf:", "error: cannot read the buffer file 'crate.bin'"}))
       << gone.output;
+}
+
+TEST(ModelCheck, TheSceneKnowsTheBuffersItReadForTheViewerToWatch) {
+  TempDir dir;
+  const GltfFile f = gltfOf(bundledMesh("normalmap/models/cube.nfg"));
+  writeFile(dir / "crate.gltf", f.json(", \"uri\": \"Crate.BIN\""));
+  writeBytes(dir / "crate.bin", f.bin);
+  LoadOptions o;
+  o.sm = writeScene(dir.path(), "crate.gltf");
+  o.engineShaders = fs::path(PHONG_SOURCE_DIR) / "shaders";
+  Diagnostics d;
+  const std::optional<Scene> scene = loadScene(o, d);
+  ASSERT_TRUE(scene) << format(d);
+  ASSERT_EQ(scene->models.size(), 1u);
+  EXPECT_EQ(scene->models[0].besideFiles, std::vector<std::string>{(dir / "crate.bin").string()});
 }
 
 TEST(ModelConvert, RoundTripGivesTheSameMesh) {

@@ -7,7 +7,10 @@ namespace {
 
 std::vector<fs::path> filesOf(const Scene& s) {
   std::vector<fs::path> files{s.smPath, s.rmPath};
-  for (const Model& m : s.models) files.emplace_back(m.path);
+  for (const Model& m : s.models) {
+    files.emplace_back(m.path);
+    files.insert(files.end(), m.besideFiles.begin(), m.besideFiles.end());
+  }
   for (const Texture& t : s.textures) files.emplace_back(t.path);
   for (const CubeTexture& c : s.cubeTextures)
     files.insert(files.end(), c.paths.begin(), c.paths.end());

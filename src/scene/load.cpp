@@ -208,7 +208,7 @@ class Loader {
       model.path = p->string();
       const size_t before = out_.errorCount();
       model.mesh = parseModel(modelFormatOf(model.path), *text, model.path, out_,
-                              filesBeside(p->parent_path(), kMaxMeshFile));
+                              filesBeside(p->parent_path(), kMaxMeshFile, &model.besideFiles));
       if (out_.errorCount() != before) {
         report.note(m.file.place.line, m.file.place.col, m.file.place.length,
                     "model " + std::to_string(m.head.id) + " is read from here");

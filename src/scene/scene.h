@@ -42,6 +42,7 @@ struct Model {
   std::string path;
   NfgMesh mesh;
   std::optional<HeightMap> heightMap;  // TERRAIN_FILE's height map
+  std::vector<std::string> besideFiles{};  // files read beside the model (glTF buffers)
 };
 
 struct Texture {
