@@ -524,6 +524,14 @@ TEST(GltfModel, WrongAccessorTypeAndMissingPosition) {
   expectError(gltf(nopos), lineOfText(nopos, "\"primitives\""), {"no POSITION"});
 }
 
+TEST(GltfModel, RequiredExtensionsAreRefused) {
+  std::string text = embeddedGltf(bundledMesh("normalmap/models/cube.nfg"));
+  text.insert(text.find("\"scene\""),
+              "\"extensionsRequired\": [\"KHR_draco_mesh_compression\"],\n  ");
+  expectError(gltf(text), lineOfText(text, "extensionsRequired"),
+              {"requires the extension KHR_draco_mesh_compression", "does not support"});
+}
+
 TEST(GltfModel, GarbageIsAnErrorNotACrash) {
   expectError(gltf(""), 0, {});
   expectError(gltf("glTF\2\0\0\0garbage"), 0, {});

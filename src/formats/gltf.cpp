@@ -438,6 +438,14 @@ class Flattener {
   Flattener(const tinygltf::Model& model, Reporter& report) : m_(model), r_(report) {}
 
   bool run(NfgMesh& mesh) {
+    // A required extension (Draco compression, quantized attributes, ...) changes what the
+    // accessors mean: reading them as plain data would give a wrong mesh without a word.
+    for (size_t i = 0; i < m_.extensionsRequired.size(); ++i) {
+      r_.error({{"extensionsRequired"}, {"", i}},
+               "the file requires the extension " + m_.extensionsRequired[i] +
+                   ", which phong does not support (it reads plain glTF 2.0 only)");
+      return false;
+    }
     if (m_.scenes.empty()) {
       for (size_t i = 0; i < m_.meshes.size(); ++i)
         if (!addMesh(i, glm::dmat4(1.0), mesh)) return false;
