@@ -141,7 +141,9 @@ TEST_F(CorpusShaders, EveryInputTheirProgramSetHasItsMeaning) {
     Diagnostics d;
     std::optional<ShaderProgram> p = ShaderProgram::build(readShader(c), d);
     ASSERT_TRUE(p) << format(d);
-    for (const auto& [name, want] : c.uniforms) {
+    for (const auto& entry : c.uniforms) {
+      const std::string& name = entry.first;
+      const Expected& want = entry.second;
       const auto& all = p->bindings().uniforms;
       const auto b = std::find_if(all.begin(), all.end(),
                                   [&](const UniformBinding& u) { return u.input.name == name; });
@@ -249,6 +251,64 @@ TEST_F(CorpusShaderPictures, OmytoTerrainFogAsWithTheEnginesNames) {
   expectSamePicture("omyto__tbod", "Resources/Shaders/TerrainVS.vs",
                     "Resources/Shaders/TerrainFS.fs",
                     {{"fogStart", "u_fogStart"}, {"fogRange", "u_fogRange"}});
+}
+
+// A whole corpus scene, drawn as its files are and as a copy whose shaders the test rewrote to the
+// engine's names: the same picture.
+class CorpusScenePictures : public HeadlessScene {
+ protected:
+  CorpusScenePictures() : HeadlessScene(160, "corpus scene picture") {}
+
+  Pixels draw(const std::filesystem::path& root, const std::string& sm, const std::string& rm,
+              const std::string& base) {
+    LoadOptions o;
+    o.sm = root / sm;
+    o.rm = root / rm;
+    o.bases = {root / base};
+    o.engineShaders = kEngineShaders;
+    Diagnostics d;
+    scene_ = loadScene(o, d);
+    if (!scene_) {
+      ADD_FAILURE() << format(d);
+      return {};
+    }
+    renderer_ = Renderer::create(*scene_, d);
+    if (!renderer_) {
+      ADD_FAILURE() << format(d);
+      return {};
+    }
+    return render(0.5);
+  }
+
+  void expectSamePicture(const std::string& entry, const std::string& sm, const std::string& rm,
+                         const std::string& base, const std::vector<std::string>& shaders,
+                         const std::map<std::string, std::string>& names) {
+    const std::filesystem::path original = kCorpus / entry;
+    if (!std::filesystem::is_directory(original)) GTEST_SKIP() << "corpus missing: " << original;
+    const std::filesystem::path copy = dir_.path() / "copy";
+    std::filesystem::copy(original, copy, std::filesystem::copy_options::recursive);
+    for (const std::string& shader : shaders)
+      writeFile(copy / shader, renamed(readFile(copy / shader), names));
+    const Pixels byMeaning = draw(original, sm, rm, base);
+    const Pixels byName = draw(copy, sm, rm, base);
+    ASSERT_FALSE(byName.rgba.empty());
+    ASSERT_EQ(byMeaning.rgba.size(), byName.rgba.size());
+    int differ = 0, drawn = 0;
+    const glm::vec3 clear = kClearColour * 255.0f;
+    for (size_t i = 0; i < byName.rgba.size(); i += 4) {
+      differ += std::memcmp(&byName.rgba[i], &byMeaning.rgba[i], 4) != 0;
+      drawn += std::abs(byName.rgba[i] - clear.r) > 2.0f || std::abs(byName.rgba[i + 1] - clear.g) > 2.0f;
+    }
+    EXPECT_EQ(differ, 0) << "of " << byName.rgba.size() / 4 << " pixels";
+    EXPECT_GT(drawn, 500) << "the renamed scene draws almost nothing: the comparison says little";
+  }
+};
+
+TEST_F(CorpusScenePictures, HungnguyenSm1AsWithTheEnginesNames) {
+  expectSamePicture("hungnguyenmanhGL__3DTrainingFramework", "Resources/SM1.txt",
+                    "Resources/RM1.txt", "TrainingFramework",
+                    {"Resources/Shaders/TriangleShaderVS.vs", "Resources/Shaders/TriangleShaderFS.fs"},
+                    {{"u_Model", "u_W"}, {"u_View", "u_V"}, {"u_Projection", "u_P"}});
 }
 
 }  // namespace
