@@ -96,7 +96,7 @@ phong::Image makeCross(const std::array<phong::Image, 6>& faces) {
   return cross;
 }
 
-enum class Layout { Cross, SixFiles, NamedFaces, Folder, CrossWithComponents };
+enum class Layout { Cross, SixFiles, NamedFaces, Folder, FolderOfNames, NamePrefix, CrossWithComponents };
 
 std::string layoutName(Layout l) {
   switch (l) {
@@ -108,6 +108,10 @@ std::string layoutName(Layout l) {
       return "NamedFaces";
     case Layout::Folder:
       return "Folder";
+    case Layout::FolderOfNames:
+      return "FolderOfNames";
+    case Layout::NamePrefix:
+      return "NamePrefix";
     case Layout::CrossWithComponents:
       return "CrossWithComponents";
   }
@@ -142,6 +146,21 @@ std::string writeCube(const fs::path& dir, Layout layout,
       for (int f = 0; f < 6; ++f)
         writeImage(dir / "sky_faces" / (std::to_string(f) + ".tga"), faces[static_cast<size_t>(f)]);
       return "FILE sky_faces\n";
+    // Faces by name (docs/DIALECTS.md): front is +Z, back -Z.
+    case Layout::FolderOfNames: {
+      static const char* kWords[6] = {"right", "left", "top", "bottom", "front", "back"};
+      for (int f = 0; f < 6; ++f)
+        writeImage(dir / "Skydome2" / (std::string(kWords[f]) + ".tga"),
+                   faces[static_cast<size_t>(f)]);
+      return "FILE \"Skydome2/\"\n";
+    }
+    case Layout::NamePrefix: {
+      static const char* kWords[6] = {"Right", "Left", "Top", "Bottom", "Front", "Back"};
+      for (int f = 0; f < 6; ++f)
+        writeImage(dir / "Skydome" / (std::string("skybox_") + kWords[f] + ".tga"),
+                   faces[static_cast<size_t>(f)]);
+      return "FILE Skydome/skybox_\n";
+    }
     case Layout::CrossWithComponents: {
       // The cross holds the faces in the wrong cells; the components are right and win.
       std::array<phong::Image, 6> wrong = faces;
@@ -324,7 +343,8 @@ TEST_P(CubeFaces, FacesAreNeitherFlippedNorTurned) {
 
 INSTANTIATE_TEST_SUITE_P(EachLayout, CubeFaces,
                          ::testing::Values(Layout::Cross, Layout::SixFiles, Layout::NamedFaces,
-                                           Layout::Folder, Layout::CrossWithComponents),
+                                           Layout::Folder, Layout::FolderOfNames,
+                                           Layout::NamePrefix, Layout::CrossWithComponents),
                          [](const ::testing::TestParamInfo<Layout>& p) {
                            return layoutName(p.param);
                          });

@@ -258,8 +258,8 @@ TEST(RmRecords, OneLineRecords) {
 }
 
 TEST(RmRecords, UnknownKeywordIsNamed) {
-  Parsed p = parse("#Models: 1\nID 0\nFILE a.nfg\nSCALE 2\n");
-  expectError(p, 4, {"unknown keyword 'SCALE'", "model", "FILE"});
+  Parsed p = parse("#Models: 1\nID 0\nFILE a.nfg\nCOLOR 2\n");
+  expectError(p, 4, {"unknown keyword 'COLOR'", "model", "FILE"});
 }
 
 // ---- 2D textures ----

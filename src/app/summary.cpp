@@ -103,6 +103,7 @@ std::string summarize(const Scene& s) {
            "; specular power " + num(o.specularPower);
     for (const auto& [name, value] : o.parameters)
       if (name != "SPECULAR_POWER") out += "; " + name + " " + num(value);
+    if (o.ambientWeight) out += "; its own ambient weight " + num(*o.ambientWeight);
     out += "\n";
     out += "    position " + vec(o.position) + ", rotation " + vec(o.rotation) + " rad, scale " +
            vec(o.scale) + (o.tiling != 1.0f ? ", tiling " + num(o.tiling) : "") +

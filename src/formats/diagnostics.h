@@ -17,8 +17,12 @@ struct Diagnostic {
   int col = 0;
   int length = 1;       // characters the caret underlines
   std::string message;
-  std::string excerpt;  // the source line (or a window of a long one), without its line ending
-  int caret = 0;        // column of `col` within the excerpt
+  // The source line (or a window of a long one), without its line ending, as a terminal shows
+  // it: bytes that are neither printable ASCII, a tab nor part of well-formed UTF-8 are written
+  // as clang writes them, <A5>.
+  std::string excerpt;
+  int caret = 0;      // 1-based byte of the excerpt where `col` starts (0: no caret)
+  int underline = 0;  // columns the caret and its tildes cover on screen (0: `length`)
 };
 
 // Every message of a load, in the order found.

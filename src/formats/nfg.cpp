@@ -74,6 +74,9 @@ class Parser {
   const char* endOfText() const;
   void place(const char* q, int& line, int& col) const;
   bool fail(const char* at, std::string message);
+  // What is missing after the token that ends at `lastEnd`: reported at the token found, or,
+  // when that is on a later line, just past `lastEnd`, as clang does.
+  bool failAfter(const char* lastEnd, std::string message);
   void note(const char* at, int length, std::string message);
 
   const char* begin_;
@@ -218,21 +221,23 @@ bool Parser::parseVertex(size_t k, NfgVertex& v) {
   ++p_;
   float values[kFieldCount][3];
   for (int f = 0; f < kFieldCount; ++f) {
+    const char* lastEnd = p_;  // just past the record's last token so far
     p_ = skipBlank(p_);
     if (!fieldAt(kFields[f])) {
       const std::string after =
           f == 0 ? "'" + std::to_string(k) + ".'" : std::string(kFields[f - 1].name);
-      return fail(p_, "expected '" + std::string(kFields[f].name) + ":[' after " + after +
-                          " of vertex " + std::to_string(k) + ", found " + found(p_));
+      return failAfter(lastEnd, "expected '" + std::string(kFields[f].name) + ":[' after " +
+                                    after + " of vertex " + std::to_string(k));
     }
     if (!parseNumbers(k, f, values[f])) return false;
+    const char* fieldEnd = p_;
     p_ = skipBlank(p_);
     if (p_ < end_ && *p_ == ';') {
       ++p_;
     } else if (f + 1 < kFieldCount) {
       // Only the record's last ';' may be left out.
-      return fail(p_, "expected ';' after " + std::string(kFields[f].name) + " of vertex " +
-                          std::to_string(k) + ", found " + found(p_));
+      return failAfter(fieldEnd, "expected ';' after " + std::string(kFields[f].name) +
+                                     " of vertex " + std::to_string(k));
     }
   }
   v.pos = glm::vec3(values[0][0], values[0][1], values[0][2]);
@@ -464,6 +469,19 @@ bool Parser::fail(const char* at, std::string message) {
   place(at, line, col);
   SourceReporter r(out_, std::string(file_), text_);
   r.error(line, col, at < end_ ? tokenLength(at) : 1, std::move(message));
+  return false;
+}
+
+bool Parser::failAfter(const char* lastEnd, std::string message) {
+  const char* next = skipBlank(lastEnd);
+  // The end of the text keeps fail()'s own message (where the file ends, in which record).
+  if (next >= end_ || std::find(lastEnd, next, '\n') == next)
+    return fail(next, std::move(message) + ", found " + found(next));
+  message += ", found the end of the line (the next line starts with " + found(next) + ")";
+  int line = 0, col = 0;
+  place(lastEnd, line, col);
+  SourceReporter r(out_, std::string(file_), text_);
+  r.error(line, col, 1, std::move(message));
   return false;
 }
 

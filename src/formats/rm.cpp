@@ -102,6 +102,18 @@ std::optional<Wrap> wrapFromWord(std::string_view w) {
   return std::nullopt;
 }
 
+// "LINEAR_LINEAR" and the like: two filter names joined without MIPMAP, read as
+// A_MIPMAP_B (filtering within a level, then between levels), the only mipmap filter they name.
+std::optional<Filter> joinedFilter(std::string_view w) {
+  std::string u = upper(w);
+  if (u.starts_with("GL_")) u = u.substr(3);
+  if (u == "LINEAR_LINEAR") return Filter::LinearMipmapLinear;
+  if (u == "LINEAR_NEAREST") return Filter::LinearMipmapNearest;
+  if (u == "NEAREST_LINEAR") return Filter::NearestMipmapLinear;
+  if (u == "NEAREST_NEAREST") return Filter::NearestMipmapNearest;
+  return std::nullopt;
+}
+
 std::optional<Filter> filterFromWord(std::string_view w) {
   std::string u = upper(w);
   if (u.starts_with("GL_")) u = u.substr(3);
@@ -121,7 +133,7 @@ bool isKeyword(Kind kind, std::string_view w) {
   };
   if (any({"ID"})) return true;
   switch (kind) {
-    case Kind::Model: return any({"FILE", "TERRAIN_FILE"});
+    case Kind::Model: return any({"FILE", "TERRAIN_FILE", "HEIGHTMAP", "SCALE", "OFFSET"});
     case Kind::HeightMap: return any({"FILE"});
     case Kind::Texture:
     case Kind::Cube:
@@ -136,7 +148,7 @@ bool isKeyword(Kind kind, std::string_view w) {
 
 const char* expectedKeywords(Kind kind) {
   switch (kind) {
-    case Kind::Model: return "FILE or TERRAIN_FILE";
+    case Kind::Model: return "FILE, TERRAIN_FILE, HEIGHTMAP, SCALE or OFFSET";
     case Kind::HeightMap: return "FILE";
     case Kind::Texture: return "FILE, TILING, WRAP, FILTER, MINFILTER or MAGFILTER";
     case Kind::Cube:
@@ -153,11 +165,13 @@ struct Pending {
   std::vector<PathRef> components;
   std::array<std::optional<PathRef>, 6> named;
   std::optional<PathRef> heightMap;
+  std::optional<NumberRef> heightScale, heightOffset;
   bool expectBarePath = false;
   Sampler sampler;
   std::optional<PathRef> vs, fs;
   std::optional<long long> statesCount;
   Place statesPlace;
+  bool depthTestLine = false;
   int stateLines = 0;
   long long orphanStates = 0;  // state lines of an ignored, repeated STATES block still to skip
   bool statesListed = false;
@@ -178,6 +192,8 @@ class RmParser {
 
  private:
   void onLine(const Line& line) {
+    const bool afterABreak = line.number > lastLine_ + 1;  // blank or comment lines before it
+    lastLine_ = line.number;
     if (isHeader(line)) {
       endSection();
       auto opened = openSection(line, report_, std::span<const SectionInfo>(kSections), "RM.txt",
@@ -196,7 +212,7 @@ class RmParser {
       skipping_ = false;
       return;
     }
-    if (skipping_) return;
+    if (skipping_ || freeText_) return;
     if (!section_) {
       if (!reportedNoSection_)
         report_.error(line.number, line.tokens[0].col, line.tokens[0].width(),
@@ -236,6 +252,17 @@ class RmParser {
                           " record in " + header_.spelled + ", found '" +
                           std::string(line.tokens[0].text) + "'");
       skipRecord_ = true;
+      return;
+    }
+    if (first == 0 && afterABreak && !current_->expectBarePath && header_.count &&
+        records_ == *header_.count && !isKeyword(section_->kind, line.tokens[0].text)) {
+      // The original readers stopped after the count: what follows a break is the author's notes.
+      freeText_ = true;
+      report_.warning(line.number, line.tokens[0].col, line.endCol() - line.tokens[0].col,
+                      "text after the last of the " + std::to_string(*header_.count) +
+                          " records of " + header_.spelled +
+                          ", past a blank line (not a record line): ignored up to the next "
+                          "section header, as the original reader stopped after its count");
       return;
     }
     if (current_->expectBarePath) {
@@ -284,6 +311,36 @@ class RmParser {
       if (!p) return false;
       r.files.push_back(*p);
       return true;
+    }
+    if (kind == Kind::Model && kw == "HEIGHTMAP") {
+      Place at = args.keywordPlace();
+      std::optional<PathRef> p = readPath(args, "a height map path (or \"\" for none)");
+      if (!p) return false;
+      if (p->path.empty()) return true;  // HEIGHTMAP "": none
+      if (r.heightMap) {
+        report_.error(at.line, at.col, at.length,
+                      "model " + std::to_string(r.head.id) +
+                          " has a second height map: expected one per model");
+        report_.note(r.heightMap->place.line, r.heightMap->place.col, r.heightMap->place.length,
+                     "the first is here");
+        return false;
+      }
+      r.heightMap = *p;
+      return true;
+    }
+    if (kind == Kind::Model && (kw == "SCALE" || kw == "OFFSET")) {
+      Place at = args.keywordPlace();
+      std::optional<float> v = args.number(kw == "SCALE" ? "a height per byte value" : "a height");
+      if (!v) return false;
+      std::optional<NumberRef>& into = kw == "SCALE" ? r.heightScale : r.heightOffset;
+      if (into) {
+        report_.error(at.line, at.col, at.length,
+                      "a second " + kw + " line in model " + std::to_string(r.head.id) +
+                          ": expected one");
+        return false;
+      }
+      into = NumberRef{*v, at};
+      return args.end();
     }
     if (kind == Kind::Model && kw == "TERRAIN_FILE") {
       std::optional<PathRef> p = readPath(args, "a file path");
@@ -377,6 +434,7 @@ class RmParser {
                             "': expected CULLING, DEPTH_TEST, BLEND, ALPHA or ALPHA_TEST");
           return false;
         }
+        if (r.statesPlace.line == 0) r.statesPlace = args.keywordPlace();
         r.statesListed = true;
         return args.end();
       }
@@ -393,7 +451,11 @@ class RmParser {
         }
         bool v = *on == 1;
         if (kw == "GL_CULL_FACE") r.states.culling = v;
-        if (kw == "GL_DEPTH_TEST") r.states.depthTest = v;
+        if (kw == "GL_DEPTH_TEST") {
+          r.states.depthTest = v;
+          r.depthTestLine = true;
+        }
+        if (r.statesPlace.line == 0) r.statesPlace = args.keywordPlace();
         if (kw == "GL_BLEND") {
           r.states.blend = v;
           r.blendLine = true;
@@ -454,6 +516,14 @@ class RmParser {
     std::optional<std::string_view> w = args.word(what);
     if (!w) return std::nullopt;
     std::optional<Filter> f = filterFromWord(*w);
+    if (!f && !mag) {
+      if ((f = joinedFilter(*w))) {
+        Place at = args.placeOf(*t);
+        report_.warning(at.line, at.col, at.length,
+                        "'" + std::string(*w) + "' is not a GL filter name: read as " +
+                            filterName(*f) + " (write that)");
+      }
+    }
     if (!f || (mag && *f != Filter::Nearest && *f != Filter::Linear)) {
       Place at = args.placeOf(*t);
       report_.error(at.line, at.col, at.length,
@@ -507,7 +577,7 @@ class RmParser {
           return;
         }
         if (section_->kind == Kind::Model) {
-          ModelDesc d{r.head, r.files[0], r.heightMap};
+          ModelDesc d{r.head, r.files[0], r.heightMap, r.heightScale, r.heightOffset};
           if (checkUnique(rm_.models, d.head)) rm_.models.push_back(std::move(d));
         } else if (section_->kind == Kind::HeightMap) {
           HeightMapDesc d{r.head, r.files[0]};
@@ -573,8 +643,8 @@ class RmParser {
                             std::to_string(r.stateLines) + " state line(s) follow in shader " + idText);
           return;
         }
-        ShaderDesc d{r.head, *r.vs, *r.fs, r.statesListed,
-                     r.statesListed ? r.states : RenderStates{}};
+        ShaderDesc d{r.head,         *r.vs,          *r.fs,           r.statesListed,
+                     r.statesListed ? r.states : RenderStates{}, r.statesPlace, r.depthTestLine};
         if (checkUnique(rm_.shaders, d.head)) rm_.shaders.push_back(std::move(d));
         return;
       }
@@ -590,6 +660,7 @@ class RmParser {
     }
     section_ = nullptr;
     skipRecord_ = false;
+    freeText_ = false;
   }
 
   std::string_view text_;
@@ -602,6 +673,8 @@ class RmParser {
   bool skipping_ = false;
   bool skipRecord_ = false;
   bool reportedNoSection_ = false;
+  bool freeText_ = false;  // past the counted records, in the author's notes
+  int lastLine_ = 0;       // the number of the last line that held something
   std::optional<Pending> current_;
 };
 

@@ -46,10 +46,19 @@ struct RecordHead {
   Purpose purpose = Purpose::General;
 };
 
+// A number given on a record line, with where it was written.
+struct NumberRef {
+  float value = 0.0f;
+  Place place;
+};
+
 struct ModelDesc {
   RecordHead head;
   PathRef file;
-  std::optional<PathRef> heightMap;  // TERRAIN_FILE mesh followed by a bare height map path
+  // TERRAIN_FILE mesh followed by a bare height map path, or a HEIGHTMAP "path" line.
+  std::optional<PathRef> heightMap;
+  // A FILE that is a .raw height map is a terrain built from it: height = byte * SCALE + OFFSET.
+  std::optional<NumberRef> heightScale, heightOffset;
 };
 
 struct TextureDesc {
@@ -84,6 +93,8 @@ struct ShaderDesc {
   PathRef fs;
   bool statesListed = false;
   RenderStates states;
+  Place statesPlace;            // the STATES line, or the first state line (line 0: none)
+  bool depthTestLine = false;   // a GL_DEPTH_TEST 0|1 line said it either way
 };
 
 struct HeightMapDesc {

@@ -49,8 +49,8 @@ bool isOneOf(const std::string& k, std::initializer_list<const char*> names) {
 
 const char* kObjectKeywords =
     "MODEL, NUM_TEXTURES, TEXTURE, NUM_CUBE_TEXTURES, CUBETEX, SHADER, NUM_LIGHTS, LIGHT, "
-    "NUM_SPECIFIC_PARAMETER, SPECULAR_POWER, POSITION, ROTATION, SCALE, TILING_FACTOR, TYPE, "
-    "HEIGHTMAP, VISIBLE, FOG_START, FOG_LENGTH or FOG_COLOR";
+    "NUM_SPECIFIC_PARAMETER, SPECULAR_POWER, AMBIENT_WEIGHT, POSITION, ROTATION, SCALE, "
+    "TILING_FACTOR, TYPE, HEIGHTMAP, VISIBLE, FOG_START, FOG_LENGTH or FOG_COLOR";
 const char* kLightKeywords =
     "POS/DIR, TYPE, COLOR, MOVING, RADIUS, SPEED, SPECULAR_COLOR, SPOT_DIRECTION, SPOT_ANGLE, "
     "RANGE or OBJECT";
@@ -65,6 +65,7 @@ const std::initializer_list<const char*> kParameterNames = {"SPECULAR_POWER", "R
 // The keyword group of a line an object takes at most once (aliases share one), or nullptr.
 const char* objectOnce(const std::string& k) {
   for (const char* g : {"MODEL", "SHADER", "POSITION", "ROTATION", "SCALE", "HEIGHTMAP", "VISIBLE",
+                        "AMBIENT_WEIGHT",
                         "TYPE", "NUM_SPECIFIC_PARAMETER", "SPECULAR_POWER", "REFLECTIVITY",
                         "REFRACTION_INDEX", "FIRE_DMAX", "HEIGHT_SCALE"})
     if (k == g) return g;
@@ -151,6 +152,11 @@ class SmParser {
         cameraOpen_ = true;
       }
       if (section_ == Section::Fog) {
+        if (headerlessFog_)
+          report_.error(line.number, line.tokens[0].col, line.tokens[0].width(),
+                        "#FOG after FOG_* lines outside any #FOG section (line " +
+                            std::to_string(sm_.fog->place.line) +
+                            "): expected the fog in one place");
         sm_.fog = FogDesc{};
         sm_.fog->place = {line.number, line.tokens[0].col, line.tokens[0].width()};
       }
@@ -176,6 +182,11 @@ class SmParser {
     Args args(line, kwIndex, report_);
     if (kw == "ID") {
       startRecord(line, args);
+      return;
+    }
+    if ((section_ == Section::Camera || section_ == Section::Lights) &&
+        isOneOf(kw, {"FOG_START", "FOG_LENGTH", "FOG_RANGE", "FOG_COLOR"})) {
+      headerlessFog(kw, args);
       return;
     }
     switch (section_) {
@@ -294,7 +305,8 @@ class SmParser {
     return v;
   }
 
-  void objectLine(const std::string& kw, Args& args, const Line& line) {
+  void objectLine(std::string kw, Args& args, const Line& line) {
+    if (kw == "SPEC_POWER") kw = "SPECULAR_POWER";  // a short spelling of the same parameter
     if (!object_) {
       needRecord(line, "an object");
       return;
@@ -357,6 +369,16 @@ class SmParser {
         }
         d.parameters[kw] = *v;
       }
+    } else if (kw == "AMBIENT_WEIGHT") {
+      const Token* t = args.peek();
+      if (auto w = numberLine(args, "a weight")) {
+        const Place at = args.placeOf(*t);
+        if (*w < 0 || *w > 1)
+          report_.error(at.line, at.col, at.length,
+                        "AMBIENT_WEIGHT " + std::string(t->text) +
+                            " is out of range: expected a weight from 0 to 1");
+        d.ambientWeight = *w;
+      }
     } else if (kw == "POSITION") {
       if (auto v = vec3Line(args, "x, y, z")) d.position = *v;
     } else if (kw == "ROTATION") {
@@ -390,6 +412,29 @@ class SmParser {
     } else {
       unknown(args, "an object record", kObjectKeywords);
     }
+  }
+
+  // FOG_START / FOG_LENGTH / FOG_COLOR lines among (usually after) the cameras or lights, with no
+  // #FOG header: the scene's fog, as the programs that read them used it.
+  void headerlessFog(const std::string& kw, Args& args) {
+    const Place at = args.keywordPlace();
+    if (!headerlessFog_) {
+      if (sm_.fog) {
+        report_.error(at.line, at.col, at.length,
+                      kw + " outside #FOG, but the scene's fog is already given by the #FOG section "
+                           "at line " + std::to_string(sm_.fog->place.line) +
+                           ": expected the fog in one place");
+        return;
+      }
+      headerlessFog_ = true;
+      sm_.fog = FogDesc{};
+      sm_.fog->place = at;
+      report_.warning(at.line, at.col, at.length,
+                      kw + " in " + header_.spelled +
+                          ", with no #FOG header: read as the scene's linear fog (white where no "
+                          "FOG_COLOR line gives its colour); put '#FOG' before it to say so");
+    }
+    fogLine(kw, args, *sm_.fog, kFogKeywords);
   }
 
   void fogLine(const std::string& kw, Args& args, FogDesc& fog, const char* expected) {
@@ -726,6 +771,7 @@ class SmParser {
   bool reportedNoSection_ = false;
   bool cameraOpen_ = false;
   bool cameraHasId_ = false;
+  bool headerlessFog_ = false;  // the scene's fog came from FOG_* lines without a #FOG header
   std::optional<PendingObject> object_;
   std::optional<PendingLight> light_;
 };

@@ -42,6 +42,9 @@ struct ObjectDesc {
   bool visible = true;
   std::string type;  // TYPE word: a label
   std::optional<FogDesc> fog;
+  // AMBIENT_WEIGHT in the object's record: its own share of the ambient colour, in place of the
+  // scene's AMBIENTWEIGHT.
+  std::optional<float> ambientWeight;
 
   float specularPower() const {
     auto it = parameters.find("SPECULAR_POWER");

@@ -684,7 +684,7 @@ void Renderer::Impl::drawObject(const Item& item, const glm::mat4& view,
   v.time = static_cast<float>(seconds);
   v.tiling = o.tiling;
   v.ambientColor = ambientColor;
-  v.ambientWeight = ambientWeight;
+  v.ambientWeight = o.ambientWeight.value_or(ambientWeight);
   v.specularPower = o.specularPower;
   v.reflectivity = o.reflectivity;
   v.refractionIndex = o.refractionIndex;

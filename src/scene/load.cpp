@@ -2,6 +2,7 @@
 #include <cmath>
 #include <cstdio>
 #include <span>
+#include <utility>
 
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
@@ -47,6 +48,60 @@ std::vector<int> idsOf(const std::vector<T>& list, Purpose purpose) {
   for (const T& t : list)
     if (t.head.purpose == purpose) ids.push_back(t.head.id);
   return ids;
+}
+
+// "a, b, c", each place once.
+std::string joinPaths(const std::vector<fs::path>& paths) {
+  std::vector<fs::path> seen;
+  std::string out;
+  for (const fs::path& p : paths) {
+    if (std::find(seen.begin(), seen.end(), p) != seen.end()) continue;
+    seen.push_back(p);
+    out += (out.empty() ? "" : ", ") + p.string();
+  }
+  return out;
+}
+
+// The names a folder of faces may give them, +X, -X, +Y, -Y, +Z, -Z, each with ".tga" after
+// it (and a prefix before it). Front is +Z and back -Z, as the course programs uploaded them.
+constexpr const char* kFaceFileNames[4][6] = {{"0", "1", "2", "3", "4", "5"},
+                                               {"right", "left", "top", "bottom", "front", "back"},
+                                               {"posx", "negx", "posy", "negy", "posz", "negz"},
+                                               {"px", "nx", "py", "ny", "pz", "nz"}};
+
+struct FaceFiles {
+  fs::path folder;
+  size_t scheme = 0;  // the row of kFaceFileNames
+  int found = 0;
+  std::array<fs::path, 6> files;  // empty where missing
+};
+
+// The naming scheme of kFaceFileNames with the most faces in `folder` (all six, at best), each
+// name matched in any letter case; the exact spelling wins where both exist.
+FaceFiles findFaceFiles(const fs::path& folder, const std::string& prefix) {
+  std::vector<std::string> names;
+  std::error_code ec;
+  constexpr size_t kMaxEntries = 100000;  // a huge folder is not listed to its end
+  for (fs::directory_iterator it(folder, ec), end; !ec && it != end && names.size() < kMaxEntries;
+       it.increment(ec))
+    if (it->is_regular_file(ec)) names.push_back(it->path().filename().string());
+  FaceFiles best{folder, 0, 0, {}};
+  for (size_t s = 0; s < std::size(kFaceFileNames); ++s) {
+    FaceFiles f{folder, s, 0, {}};
+    for (size_t i = 0; i < 6; ++i) {
+      const std::string want = prefix + kFaceFileNames[s][i] + ".tga";
+      const std::string* match = nullptr;
+      for (const std::string& n : names)
+        if (n == want || (!match && iequals(n, want))) match = &n;
+      if (match) {
+        f.files[i] = folder / *match;
+        ++f.found;
+      }
+    }
+    if (f.found == 6) return f;
+    if (f.found > best.found) best = f;
+  }
+  return best;
 }
 
 class Loader {
@@ -113,9 +168,8 @@ class Loader {
     if (!r) {
       report.error(ref.place.line, ref.place.col, ref.place.length,
                    std::string("cannot find the ") + what + " " + quoted(ref.path));
-      std::string where;
-      for (const fs::path& t : tried) where += (where.empty() ? "" : ", ") + t.string();
-      report.note(ref.place.line, 0, 0, "looked for " + where + " (and the same ignoring letter case)");
+      report.note(ref.place.line, 0, 0,
+                  "looked for " + joinPaths(tried) + " (and the same ignoring letter case)");
       return std::nullopt;
     }
     if (r->caseMismatch)
@@ -196,9 +250,67 @@ class Loader {
     return h;
   }
 
+  // A model whose FILE is a .raw height map: the terrain grid built from it (scene/terrain.h).
+  bool loadHeightMapModel(const ModelDesc& m, Model& model, SourceReporter& report) {
+    std::optional<HeightMap> h = loadRaw(m.file, report);
+    if (!h) return false;
+    constexpr int kMaxSide = 2048;
+    const Place& at = m.file.place;
+    if (h->size > kMaxSide) {
+      report.error(at.line, at.col, at.length,
+                   "height map " + quoted(std::as_const(h->path)) + " is " + std::to_string(h->size) + " x " +
+                       std::to_string(h->size) + ": too large for a terrain grid (at most " +
+                       std::to_string(kMaxSide) + " x " + std::to_string(kMaxSide) + ")");
+      return false;
+    }
+    const float scale = m.heightScale ? m.heightScale->value : defaultHeightMapScale(*h);
+    const float offset = m.heightOffset ? m.heightOffset->value : 0.0f;
+    model.path = h->path;
+    model.mesh = terrainFromHeights(*h, scale, offset);
+    char what[160];
+    std::snprintf(what, sizeof what, "height = byte * %g%s + %g", double(scale),
+                  m.heightScale ? "" : " (no SCALE line: a tenth of the width over 0..255)",
+                  double(offset));
+    const std::string n = std::to_string(h->size);
+    report.warning(at.line, at.col, at.length,
+                   "model " + std::to_string(m.head.id) + " is a height map, not a mesh: built as a " +
+                       n + " x " + n + " terrain grid, one unit between samples, centred on the "
+                       "origin in XZ, " + what + " (docs/TERRAIN.md)");
+    if (m.heightMap) model.heightMap = heightMapFromImage(*m.heightMap, report);
+    return true;
+  }
+
+  // No shader asks for a depth test although every one lists its states (STATES 0, or states
+  // without DEPTH_TEST): the course programs turned it on once at start. Depth test on.
+  void depthTestOnceAtStart(const RmFile& rm, SourceReporter& report) {
+    if (rm.shaders.empty() || scene_.shaders.empty()) return;
+    for (const ShaderDesc& s : rm.shaders)
+      if (!s.statesListed || s.states.depthTest || s.depthTestLine) return;
+    for (Shader& s : scene_.shaders) s.states.depthTest = true;
+    const ShaderDesc& first = rm.shaders.front();
+    const Place at = first.statesPlace.line > 0 ? first.statesPlace : first.head.place;
+    report.warning(at.line, at.col, at.length,
+                   "no shader turns on DEPTH_TEST (every one lists its states without it): depth "
+                   "testing on for every shader, as the course programs turned it on once at "
+                   "start (list STATE DEPTH_TEST, or GL_DEPTH_TEST 0 to keep it off)");
+  }
+
   void loadResources(const RmFile& rm, SourceReporter& report) {
     for (const ModelDesc& m : rm.models) {
       Model model{m.head, {}, {}, {}};
+      if (upper(fs::path(m.file.path).extension().string()) == ".RAW") {
+        if (loadHeightMapModel(m, model, report)) scene_.models.push_back(std::move(model));
+        continue;
+      }
+      for (const std::optional<NumberRef>* given : {&m.heightScale, &m.heightOffset})
+        if (*given) {
+          const Place& at = (*given)->place;
+          report.error(at.line, at.col, at.length,
+                       std::string(given == &m.heightScale ? "SCALE" : "OFFSET") +
+                           " sets the heights of a height map model (a FILE ending in .raw); "
+                           "model " + std::to_string(m.head.id) + "'s FILE " + quoted(m.file.path) +
+                           " is a mesh: expected no such line");
+        }
       std::optional<fs::path> p = find(m.file, "model", report);
       if (!p) continue;
       std::optional<std::string> text = read(*p, m.file, kMaxMeshFile, report);
@@ -257,6 +369,7 @@ class Loader {
       shader.fsSource = std::move(*fsCode);
       scene_.shaders.push_back(std::move(shader));
     }
+    depthTestOnceAtStart(rm, report);
     for (const HeightMapDesc& h : rm.heightMaps)
       if (auto hm = loadRaw(h.file, report)) {
         heightMapHeads_.push_back(h.head);
@@ -264,29 +377,107 @@ class Loader {
       }
   }
 
+  void warnCase(const PathRef& ref, const Resolved& r, SourceReporter& report) {
+    if (r.caseMismatch)
+      report.warning(ref.place.line, ref.place.col, ref.place.length,
+                     quoted(ref.path) + " was found only by ignoring letter case, as " +
+                         quoted(r.path.string()) + ": rename it for case-sensitive systems");
+  }
+
+  // The six faces of a cube FILE that names a folder (`found`) or, when nothing of that name
+  // exists, a prefix their names are appended to ("sky_" -> sky_right.tga; see kFaceNames).
+  bool loadFaceFolder(const CubeTextureDesc& c, const std::optional<Resolved>& found,
+                      const std::vector<fs::path>& tried, CubeTexture& cube,
+                      SourceReporter& report) {
+    const PathRef& ref = c.files[0];
+    const std::string id = std::to_string(c.head.id);
+    std::string prefix;
+    std::vector<fs::path> folders;  // where the faces may be, in the order searched
+    if (found) {
+      folders.push_back(found->path);
+    } else {
+      std::string norm = ref.path;
+      std::replace(norm.begin(), norm.end(), '\\', '/');
+      const size_t slash = norm.rfind('/');
+      prefix = slash == std::string::npos ? norm : norm.substr(slash + 1);
+      const std::string dir = slash == std::string::npos ? "" : norm.substr(0, slash);
+      std::error_code ec;
+      if (dir.empty()) {
+        for (const fs::path& root : roots_)
+          if (fs::is_directory(root, ec)) folders.push_back(root);
+      } else {
+        std::vector<fs::path> triedDir;
+        std::optional<Resolved> d = resolvePath(dir, roots_, true, triedDir);
+        if (d && fs::is_directory(d->path, ec)) folders.push_back(d->path);
+      }
+      if (folders.empty()) {
+        report.error(ref.place.line, ref.place.col, ref.place.length,
+                     "cannot find the cube texture " + quoted(ref.path) +
+                         ": expected a cross image, a folder of six faces, or a prefix of the "
+                         "faces' names in an existing folder");
+        report.note(ref.place.line, 0, 0, "looked for " + joinPaths(tried) +
+                                               " (and the same ignoring letter case)");
+        return false;
+      }
+    }
+    FaceFiles best = findFaceFiles(folders.front(), prefix);
+    for (size_t i = 1; i < folders.size() && best.found < 6; ++i)
+      if (FaceFiles f = findFaceFiles(folders[i], prefix); f.found > best.found) best = f;
+    const std::string where = quoted(best.folder.string());
+    if (best.found == 0) {
+      std::string names;
+      for (const auto& scheme : kFaceFileNames) {
+        names += names.empty() ? "" : "; ";
+        for (size_t f = 0; f < 6; ++f)
+          names += (f ? ", " : "") + prefix + scheme[f] + ".tga";
+      }
+      report.error(ref.place.line, ref.place.col, ref.place.length,
+                   "cannot find the faces of cube texture " + id +
+                       (prefix.empty() ? " in the folder " + where
+                                       : " named " + quoted(std::as_const(prefix)) + " + a face name in " + where) +
+                       ": looked for " + names + " (in any letter case)");
+      return false;
+    }
+    for (size_t f = 0; f < 6; ++f)
+      if (best.files[f].empty()) {
+        const std::string name = prefix + kFaceFileNames[best.scheme][f] + ".tga";
+        report.error(ref.place.line, ref.place.col, ref.place.length,
+                     "cannot find the cube face " + quoted(name) + ": cube texture " + id + " has " +
+                         std::to_string(best.found) + " of its six faces in " + where);
+        report.note(ref.place.line, 0, 0,
+                    "looked for " + (best.folder / name).string() + " (and the same ignoring letter case)");
+        return false;
+      }
+    cube.folder = true;
+    for (size_t f = 0; f < 6; ++f) {
+      const fs::path& fp = best.files[f];
+      PathRef face{fp.string(), ref.place};
+      std::optional<Image> img = loadImage(face, "cube face", report, &fp);
+      if (!img) return false;
+      cube.paths.push_back(fp.string());
+      cube.faces[f] = std::move(*img);
+    }
+    return true;
+  }
+
   void loadCube(const CubeTextureDesc& c, SourceReporter& report) {
     CubeTexture cube{c.head, c.layout, false, {}, {}, c.sampler};
     const std::string id = std::to_string(c.head.id);
     if (c.layout == CubeLayout::Single) {
       const PathRef& ref = c.files[0];
-      std::optional<fs::path> p = find(ref, "cube texture", report, false, true);
-      if (!p) return;
+      std::vector<fs::path> tried;
+      std::optional<Resolved> found = resolvePath(ref.path, roots_, true, tried);
       std::error_code ec;
-      if (fs::is_directory(*p, ec)) {
-        cube.folder = true;
-        for (int f = 0; f < 6; ++f) {
-          // Only inside the folder found: never a face from another root's folder of that name,
-          // and a folder found by ignoring case is reported once, not again for each face.
-          const std::vector<fs::path> folder = {*p};
-          PathRef face{std::to_string(f) + ".tga", ref.place};
-          std::optional<fs::path> fp = find(face, "cube face", report, false, false, &folder);
-          if (!fp) return;
-          std::optional<Image> img = loadImage(face, "cube face", report, &*fp);
-          if (!img) return;
-          cube.paths.push_back(fp->string());
-          cube.faces[static_cast<size_t>(f)] = std::move(*img);
-        }
+      if (!found && upper(fs::path(ref.path).extension().string()) == ".TGA") {
+        find(ref, "cube texture", report);  // a missing cross image: reports where it looked
+        return;
+      }
+      if (!found || fs::is_directory(found->path, ec)) {
+        if (found) warnCase(ref, *found, report);
+        if (!loadFaceFolder(c, found, tried, cube, report)) return;
       } else {
+        warnCase(ref, *found, report);
+        const std::optional<fs::path> p = found->path;
         std::optional<Image> cross = loadImage(ref, "cube texture", report, &*p);
         if (!cross) return;
         std::string why;
@@ -390,7 +581,24 @@ class Loader {
       if (p == Purpose::Skybox && cubes.empty() && !hasPurpose(rm.textures, Purpose::Skybox))
         std::swap(cubes, textures);
       {
-        Purpose lp = listFor(rm.textures, p);
+        // The course programs kept every texture in one list by ID: a TEXTURE line may name a
+        // cube texture. Only when the ID is no 2D texture's; one that is stays the 2D texture.
+        Purpose lp = listFor(rm.textures, p), lc = listFor(rm.cubeTextures, p);
+        const std::vector<int> ids2d = idsOf(rm.textures, lp), idsCube = idsOf(rm.cubeTextures, lc);
+        std::erase_if(textures, [&](const IdRef& t) {
+          auto has = [&t](const std::vector<int>& ids) {
+            return std::find(ids.begin(), ids.end(), t.id) != ids.end();
+          };
+          if (has(ids2d) || !has(idsCube)) return false;
+          const std::string n = std::to_string(t.id);
+          report.warning(t.place.line, t.place.col, t.place.length,
+                         "object " + std::to_string(id) + ": TEXTURE " + n +
+                             " names no 2D texture, but cube texture " + n +
+                             " exists: using it as the object's cube texture (an ID of both "
+                             "kinds would be the 2D texture; write CUBETEX " + n + ")");
+          cubes.push_back(t);
+          return true;
+        });
         for (const IdRef& t : textures) {
           int i = lookup(scene_.textures, idsOf(rm.textures, lp), t, lp, "texture", id, report);
           ok &= i >= 0;
@@ -399,7 +607,7 @@ class Loader {
       }
       {
         Purpose lp = listFor(rm.cubeTextures, p);
-        if (d.impliedCube) {
+        if (d.impliedCube && cubes.empty()) {
           std::vector<int> ids = idsOf(rm.cubeTextures, lp);
           const Place& at = *d.impliedCube;
           if (ids.size() == 1) {
@@ -470,6 +678,7 @@ class Loader {
       o.tiling = d.tiling;
       o.visible = d.visible;
       if (d.fog) o.fog = Fog{glm::vec3(d.fog->color), d.fog->start, d.fog->range};
+      o.ambientWeight = d.ambientWeight;
       if (ok) scene_.objects.push_back(std::move(o));
     }
   }

@@ -1,5 +1,6 @@
 #include "scene/paths.h"
 
+#include <algorithm>
 #include <fstream>
 #include <system_error>
 
@@ -58,7 +59,9 @@ std::optional<Resolved> resolvePath(const std::string& written, const std::vecto
   else
     for (const fs::path& root : roots) candidates.push_back(root / rel);
   for (const fs::path& c : candidates) {
-    tried.push_back(c.lexically_normal());
+    // Two roots may lead to one place (--base X and X/../Resources): it is listed once.
+    const fs::path normal = c.lexically_normal();
+    if (std::find(tried.begin(), tried.end(), normal) == tried.end()) tried.push_back(normal);
     if (isWanted(c, wantFolder)) return Resolved{c.lexically_normal(), false};
   }
   for (const fs::path& root : rel.is_absolute() ? std::vector<fs::path>{"/"} : roots) {

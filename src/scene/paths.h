@@ -14,7 +14,8 @@ struct Resolved {
 };
 
 // Tries `written` (quotes stripped, '\' read as '/') under each root in order, then again
-// ignoring letter case. `tried` receives every candidate looked at.
+// ignoring letter case. `tried` receives every candidate looked at, each
+// once (two roots that lead to one place give one candidate).
 std::optional<Resolved> resolvePath(const std::string& written,
                                     const std::vector<std::filesystem::path>& roots, bool wantFolder,
                                     std::vector<std::filesystem::path>& tried);

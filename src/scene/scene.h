@@ -55,7 +55,7 @@ struct Texture {
 struct CubeTexture {
   RecordHead head;
   CubeLayout layout = CubeLayout::Single;
-  bool folder = false;             // a Single FILE that named a folder of 0.tga..5.tga
+  bool folder = false;             // a Single FILE that named a folder (or prefix) of faces
   std::vector<std::string> paths;  // the files read
   std::array<Image, 6> faces;
   Sampler sampler;
@@ -121,6 +121,7 @@ struct Object {
   float reflectivity = 0.5f;      // REFLECTIVITY (paint)
   float refractionIndex = 1.33f;  // REFRACTION_INDEX (glass)
   float fireDmax = 0.1f;          // FIRE_DMAX (fire)
+  std::optional<float> ambientWeight;  // the object's own AMBIENT_WEIGHT; else the scene's
   glm::vec3 position{0.0f};
   glm::vec3 rotation{0.0f};  // radians
   glm::vec3 scale{1.0f};

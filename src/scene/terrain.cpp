@@ -170,6 +170,40 @@ std::optional<Displacement> displaceGrid(const NfgMesh& flat, const HeightMap& m
   return out;
 }
 
+NfgMesh terrainFromHeights(const HeightMap& map, float scale, float offset) {
+  const int n = map.size;
+  NfgMesh flat;
+  if (n < 2) return flat;
+  const float half = float(n - 1) / 2.0f;
+  flat.vertices.reserve(size_t(n) * size_t(n));
+  for (int row = 0; row < n; ++row)
+    for (int col = 0; col < n; ++col) {
+      NfgVertex v;
+      v.pos = {float(col) - half, 0.0f, half - float(row)};
+      v.norm = {0.0f, 1.0f, 0.0f};
+      v.uv = {float(col) / float(n - 1), float(row) / float(n - 1)};
+      flat.vertices.push_back(v);
+    }
+  flat.indices.reserve(size_t(n - 1) * size_t(n - 1) * 6);
+  auto at = [n](int col, int row) { return uint32_t(row * n + col); };
+  for (int row = 0; row + 1 < n; ++row)
+    for (int col = 0; col + 1 < n; ++col) {
+      // Counter-clockwise seen from +Y.
+      const uint32_t a = at(col, row), b = at(col + 1, row), c = at(col + 1, row + 1),
+                     d = at(col, row + 1);
+      flat.indices.insert(flat.indices.end(), {a, b, c, a, c, d});
+    }
+  std::string why;
+  std::optional<Displacement> d = displaceGrid(flat, map, scale * 255.0f, why);
+  if (!d) return flat;  // cannot happen for n >= 2: the grid spans its uv square
+  for (NfgVertex& v : d->mesh.vertices) v.pos.y += offset;
+  return std::move(d->mesh);
+}
+
+float defaultHeightMapScale(const HeightMap& map) {
+  return map.size > 1 ? kDefaultHeightScaleShare * float(map.size - 1) / 255.0f : 0.0f;
+}
+
 void applyHeightMaps(Scene& scene, SourceReporter& sm) {
   // (model, map: its index in scene.heightMaps or -1 for the model's own, scale bits) -> model.
   std::map<std::tuple<int, int, uint32_t>, int> made;

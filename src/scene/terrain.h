@@ -50,6 +50,16 @@ struct Displacement {
 std::optional<Displacement> displaceGrid(const NfgMesh& flat, const HeightMap& map,
                                          float heightScale, std::string& why);
 
+// A height map given as a model (RM.txt: `FILE h.raw`, then optional `SCALE s`, `OFFSET o`):
+// an n x n grid of vertices one unit apart, centred on the origin in XZ, sample (col, row) at
+// x = col - (n - 1) / 2, z = (n - 1) / 2 - row (row 0, v = 0, at +Z), uv (col, row) / (n - 1),
+// y = byte * scale + offset; normals, tangents and binormals as displaceGrid makes them.
+NfgMesh terrainFromHeights(const HeightMap& map, float scale, float offset);
+
+// SCALE when a height map model gives none: the same 10% of the grid's side as HEIGHT_SCALE's
+// default, per byte value (a 0..255 map then rises a tenth of the width).
+float defaultHeightMapScale(const HeightMap& map);
+
 // Gives every object with a height map (its own HEIGHTMAP id, or else its model's TERRAIN_FILE
 // map) a displaced copy of its model as a model of its own, appended to scene.models; objects
 // that share a model, a map and a HEIGHT_SCALE share the copy, and the undisplaced model stays
