@@ -63,9 +63,15 @@ TEST(CorpusDialects, Xinbat007TrainingFramework) {
                          "scene's linear fog"}))
       << r.output;
   EXPECT_FALSE(r.has("unknown keyword")) << r.output;
-  // The prefix and folder cube faces load: no message at their lines.
-  EXPECT_FALSE(r.has("Resources/RM.txt:205:")) << r.output;
+  // The prefix and folder cube faces load. Their pictures are stored the other way up from
+  // the course's (the program's TGA loader turned them): said, as for a cross.
+  EXPECT_FALSE(r.lineHas({"Resources/RM.txt:205:", "error:"})) << r.output;
   EXPECT_FALSE(r.lineHas({"Resources/RM.txt:210:", "error:"})) << r.output;
+  EXPECT_TRUE(r.lineHas({"Resources/RM.txt:205:6:", "warning:", "cube texture 0", "side faces",
+                         "flip each vertically"}))
+      << r.output;
+  EXPECT_TRUE(r.lineHas({"Resources/RM.txt:210:6:", "warning:", "cube texture 1", "side faces"}))
+      << r.output;
   // The same as before: letter case, and the cross stored the other way up.
   EXPECT_TRUE(r.lineHas({"Resources/RM.txt:300:6:", "warning:", "ignoring letter case"}))
       << r.output;

@@ -154,6 +154,22 @@ TEST(CubeFaceNames, AMissingCrossImageIsStillReportedAsOne) {
       << l.text();
 }
 
+// Side faces whose first stored rows are dark and last bright (ground drawn at the top, as
+// pictures stored for a loader that turns them): a warning, as for a cross stored so.
+TEST(CubeFaceNames, SideFacesStoredTheOtherWayUpAreSaid) {
+  TempDir dir;
+  for (size_t f = 0; f < 6; ++f) {
+    Image face = solidImage(2, 2, {200, 200, 255});
+    if (f != 2 && f != 3) std::fill(face.pixels.begin(), face.pixels.begin() + 6, uint8_t(20));
+    writeImage(dir / "sky" / (kWords[f] + ".tga"), face);
+  }
+  test::LoadResult l = loadCube(dir, "sky");
+  ASSERT_TRUE(l.scene) << l.text();
+  EXPECT_TRUE(l.has(Severity::Warning, {"RM.txt:6:6:", "side faces are darker in their first "
+                                        "stored rows", "flip each vertically"}))
+      << l.text();
+}
+
 TEST(CubeFaceNames, NumberedFacesStillWork) {
   TempDir dir;
   writeFaces(dir / "sky", "", {"0", "1", "2", "3", "4", "5"});

@@ -1,5 +1,6 @@
 #include "scene/cube.h"
 
+#include <algorithm>
 #include <cstring>
 
 namespace phong {
@@ -35,6 +36,31 @@ double meanLuminance(const Image& image) {
   for (size_t i = 0; i + 2 < image.pixels.size(); i += ch)
     sum += 0.2126 * image.pixels[i] + 0.7152 * image.pixels[i + 1] + 0.0722 * image.pixels[i + 2];
   return sum / double(image.pixels.size() / ch);
+}
+
+double meanLuminanceOfRows(const Image& image, int from, int to) {
+  from = std::max(from, 0);
+  to = std::min(to, image.height);
+  if (image.empty() || from >= to) return 0;
+  const size_t ch = static_cast<size_t>(image.channels);
+  const size_t rowBytes = static_cast<size_t>(image.width) * ch;
+  double sum = 0;
+  for (int y = from; y < to; ++y) {
+    const uint8_t* row = image.pixels.data() + static_cast<size_t>(y) * rowBytes;
+    for (size_t i = 0; i + 2 < rowBytes; i += ch)
+      sum += 0.2126 * row[i] + 0.7152 * row[i + 1] + 0.0722 * row[i + 2];
+  }
+  return sum / (double(to - from) * double(image.width));
+}
+
+bool sideFacesLookUpsideDown(const std::array<Image, 6>& faces) {
+  double first = 0, last = 0;
+  for (size_t f : {0, 1, 4, 5}) {
+    const Image& face = faces[f];
+    first += meanLuminanceOfRows(face, 0, face.height / 2);
+    last += meanLuminanceOfRows(face, face.height - face.height / 2, face.height);
+  }
+  return first < last;
 }
 
 }  // namespace phong

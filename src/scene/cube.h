@@ -15,4 +15,12 @@ std::optional<std::array<Image, 6>> splitCross(const Image& cross, std::string& 
 
 double meanLuminance(const Image& image);
 
+// The mean luminance of rows [from, to) of `image` (rows as stored, 0 first).
+double meanLuminanceOfRows(const Image& image, int from, int to);
+
+// Whether six separate faces (+X, -X, +Y, -Y, +Z, -Z) look stored the other way up from the
+// cube map rule: the four side faces darker, on the whole, in their first stored rows (drawn at
+// the top: the sky) than in their last (the ground).
+bool sideFacesLookUpsideDown(const std::array<Image, 6>& faces);
+
 }  // namespace phong

@@ -505,6 +505,14 @@ class Loader {
         cube.paths.push_back(c.files[f].path);
       }
     }
+    if ((c.layout != CubeLayout::Single || cube.folder) && sideFacesLookUpsideDown(cube.faces)) {
+      const Place& at = c.files[0].place;
+      report.warning(at.line, at.col, at.length,
+                     "cube texture " + id +
+                         ": its side faces are darker in their first stored rows (drawn at the "
+                         "top, the sky) than in their last; if the sky shows upside down, the "
+                         "faces store their rows in the opposite order (flip each vertically)");
+    }
     const Image& first = cube.faces[0];
     for (size_t f = 0; f < 6; ++f) {
       const Image& face = cube.faces[f];
