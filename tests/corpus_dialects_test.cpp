@@ -111,7 +111,7 @@ TEST(CorpusDialects, HungnguyenmanhGLTheOtherPair) {
   EXPECT_TRUE(r.has("(17 errors,")) << r.output;
   // The dialects: a height map as model 4, LINEAR_LINEAR, SPEC_POWER and AMBIENT_WEIGHT.
   EXPECT_TRUE(r.lineHas({"Resources/RM.txt:11:6:", "warning:", "model 4 is a height map",
-                         "128 x 128", "byte * 0.05 + -2"}))
+                         "128 x 128", "byte * 0.05 - 2"}))
       << r.output;
   EXPECT_TRUE(r.lineHas({"Resources/RM.txt:29:8:", "warning:", "LINEAR_LINEAR"})) << r.output;
   EXPECT_FALSE(r.has("unknown keyword")) << r.output;

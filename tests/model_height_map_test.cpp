@@ -115,7 +115,7 @@ TEST(ModelHeightMap, ARawModelIsATerrainGrid) {
                   c = m.vertices[m.indices[2]].pos;
   EXPECT_GT(glm::cross(b - a, c - a).y, 0.0f);
   EXPECT_TRUE(l.has(Severity::Warning, {"RM.txt:3:6:", "model 0 is a height map",
-                                        "3 x 3 terrain grid", "byte * 0.05 + -2"}))
+                                        "3 x 3 terrain grid", "byte * 0.05 - 2"}))
       << l.text();
 }
 
@@ -145,6 +145,16 @@ TEST(ModelHeightMap, ARawModelThatIsNotSquareIsAnError) {
   test::LoadResult l = loadModel(dir, "FILE h.raw\nSCALE 1\n");
   EXPECT_FALSE(l.scene);
   EXPECT_TRUE(l.has(Severity::Error, {"RM.txt:3:6:", "10 bytes", "square"})) << l.text();
+}
+
+TEST(ModelHeightMap, ARawModelTooLargeForAGridIsAnError) {
+  TempDir dir;
+  writeBytes(dir / "h.raw", std::vector<uint8_t>(1026 * 1026, 7));
+  test::LoadResult l = loadModel(dir, "FILE h.raw\n");
+  EXPECT_FALSE(l.scene);
+  EXPECT_TRUE(l.has(Severity::Error, {"RM.txt:3:6:", "1026 x 1026", "too large for a terrain grid",
+                                      "at most 1025 x 1025"}))
+      << l.text();
 }
 
 TEST(ModelHeightMap, TerrainFromHeightsMatchesTheSamples) {

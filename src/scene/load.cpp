@@ -254,7 +254,7 @@ class Loader {
   bool loadHeightMapModel(const ModelDesc& m, Model& model, SourceReporter& report) {
     std::optional<HeightMap> h = loadRaw(m.file, report);
     if (!h) return false;
-    constexpr int kMaxSide = 2048;
+    constexpr int kMaxSide = 1025;  // 1M vertices, twice over while displaced
     const Place& at = m.file.place;
     if (h->size > kMaxSide) {
       report.error(at.line, at.col, at.length,
@@ -268,9 +268,9 @@ class Loader {
     model.path = h->path;
     model.mesh = terrainFromHeights(*h, scale, offset);
     char what[160];
-    std::snprintf(what, sizeof what, "height = byte * %g%s + %g", double(scale),
+    std::snprintf(what, sizeof what, "height = byte * %g%s %c %g", double(scale),
                   m.heightScale ? "" : " (no SCALE line: a tenth of the width over 0..255)",
-                  double(offset));
+                  offset < 0 ? '-' : '+', double(std::fabs(offset)));
     const std::string n = std::to_string(h->size);
     report.warning(at.line, at.col, at.length,
                    "model " + std::to_string(m.head.id) + " is a height map, not a mesh: built as a " +
