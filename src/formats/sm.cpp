@@ -130,6 +130,8 @@ class SmParser {
 
  private:
   void onLine(const Line& line) {
+    afterABreak_ = line.number > lastLine_ + 1;  // blank or comment lines before it
+    lastLine_ = line.number;
     if (isHeader(line)) {
       endSection();
       auto opened = openSection(line, report_, std::span<const SectionInfo>(kSections), "SM.txt",
@@ -162,7 +164,7 @@ class SmParser {
       }
       return;
     }
-    if (skipping_) return;
+    if (skipping_ || freeText_) return;
     if (section_ == Section::None) {
       if (!reportedNoSection_)
         report_.error(line.number, line.tokens[0].col, line.tokens[0].width(),
@@ -263,6 +265,17 @@ class SmParser {
 
   void unknown(Args& args, const char* where, const char* expected) {
     Place at = args.keywordPlace();
+    // Past the counted records and a blank line: the author's notes, which the original
+    // readers, stopping after the count, never read.
+    if (afterABreak_ && header_.count && records_ == *header_.count && records_ > 0) {
+      freeText_ = true;
+      report_.warning(at.line, at.col, at.length,
+                      "text after the last of the " + std::to_string(*header_.count) +
+                          " records of " + header_.spelled +
+                          ", past a blank line (not a record line): ignored up to the next "
+                          "section header, as the original reader stopped after its count");
+      return;
+    }
     report_.error(at.line, at.col, at.length,
                   "unknown keyword '" + std::string(args.keyword().text) + "' in " + where +
                       ": expected " + expected);
@@ -754,6 +767,7 @@ class SmParser {
     }
     section_ = Section::None;
     skipRecord_ = false;
+    freeText_ = false;
     cameraOpen_ = false;
     cameraHasId_ = false;
   }
@@ -771,7 +785,10 @@ class SmParser {
   bool reportedNoSection_ = false;
   bool cameraOpen_ = false;
   bool cameraHasId_ = false;
-  bool headerlessFog_ = false;  // the scene's fog came from FOG_* lines without a #FOG header
+  bool headerlessFog_ = false;
+  bool afterABreak_ = false;  // the line being read follows blank or comment lines
+  int lastLine_ = 0;          // the number of the last line that held something
+  bool freeText_ = false;     // past the counted records, in the author's notes  // the scene's fog came from FOG_* lines without a #FOG header
   std::optional<PendingObject> object_;
   std::optional<PendingLight> light_;
 };
