@@ -40,11 +40,11 @@ TEST(CorpusDialects, Xinbat007TrainingFramework) {
   // The four blobs missing from the mirror.
   EXPECT_TRUE(r.lineHas({"Resources/RM.txt:53:6:", "error:", "teapotNormal.tga"})) << r.output;
   EXPECT_TRUE(r.lineHas({"Resources/RM.txt:113:6:", "error:", "Train.tga"})) << r.output;
-  EXPECT_TRUE(r.lineHas({"Resources/RM.txt:215:6:", "error:", "cannot find the cube texture",
-                         "bonemap.tga"}))
+  EXPECT_TRUE(r.lineHas(
+      {"Resources/RM.txt:215:6:", "error:", "cannot find the cube texture", "bonemap.tga"}))
       << r.output;
-  EXPECT_TRUE(r.lineHas({"Resources/RM.txt:225:6:", "error:", "cannot find the cube texture",
-                         "map.tga"}))
+  EXPECT_TRUE(
+      r.lineHas({"Resources/RM.txt:225:6:", "error:", "cannot find the cube texture", "map.tga"}))
       << r.output;
   // Nothing else, but the index records numbered from 2 (a matter for the NFG reader).
   EXPECT_TRUE(onlyErrors(r, {{"teapotNormal.tga"},
@@ -55,12 +55,13 @@ TEST(CorpusDialects, Xinbat007TrainingFramework) {
                              {"Teran_Command_Center.nfg:360:4:", "triangle record numbered 2"}}))
       << r.output;
   // The dialects: notes after the 14th model, fog lines after the cameras.
-  EXPECT_TRUE(r.lineHas({"Resources/RM.txt:337:1:", "warning:", "text after the last of the 14 "
-                                                                 "records of #Models",
+  EXPECT_TRUE(r.lineHas({"Resources/RM.txt:337:1:", "warning:",
+                         "text after the last of the 14 "
+                         "records of #Models",
                          "ignored"}))
       << r.output;
-  EXPECT_TRUE(r.lineHas({"Resources/SM.txt:208:1:", "warning:", "FOG_START in #Cameras",
-                         "scene's linear fog"}))
+  EXPECT_TRUE(r.lineHas(
+      {"Resources/SM.txt:208:1:", "warning:", "FOG_START in #Cameras", "scene's linear fog"}))
       << r.output;
   EXPECT_FALSE(r.has("unknown keyword")) << r.output;
   // The prefix and folder cube faces load. Their pictures are stored the other way up from
@@ -79,20 +80,21 @@ TEST(CorpusDialects, Xinbat007TrainingFramework) {
       << r.output;
   EXPECT_TRUE(r.lineHas({"Resources/RM.txt:220:6:", "warning:", "+Y", "darker"})) << r.output;
   // Each place looked for is listed once.
-  EXPECT_TRUE(r.lineHas({"Resources/RM.txt:53: note: looked for Resources/Textures/teapotNormal.tga, "
-                         "../Resources/Textures/teapotNormal.tga (and"}))
+  EXPECT_TRUE(
+      r.lineHas({"Resources/RM.txt:53: note: looked for Resources/Textures/teapotNormal.tga, "
+                 "../Resources/Textures/teapotNormal.tga (and"}))
       << r.output;
 }
 
 TEST(CorpusDialects, HungnguyenmanhGLTheScenePairTheProgramOpens) {
   REQUIRE_CORPUS("hungnguyenmanhGL__3DTrainingFramework");
-  const CommandResult r = runPhongInCorpus(
-      "hungnguyenmanhGL__3DTrainingFramework",
-      "check Resources/SM1.txt --rm Resources/RM1.txt --base TrainingFramework");
+  const CommandResult r =
+      runPhongInCorpus("hungnguyenmanhGL__3DTrainingFramework",
+                       "check Resources/SM1.txt --rm Resources/RM1.txt --base TrainingFramework");
   EXPECT_EQ(r.exitCode, 0) << r.output;
   EXPECT_TRUE(r.has("ok: 0 errors")) << r.output;
-  EXPECT_TRUE(r.lineHas({"Resources/RM1.txt:17:8:", "warning:", "'LINEAR_LINEAR'",
-                         "LINEAR_MIPMAP_LINEAR"}))
+  EXPECT_TRUE(
+      r.lineHas({"Resources/RM1.txt:17:8:", "warning:", "'LINEAR_LINEAR'", "LINEAR_MIPMAP_LINEAR"}))
       << r.output;
 }
 

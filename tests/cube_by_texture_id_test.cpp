@@ -20,7 +20,8 @@ test::LoadResult loadScene(const TempDir& dir, const std::vector<int>& ids2d,
   test::writeBasics(dir.path());
   writeImage(dir / "t.tga", solidImage(2, 2, {10, 20, 30}));
   writeImage(dir / "cross.tga", solidImage(8, 6, {200, 200, 200}));
-  std::string rm = "#Models: 1\nID 0\nFILE m.nfg\n#2D Textures: " + std::to_string(ids2d.size()) + "\n";
+  std::string rm =
+      "#Models: 1\nID 0\nFILE m.nfg\n#2D Textures: " + std::to_string(ids2d.size()) + "\n";
   for (int id : ids2d) rm += "ID " + std::to_string(id) + "\nFILE t.tga\n";
   rm += "#Cube Textures: " + std::to_string(idsCube.size()) + "\n";
   for (int id : idsCube) rm += "ID " + std::to_string(id) + "\nFILE cross.tga\n";
@@ -39,9 +40,9 @@ TEST(CubeByTextureId, ATextureLineNamingOnlyACubeTextureUsesIt) {
   ASSERT_EQ(o.cubeTextures.size(), 1u);
   EXPECT_EQ(l.scene->cubeTextures[size_t(o.cubeTextures[0])].head.id, 3);
   EXPECT_EQ(l.count(Severity::Warning), 1u) << l.text();
-  EXPECT_TRUE(l.has(Severity::Warning, {"SM.txt:6:9:", "TEXTURE 3 names no 2D texture",
-                                        "cube texture 3", "both kinds would be the 2D texture",
-                                        "CUBETEX 3"}))
+  EXPECT_TRUE(
+      l.has(Severity::Warning, {"SM.txt:6:9:", "TEXTURE 3 names no 2D texture", "cube texture 3",
+                                "both kinds would be the 2D texture", "CUBETEX 3"}))
       << l.text();
 }
 
@@ -66,8 +67,7 @@ TEST(CubeByTextureId, AnIdOfNeitherKindStaysAnError) {
 TEST(CubeByTextureId, ACubeCountWithoutCubetexTakesTheNamedCubeNotAGuess) {
   TempDir dir;
   // Two cube textures: CUBETEXTURES 1 alone would be ambiguous; TEXTURE 4 says which.
-  test::LoadResult l =
-      loadScene(dir, {0}, {3, 4}, "TEXTURES 1\nTEXTURE 4\nCUBETEXTURES 1\n");
+  test::LoadResult l = loadScene(dir, {0}, {3, 4}, "TEXTURES 1\nTEXTURE 4\nCUBETEXTURES 1\n");
   ASSERT_TRUE(l.scene) << l.text();
   const Object& o = l.scene->objects.at(0);
   EXPECT_TRUE(o.textures.empty());

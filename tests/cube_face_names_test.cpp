@@ -19,7 +19,7 @@ using test::writeFile;
 using test::writeImage;
 
 // One colour per face, +X, -X, +Y, -Y, +Z, -Z.
-constexpr Rgb kColours[6] = {{200, 0, 0}, {0, 200, 0}, {0, 0, 200},
+constexpr Rgb kColours[6] = {{200, 0, 0},   {0, 200, 0},   {0, 0, 200},
                              {200, 200, 0}, {0, 200, 200}, {200, 0, 200}};
 
 // Writes the six faces as `folder`/`prefix``names[f]`.tga.
@@ -124,11 +124,11 @@ TEST(CubeFaceNames, NoFacesAtAllListsEachNameTriedOnce) {
   EXPECT_FALSE(l.scene);
   ASSERT_EQ(l.count(Severity::Error), 1u) << l.text();
   const std::string message = l.diags.items().front().message;
-  EXPECT_TRUE(l.has(Severity::Error, {"RM.txt:6:6:", "cannot find the faces of cube texture 0",
-                                      "'skybox_'"}))
+  EXPECT_TRUE(l.has(Severity::Error,
+                    {"RM.txt:6:6:", "cannot find the faces of cube texture 0", "'skybox_'"}))
       << l.text();
-  for (const char* name : {"skybox_0.tga", "skybox_right.tga", "skybox_back.tga",
-                           "skybox_posx.tga", "skybox_negz.tga", "skybox_px.tga", "skybox_nz.tga"}) {
+  for (const char* name : {"skybox_0.tga", "skybox_right.tga", "skybox_back.tga", "skybox_posx.tga",
+                           "skybox_negz.tga", "skybox_px.tga", "skybox_nz.tga"}) {
     const size_t at = message.find(name);
     ASSERT_NE(at, std::string::npos) << name << " not in: " << message;
     EXPECT_EQ(message.find(name, at + 1), std::string::npos) << name << " twice in: " << message;
@@ -139,8 +139,8 @@ TEST(CubeFaceNames, APrefixWhoseFolderIsMissingReportsWhereItLooked) {
   TempDir dir;
   test::LoadResult l = loadCube(dir, "Nowhere/sky_");
   EXPECT_FALSE(l.scene);
-  EXPECT_TRUE(l.has(Severity::Error, {"RM.txt:6:6:", "cannot find the cube texture 'Nowhere/sky_'",
-                                      "prefix"}))
+  EXPECT_TRUE(l.has(Severity::Error,
+                    {"RM.txt:6:6:", "cannot find the cube texture 'Nowhere/sky_'", "prefix"}))
       << l.text();
   EXPECT_TRUE(l.has(Severity::Note, {"looked for", "Nowhere/sky_"})) << l.text();
 }
@@ -165,8 +165,10 @@ TEST(CubeFaceNames, SideFacesStoredTheOtherWayUpAreSaid) {
   }
   test::LoadResult l = loadCube(dir, "sky");
   ASSERT_TRUE(l.scene) << l.text();
-  EXPECT_TRUE(l.has(Severity::Warning, {"RM.txt:6:6:", "side faces are darker in their first "
-                                        "stored rows", "flip each vertically"}))
+  EXPECT_TRUE(l.has(Severity::Warning, {"RM.txt:6:6:",
+                                        "side faces are darker in their first "
+                                        "stored rows",
+                                        "flip each vertically"}))
       << l.text();
 }
 

@@ -96,7 +96,15 @@ phong::Image makeCross(const std::array<phong::Image, 6>& faces) {
   return cross;
 }
 
-enum class Layout { Cross, SixFiles, NamedFaces, Folder, FolderOfNames, NamePrefix, CrossWithComponents };
+enum class Layout {
+  Cross,
+  SixFiles,
+  NamedFaces,
+  Folder,
+  FolderOfNames,
+  NamePrefix,
+  CrossWithComponents
+};
 
 std::string layoutName(Layout l) {
   switch (l) {

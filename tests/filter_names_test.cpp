@@ -39,11 +39,10 @@ TEST(FilterNames, LinearLinearIsLinearMipmapLinear) {
 }
 
 TEST(FilterNames, TheOtherJoinedPairs) {
-  const std::pair<const char*, Filter> cases[] = {
-      {"NEAREST_NEAREST", Filter::NearestMipmapNearest},
-      {"LINEAR_NEAREST", Filter::LinearMipmapNearest},
-      {"nearest_linear", Filter::NearestMipmapLinear},
-      {"GL_LINEAR_LINEAR", Filter::LinearMipmapLinear}};
+  const std::pair<const char*, Filter> cases[] = {{"NEAREST_NEAREST", Filter::NearestMipmapNearest},
+                                                  {"LINEAR_NEAREST", Filter::LinearMipmapNearest},
+                                                  {"nearest_linear", Filter::NearestMipmapLinear},
+                                                  {"GL_LINEAR_LINEAR", Filter::LinearMipmapLinear}};
   for (const auto& [word, filter] : cases) {
     Parsed p = texture(std::string("MINFILTER ") + word);
     EXPECT_EQ(p.diags.errorCount(), 0u) << word << "\n" << format(p.diags);

@@ -30,8 +30,9 @@ const std::string kCameras =
 
 TEST(HeaderlessFog, FogLinesAfterTheCamerasAreTheScenesFog) {
   Parsed p = parse(kCameras + "\nFOG_START 10.0\nFOG_LENGTH 200.0\n");
-  expectOneWarning(p, 9, {"FOG_START in #Cameras", "no #FOG header", "scene's linear fog",
-                          "white where no FOG_COLOR"});
+  expectOneWarning(p, 9,
+                   {"FOG_START in #Cameras", "no #FOG header", "scene's linear fog",
+                    "white where no FOG_COLOR"});
   ASSERT_TRUE(p.sm.fog);
   EXPECT_EQ(p.sm.fog->start, 10.0f);
   EXPECT_EQ(p.sm.fog->range, 200.0f);

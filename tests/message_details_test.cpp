@@ -112,12 +112,13 @@ TEST(MessageDetails, WellFormedUtf8IsKeptAndTakesOneColumn) {
   // "é" is two bytes, one column on screen: the caret under 'x' moves one blank past it.
   const Diagnostic d = reportAt("FILE caf\xC3\xA9 x\n", 1, 12, 1);
   EXPECT_EQ(d.excerpt, "FILE caf\xC3\xA9 x");
-  EXPECT_EQ(format(d), "f.txt:1:12: error: something\n 1 | FILE caf\xC3\xA9 x\n   | " + std::string(10, ' ') + "^\n");
+  EXPECT_EQ(format(d), "f.txt:1:12: error: something\n 1 | FILE caf\xC3\xA9 x\n   | " +
+                           std::string(10, ' ') + "^\n");
 }
 
 TEST(MessageDetails, ATruncatedOrOverlongSequenceIsNotUtf8) {
   EXPECT_EQ(reportAt("a\xC3 b\n", 1, 1, 1).excerpt, "a<C3> b");
-  EXPECT_EQ(reportAt("a\xC0\xAF b\n", 1, 1, 1).excerpt, "a<C0><AF> b");  // overlong '/'
+  EXPECT_EQ(reportAt("a\xC0\xAF b\n", 1, 1, 1).excerpt, "a<C0><AF> b");          // overlong '/'
   EXPECT_EQ(reportAt("a\xED\xA0\x80 b\n", 1, 1, 1).excerpt, "a<ED><A0><80> b");  // a surrogate
 }
 

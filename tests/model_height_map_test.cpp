@@ -40,8 +40,8 @@ test::LoadResult loadModel(const TempDir& dir, const std::string& modelLines,
                            const std::string& objectExtra = "") {
   test::writeBasics(dir.path());
   writeFile(dir / "grid.nfg", writeNfg(flatGrid()));
-  writeFile(dir / "RM.txt", "#Models: 1\nID 0\n" + modelLines +
-                                "#Shaders: 1\nID 0\nVS s.vs\nFS s.fs\n");
+  writeFile(dir / "RM.txt",
+            "#Models: 1\nID 0\n" + modelLines + "#Shaders: 1\nID 0\nVS s.vs\nFS s.fs\n");
   writeFile(dir / "SM.txt", "#Objects: 1\nID 0\nMODEL 0\nSHADER 0\n" + objectExtra);
   return loadDir(dir.path());
 }
@@ -69,9 +69,8 @@ TEST(ModelHeightMap, AnEmptyHeightmapLineMeansNone) {
 TEST(ModelHeightMap, AHeightmapPathDisplacesTheModel) {
   TempDir dir;
   writeBytes(dir / "h.raw", std::vector<uint8_t>(4, 255));  // 2 x 2, all at the top
-  test::LoadResult l =
-      loadModel(dir, "FILE grid.nfg\nHEIGHTMAP \"h.raw\"\n",
-                "NUM_SPECIFIC_PARAMETER 1\nHEIGHT_SCALE 3\n");
+  test::LoadResult l = loadModel(dir, "FILE grid.nfg\nHEIGHTMAP \"h.raw\"\n",
+                                 "NUM_SPECIFIC_PARAMETER 1\nHEIGHT_SCALE 3\n");
   ASSERT_TRUE(l.scene) << l.text();
   ASSERT_TRUE(l.scene->models[0].heightMap);
   EXPECT_NEAR(highest(drawnMesh(l)), 3.0f, 1e-5f);

@@ -38,7 +38,8 @@ TEST(RmFreeText, NotesAfterTheCountedRecordsAreIgnoredWithOneWarning) {
 }
 
 TEST(RmFreeText, TheNextSectionIsReadAgain) {
-  Parsed p = parse(kModels + "// notes\nnotes about the models\n#Shaders: 1\nID 0\nVS a.vs\nFS a.fs\n");
+  Parsed p =
+      parse(kModels + "// notes\nnotes about the models\n#Shaders: 1\nID 0\nVS a.vs\nFS a.fs\n");
   expectOneWarning(p, 9, {"text after the last of the 2 records"});
   EXPECT_EQ(p.rm.shaders.size(), 1u);
 }

@@ -27,8 +27,9 @@ Parsed parse(const std::string& text) {
 const std::string kObjects = "#Objects: 1\nID 0\nMODEL 0\nSHADER 0\n";
 
 TEST(SmFreeText, NotesAfterTheLastObjectAreIgnoredWithOneWarning) {
-  Parsed p = parse(kObjects + "\n===== notes =====\nMODEL 5 was the old house\nID 3\n"
-                              "#CAMERA\nNEAR 0.5\n");
+  Parsed p = parse(kObjects +
+                   "\n===== notes =====\nMODEL 5 was the old house\nID 3\n"
+                   "#CAMERA\nNEAR 0.5\n");
   expectOneWarning(p, 6, {"text after the last of the 1 records of #Objects", "ignored"});
   ASSERT_EQ(p.sm.objects.size(), 1u);
   EXPECT_EQ(p.sm.objects[0].model->id, 0);

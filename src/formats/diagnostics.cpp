@@ -39,9 +39,12 @@ size_t utf8Sequence(std::string_view text, size_t i) {
   const unsigned char b = at(i);
   size_t n = 0;
   unsigned char lo = 0x80, hi = 0xBF;  // the range of the second byte
-  if (b >= 0xC2 && b <= 0xDF) n = 2;
-  else if (b >= 0xE0 && b <= 0xEF) n = 3, lo = b == 0xE0 ? 0xA0 : 0x80, hi = b == 0xED ? 0x9F : 0xBF;
-  else if (b >= 0xF0 && b <= 0xF4) n = 4, lo = b == 0xF0 ? 0x90 : 0x80, hi = b == 0xF4 ? 0x8F : 0xBF;
+  if (b >= 0xC2 && b <= 0xDF)
+    n = 2;
+  else if (b >= 0xE0 && b <= 0xEF)
+    n = 3, lo = b == 0xE0 ? 0xA0 : 0x80, hi = b == 0xED ? 0x9F : 0xBF;
+  else if (b >= 0xF0 && b <= 0xF4)
+    n = 4, lo = b == 0xF0 ? 0x90 : 0x80, hi = b == 0xF4 ? 0x8F : 0xBF;
   if (n == 0 || i + n > text.size()) return 0;
   if (at(i + 1) < lo || at(i + 1) > hi) return 0;
   for (size_t k = 2; k < n; ++k)
@@ -183,8 +186,10 @@ std::string format(const Diagnostic& d) {
       const size_t caretAt = static_cast<size_t>(d.caret - 1);
       for (size_t i = 0; i < caretAt && i < d.excerpt.size(); ++i) {
         const char c = d.excerpt[i];
-        if (c == '\t') out += '\t';
-        else if (screen(static_cast<unsigned char>(c))) out += ' ';
+        if (c == '\t')
+          out += '\t';
+        else if (screen(static_cast<unsigned char>(c)))
+          out += ' ';
       }
       out += '^';
       // The underline stops at the end of the excerpt (a long line is cut to a window).

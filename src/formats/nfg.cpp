@@ -226,8 +226,8 @@ bool Parser::parseVertex(size_t k, NfgVertex& v) {
     if (!fieldAt(kFields[f])) {
       const std::string after =
           f == 0 ? "'" + std::to_string(k) + ".'" : std::string(kFields[f - 1].name);
-      return failAfter(lastEnd, "expected '" + std::string(kFields[f].name) + ":[' after " +
-                                    after + " of vertex " + std::to_string(k));
+      return failAfter(lastEnd, "expected '" + std::string(kFields[f].name) + ":[' after " + after +
+                                    " of vertex " + std::to_string(k));
     }
     if (!parseNumbers(k, f, values[f])) return false;
     const char* fieldEnd = p_;

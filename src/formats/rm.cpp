@@ -133,7 +133,8 @@ bool isKeyword(Kind kind, std::string_view w) {
   };
   if (any({"ID"})) return true;
   switch (kind) {
-    case Kind::Model: return any({"FILE", "TERRAIN_FILE", "HEIGHTMAP", "SCALE", "OFFSET"});
+    case Kind::Model:
+      return any({"FILE", "TERRAIN_FILE", "HEIGHTMAP", "SCALE", "OFFSET"});
     case Kind::HeightMap: return any({"FILE"});
     case Kind::Texture:
     case Kind::Cube:
@@ -148,7 +149,8 @@ bool isKeyword(Kind kind, std::string_view w) {
 
 const char* expectedKeywords(Kind kind) {
   switch (kind) {
-    case Kind::Model: return "FILE, TERRAIN_FILE, HEIGHTMAP, SCALE or OFFSET";
+    case Kind::Model:
+      return "FILE, TERRAIN_FILE, HEIGHTMAP, SCALE or OFFSET";
     case Kind::HeightMap: return "FILE";
     case Kind::Texture: return "FILE, TILING, WRAP, FILTER, MINFILTER or MAGFILTER";
     case Kind::Cube:
@@ -334,9 +336,9 @@ class RmParser {
       if (!v) return false;
       std::optional<NumberRef>& into = kw == "SCALE" ? r.heightScale : r.heightOffset;
       if (into) {
-        report_.error(at.line, at.col, at.length,
-                      "a second " + kw + " line in model " + std::to_string(r.head.id) +
-                          ": expected one");
+        report_.error(
+            at.line, at.col, at.length,
+            "a second " + kw + " line in model " + std::to_string(r.head.id) + ": expected one");
         return false;
       }
       into = NumberRef{*v, at};
@@ -643,8 +645,13 @@ class RmParser {
                             std::to_string(r.stateLines) + " state line(s) follow in shader " + idText);
           return;
         }
-        ShaderDesc d{r.head,         *r.vs,          *r.fs,           r.statesListed,
-                     r.statesListed ? r.states : RenderStates{}, r.statesPlace, r.depthTestLine};
+        ShaderDesc d{r.head,
+                     *r.vs,
+                     *r.fs,
+                     r.statesListed,
+                     r.statesListed ? r.states : RenderStates{},
+                     r.statesPlace,
+                     r.depthTestLine};
         if (checkUnique(rm_.shaders, d.head)) rm_.shaders.push_back(std::move(d));
         return;
       }

@@ -93,8 +93,8 @@ struct ShaderDesc {
   PathRef fs;
   bool statesListed = false;
   RenderStates states;
-  Place statesPlace;            // the STATES line, or the first state line (line 0: none)
-  bool depthTestLine = false;   // a GL_DEPTH_TEST 0|1 line said it either way
+  Place statesPlace;           // the STATES line, or the first state line (line 0: none)
+  bool depthTestLine = false;  // a GL_DEPTH_TEST 0|1 line said it either way
 };
 
 struct HeightMapDesc {

@@ -65,9 +65,8 @@ const std::initializer_list<const char*> kParameterNames = {"SPECULAR_POWER", "R
 // The keyword group of a line an object takes at most once (aliases share one), or nullptr.
 const char* objectOnce(const std::string& k) {
   for (const char* g : {"MODEL", "SHADER", "POSITION", "ROTATION", "SCALE", "HEIGHTMAP", "VISIBLE",
-                        "AMBIENT_WEIGHT",
-                        "TYPE", "NUM_SPECIFIC_PARAMETER", "SPECULAR_POWER", "REFLECTIVITY",
-                        "REFRACTION_INDEX", "FIRE_DMAX", "HEIGHT_SCALE"})
+                        "AMBIENT_WEIGHT", "TYPE", "NUM_SPECIFIC_PARAMETER", "SPECULAR_POWER",
+                        "REFLECTIVITY", "REFRACTION_INDEX", "FIRE_DMAX", "HEIGHT_SCALE"})
     if (k == g) return g;
   if (isOneOf(k, {"NUM_TEXTURES", "TEXTURES"})) return "NUM_TEXTURES";
   if (isOneOf(k, {"NUM_CUBE_TEXTURES", "CUBETEXTURES", "NUM_CUBETEXTURES"})) return "NUM_CUBE_TEXTURES";
@@ -434,9 +433,10 @@ class SmParser {
     if (!headerlessFog_) {
       if (sm_.fog) {
         report_.error(at.line, at.col, at.length,
-                      kw + " outside #FOG, but the scene's fog is already given by the #FOG section "
-                           "at line " + std::to_string(sm_.fog->place.line) +
-                           ": expected the fog in one place");
+                      kw +
+                          " outside #FOG, but the scene's fog is already given by the #FOG section "
+                          "at line " +
+                          std::to_string(sm_.fog->place.line) + ": expected the fog in one place");
         return;
       }
       headerlessFog_ = true;
@@ -788,7 +788,8 @@ class SmParser {
   bool headerlessFog_ = false;
   bool afterABreak_ = false;  // the line being read follows blank or comment lines
   int lastLine_ = 0;          // the number of the last line that held something
-  bool freeText_ = false;     // past the counted records, in the author's notes  // the scene's fog came from FOG_* lines without a #FOG header
+  bool freeText_ = false;     // past the counted records, in the author's notes  // the scene's fog
+                              // came from FOG_* lines without a #FOG header
   std::optional<PendingObject> object_;
   std::optional<PendingLight> light_;
 };

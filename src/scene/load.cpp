@@ -1,11 +1,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <span>
-#include <utility>
-
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
+#include <span>
+#include <utility>
 
 #include "formats/text.h"
 #include "scene/cube.h"
@@ -65,9 +64,9 @@ std::string joinPaths(const std::vector<fs::path>& paths) {
 // The names a folder of faces may give them, +X, -X, +Y, -Y, +Z, -Z, each with ".tga" after
 // it (and a prefix before it). Front is +Z and back -Z, as the course programs uploaded them.
 constexpr const char* kFaceFileNames[4][6] = {{"0", "1", "2", "3", "4", "5"},
-                                               {"right", "left", "top", "bottom", "front", "back"},
-                                               {"posx", "negx", "posy", "negy", "posz", "negz"},
-                                               {"px", "nx", "py", "ny", "pz", "nz"}};
+                                              {"right", "left", "top", "bottom", "front", "back"},
+                                              {"posx", "negx", "posy", "negy", "posz", "negz"},
+                                              {"px", "nx", "py", "ny", "pz", "nz"}};
 
 struct FaceFiles {
   fs::path folder;
@@ -258,9 +257,10 @@ class Loader {
     const Place& at = m.file.place;
     if (h->size > kMaxSide) {
       report.error(at.line, at.col, at.length,
-                   "height map " + quoted(std::as_const(h->path)) + " is " + std::to_string(h->size) + " x " +
-                       std::to_string(h->size) + ": too large for a terrain grid (at most " +
-                       std::to_string(kMaxSide) + " x " + std::to_string(kMaxSide) + ")");
+                   "height map " + quoted(std::as_const(h->path)) + " is " +
+                       std::to_string(h->size) + " x " + std::to_string(h->size) +
+                       ": too large for a terrain grid (at most " + std::to_string(kMaxSide) +
+                       " x " + std::to_string(kMaxSide) + ")");
       return false;
     }
     const float scale = m.heightScale ? m.heightScale->value : defaultHeightMapScale(*h);
@@ -273,9 +273,11 @@ class Loader {
                   offset < 0 ? '-' : '+', double(std::fabs(offset)));
     const std::string n = std::to_string(h->size);
     report.warning(at.line, at.col, at.length,
-                   "model " + std::to_string(m.head.id) + " is a height map, not a mesh: built as a " +
-                       n + " x " + n + " terrain grid, one unit between samples, centred on the "
-                       "origin in XZ, " + what + " (docs/TERRAIN.md)");
+                   "model " + std::to_string(m.head.id) +
+                       " is a height map, not a mesh: built as a " + n + " x " + n +
+                       " terrain grid, one unit between samples, centred on the "
+                       "origin in XZ, " +
+                       what + " (docs/TERRAIN.md)");
     if (m.heightMap) model.heightMap = heightMapFromImage(*m.heightMap, report);
     return true;
   }
@@ -308,7 +310,8 @@ class Loader {
           report.error(at.line, at.col, at.length,
                        std::string(given == &m.heightScale ? "SCALE" : "OFFSET") +
                            " sets the heights of a height map model (a FILE ending in .raw); "
-                           "model " + std::to_string(m.head.id) + "'s FILE " + quoted(m.file.path) +
+                           "model " +
+                           std::to_string(m.head.id) + "'s FILE " + quoted(m.file.path) +
                            " is a mesh: expected no such line");
         }
       std::optional<fs::path> p = find(m.file, "model", report);
@@ -415,8 +418,8 @@ class Loader {
                      "cannot find the cube texture " + quoted(ref.path) +
                          ": expected a cross image, a folder of six faces, or a prefix of the "
                          "faces' names in an existing folder");
-        report.note(ref.place.line, 0, 0, "looked for " + joinPaths(tried) +
-                                               " (and the same ignoring letter case)");
+        report.note(ref.place.line, 0, 0,
+                    "looked for " + joinPaths(tried) + " (and the same ignoring letter case)");
         return false;
       }
     }
@@ -428,13 +431,13 @@ class Loader {
       std::string names;
       for (const auto& scheme : kFaceFileNames) {
         names += names.empty() ? "" : "; ";
-        for (size_t f = 0; f < 6; ++f)
-          names += (f ? ", " : "") + prefix + scheme[f] + ".tga";
+        for (size_t f = 0; f < 6; ++f) names += (f ? ", " : "") + prefix + scheme[f] + ".tga";
       }
       report.error(ref.place.line, ref.place.col, ref.place.length,
                    "cannot find the faces of cube texture " + id +
                        (prefix.empty() ? " in the folder " + where
-                                       : " named " + quoted(std::as_const(prefix)) + " + a face name in " + where) +
+                                       : " named " + quoted(std::as_const(prefix)) +
+                                             " + a face name in " + where) +
                        ": looked for " + names + " (in any letter case)");
       return false;
     }
@@ -442,10 +445,11 @@ class Loader {
       if (best.files[f].empty()) {
         const std::string name = prefix + kFaceFileNames[best.scheme][f] + ".tga";
         report.error(ref.place.line, ref.place.col, ref.place.length,
-                     "cannot find the cube face " + quoted(name) + ": cube texture " + id + " has " +
-                         std::to_string(best.found) + " of its six faces in " + where);
-        report.note(ref.place.line, 0, 0,
-                    "looked for " + (best.folder / name).string() + " (and the same ignoring letter case)");
+                     "cannot find the cube face " + quoted(name) + ": cube texture " + id +
+                         " has " + std::to_string(best.found) + " of its six faces in " + where);
+        report.note(
+            ref.place.line, 0, 0,
+            "looked for " + (best.folder / name).string() + " (and the same ignoring letter case)");
         return false;
       }
     cube.folder = true;
@@ -603,7 +607,8 @@ class Loader {
                          "object " + std::to_string(id) + ": TEXTURE " + n +
                              " names no 2D texture, but cube texture " + n +
                              " exists: using it as the object's cube texture (an ID of both "
-                             "kinds would be the 2D texture; write CUBETEX " + n + ")");
+                             "kinds would be the 2D texture; write CUBETEX " +
+                             n + ")");
           cubes.push_back(t);
           return true;
         });
