@@ -70,3 +70,5 @@ printf '\xff\xd8\xff\xe0\x01\x10JFIF\x01\x01\x01\x48\x48\xff\xdb\x43\x03\x02\x02
 { tga_header 10 2 2 24; byte 3; fill 6; } > 83-tga-rle-truncated/tex.tga
 # 90: width 0.
 { tga_header 2 0 2 24; fill 12; } > 90-tga-zero-width/tex.tga
+# 111: a 2 x 2 height map given as a model.
+printf '\001\002\003\004' > 111-height-map-model-scale-twice/h.raw
