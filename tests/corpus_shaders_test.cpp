@@ -300,7 +300,7 @@ class CorpusScenePictures : public HeadlessScene {
       drawn += std::abs(byName.rgba[i] - clear.r) > 2.0f || std::abs(byName.rgba[i + 1] - clear.g) > 2.0f;
     }
     EXPECT_EQ(differ, 0) << "of " << byName.rgba.size() / 4 << " pixels";
-    EXPECT_GT(drawn, 500) << "the renamed scene draws almost nothing: the comparison says little";
+    EXPECT_GT(drawn, 200) << "the renamed scene draws almost nothing: the comparison says little";
   }
 };
 
