@@ -5,6 +5,7 @@
 #include <string>
 
 #include "formats/rm.h"
+#include "parsed.h"
 #include "support.h"
 
 namespace phong {
@@ -12,17 +13,8 @@ namespace {
 using test::expectError;
 using test::expectOneWarning;
 
-struct Parsed {
-  static constexpr const char* kFile = "RM.txt";
-  RmFile rm;
-  Diagnostics diags;
-};
-
-Parsed parse(const std::string& text) {
-  Parsed p;
-  p.rm = parseRm(text, Parsed::kFile, p.diags);
-  return p;
-}
+using Parsed = test::ParsedRm;
+Parsed parse(const std::string& text) { return test::parseRmText(text); }
 
 Parsed texture(const std::string& filterLine) {
   return parse("#2D Textures: 1\nID 1\nFILE ../Resources/Textures/Woman2.tga\nWRAP REPEAT\n" +

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "formats/sm.h"
+#include "parsed.h"
 #include "support.h"
 
 namespace phong {
@@ -12,17 +13,8 @@ namespace {
 using test::expectError;
 using test::expectOneWarning;
 
-struct Parsed {
-  static constexpr const char* kFile = "SM.txt";
-  SmFile sm;
-  Diagnostics diags;
-};
-
-Parsed parse(const std::string& text) {
-  Parsed p;
-  p.sm = parseSm(text, Parsed::kFile, p.diags);
-  return p;
-}
+using Parsed = test::ParsedSm;
+Parsed parse(const std::string& text) { return test::parseSmText(text); }
 
 const std::string kCameras =
     "#Cameras: 1\nID 0\nNEAR 0.1\nFAR 10000.0\nFOV 0.785\nPOSITION 1.0, 10.0, 12.0\n"

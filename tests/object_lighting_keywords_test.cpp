@@ -7,6 +7,7 @@
 
 #include "formats/sm.h"
 #include "load_support.h"
+#include "parsed.h"
 #include "probe.h"
 
 namespace phong {
@@ -14,17 +15,8 @@ namespace {
 using test::expectClean;
 using test::expectError;
 
-struct Parsed {
-  static constexpr const char* kFile = "SM.txt";
-  SmFile sm;
-  Diagnostics diags;
-};
-
-Parsed parse(const std::string& text) {
-  Parsed p;
-  p.sm = parseSm(text, Parsed::kFile, p.diags);
-  return p;
-}
+using Parsed = test::ParsedSm;
+Parsed parse(const std::string& text) { return test::parseSmText(text); }
 
 const std::string kObject = "#Objects: 1\nID 7 //Lighting\nMODEL 6\nSHADER 5\n";
 

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "formats/rm.h"
+#include "parsed.h"
 #include "support.h"
 
 namespace phong {
@@ -13,17 +14,8 @@ namespace {
 using test::expectError;
 using test::expectOneWarning;
 
-struct Parsed {
-  static constexpr const char* kFile = "RM.txt";
-  RmFile rm;
-  Diagnostics diags;
-};
-
-Parsed parse(const std::string& text) {
-  Parsed p;
-  p.rm = parseRm(text, Parsed::kFile, p.diags);
-  return p;
-}
+using Parsed = test::ParsedRm;
+Parsed parse(const std::string& text) { return test::parseRmText(text); }
 
 const std::string kModels =
     "#Models: 2\nID 0\nFILE \"a.nfg\"\nHEIGHTMAP \"\"\nID 1\nFILE \"b.nfg\"\nHEIGHTMAP \"\"\n";

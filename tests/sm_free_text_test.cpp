@@ -5,6 +5,7 @@
 #include <string>
 
 #include "formats/sm.h"
+#include "parsed.h"
 #include "support.h"
 
 namespace phong {
@@ -12,17 +13,8 @@ namespace {
 using test::expectError;
 using test::expectOneWarning;
 
-struct Parsed {
-  static constexpr const char* kFile = "SM.txt";
-  SmFile sm;
-  Diagnostics diags;
-};
-
-Parsed parse(const std::string& text) {
-  Parsed p;
-  p.sm = parseSm(text, Parsed::kFile, p.diags);
-  return p;
-}
+using Parsed = test::ParsedSm;
+Parsed parse(const std::string& text) { return test::parseSmText(text); }
 
 const std::string kObjects = "#Objects: 1\nID 0\nMODEL 0\nSHADER 0\n";
 

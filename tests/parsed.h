@@ -1,0 +1,35 @@
+// RM.txt and SM.txt parsed from a string, in the shape the parser checks of support.h take.
+#pragma once
+
+#include <string_view>
+
+#include "formats/rm.h"
+#include "formats/sm.h"
+
+namespace phong::test {
+
+struct ParsedRm {
+  static constexpr const char* kFile = "RM.txt";
+  RmFile rm;
+  Diagnostics diags;
+};
+
+struct ParsedSm {
+  static constexpr const char* kFile = "SM.txt";
+  SmFile sm;
+  Diagnostics diags;
+};
+
+inline ParsedRm parseRmText(std::string_view text) {
+  ParsedRm p;
+  p.rm = parseRm(text, ParsedRm::kFile, p.diags);
+  return p;
+}
+
+inline ParsedSm parseSmText(std::string_view text) {
+  ParsedSm p;
+  p.sm = parseSm(text, ParsedSm::kFile, p.diags);
+  return p;
+}
+
+}  // namespace phong::test
