@@ -280,15 +280,20 @@ class CorpusScenePictures : public HeadlessScene {
     return render(0.5);
   }
 
+  // A shader file of the entry and the names the test rewrites in it.
+  struct Rewrite {
+    std::string file;
+    std::map<std::string, std::string> names;
+  };
+
   void expectSamePicture(const std::string& entry, const std::string& sm, const std::string& rm,
-                         const std::string& base, const std::vector<std::string>& shaders,
-                         const std::map<std::string, std::string>& names) {
+                         const std::string& base, const std::vector<Rewrite>& rewrites) {
     const std::filesystem::path original = kCorpus / entry;
     if (!std::filesystem::is_directory(original)) GTEST_SKIP() << "corpus missing: " << original;
     const std::filesystem::path copy = dir_.path() / "copy";
     std::filesystem::copy(original, copy, std::filesystem::copy_options::recursive);
-    for (const std::string& shader : shaders)
-      writeFile(copy / shader, renamed(readFile(copy / shader), names));
+    for (const Rewrite& r : rewrites)
+      writeFile(copy / r.file, renamed(readFile(copy / r.file), r.names));
     const Pixels byMeaning = draw(original, sm, rm, base);
     const Pixels byName = draw(copy, sm, rm, base);
     ASSERT_FALSE(byName.rgba.empty());
@@ -297,7 +302,8 @@ class CorpusScenePictures : public HeadlessScene {
     const glm::vec3 clear = kClearColour * 255.0f;
     for (size_t i = 0; i < byName.rgba.size(); i += 4) {
       differ += std::memcmp(&byName.rgba[i], &byMeaning.rgba[i], 4) != 0;
-      drawn += std::abs(byName.rgba[i] - clear.r) > 2.0f || std::abs(byName.rgba[i + 1] - clear.g) > 2.0f;
+      drawn += std::abs(byName.rgba[i] - clear.r) > 2.0f ||
+               std::abs(byName.rgba[i + 1] - clear.g) > 2.0f;
     }
     EXPECT_EQ(differ, 0) << "of " << byName.rgba.size() / 4 << " pixels";
     EXPECT_GT(drawn, 200) << "the renamed scene draws almost nothing: the comparison says little";
@@ -305,10 +311,32 @@ class CorpusScenePictures : public HeadlessScene {
 };
 
 TEST_F(CorpusScenePictures, HungnguyenSm1AsWithTheEnginesNames) {
+  const std::map<std::string, std::string> names = {
+      {"u_Model", "u_W"}, {"u_View", "u_V"}, {"u_Projection", "u_P"}};
   expectSamePicture("hungnguyenmanhGL__3DTrainingFramework", "Resources/SM1.txt",
                     "Resources/RM1.txt", "TrainingFramework",
-                    {"Resources/Shaders/TriangleShaderVS.vs", "Resources/Shaders/TriangleShaderFS.fs"},
-                    {{"u_Model", "u_W"}, {"u_View", "u_V"}, {"u_Projection", "u_P"}});
+                    {{"Resources/Shaders/TriangleShaderVS.vs", names}});
+}
+
+TEST_F(CorpusScenePictures, GameGlAsWithTheEnginesNames) {
+  expectSamePicture("precision19__Game-GL", "TrainingFramework/Managers/SM.txt",
+                    "TrainingFramework/Managers/RM.txt", ".",
+                    {{"TrainingFramework/Shaders/Skybox.fs", {{"u_texture", "u_cubeTexture"}}}});
+}
+
+TEST_F(CorpusScenePictures, Kien3DTrainingAsWithTheEnginesNames) {
+  expectSamePicture("precision19__Kien_3D_Training", "Resources/SM.txt", "Resources/RM.txt",
+                    "ResourcesPacket",
+                    {{"Resources/Shaders/Skybox.fs", {{"u_samplerCubeMap", "u_cubeTexture"}}}});
+}
+
+TEST_F(CorpusScenePictures, Nhan1989AsWithTheEnginesNames) {
+  const std::map<std::string, std::string> cube = {{"u_texture0", "u_cubeTexture"}};
+  expectSamePicture("Nhan1989__SimpleOpenGLESFramework", "Resources/SM.txt", "Resources/RM.txt",
+                    ".",
+                    {{"Resources/Shaders/SkyboxFS.fs", cube},
+                     {"Resources/Shaders/ReflectionFS.fs", cube},
+                     {"Resources/Shaders/Water.fs", {{"uTextureCube0", "u_cubeTexture"}}}});
 }
 
 }  // namespace
