@@ -27,9 +27,10 @@ inline void checkDiagnostics(const Diagnostics& diags, const std::string& file) 
     PHONG_FUZZ_CHECK(d.col >= 0);
     PHONG_FUZZ_CHECK(!d.message.empty());
     PHONG_FUZZ_CHECK(d.caret >= 0);
-    // The excerpt is one printable line (a window of a long one).
-    PHONG_FUZZ_CHECK(d.excerpt.size() <= 126);
-    for (char c : d.excerpt) PHONG_FUZZ_CHECK(c == '\t' || (c >= 32 && c < 127));
+    // The excerpt is one line without control bytes (a window of 120 source bytes of a long
+    // one, between "..."), each byte shown as itself, within a UTF-8 character, or as "<A5>".
+    PHONG_FUZZ_CHECK(d.excerpt.size() <= 3 + 4 * 120 + 3);
+    for (char c : d.excerpt) PHONG_FUZZ_CHECK(c == '\t' || (c >= 32 && c != 127) || c < 0);
     PHONG_FUZZ_CHECK(!format(d).empty());
   }
 }
