@@ -87,6 +87,9 @@ TEST(ShaderBinding, CameraTimeTilingAndMaterial) {
   for (const char* name : {"u_cameraPos", "u_posCamW", "u_eye", "eyePosition", "u_CameraPosW",
                            "viewPosition", "u_vCamPos"})
     expectRole(name, T::Vec3, UniformRole::CameraPosition);
+  // A camera's direction is not its position.
+  expectUnset("u_eyeDir", T::Vec3);
+  expectUnset("u_cameraForward", T::Vec3);
   for (const char* name : {"u_Time", "time", "uElapsedTime", "g_timer"})
     expectRole(name, T::Float, UniformRole::Time);
   for (const char* name : {"u_tilingFactor", "u_TileCount", "tiling", "uvScale"})

@@ -449,9 +449,10 @@ Guess valueByWords(const Words& w, InputType type, bool perLight) {
     return lightFieldByWords(w, type, perLight);
   if (w.has({"ambient", "amb"}))
     return {vector ? UniformRole::AmbientColor : UniformRole::AmbientWeight, {}};
-  if (vector && (w.has({"eye", "camera", "viewer", "observer"}) ||
-                 (w.has({"cam", "view"}) &&
-                  w.has({"pos", "position", "loc", "location", "p", "w", "world"}))))
+  if (vector && !w.has({"dir", "direction", "forward", "up", "right"}) &&
+      (w.has({"eye", "camera", "viewer", "observer"}) ||
+       (w.has({"cam", "view"}) &&
+        w.has({"pos", "position", "loc", "location", "p", "w", "world"}))))
     return {UniformRole::CameraPosition, {}};
   if (!vector) {
     if (w.has({"time", "timer", "elapsed", "seconds", "sec", "clock"}))
