@@ -6,6 +6,11 @@ add_executable(phong_bench_nfg nfg_bench.cpp)
 target_link_libraries(phong_bench_nfg PRIVATE phong_formats benchmark::benchmark
   benchmark::benchmark_main tinyobjloader::tinyobjloader phong_warnings)
 
+# CPU time of the clustered light assignment, by number of lights.
+add_executable(phong_bench_clusters cluster_bench.cpp)
+target_include_directories(phong_bench_clusters PRIVATE ${CMAKE_SOURCE_DIR}/src)
+target_link_libraries(phong_bench_clusters PRIVATE phong_shading benchmark::benchmark phong_warnings)
+
 # Frame time of lit scenes against the same scenes unlit, by number of lights.
 add_executable(phong_bench_render render_bench.cpp)
 target_include_directories(phong_bench_render PRIVATE ${CMAKE_SOURCE_DIR}/src)
