@@ -14,6 +14,7 @@
 
 #include "formats/diagnostics.h"
 #include "formats/writers.h"
+#include "load_support.h"
 #include "support.h"
 
 namespace phong {
@@ -25,30 +26,12 @@ using test::writeBytes;
 using test::writeFile;
 using test::writeImage;
 
-// A mesh of `n` vertices (n >= 3) and one triangle: the vertex count tells meshes apart.
-void writeMesh(const fs::path& p, size_t n) {
-  NfgMesh mesh;
-  for (size_t i = 0; i < n; ++i) {
-    NfgVertex v;
-    v.pos = glm::vec3(float(i), float(i % 2), 0.0f);
-    v.norm = glm::vec3(0.0f, 0.0f, 1.0f);
-    v.uv = glm::vec2(float(i) / float(n), 0.5f);
-    mesh.vertices.push_back(v);
-  }
-  mesh.indices = {0, 1, 2};
-  writeFile(p, writeNfg(mesh));
-}
+using test::Rgb;
 
-using Rgb = std::array<uint8_t, 3>;
-
-Image solid(int w, int h, Rgb c) {
-  Image img;
-  img.width = w;
-  img.height = h;
-  img.channels = 3;
-  for (int i = 0; i < w * h; ++i) img.pixels.insert(img.pixels.end(), c.begin(), c.end());
-  return img;
-}
+// Meshes of n vertices (writeSmallMesh): the vertex count tells them apart.
+using test::kPlainShader;
+using test::solidImage;
+using test::writeSmallMesh;
 
 Rgb pixel(const Image& img, int x, int y) {
   const uint8_t* p = img.at(x, y);
@@ -69,22 +52,7 @@ Rgb pixel(const Image& img, int x, int y) {
   return ::testing::AssertionSuccess();
 }
 
-const std::string kShader = "void main() { gl_FragColor = vec4(1.0); }\n";
-
-struct Loaded {
-  std::optional<Scene> scene;
-  Diagnostics diags;
-  std::string text() const { return format(diags); }
-  bool has(Severity s, const std::vector<std::string>& words) const {
-    for (const Diagnostic& d : diags.items()) {
-      if (d.severity != s) continue;
-      bool all = true;
-      for (const std::string& w : words) all &= format(d).find(w) != std::string::npos;
-      if (all) return true;
-    }
-    return false;
-  }
-};
+using Loaded = test::LoadResult;
 
 Loaded load(LoadOptions o) {
   Loaded l;
@@ -102,10 +70,10 @@ LoadOptions options(const fs::path& sm, const fs::path& rm = {}) {
 // A minimal valid scene in `dir`: model 0, texture 0, shader 0, and the SM's objects.
 void writeMinimal(const fs::path& dir, const std::string& smObjects,
                   const std::string& rmExtra = "") {
-  writeMesh(dir / "m.nfg", 3);
-  writeImage(dir / "t.tga", solid(2, 2, {10, 20, 30}));
-  writeFile(dir / "s.vs", kShader);
-  writeFile(dir / "s.fs", kShader);
+  writeSmallMesh(dir / "m.nfg", 3);
+  writeImage(dir / "t.tga", solidImage(2, 2, {10, 20, 30}));
+  writeFile(dir / "s.vs", kPlainShader);
+  writeFile(dir / "s.fs", kPlainShader);
   writeFile(dir / "RM.txt",
             "#Models: 1\nID 0\nFILE m.nfg\n#2D Textures: 1\nID 0\nFILE t.tga\n"
             "#Shaders: 1\nID 0\nVS s.vs\nFS s.fs\n" +
@@ -117,13 +85,13 @@ void writeMinimal(const fs::path& dir, const std::string& smObjects,
 
 TEST(Scene, IdsResolvedByIdNotPosition) {
   TempDir dir;
-  writeMesh(dir / "seven.nfg", 7);
-  writeMesh(dir / "three.nfg", 3);
-  writeImage(dir / "seven.tga", solid(4, 4, {7, 7, 7}));
-  writeImage(dir / "three.tga", solid(2, 2, {3, 3, 3}));
-  writeFile(dir / "seven.vs", "// seven\n" + kShader);
-  writeFile(dir / "three.vs", "// three\n" + kShader);
-  writeFile(dir / "s.fs", kShader);
+  writeSmallMesh(dir / "seven.nfg", 7);
+  writeSmallMesh(dir / "three.nfg", 3);
+  writeImage(dir / "seven.tga", solidImage(4, 4, {7, 7, 7}));
+  writeImage(dir / "three.tga", solidImage(2, 2, {3, 3, 3}));
+  writeFile(dir / "seven.vs", "// seven\n" + kPlainShader);
+  writeFile(dir / "three.vs", "// three\n" + kPlainShader);
+  writeFile(dir / "s.fs", kPlainShader);
   writeFile(dir / "RM.txt",
             "#Models: 2\nID 7\nFILE seven.nfg\nID 3\nFILE three.nfg\n"
             "#2D Textures: 2\nID 7\nFILE seven.tga\nID 3\nFILE three.tga\n"
@@ -173,13 +141,13 @@ TEST(Scene, PathSearchOrder) {
   TempDir dir;
   const fs::path base = dir / "base", game = dir / "game", res = game / "res",
                  engine = dir / "engine";
-  writeMesh(base / "m.nfg", 5);
-  writeMesh(res / "m.nfg", 4);
-  writeMesh(game / "m.nfg", 3);
-  writeMesh(game / "p.nfg", 6);  // only in the RM folder's parent
-  writeFile(res / "s.fs", "// rm folder\n" + kShader);
-  writeFile(engine / "s.fs", "// engine\n" + kShader);
-  writeFile(engine / "s.vs", "// engine\n" + kShader);  // only in the engine's folder
+  writeSmallMesh(base / "m.nfg", 5);
+  writeSmallMesh(res / "m.nfg", 4);
+  writeSmallMesh(game / "m.nfg", 3);
+  writeSmallMesh(game / "p.nfg", 6);  // only in the RM folder's parent
+  writeFile(res / "s.fs", "// rm folder\n" + kPlainShader);
+  writeFile(engine / "s.fs", "// engine\n" + kPlainShader);
+  writeFile(engine / "s.vs", "// engine\n" + kPlainShader);  // only in the engine's folder
   writeFile(res / "RM.txt",
             "#Models: 2\nID 0\nFILE m.nfg\nID 1\nFILE p.nfg\n"
             "#Shaders: 1\nID 0\nVS s.vs\nFS s.fs\n");
@@ -213,9 +181,9 @@ TEST(Scene, PathSearchOrder) {
 TEST(Scene, EngineShadersAreForShaderFilesOnly) {
   TempDir dir;
   const fs::path res = dir / "res", engine = dir / "engine";
-  writeMesh(engine / "m.nfg", 3);
-  writeFile(engine / "s.vs", kShader);
-  writeFile(engine / "s.fs", kShader);
+  writeSmallMesh(engine / "m.nfg", 3);
+  writeFile(engine / "s.vs", kPlainShader);
+  writeFile(engine / "s.fs", kPlainShader);
   writeFile(res / "RM.txt", "#Models: 1\nID 0\nFILE m.nfg\n#Shaders: 1\nID 0\nVS s.vs\nFS s.fs\n");
   writeFile(res / "SM.txt", "#Objects: 1\nID 0\nMODEL 0\nSHADER 0\n");
   LoadOptions o = options(res / "SM.txt");
@@ -245,9 +213,9 @@ TEST(Scene, EngineShadersAreForShaderFilesOnly) {
 
 TEST(Scene, BackslashPaths) {
   TempDir dir;
-  writeMesh(dir / "Resources" / "Models" / "m.nfg", 4);
-  writeFile(dir / "Resources" / "Shaders" / "s.vs", kShader);
-  writeFile(dir / "Resources" / "Shaders" / "s.fs", kShader);
+  writeSmallMesh(dir / "Resources" / "Models" / "m.nfg", 4);
+  writeFile(dir / "Resources" / "Shaders" / "s.vs", kPlainShader);
+  writeFile(dir / "Resources" / "Shaders" / "s.fs", kPlainShader);
   writeFile(dir / "Resources" / "RM.txt",
             "#Models: 1\nID 0\nFILE ..\\Resources\\Models\\m.nfg\n"
             "#Shaders: 1\nID 0 VS Shaders\\s.vs FS \"Shaders\\s.fs\"\n");
@@ -262,9 +230,9 @@ TEST(Scene, BackslashPaths) {
 
 TEST(Scene, CaseInsensitiveMatchWarns) {
   TempDir dir;
-  writeMesh(dir / "Models" / "Woman1.NFG", 4);
-  writeFile(dir / "s.vs", kShader);
-  writeFile(dir / "s.fs", kShader);
+  writeSmallMesh(dir / "Models" / "Woman1.NFG", 4);
+  writeFile(dir / "s.vs", kPlainShader);
+  writeFile(dir / "s.fs", kPlainShader);
   writeFile(dir / "RM.txt",
             "#Models: 1\nID 0\nFILE models\\woman1.nfg\n#Shaders: 1\nID 0\nVS S.VS\nFS s.fs\n");
   writeFile(dir / "SM.txt", "#Objects: 1\nID 0\nMODEL 0\nSHADER 0\n");
@@ -280,9 +248,9 @@ TEST(Scene, CaseInsensitiveMatchWarns) {
 
 TEST(Scene, QuotedPathWithBlanks) {
   TempDir dir;
-  writeMesh(dir / "My Models" / "Big Woman.nfg", 5);
-  writeFile(dir / "s.vs", kShader);
-  writeFile(dir / "s.fs", kShader);
+  writeSmallMesh(dir / "My Models" / "Big Woman.nfg", 5);
+  writeFile(dir / "s.vs", kPlainShader);
+  writeFile(dir / "s.fs", kPlainShader);
   writeFile(
       dir / "RM.txt",
       "#Models: 1\nID 0\nFILE \"My Models/Big Woman.nfg\"\n#Shaders: 1\nID 0\nVS s.vs\nFS s.fs\n");
@@ -321,9 +289,9 @@ const Rgb kFaceColours[6] = {{200, 10, 10},  {10, 200, 10},  {10, 10, 200},
 
 // A scene of one sky object using cube texture 0, described by `cubeRecord`.
 Loaded loadCube(const TempDir& dir, const std::string& cubeRecord) {
-  writeMesh(dir / "sky.nfg", 8);
-  writeFile(dir / "s.vs", kShader);
-  writeFile(dir / "s.fs", kShader);
+  writeSmallMesh(dir / "sky.nfg", 8);
+  writeFile(dir / "s.vs", kPlainShader);
+  writeFile(dir / "s.fs", kPlainShader);
   writeFile(dir / "RM.txt", "#Models: 1\nID 0\nFILE sky.nfg\n#Cube Textures: 1\nID 0\n" +
                                 cubeRecord + "#Shaders: 1\nID 0\nVS s.vs\nFS s.fs\n");
   writeFile(dir / "SM.txt", "#Objects: 1\nID 0\nMODEL 0\nCUBETEXTURES 1\nCUBETEX 0\nSHADER 0\n");
@@ -387,7 +355,7 @@ TEST(Cube, CrossWithADarkTopWarns) {
 
 TEST(Cube, CrossOfTheWrongShapeIsAnError) {
   TempDir dir;
-  writeImage(dir / "cross.tga", solid(8, 8, {1, 2, 3}));
+  writeImage(dir / "cross.tga", solidImage(8, 8, {1, 2, 3}));
   Loaded l = loadCube(dir, "FILE cross.tga\n");
   EXPECT_FALSE(l.scene);
   EXPECT_TRUE(l.has(Severity::Error, {"RM.txt:6:6", "cube texture 0", "8x8"})) << l.text();
@@ -397,7 +365,7 @@ TEST(Cube, SixFilesInOrder) {
   TempDir dir;
   std::string record;
   for (int f = 0; f < 6; ++f) {
-    writeImage(dir / ("f" + std::to_string(f) + ".tga"), solid(2, 2, kFaceColours[f]));
+    writeImage(dir / ("f" + std::to_string(f) + ".tga"), solidImage(2, 2, kFaceColours[f]));
     record += "FILE f" + std::to_string(f) + ".tga\n";
   }
   Loaded l = loadCube(dir, record + "TILING CLAMP\n");
@@ -412,7 +380,7 @@ TEST(Cube, NamedFaces) {
   TempDir dir;
   const char* names[6] = {"right", "left", "top", "bottom", "front", "back"};
   for (int f = 0; f < 6; ++f)
-    writeImage(dir / (std::string(names[f]) + ".tga"), solid(2, 2, kFaceColours[f]));
+    writeImage(dir / (std::string(names[f]) + ".tga"), solidImage(2, 2, kFaceColours[f]));
   Loaded l = loadCube(dir,
                       "BACK back.tga\nTOP top.tga\nFRONT front.tga\nLEFT left.tga\n"
                       "BOTTOM bottom.tga\nRIGHT right.tga\n");
@@ -427,7 +395,7 @@ TEST(Cube, FolderOfSixFaces) {
   TempDir dir;
   for (int f = 0; f < 6; ++f)
     writeImage(dir / "Textures" / "Skymapping" / (std::to_string(f) + ".tga"),
-               solid(2, 2, kFaceColours[f]));
+               solidImage(2, 2, kFaceColours[f]));
   Loaded l = loadCube(dir, "FILE Textures/Skymapping\nWRAP CLAMP\nFILTER LINEAR LINEAR\n");
   ASSERT_TRUE(l.scene) << l.text();
   EXPECT_EQ(l.diags.items().size(), 0u) << l.text();
@@ -441,7 +409,7 @@ TEST(Cube, FolderFoundIgnoringCaseWarnsOnce) {
   TempDir dir;
   for (int f = 0; f < 6; ++f)
     writeImage(dir / "Textures" / "Skymapping" / (std::to_string(f) + ".tga"),
-               solid(2, 2, kFaceColours[f]));
+               solidImage(2, 2, kFaceColours[f]));
   Loaded l = loadCube(dir, "FILE textures\\skymapping\n");
   ASSERT_TRUE(l.scene) << l.text();
   EXPECT_EQ(l.diags.warningCount(), 1u) << l.text();
@@ -453,7 +421,7 @@ TEST(Cube, FolderFoundIgnoringCaseWarnsOnce) {
 TEST(Cube, FolderMissingAFaceIsAnError) {
   TempDir dir;
   for (int f = 0; f < 5; ++f)
-    writeImage(dir / "sky" / (std::to_string(f) + ".tga"), solid(2, 2, kFaceColours[f]));
+    writeImage(dir / "sky" / (std::to_string(f) + ".tga"), solidImage(2, 2, kFaceColours[f]));
   Loaded l = loadCube(dir, "FILE sky\n");
   EXPECT_FALSE(l.scene);
   EXPECT_TRUE(l.has(Severity::Error, {"RM.txt:6:6", "5.tga"})) << l.text();
@@ -464,12 +432,13 @@ TEST(Cube, FolderFacesNeverMixTwoRoots) {
   // --base holds a same-named folder without face 5; the RM's folder has all six.
   for (int f = 0; f < 6; ++f) {
     if (f < 5)
-      writeImage(dir / "base" / "sky" / (std::to_string(f) + ".tga"), solid(2, 2, kFaceColours[f]));
-    writeImage(dir / "sky" / (std::to_string(f) + ".tga"), solid(2, 2, {1, 2, 3}));
+      writeImage(dir / "base" / "sky" / (std::to_string(f) + ".tga"),
+                 solidImage(2, 2, kFaceColours[f]));
+    writeImage(dir / "sky" / (std::to_string(f) + ".tga"), solidImage(2, 2, {1, 2, 3}));
   }
-  writeMesh(dir / "sky.nfg", 8);
-  writeFile(dir / "s.vs", kShader);
-  writeFile(dir / "s.fs", kShader);
+  writeSmallMesh(dir / "sky.nfg", 8);
+  writeFile(dir / "s.vs", kPlainShader);
+  writeFile(dir / "s.fs", kPlainShader);
   writeFile(dir / "RM.txt",
             "#Models: 1\nID 0\nFILE sky.nfg\n#Cube Textures: 1\nID 0\nFILE sky\n"
             "#Shaders: 1\nID 0\nVS s.vs\nFS s.fs\n");
@@ -489,7 +458,7 @@ TEST(Cube, ComponentFacesWinOverTheCross) {
   std::string record = "FILE Textures/envMap.tga\n";
   for (int f = 0; f < 6; ++f) {
     writeImage(dir / "SkyboxTextures" / (std::string(names[f]) + ".tga"),
-               solid(2, 2, kFaceColours[f]));
+               solidImage(2, 2, kFaceColours[f]));
     record += "COMPONENT  SkyboxTextures/" + std::string(names[f]) + ".tga\n";
   }
   Loaded l = loadCube(dir, record + "WRAP CLAMP\nFILTER LINEAR LINEAR\n");
@@ -504,7 +473,7 @@ TEST(Cube, FacesOfDifferentSizesAreAnError) {
   std::string record;
   for (int f = 0; f < 6; ++f) {
     writeImage(dir / ("f" + std::to_string(f) + ".tga"),
-               solid(f == 3 ? 4 : 2, f == 3 ? 4 : 2, kFaceColours[f]));
+               solidImage(f == 3 ? 4 : 2, f == 3 ? 4 : 2, kFaceColours[f]));
     record += "FILE f" + std::to_string(f) + ".tga\n";
   }
   Loaded l = loadCube(dir, record);
@@ -515,9 +484,9 @@ TEST(Cube, FacesOfDifferentSizesAreAnError) {
 TEST(Cube, ImpliedCubeUsesTheOnlyOne) {
   TempDir dir;
   writeImage(dir / "cross.tga", crossImage());
-  writeMesh(dir / "sky.nfg", 8);
-  writeFile(dir / "s.vs", kShader);
-  writeFile(dir / "s.fs", kShader);
+  writeSmallMesh(dir / "sky.nfg", 8);
+  writeFile(dir / "s.vs", kPlainShader);
+  writeFile(dir / "s.fs", kPlainShader);
   writeFile(dir / "RM.txt",
             "#Models: 1\nID 0\nFILE sky.nfg\n#Cube Textures: 1\nID 4\nFILE cross.tga\n"
             "#Shaders: 1\nID 0\nVS s.vs\nFS s.fs\n");
@@ -534,9 +503,9 @@ TEST(Cube, ImpliedCubeUsesTheOnlyOne) {
 TEST(Cube, ImpliedCubeWithTwoCandidatesIsAnError) {
   TempDir dir;
   writeImage(dir / "cross.tga", crossImage());
-  writeMesh(dir / "sky.nfg", 8);
-  writeFile(dir / "s.vs", kShader);
-  writeFile(dir / "s.fs", kShader);
+  writeSmallMesh(dir / "sky.nfg", 8);
+  writeFile(dir / "s.vs", kPlainShader);
+  writeFile(dir / "s.fs", kPlainShader);
   writeFile(dir / "RM.txt",
             "#Models: 1\nID 0\nFILE sky.nfg\n#Cube Textures: 2\nID 0\nFILE cross.tga\n"
             "ID 1\nFILE cross.tga\n#Shaders: 1\nID 0\nVS s.vs\nFS s.fs\n");
@@ -623,18 +592,19 @@ TEST(Scene, WorldIsTranslateRyRxRzScale) {
 
 TEST(Scene, PerPurposeIdSpaces) {
   TempDir dir;
-  writeMesh(dir / "Models" / "Woman1.nfg", 3);
-  writeMesh(dir / "Models" / "Terrain.nfg", 4);
-  writeMesh(dir / "Models" / "Cube.nfg", 8);
-  writeMesh(dir / "Models" / "fire.nfg", 5);
-  writeImage(dir / "Textures" / "Woman1.tga", solid(2, 2, {1, 1, 1}));
-  writeImage(dir / "Textures" / "Dirt.tga", solid(4, 4, {2, 2, 2}));
-  writeImage(dir / "Textures" / "Rock.tga", solid(8, 8, {3, 3, 3}));
+  writeSmallMesh(dir / "Models" / "Woman1.nfg", 3);
+  writeSmallMesh(dir / "Models" / "Terrain.nfg", 4);
+  writeSmallMesh(dir / "Models" / "Cube.nfg", 8);
+  writeSmallMesh(dir / "Models" / "fire.nfg", 5);
+  writeImage(dir / "Textures" / "Woman1.tga", solidImage(2, 2, {1, 1, 1}));
+  writeImage(dir / "Textures" / "Dirt.tga", solidImage(4, 4, {2, 2, 2}));
+  writeImage(dir / "Textures" / "Rock.tga", solidImage(8, 8, {3, 3, 3}));
   writeImage(dir / "Textures" / "envMap.tga", crossImage());
-  writeImage(dir / "Textures" / "fire3.tga", solid(16, 16, {4, 4, 4}));
+  writeImage(dir / "Textures" / "fire3.tga", solidImage(16, 16, {4, 4, 4}));
   for (const char* s : {"Object", "Terrain", "Sky", "Fire"}) {
-    writeFile(dir / "Shaders" / (std::string(s) + ".vs"), "// " + std::string(s) + "\n" + kShader);
-    writeFile(dir / "Shaders" / (std::string(s) + ".fs"), kShader);
+    writeFile(dir / "Shaders" / (std::string(s) + ".vs"),
+              "// " + std::string(s) + "\n" + kPlainShader);
+    writeFile(dir / "Shaders" / (std::string(s) + ".fs"), kPlainShader);
   }
   writeFile(dir / "Resources" / "RM.txt",
             "#Models: 1\r\nID 0 FILE ../Models/Woman1.nfg\r\n"
@@ -813,8 +783,8 @@ TEST(Scene, FirstCameraIsActive) {
 TEST(Scene, HeightMapsRawAndTerrainFile) {
   TempDir dir;
   writeBytes(dir / "h.raw", std::vector<uint8_t>(16, 7));
-  writeImage(dir / "hm.tga", solid(4, 4, {9, 9, 9}));
-  writeMesh(dir / "terrain.nfg", 4);
+  writeImage(dir / "hm.tga", solidImage(4, 4, {9, 9, 9}));
+  writeSmallMesh(dir / "terrain.nfg", 4);
   writeMinimal(
       dir.path(), "#Objects: 2\nID 0\nMODEL 0\nSHADER 0\nHEIGHTMAP 0\nID 1\nMODEL 1\nSHADER 0\n",
       "#Height Map: 1\nID 0\nFILE h.raw\n#Model: 1\nID 1\nTERRAIN_FILE terrain.nfg\nhm.tga\n");
