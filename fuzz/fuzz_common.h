@@ -35,8 +35,14 @@ inline void checkDiagnostics(const Diagnostics& diags, const std::string& file) 
   }
 }
 
-// A mesh a loader accepted: whole triangles, every index naming a vertex.
-inline void checkMesh(const NfgMesh& mesh) {
+// A mesh loader's result: empty after any error; else whole triangles, every index naming a
+// vertex.
+inline void checkMesh(const NfgMesh& mesh, const Diagnostics& diags) {
+  if (diags.hasErrors()) {
+    PHONG_FUZZ_CHECK(mesh.vertices.empty());
+    PHONG_FUZZ_CHECK(mesh.indices.empty());
+    return;
+  }
   PHONG_FUZZ_CHECK(mesh.indices.size() % 3 == 0);
   for (uint32_t i : mesh.indices) PHONG_FUZZ_CHECK(i < mesh.vertices.size());
 }

@@ -20,11 +20,6 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const phong::NfgMesh mesh =
       phong::parseGltf(std::span<const uint8_t>(data, size), "model.gltf", diags, options);
   phong::fuzz::checkDiagnostics(diags, "model.gltf");
-  if (diags.hasErrors()) {
-    PHONG_FUZZ_CHECK(mesh.vertices.empty());
-    PHONG_FUZZ_CHECK(mesh.indices.empty());
-  } else {
-    phong::fuzz::checkMesh(mesh);
-  }
+  phong::fuzz::checkMesh(mesh, diags);
   return 0;
 }

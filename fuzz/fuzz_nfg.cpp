@@ -12,14 +12,6 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const phong::NfgMesh mesh = phong::parseNfg(text, "mesh.nfg", diags);
   phong::fuzz::checkDiagnostics(diags, "mesh.nfg");
 
-  if (diags.hasErrors()) {
-    // On any error the mesh is empty.
-    PHONG_FUZZ_CHECK(mesh.vertices.empty());
-    PHONG_FUZZ_CHECK(mesh.indices.empty());
-  } else {
-    // Whole triangles, every index names a vertex.
-    PHONG_FUZZ_CHECK(mesh.indices.size() % 3 == 0);
-    for (uint32_t i : mesh.indices) PHONG_FUZZ_CHECK(i < mesh.vertices.size());
-  }
+  phong::fuzz::checkMesh(mesh, diags);
   return 0;
 }

@@ -13,11 +13,6 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   options.materialExists = [](const std::string& name) { return name.size() % 2 == 0; };
   const phong::NfgMesh mesh = phong::parseObj(text, "model.obj", diags, options);
   phong::fuzz::checkDiagnostics(diags, "model.obj");
-  if (diags.hasErrors()) {
-    PHONG_FUZZ_CHECK(mesh.vertices.empty());
-    PHONG_FUZZ_CHECK(mesh.indices.empty());
-  } else {
-    phong::fuzz::checkMesh(mesh);
-  }
+  phong::fuzz::checkMesh(mesh, diags);
   return 0;
 }
