@@ -4,6 +4,7 @@
 #include <cctype>
 #include <charconv>
 #include <cstring>
+#include <map>
 #include <regex>
 #include <set>
 
@@ -130,7 +131,6 @@ struct Declaration {
   std::string file;
   std::string_view source;  // the whole of that file
   int line = 0, col = 0;
-  int order = 0;  // across both stages, vertex first
 };
 
 // Where `keyword ... name` is declared in either stage, for pointing a message at it.
@@ -143,7 +143,6 @@ Declaration findDeclaration(const Shader& shader, std::string_view keyword,
     const std::string& source;
     const SourceMap& map;
   };
-  int stageIndex = 0;
   for (const Stage& stage : {Stage{shader.vsPath, shader.vsSource, shader.vsMap},
                              Stage{shader.fsPath, shader.fsSource, shader.fsMap}}) {
     std::optional<Declaration> found;
@@ -151,14 +150,35 @@ Declaration findDeclaration(const Shader& shader, std::string_view keyword,
       std::match_results<std::string_view::const_iterator> m;
       if (!std::regex_search(text.begin(), text.end(), m, pattern)) return false;
       const SourcePlace at = placeOf(stage.path, stage.source, stage.map, number);
-      const int col = static_cast<int>(m.position(1)) + 1;
-      found = Declaration{at.path, at.text, at.line, col, (stageIndex << 24) + (number << 8) + col};
+      found = Declaration{at.path, at.text, at.line, static_cast<int>(m.position(1)) + 1};
       return true;
     });
     if (found) return *found;
-    ++stageIndex;
   }
-  return {shader.vsPath, shader.vsSource, 0, 0, 1 << 30};
+  return {shader.vsPath, shader.vsSource, 0, 0};
+}
+
+// Where uniform `name` is declared, as an offset through both stages (vertex first): the first
+// whole-word `name` on a line that says `uniform` before it. Orders the samplers that take the
+// object's textures in declaration order: a string search rather than findDeclaration's regex,
+// as it runs for every sampler of every program built.
+int declarationOrder(const Shader& shader, std::string_view name) {
+  auto wordChar = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
+  size_t base = 0;
+  for (const std::string* source : {&shader.vsSource, &shader.fsSource}) {
+    const std::string_view text(*source);
+    for (size_t at = text.find(name); at != std::string_view::npos; at = text.find(name, at + 1)) {
+      const size_t end = at + name.size();
+      if ((at > 0 && wordChar(text[at - 1])) || (end < text.size() && wordChar(text[end])))
+        continue;
+      const size_t newline = text.rfind('\n', at);
+      const size_t lineStart = newline == std::string_view::npos ? 0 : newline + 1;
+      if (text.substr(lineStart, at - lineStart).find("uniform") != std::string_view::npos)
+        return static_cast<int>(base + at);
+    }
+    base += text.size() + 1;
+  }
+  return static_cast<int>(base);
 }
 
 void warnAt(const Shader& shader, std::string_view keyword, const std::string& name,
@@ -312,7 +332,7 @@ std::optional<ShaderProgram> ShaderProgram::build(const Shader& shader, Diagnost
   glGetProgramiv(p.id(), GL_ACTIVE_ATTRIBUTE_MAX_LENGTH, &longest);
   std::string buffer(static_cast<size_t>(std::max(longest, 1)) + 1, '\0');
   std::vector<ShaderInput> attributes, uniforms;
-  std::vector<GLenum> uniformTypes;
+  std::map<std::string, GLenum> glTypes;  // the uniforms' GL types, by name
   for (GLint i = 0; i < count; ++i) {
     GLsizei length = 0;
     GLint size = 0;
@@ -336,10 +356,9 @@ std::optional<ShaderProgram> ShaderProgram::build(const Shader& shader, Diagnost
     if (name.size() > 3 && name.ends_with("[0]")) name.resize(name.size() - 3);
     if (name.rfind("gl_", 0) == 0) continue;
     // Samplers that name nothing take the object's textures in declaration order.
-    const int declared =
-        isSampler(type) ? findDeclaration(shader, "uniform", declaredName(name)).order : 0;
+    const int declared = isSampler(type) ? declarationOrder(shader, declaredName(name)) : 0;
+    glTypes[name] = type;
     uniforms.push_back({std::move(name), inputType(type), size, declared});
-    uniformTypes.push_back(type);
   }
   p.bindings_ = bindShaderInputs(uniforms, attributes, shader.bindings);
 
@@ -360,15 +379,13 @@ std::optional<ShaderProgram> ShaderProgram::build(const Shader& shader, Diagnost
   std::vector<UniformSlot> samplers;
   std::set<std::string> warned;  // a struct array's member once, not once per element
   bool takesLights = false;
-  for (size_t i = 0; i < p.bindings_.uniforms.size(); ++i) {
-    const UniformBinding& b = p.bindings_.uniforms[i];
-    const auto typeAt = std::find_if(uniforms.begin(), uniforms.end(),
-                                     [&](const ShaderInput& u) { return u.name == b.input.name; });
+  int structLights = 0;  // a struct array holds as many lights as its highest element
+  for (const UniformBinding& b : p.bindings_.uniforms) {
     UniformSlot u;
     u.role = b.role;
     u.name = b.input.name;
     u.location = glGetUniformLocation(p.id(), u.name.c_str());
-    u.type = uniformTypes[static_cast<size_t>(typeAt - uniforms.begin())];
+    u.type = glTypes.at(b.input.name);
     u.size = b.input.size;
     u.index = b.index;
     u.element = b.element;
@@ -386,13 +403,11 @@ std::optional<ShaderProgram> ShaderProgram::build(const Shader& shader, Diagnost
     if (u.role == UniformRole::Unknown) continue;
     if (isLightField(u.role) && u.role != UniformRole::LightPosition) {
       if (u.element < 0) p.maxLights_ = std::min(p.maxLights_, static_cast<int>(u.size));
+      structLights = std::max(structLights, u.element + 1);
       takesLights = true;
     }
     p.uniforms_.push_back(std::move(u));
   }
-  // A struct array holds as many lights as its highest element.
-  int structLights = 0;
-  for (const UniformSlot& u : p.uniforms_) structLights = std::max(structLights, u.element + 1);
   if (structLights > 0) p.maxLights_ = std::min(p.maxLights_, structLights);
   // The lesson's arrays hold 10: a course shader takes no more, whatever it declares.
   if (p.glsl100_ && takesLights) p.maxLights_ = std::min(p.maxLights_, kGlsl100MaxLights);
