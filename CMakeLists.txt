@@ -51,14 +51,15 @@ file(GLOB PHONG_SHADING_SOURCES CONFIGURE_DEPENDS src/shading/*.cpp)
 add_library(phong_shading STATIC ${PHONG_SHADING_SOURCES})
 target_link_libraries(phong_shading PUBLIC phong_scene PRIVATE phong_warnings)
 
-# Every GL call lives here: EGL/GLFW contexts, RAII handles, the renderer, PNG output.
+# Every GL call lives here: EGL/GLFW contexts, RAII handles, the renderer, PNG output (it follows
+# shading/'s light plans and clusters).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(PHONG_GL REQUIRED IMPORTED_TARGET egl glesv2 glfw3 stb)
 # Dear ImGui with its GLFW and OpenGL3 backends built in: the viewer's panel.
 pkg_check_modules(PHONG_IMGUI REQUIRED IMPORTED_TARGET imgui)
 file(GLOB PHONG_GPU_SOURCES CONFIGURE_DEPENDS src/gpu/*.cpp)
 add_library(phong_gpu STATIC ${PHONG_GPU_SOURCES})
-target_link_libraries(phong_gpu PUBLIC phong_scene PkgConfig::PHONG_IMGUI
+target_link_libraries(phong_gpu PUBLIC phong_scene phong_shading PkgConfig::PHONG_IMGUI
   PRIVATE PkgConfig::PHONG_GL phong_warnings ${CMAKE_DL_LIBS})
 
 file(GLOB PHONG_APP_SOURCES CONFIGURE_DEPENDS src/app/*.cpp)

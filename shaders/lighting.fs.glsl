@@ -13,6 +13,9 @@
 //   PHONG_INTEGER_POWER: the object's SPECULAR_POWER, where it is a whole number up to 255;
 //   PHONG_FLAT_INPUTS, PHONG_LIGHT_VECTORS, PHONG_PASS_LIGHTS: where the vertex shader is one
 //     that copies the uniforms into flat varyings (lighting.vs.glsl's passLighting).
+//   PHONG_CLUSTERED ivec3(tiles x, tiles y, slices): the object also takes the lights of the
+//     clusters (src/shading/light_clusters.h) its fragment falls in, read from textures, and with
+//     PHONG_LIGHT_MASK only those of them it lists (src/gpu/clustered_lights.h).
 // So each light costs only its own maths: no loop, no indexing, no branch on its type, and on
 // llvmpipe, where a uniform read in this stage is slow, no uniform read. Without PHONG_LIGHTS
 // (the shader as written, which the renderer also builds, for its messages and for objects
@@ -123,6 +126,58 @@ void addLight(int type, bool ranged, bool smoothCone, vec3 posDir, float range, 
   specular += specularColor * ((lambert > 0.0 ? specularPow(max(RdotV, 0.0)) : 0.0) * a);
 }
 
+#ifdef PHONG_CLUSTERED
+// A fragment stage's int is mediump unless it says otherwise: 16 bits may not reach the lists'
+// last entries.
+precision highp int;
+// Rows of this many texels (clustered_lights.h's kTextureWidth).
+const int CLUSTER_ROW = 1024;
+// Four texels per light, floats as bits: (position, RANGE), (colour, type), (specular colour,
+// cos(inner)), (spot direction, cos(outer)).
+uniform highp usampler2D u_clusterLights;
+// Per cluster its first and (the next cluster's) end index into the light list after them.
+uniform highp usampler2D u_clusterLists;
+uniform mat4 u_clusterView;
+uniform vec4 u_clusterFrame;  // 1/tan(half fov x), 1/tan(half fov y), NEAR, slices / ln(FAR/NEAR)
+#ifdef PHONG_LIGHT_MASK
+uniform highp usampler2D u_lightMask;  // a row per 1024 cluster lights; 0 where not listed
+uniform int u_lightMaskRow;
+#endif
+
+ivec2 rowTexel(int i) { return ivec2(i % CLUSTER_ROW, i / CLUSTER_ROW); }
+int listEntry(int i) { return int(texelFetch(u_clusterLists, rowTexel(i), 0).r); }
+vec4 lightTexel(int i) { return uintBitsToFloat(texelFetch(u_clusterLights, rowTexel(i), 0)); }
+
+// The cluster of the fragment, as clusterOfViewPoint computes it.
+int fragmentCluster() {
+  const ivec3 grid = PHONG_CLUSTERED;
+  vec3 p = (u_clusterView * vec4(v_posW, 1.0)).xyz;
+  float depth = max(-p.z, u_clusterFrame.z);
+  vec2 ndc = p.xy / depth * u_clusterFrame.xy;
+  ivec2 tile = clamp(ivec2(floor((ndc + 1.0) * 0.5 * vec2(grid.xy))), ivec2(0), grid.xy - 1);
+  int slice = clamp(int(floor(log(depth / u_clusterFrame.z) * u_clusterFrame.w)), 0, grid.z - 1);
+  return (slice * grid.y + tile.y) * grid.x + tile.x;
+}
+
+void addClusterLights(vec3 N, vec3 R, inout vec3 diffuse, inout vec3 specular) {
+  int cluster = fragmentCluster();
+  int end = listEntry(cluster + 1);
+  for (int i = listEntry(cluster); i < end; ++i) {
+    int k = listEntry(i);
+#ifdef PHONG_LIGHT_MASK
+    if (texelFetch(u_lightMask, ivec2(k % CLUSTER_ROW, u_lightMaskRow + k / CLUSTER_ROW), 0).r ==
+        0u)
+      continue;
+#endif
+    vec4 a = lightTexel(4 * k), b = lightTexel(4 * k + 1), c = lightTexel(4 * k + 2),
+         d = lightTexel(4 * k + 3);
+    int type = int(b.w);
+    addLight(type, type != DIRECTIONAL && a.w > 0.0, c.w > d.w, a.xyz, a.w, b.rgb, c.rgb, d.xyz,
+             vec2(c.w, d.w), N, R, diffuse, specular);
+  }
+}
+#endif
+
 // The sums of the object's lights' diffuse and specular terms at a fragment with unit normal N
 // and R = reflect(V, N). A shader that uses only the diffuse sum costs no specular maths: the
 // compiler drops what is never read.
@@ -134,6 +189,9 @@ void sumLights(vec3 N, vec3 R, out vec3 diffuse, out vec3 specular) {
   addLight(type, ranged, smoothCone, posDir, range, color, specularColor, spotDir, spotCos, N, R, \
            diffuse, specular);
   PHONG_LIGHTS
+#ifdef PHONG_CLUSTERED
+  addClusterLights(N, R, diffuse, specular);
+#endif
 #else
   for (int i = 0; i < u_numLights && i < MAX_LIGHTS; ++i) {
     vec2 c = u_spot_cos[i];

@@ -412,38 +412,48 @@ TEST_F(Render, CourseShaderWithAliasNames) {
   compareWithReference(render(0.0), 0.0);
 }
 
-TEST_F(Render, Glsl100ShaderTakesAtMostTenLights) {
+TEST_F(Render, Glsl100ShaderWithTwelveLightsGetsTheFirstTenAndAWarning) {
   writeFile(dir_.path() / "course.vs", kCourseVs);
   writeFile(dir_.path() / "course.fs", kCourseFs);
   ProbeScene p;
   p.vs = "course.vs";
   p.fs = "course.fs";
-  for (int i = 0; i < 11; ++i) p.lights.push_back(kSun);
-  std::string messages;
-  scene_ = loadProbe(writeProbe(dir_.path(), p), messages);
-  ASSERT_TRUE(scene_) << messages;
-  phong::Diagnostics d;
-  EXPECT_FALSE(phong::Renderer::create(*scene_, d));
-  const std::string text = phong::format(d);
-  EXPECT_NE(text.find("SM.txt:2:"), std::string::npos) << text;
-  EXPECT_NE(text.find("object 0 has 11 lights"), std::string::npos) << text;
-  EXPECT_NE(text.find("at most 10"), std::string::npos) << text;
+  p.specularPower = 8.0f;
+  // Ten dim lights from above, then two bright red ones a dropped light would show.
+  for (int i = 0; i < 10; ++i)
+    p.lights.push_back("POS/DIR 0.0, -1.0, 0.0\nTYPE DIRECTIONAL\nCOLOR 0.05, 0.05, 0.05");
+  for (int i = 0; i < 2; ++i)
+    p.lights.push_back("POS/DIR 0.0, -1.0, 0.0\nTYPE DIRECTIONAL\nCOLOR 1.0, 0.0, 0.0");
+  expectedWarning_ = "object 0 lists 12 lights, but its shader (course.vs + course.fs, GLSL ES "
+                     "1.00) takes at most 10: it is lit by the first 10";
+  ASSERT_TRUE(load(p));
+  const phong::Pixels got = render(0.0);
+  std::vector<phong::LightState> firstTen = lightsOf(0, 0.0);
+  firstTen.resize(10);
+  PixelTally tally{kTolerance};
+  for (int y = 0; y < kSize; y += 3)
+    for (int x = 0; x < kSize; x += 3)
+      if (const std::optional<glm::vec3> at = fragmentAt(x, y)) {
+        const phong::Fragment f{*at, {0.0f, 1.0f, 0.0f}, p.texelColour()};
+        tally.add(x, y, got.at(x, y), phong::toPixel(phong::shade(f, surroundingsOf(0), firstTen)),
+                  *at);
+      }
+  EXPECT_EQ(tally.bad, 0) << tally.summary();
+  EXPECT_GT(tally.checked, 100);
 }
 
-TEST_F(Render, EngineShaderTakesSixteenLights) {
+TEST_F(Render, EngineShaderTakesMoreThanSixteenLights) {
   ProbeScene p;
   for (int i = 0; i < 16; ++i)
     p.lights.push_back("POS/DIR 0.0, -1.0, 0.0\nTYPE DIRECTIONAL\nCOLOR 0.05, 0.05, 0.05");
   p.specularPower = 8.0f;
   ASSERT_TRUE(load(p));
+  EXPECT_EQ(renderer_->lightPlan(0)->path, phong::LightPath::Specialised);
   compareWithReference(render(0.0), 0.0);
-  p.lights.push_back(kSun);
-  std::string messages;
-  scene_ = loadProbe(writeProbe(dir_.path(), p), messages);
-  ASSERT_TRUE(scene_) << messages;
-  phong::Diagnostics d;
-  EXPECT_FALSE(phong::Renderer::create(*scene_, d));
-  EXPECT_NE(phong::format(d).find("at most 16"), std::string::npos) << phong::format(d);
+  p.lights.push_back("POS/DIR 0.5, 0.8, 0.2\nTYPE POINT\nCOLOR 0.6, 0.3, 0.1");
+  ASSERT_TRUE(load(p));
+  EXPECT_EQ(renderer_->lightPlan(0)->path, phong::LightPath::Clustered);
+  compareWithReference(render(0.0), 0.0);
 }
 
 TEST_F(Render, UnknownUniformIsAWarningNamingIt) {

@@ -298,8 +298,11 @@ TEST(ShaderBinding, MeaningsAsRmTxtWritesThem) {
   EXPECT_FALSE(parseMeaning("WORLD", true));
   EXPECT_FALSE(parseMeaning("WORLD 2", false));
   EXPECT_FALSE(parseMeaning("SHININESS", false));
-  // Every meaning named in the list parses back to itself.
-  for (UniformRole r = UniformRole::WorldViewProjection; r != UniformRole::Unknown;
+  // The clustered path's own inputs are named in messages, not in RM.txt.
+  EXPECT_EQ(meaningName(UniformRole::ClusterLists), "CLUSTER_LISTS");
+  EXPECT_FALSE(parseMeaning("CLUSTER_LISTS", false));
+  // Every other meaning named in the list parses back to itself.
+  for (UniformRole r = UniformRole::WorldViewProjection; r != UniformRole::ClusterLights;
        r = static_cast<UniformRole>(static_cast<int>(r) + 1)) {
     const std::optional<ParsedMeaning> m = parseMeaning(meaningName(r, 1), false);
     ASSERT_TRUE(m) << meaningName(r, 1);

@@ -38,9 +38,9 @@ TEST(CheckSummary, NamesEachObjectsShaderAndParameters) {
   ASSERT_EQ(r.exitCode, 0) << r.output;
   for (const char* line :
        {"shader 1: sky.vs + sky.fs", "shader 4: glass.vs + glass.fs",
-        "lights: 0, 1, 2; specular power 10; REFLECTIVITY 0.35",
+        "lights: 0, 1, 2 (specialised: 3 compiled in); specular power 10; REFLECTIVITY 0.35",
         "lights: none (ambient only); specular power 10; REFRACTION_INDEX 1.5",
-        "lights: 0, 1, 2; specular power 48\n", "cube texture 0: six files, faces 256x256"})
+        "lights: 0, 1, 2 (specialised: 3 compiled in); specular power 48\n", "cube texture 0: six files, faces 256x256"})
     EXPECT_NE(r.output.find(line), std::string::npos) << "missing: " << line << "\n" << r.output;
   EXPECT_FALSE(r.has("listed by no object")) << "the default scene uses all it loads\n" << r.output;
 }

@@ -5,7 +5,9 @@
 #include <set>
 #include <utility>
 
+#include "gpu/program.h"
 #include "scene/paths.h"
+#include "shading/light_plan.h"
 
 namespace phong {
 namespace {
@@ -22,6 +24,25 @@ std::string label(const RecordHead& h) {
   std::string out = std::to_string(h.id);
   if (h.purpose != Purpose::General) out = std::string(purposeName(h.purpose)) + " " + out;
   if (!h.label.empty()) out += " \"" + h.label + "\"";
+  return out;
+}
+
+// The IDs of `o`'s lights, a run of four or more consecutive ones as "first-last".
+std::string lightIds(const Scene& s, const Object& o) {
+  std::vector<int> ids;
+  for (int l : o.lights) ids.push_back(s.lights[static_cast<size_t>(l)].id);
+  std::string out;
+  for (size_t i = 0; i < ids.size();) {
+    size_t j = i;
+    while (j + 1 < ids.size() && ids[j + 1] == ids[j] + 1) ++j;
+    out += out.empty() ? "" : ", ";
+    if (j - i >= 3) {
+      out += std::to_string(ids[i]) + "-" + std::to_string(ids[j]);
+      i = j + 1;
+    } else {
+      out += std::to_string(ids[i++]);
+    }
+  }
   return out;
 }
 
@@ -97,9 +118,9 @@ std::string summarize(const Scene& s) {
            fileName(sh.fsPath) + " (depth test " + (sh.states.depthTest ? "on" : "off") +
            ", culling " + (sh.states.culling ? "on" : "off") + ", blending " +
            (sh.states.blend ? "on" : "off") + ")\n";
-    std::string lights;
-    for (int l : o.lights)
-      lights += (lights.empty() ? "" : ", ") + std::to_string(s.lights[static_cast<size_t>(l)].id);
+    std::string lights = lightIds(s, o);
+    if (!lights.empty() && specialisesLights(sh.fsSource))
+      lights += " (" + describe(planLights(o, s.lights)) + ")";
     out += "    lights: " + (lights.empty() ? std::string("none (ambient only)") : lights) +
            "; specular power " + num(o.specularPower);
     for (const auto& [name, value] : o.parameters)

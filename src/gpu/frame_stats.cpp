@@ -96,6 +96,7 @@ std::vector<ObjectStats> Renderer::frameStats(const Camera& camera, double secon
   Impl& r = *impl_;
   const glm::mat4 view = viewMatrix(camera);
   const glm::mat4 projection = projectionMatrix(camera, width, height);
+  r.prepareFrame(view, projection, seconds);
   std::vector<ObjectStats> stats(r.objects.size());
   for (size_t i = 0; i < stats.size(); ++i) {
     stats[i].object = i;

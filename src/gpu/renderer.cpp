@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "gpu/gl.h"
+#include "gpu/light_variants.h"
 #include "gpu/program.h"
 #include "gpu/renderer_impl.h"
 
@@ -164,6 +165,9 @@ struct ObjectValues {
   Fog fog;
   glm::vec3 lightPosition{0.0f};  // the first light's
   int lightCount = 0;
+  glm::mat4 clusterView{1.0f};  // the clustered path's
+  glm::vec4 clusterFrame{1.0f};
+  int maskRow = -1;
   // Per light, packed: 1, 3 or 2 floats each.
   std::vector<float> type, posDir, color, specularColor, spotDirection, spotCos, range, directional;
 };
@@ -299,145 +303,21 @@ void setUniform(const UniformSlot& u, const ObjectValues& v) {
       return setLightValues(u, v.range, 1);
     case UniformRole::LightIsDirectional:
       return setLightValues(u, v.directional, 1);
+    case UniformRole::ClusterView:
+      return setMatrix(u, v.clusterView);
+    case UniformRole::ClusterFrame:
+      if (u.type == GL_FLOAT_VEC4) glUniform4fv(u.location, 1, glm::value_ptr(v.clusterFrame));
+      return;
+    case UniformRole::LightMaskRow:
+      return setValue(u, static_cast<float>(v.maskRow));
+    case UniformRole::ClusterLights:
+    case UniformRole::ClusterLists:
+    case UniformRole::LightMask:
     case UniformRole::Texture:
     case UniformRole::CubeTexture:
     case UniformRole::Unknown:
       return;  // samplers: their units are fixed at link time
   }
-}
-
-float lightTypeCode(LightType t) {
-  switch (t) {
-    case LightType::Directional:
-      return 0.0f;
-    case LightType::Point:
-      return 1.0f;
-    case LightType::Spot:
-      return 2.0f;
-  }
-  return 1.0f;
-}
-
-// Packs values for phong.fs into the flat varyings v_light[] of phong.vs, component by
-// component: the vertex stage copies each uniform there, the fragment stage reads it back.
-class VaryingPacker {
- public:
-  explicit VaryingPacker(int components) : capacity_(components) {}
-
-  int used() const { return used_; }
-  bool fits(int components) const { return used_ + components <= capacity_; }
-
-  // Reserves room for `source`, `components` floats (1 to 4) of uniforms: an expression when it
-  // is one float, else a uniform (it takes a swizzle). Adds phong.vs's copy to `copies` and
-  // returns the GLSL that reads the value in phong.fs.
-  std::string add(const std::string& source, int components, std::string& copies) {
-    static constexpr char kLanes[] = "xyzw";
-    std::vector<std::string> runs;  // the fragment stage's reads, one per v_light vector touched
-    for (int c = 0; c < components;) {
-      const int vector = used_ / 4, lane = used_ % 4;
-      const int run = std::min(components - c, 4 - lane);
-      const std::string target = "v_light[" + std::to_string(vector) + "]." +
-                                 std::string(kLanes + lane, static_cast<size_t>(run));
-      const std::string from =
-          components == 1 ? source
-                          : source + "." + std::string(kLanes + c, static_cast<size_t>(run));
-      copies += " " + target + " = " + from + ";";
-      runs.push_back(target);
-      c += run;
-      used_ += run;
-    }
-    if (runs.size() == 1) return runs[0];
-    std::string joined = "vec" + std::to_string(components) + "(";
-    for (size_t i = 0; i < runs.size(); ++i) joined += (i ? ", " : "") + runs[i];
-    return joined + ")";
-  }
-
- private:
-  int capacity_;
-  int used_ = 0;
-};
-
-// Whether `program` reads the specular power: u_specular_power is active in it. Only then is a
-// whole SPECULAR_POWER (PHONG_INTEGER_POWER, a compile-time copy of the uniform) part of a
-// variant. Paint computes no specular term, so the compiler drops the uniform and paint objects
-// share a program whatever their SPECULAR_POWER. (The shaders' text cannot tell: paint includes
-// the same lighting code as phong, specularPow and its #ifdef PHONG_INTEGER_POWER too.)
-bool readsSpecularPower(const ShaderProgram& program) {
-  for (const UniformSlot& u : program.uniforms())
-    if (u.role == UniformRole::SpecularPower) return true;
-  return false;
-}
-
-// The defines that specialise the engine's phong shader for `o` (see shaders/phong.fs):
-// PHONG_LIGHTS, one LIGHT(...) per light in the order drawObject sets them, and with
-// `integerPower` (a program that reads the power) PHONG_INTEGER_POWER for a whole
-// SPECULAR_POWER. With `flatInputs` (a vertex shader that copies uniforms into flat varyings, as
-// phong.vs does) also PHONG_FLAT_INPUTS, PHONG_LIGHT_VECTORS and PHONG_PASS_LIGHTS: the lights'
-// values travel as flat varyings while `varyingComponents` last, the rest are read from the
-// uniforms. The defines depend only on what lightAt keeps fixed over time (the type, the
-// colours being equal, RANGE > 0, inner > outer), so objects that match in these (and, with
-// `integerPower`, in SPECULAR_POWER) share one program.
-std::string lightDefines(const Object& o, const std::vector<Light>& lights, bool integerPower,
-                         bool flatInputs, int varyingComponents) {
-  VaryingPacker packer(flatInputs ? varyingComponents : 0);
-  std::string list, copies;
-  int index = 0;
-  for (int l : o.lights) {
-    if (l < 0 || l >= static_cast<int>(lights.size())) continue;
-    const LightState light = lightAt(lights[static_cast<size_t>(l)], 0.0);
-    const bool directional = light.type == LightType::Directional;
-    const bool spot = light.type == LightType::Spot;
-    const bool ranged = !directional && light.range > 0.0f;
-    const bool smoothCone = spot && light.cosInner > light.cosOuter;
-    // The specular colour is the diffuse one unless the light says otherwise: read once.
-    const bool oneColour = light.specularColor == light.color;
-    const int components =
-        3 + (oneColour ? 0 : 3) + 3 + (ranged ? 1 : 0) + (spot ? 3 + (smoothCone ? 2 : 1) : 0);
-    const std::string i = "[" + std::to_string(index++) + "]";
-    const bool packed = packer.fits(components);
-    // The GLSL that gives `uniform` (n floats of uniforms) in phong.fs.
-    auto value = [&](const std::string& uniform, int n) {
-      return packed ? packer.add(uniform, n, copies) : uniform;
-    };
-    const std::string color = value("u_color" + i, 3);
-    const std::string specular = oneColour ? color : value("u_specular_color" + i, 3);
-    const std::string posDir = value("u_pos_dir" + i, 3);
-    const std::string range = ranged ? value("u_range" + i, 1) : "0.0";
-    std::string spotDir = "vec3(0.0)", spotCos = "vec2(0.0)";
-    if (spot) {
-      spotDir = value("u_spot_dir" + i, 3);
-      // A hard-edged cone reads only cos(outer).
-      spotCos = smoothCone ? value("u_spot_cos" + i, 2)
-                           : "vec2(0.0, " + value("u_spot_cos" + i + ".y", 1) + ")";
-    }
-    list += " LIGHT(" + std::to_string(static_cast<int>(lightTypeCode(light.type))) + ", " +
-            (ranged ? "true" : "false") + ", " + (smoothCone ? "true" : "false") + ", " + posDir +
-            ", " + range + ", " + color + ", " + specular + ", " + spotDir + ", " + spotCos + ")";
-  }
-  std::string defines = "#define PHONG_LIGHTS" + list + "\n";
-  if (flatInputs)
-    defines += "#define PHONG_FLAT_INPUTS\n#define PHONG_LIGHT_VECTORS " +
-               std::to_string((packer.used() + 3) / 4) + "\n#define PHONG_PASS_LIGHTS" + copies +
-               "\n";
-  // A whole SPECULAR_POWER is raised by multiplications (see specularPow in the shaders).
-  const float power = o.specularPower;
-  if (integerPower && power >= 1.0f && power <= 255.0f && power == std::floor(power))
-    defines += "#define PHONG_INTEGER_POWER " + std::to_string(static_cast<int>(power)) + "\n";
-  return defines;
-}
-
-bool passesLights(const Shader& shader) {
-  return shader.vsSource.find("PHONG_PASS_LIGHTS") != std::string::npos;
-}
-
-// The light signature create() compiles `o`'s program for (`own`: its shader's general
-// program); empty when its shader is not specialised per light signature.
-std::string signatureOf(const Object& o, const Scene& scene, const ShaderProgram& own,
-                        int lightComponents) {
-  const Shader& shader = scene.shaders[static_cast<size_t>(o.shader)];
-  if (!specialisesLights(shader.fsSource)) return {};
-  return lightDefines(o, scene.lights, readsSpecularPower(own), passesLights(shader),
-                      lightComponents);
 }
 
 // Whether `a` and `b` draw the same things: only their per-frame values may differ.
@@ -498,10 +378,11 @@ std::optional<Renderer> Renderer::create(const Scene& scene, Diagnostics& out) {
   glGetIntegerv(GL_MAX_VARYING_VECTORS, &maxVaryings);
   const int lightComponents = 4 * std::max(0, maxVaryings - kLightPassingStageVaryings - 4);
   r->lightComponents = lightComponents;
-  auto programFor = [&](const Object& o, std::string& defines) -> const ShaderProgram* {
+  auto programFor = [&](const Object& o, const LightPlan& plan, const std::string& clusterDefines,
+                        std::string& defines) -> const ShaderProgram* {
     const Shader& shader = scene.shaders[static_cast<size_t>(o.shader)];
     const ShaderProgram* own = &*r->programs[static_cast<size_t>(o.shader)];
-    defines = signatureOf(o, scene, *own, lightComponents);
+    defines = signatureOf(o, plan, scene, *own, lightComponents, clusterDefines);
     if (defines.empty()) return own;
     // With flat inputs where the vertex shader may be one that writes them (phong.vs or a copy),
     // else (or when that does not link) with every value read from the uniforms.
@@ -517,7 +398,9 @@ std::optional<Renderer> Renderer::create(const Scene& scene, Diagnostics& out) {
         return ShaderProgram::build(variant, messages);
       };
       std::optional<ShaderProgram> built = build(defines);
-      if (!built && mayPass) built = build(lightDefines(o, scene.lights, integerPower, false, 0));
+      if (!built && mayPass)
+        built = build(lightDefines(o, plan.uniformLights, scene.lights, integerPower, false, 0) +
+                      clusterDefines);
       if (!built) {
         std::string why = "no message";
         for (const Diagnostic& m : messages.items())
@@ -532,7 +415,9 @@ std::optional<Renderer> Renderer::create(const Scene& scene, Diagnostics& out) {
         d.col = o.head.place.col;
         d.message = objectName(o) + ": " + own->name() +
                     " specialised for its lights does not build (" + why +
-                    "), so it is drawn with the general program: the same picture, more slowly";
+                    "), so it is drawn with the general program" +
+                    (clusterDefines.empty() ? ": the same picture, more slowly"
+                                            : ", without the lights it would look up per pixel");
         out.add(std::move(d));
       }
       at->second = &r->variants.emplace_back(std::move(built));
@@ -540,28 +425,58 @@ std::optional<Renderer> Renderer::create(const Scene& scene, Diagnostics& out) {
     return *at->second ? &**at->second : own;
   };
 
+  // Which objects are drawn, and how their lights reach them (shading/light_plan.h).
+  std::vector<std::pair<const Object*, LightPlan>> drawn;
+  std::vector<int> clusteredLights;  // the union of the clustered plans', ascending
   for (const Object& o : scene.objects) {
     const bool drawable = o.model >= 0 && o.model < static_cast<int>(r->meshes.size()) &&
                           o.shader >= 0 && o.shader < static_cast<int>(r->programs.size());
     if (!drawable || !r->programs[static_cast<size_t>(o.shader)]) continue;
     const ShaderProgram& program = *r->programs[static_cast<size_t>(o.shader)];
-    if (static_cast<int>(o.lights.size()) > program.maxLights()) {
+    LightPlan plan = planLights(o, scene.lights);
+    const bool engineLit = specialisesLights(scene.shaders[static_cast<size_t>(o.shader)].fsSource);
+    if (!engineLit && plan.path == LightPath::Clustered) {
+      plan.path = LightPath::Specialised;  // its own lights, in its order, for its arrays
+      plan.uniformLights.clear();
+      for (int l : o.lights)
+        if (l >= 0 && l < static_cast<int>(scene.lights.size())) plan.uniformLights.push_back(l);
+      plan.clusteredLights.clear();
+    }
+    if (static_cast<int>(plan.uniformLights.size()) > program.maxLights()) {
       Diagnostic d;
+      d.severity = Severity::Warning;
       d.file = scene.smPath.string();
       d.line = o.head.place.line;
       d.col = o.head.place.col;
-      d.message =
-          objectName(o) + " has " + std::to_string(o.lights.size()) + " lights, but its shader (" +
-          program.name() + (program.glsl100() ? ", GLSL ES 1.00" : "") + ") takes at most " +
-          std::to_string(program.maxLights()) +
-          (program.glsl100()
-               ? ": write it as '#version 300 es' with larger arrays, or use phong.vs/phong.fs"
-               : "");
+      d.message = objectName(o) + " lists " + std::to_string(plan.uniformLights.size()) +
+                  " lights, but its shader (" + program.name() +
+                  (program.glsl100() ? ", GLSL ES 1.00" : "") + ") takes at most " +
+                  std::to_string(program.maxLights()) + ": it is lit by the first " +
+                  std::to_string(program.maxLights()) +
+                  " (phong.vs/phong.fs take any number)";
       out.add(std::move(d));
-      continue;
+      plan.uniformLights.resize(static_cast<size_t>(std::max(0, program.maxLights())));
+    }
+    if (plan.path == LightPath::Clustered) {
+      std::vector<int> merged;
+      std::set_union(clusteredLights.begin(), clusteredLights.end(), plan.clusteredLights.begin(),
+                     plan.clusteredLights.end(), std::back_inserter(merged));
+      clusteredLights = std::move(merged);
+    }
+    drawn.emplace_back(&o, std::move(plan));
+  }
+  if (!clusteredLights.empty()) r->clustered.emplace(std::move(clusteredLights));
+
+  for (auto& [object, plan] : drawn) {
+    const Object& o = *object;
+    int maskRow = -1;
+    std::string clusterDefines;
+    if (plan.path == LightPath::Clustered) {
+      maskRow = r->clustered->addMask(plan.clusteredLights);
+      clusterDefines = r->clustered->define() + (maskRow >= 0 ? "#define PHONG_LIGHT_MASK\n" : "");
     }
     std::string defines;
-    const ShaderProgram* drawn = programFor(o, defines);
+    const ShaderProgram* program = programFor(o, plan, clusterDefines, defines);
     const std::vector<NfgVertex>& vertices =
         scene.models[static_cast<size_t>(o.model)].mesh.vertices;
     glm::vec3 lo(0.0f), hi(0.0f);
@@ -570,10 +485,12 @@ std::optional<Renderer> Renderer::create(const Scene& scene, Diagnostics& out) {
       lo = i == 0 ? p : glm::min(lo, p);
       hi = i == 0 ? p : glm::max(hi, p);
     }
-    r->items.push_back({o, drawn, makeVertexArray(r->meshes[static_cast<size_t>(o.model)], *drawn),
+    r->items.push_back({o, program,
+                        makeVertexArray(r->meshes[static_cast<size_t>(o.model)], *program),
                         static_cast<size_t>(&o - scene.objects.data()), lo, hi,
-                        std::move(defines)});
+                        std::move(defines), std::move(plan), maskRow});
   }
+  if (r->clustered) r->clustered->upload();
   r->objects = scene.objects;
   r->modelCount = scene.models.size();
   r->textureCount = scene.textures.size();
@@ -613,8 +530,19 @@ bool Renderer::setValues(const Scene& scene) {
     if (!sameStructure(scene.objects[i], r.objects[i])) return false;
   for (const Impl::Item& item : r.items) {
     const Object& o = scene.objects[item.sceneIndex];
+    const LightPlan plan = planLights(o, scene.lights);
+    if (item.plan.path == LightPath::Clustered &&
+        (plan.uniformLights != item.plan.uniformLights ||
+         plan.clusteredLights != item.plan.clusteredLights))
+      return false;
     const ShaderProgram& own = *r.programs[static_cast<size_t>(o.shader)];
-    if (signatureOf(o, scene, own, r.lightComponents) != item.lightDefines) return false;
+    const std::string clusterDefines =
+        item.plan.path == LightPath::Clustered
+            ? r.clustered->define() + (item.maskRow >= 0 ? "#define PHONG_LIGHT_MASK\n" : "")
+            : std::string();
+    if (signatureOf(o, item.plan, scene, own, r.lightComponents, clusterDefines) !=
+        item.lightDefines)
+      return false;
   }
   for (Impl::Item& item : r.items) item.object = scene.objects[item.sceneIndex];
   r.objects = scene.objects;
@@ -643,6 +571,12 @@ Renderer::ReadValues Renderer::readValues(size_t object) const {
   return out;
 }
 
+const LightPlan* Renderer::lightPlan(size_t object) const {
+  for (const Impl::Item& item : impl_->items)
+    if (item.sceneIndex == object) return &item.plan;
+  return nullptr;
+}
+
 size_t Renderer::variantCount() const { return impl_->variants.size(); }
 
 const ShaderBindings* Renderer::bindings(size_t shader) const {
@@ -663,10 +597,16 @@ void Renderer::draw(const glm::mat4& view, const glm::mat4& projection, const gl
   glClearColor(kClearColour.r, kClearColour.g, kClearColour.b, 1.0f);
   glClearDepthf(1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  impl_->prepareFrame(view, projection, seconds);
   for (const Impl::Item& item : impl_->items)
     if (item.object.visible) impl_->drawObject(item, view, projection, eye, seconds);
   glBindVertexArray(0);
   glUseProgram(0);
+}
+
+void Renderer::Impl::prepareFrame(const glm::mat4& view, const glm::mat4& projection,
+                                  double seconds) {
+  if (clustered) clustered->update(lights, view, projection, seconds);
 }
 
 void Renderer::Impl::drawObject(const Item& item, const glm::mat4& view,
@@ -714,8 +654,12 @@ void Renderer::Impl::drawObject(const Item& item, const glm::mat4& view,
   v.fireDmax = o.fireDmax;
   // No fog: it starts far beyond anything drawn.
   v.fog = o.fog ? *o.fog : fog ? *fog : Fog{kClearColour, farPlane * 1000.0f, 1.0f};
-  for (int index : o.lights) {
-    if (index < 0 || index >= static_cast<int>(lights.size())) continue;
+  if (clustered) {
+    v.clusterView = clustered->view();
+    v.clusterFrame = clustered->frame();
+    v.maskRow = item.maskRow;
+  }
+  for (int index : item.plan.uniformLights) {
     const LightState l = lightAt(lights[static_cast<size_t>(index)], seconds);
     if (v.lightCount == 0)
       v.lightPosition =
@@ -755,6 +699,13 @@ void Renderer::Impl::drawObject(const Item& item, const glm::mat4& view,
             texture = textures[static_cast<size_t>(t)].get();
         }
         glBindTexture(GL_TEXTURE_2D, texture);
+      } else if (clustered && (u.role == UniformRole::ClusterLights ||
+                               u.role == UniformRole::ClusterLists ||
+                               u.role == UniformRole::LightMask)) {
+        glBindTexture(GL_TEXTURE_2D, u.role == UniformRole::ClusterLights ? clustered->lightsTexture()
+                                     : u.role == UniformRole::ClusterLists
+                                         ? clustered->listsTexture()
+                                         : clustered->maskTexture());
       }
       continue;
     }

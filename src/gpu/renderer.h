@@ -12,6 +12,7 @@
 #include "formats/diagnostics.h"
 #include "gpu/pixels.h"
 #include "scene/scene.h"
+#include "shading/light_plan.h"
 
 namespace phong {
 
@@ -95,6 +96,10 @@ class Renderer {
 
   // How scene shader `shader`'s inputs were bound; nothing when it was not built.
   const ShaderBindings* bindings(size_t shader) const;
+
+  // How scene object `object`'s lights reach it (shading/light_plan.h); nullptr for an object
+  // that is not drawn.
+  const LightPlan* lightPlan(size_t object) const;
 
   // How many programs create() compiled per light signature (built or not): objects that
   // share a signature share one.

@@ -11,10 +11,12 @@
 #include <utility>
 #include <vector>
 
+#include "gpu/clustered_lights.h"
 #include "gpu/gl.h"
 #include "gpu/program.h"
 #include "gpu/renderer.h"
 #include "scene/scene.h"
+#include "shading/light_plan.h"
 
 namespace phong {
 
@@ -35,6 +37,8 @@ struct Renderer::Impl {
     size_t sceneIndex = 0;                       // in Scene::objects
     glm::vec3 boundsMin{0.0f}, boundsMax{0.0f};  // its mesh's, in model space
     std::string lightDefines;  // its program's light signature; empty for an unspecialised one
+    LightPlan plan;            // which lights its uniforms hold and which the clusters give
+    int maskRow = -1;          // its rows in the clusters' light mask; -1: it takes them all
   };
   // What frameStats changes in drawObject's states: no blending (so a pixel's alpha is its
   // front fragment's), and depth test or culling off to find why an object has no pixel.
@@ -62,6 +66,8 @@ struct Renderer::Impl {
   gl::Texture blank2D, blankCube;  // for samplers an object has no texture for
   std::vector<Item> items;
   std::vector<Light> lights;
+  // The lights of the objects drawn on the clustered path; nullopt when there are none.
+  std::optional<ClusteredLights> clustered;
   std::vector<std::pair<std::string, std::string>> shaderSources;  // vs, fs: what setValues keeps
   std::vector<Object> objects;  // the scene's, drawn or not: what setValues and frameStats use
   size_t modelCount = 0, textureCount = 0, cubeCount = 0;
@@ -71,6 +77,8 @@ struct Renderer::Impl {
   std::optional<Fog> fog;
   float farPlane = 500.0f;
 
+  // Before drawing a frame: the clustered lights at `seconds` in this view.
+  void prepareFrame(const glm::mat4& view, const glm::mat4& projection, double seconds);
   void drawObject(const Item& item, const glm::mat4& view, const glm::mat4& projection,
                   const glm::vec3& eye, double seconds);
 };

@@ -39,6 +39,7 @@ Shape shapeOf(UniformRole role) {
     case UniformRole::Projection:
     case UniformRole::ViewProjection:
     case UniformRole::WorldView:
+    case UniformRole::ClusterView:
       return Shape::Mat4;
     case UniformRole::NormalMatrix:
       return Shape::Mat3;
@@ -51,6 +52,7 @@ Shape shapeOf(UniformRole role) {
     case UniformRole::LightSpecularColor:
     case UniformRole::LightSpotDirection:
     case UniformRole::LightSpotCos:
+    case UniformRole::ClusterFrame:
       return Shape::Vector;
     case UniformRole::Texture:
       return Shape::Sampler2D;
@@ -143,6 +145,17 @@ constexpr UniformMeaningName kUniformMeanings[] = {
     {"LIGHT_IS_DIRECTIONAL", UniformRole::LightIsDirectional},
     {"NONE", UniformRole::Unknown},
 };
+// The engine's own inputs, named in messages but not in RM.txt.
+constexpr UniformMeaningName kEngineMeanings[] = {
+    {"CLUSTER_LIGHTS", UniformRole::ClusterLights}, {"CLUSTER_LISTS", UniformRole::ClusterLists},
+    {"LIGHT_MASK", UniformRole::LightMask},         {"CLUSTER_VIEW", UniformRole::ClusterView},
+    {"CLUSTER_FRAME", UniformRole::ClusterFrame},   {"LIGHT_MASK_ROW", UniformRole::LightMaskRow},
+};
+constexpr std::pair<const char*, UniformRole> kEngineSamplers[] = {
+    {"u_clusterLights", UniformRole::ClusterLights},
+    {"u_clusterLists", UniformRole::ClusterLists},
+    {"u_lightMask", UniformRole::LightMask},
+};
 
 struct AttributeMeaningName {
   const char* name;
@@ -211,6 +224,9 @@ constexpr ExactUniform kExactUniforms[] = {
     {"u_spot_dir", UniformRole::LightSpotDirection},
     {"u_spot_cos", UniformRole::LightSpotCos},
     {"u_range", UniformRole::LightRange},
+    {"u_clusterView", UniformRole::ClusterView},
+    {"u_clusterFrame", UniformRole::ClusterFrame},
+    {"u_lightMaskRow", UniformRole::LightMaskRow},
 };
 
 constexpr std::pair<const char*, AttributeRole> kExactAttributes[] = {
@@ -732,6 +748,12 @@ ShaderBindings bindShaderInputs(std::span<const ShaderInput> uniforms,
   bindSamplers(samplers, InputType::Sampler2D);
   bindSamplers(samplers, InputType::SamplerCube);
   for (UniformBinding& b : samplers) {
+    for (const auto& [name, role] : kEngineSamplers)
+      if (b.rule == BindRule::Unset && b.input.type == InputType::OtherSampler &&
+          b.input.name == name) {
+        b.role = role;
+        b.rule = BindRule::Exact;
+      }
     if (b.rule == BindRule::Unset && b.why.empty()) {
       b.why = "the engine has no texture of this kind: it reads a blank texture";
       b.unsupported = true;
@@ -796,6 +818,8 @@ std::string meaningName(UniformRole role, int index) {
         name += " " + std::to_string(index);
       return name;
     }
+  for (const UniformMeaningName& u : kEngineMeanings)
+    if (u.role == role) return u.name;
   return "?";
 }
 

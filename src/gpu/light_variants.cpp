@@ -1,0 +1,147 @@
+#include "gpu/light_variants.h"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace phong {
+
+namespace {
+
+// Packs values for phong.fs into the flat varyings v_light[] of phong.vs, component by
+// component: the vertex stage copies each uniform there, the fragment stage reads it back.
+class VaryingPacker {
+ public:
+  explicit VaryingPacker(int components) : capacity_(components) {}
+
+  int used() const { return used_; }
+  bool fits(int components) const { return used_ + components <= capacity_; }
+
+  // Reserves room for `source`, `components` floats (1 to 4) of uniforms: an expression when it
+  // is one float, else a uniform (it takes a swizzle). Adds phong.vs's copy to `copies` and
+  // returns the GLSL that reads the value in phong.fs.
+  std::string add(const std::string& source, int components, std::string& copies) {
+    static constexpr char kLanes[] = "xyzw";
+    std::vector<std::string> runs;  // the fragment stage's reads, one per v_light vector touched
+    for (int c = 0; c < components;) {
+      const int vector = used_ / 4, lane = used_ % 4;
+      const int run = std::min(components - c, 4 - lane);
+      const std::string target = "v_light[" + std::to_string(vector) + "]." +
+                                 std::string(kLanes + lane, static_cast<size_t>(run));
+      const std::string from =
+          components == 1 ? source
+                          : source + "." + std::string(kLanes + c, static_cast<size_t>(run));
+      copies += " " + target + " = " + from + ";";
+      runs.push_back(target);
+      c += run;
+      used_ += run;
+    }
+    if (runs.size() == 1) return runs[0];
+    std::string joined = "vec" + std::to_string(components) + "(";
+    for (size_t i = 0; i < runs.size(); ++i) joined += (i ? ", " : "") + runs[i];
+    return joined + ")";
+  }
+
+ private:
+  int capacity_;
+  int used_ = 0;
+};
+
+}  // namespace
+
+float lightTypeCode(LightType t) {
+  switch (t) {
+    case LightType::Directional:
+      return 0.0f;
+    case LightType::Point:
+      return 1.0f;
+    case LightType::Spot:
+      return 2.0f;
+  }
+  return 1.0f;
+}
+
+// Whether `program` reads the specular power: u_specular_power is active in it. Only then is a
+// whole SPECULAR_POWER (PHONG_INTEGER_POWER, a compile-time copy of the uniform) part of a
+// variant. Paint computes no specular term, so the compiler drops the uniform and paint objects
+// share a program whatever their SPECULAR_POWER. (The shaders' text cannot tell: paint includes
+// the same lighting code as phong, specularPow and its #ifdef PHONG_INTEGER_POWER too.)
+bool readsSpecularPower(const ShaderProgram& program) {
+  for (const UniformSlot& u : program.uniforms())
+    if (u.role == UniformRole::SpecularPower) return true;
+  return false;
+}
+
+// The defines that specialise the engine's phong shader for `o` (see shaders/phong.fs):
+// PHONG_LIGHTS, one LIGHT(...) per light of `lightIndices` (the order drawObject sets them), and with
+// `integerPower` (a program that reads the power) PHONG_INTEGER_POWER for a whole
+// SPECULAR_POWER. With `flatInputs` (a vertex shader that copies uniforms into flat varyings, as
+// phong.vs does) also PHONG_FLAT_INPUTS, PHONG_LIGHT_VECTORS and PHONG_PASS_LIGHTS: the lights'
+// values travel as flat varyings while `varyingComponents` last, the rest are read from the
+// uniforms. The defines depend only on what lightAt keeps fixed over time (the type, the
+// colours being equal, RANGE > 0, inner > outer), so objects that match in these (and, with
+// `integerPower`, in SPECULAR_POWER) share one program.
+std::string lightDefines(const Object& o, std::span<const int> lightIndices,
+                         std::span<const Light> lights, bool integerPower, bool flatInputs,
+                         int varyingComponents) {
+  VaryingPacker packer(flatInputs ? varyingComponents : 0);
+  std::string list, copies;
+  int index = 0;
+  for (int l : lightIndices) {
+    const LightState light = lightAt(lights[static_cast<size_t>(l)], 0.0);
+    const bool directional = light.type == LightType::Directional;
+    const bool spot = light.type == LightType::Spot;
+    const bool ranged = !directional && light.range > 0.0f;
+    const bool smoothCone = spot && light.cosInner > light.cosOuter;
+    // The specular colour is the diffuse one unless the light says otherwise: read once.
+    const bool oneColour = light.specularColor == light.color;
+    const int components =
+        3 + (oneColour ? 0 : 3) + 3 + (ranged ? 1 : 0) + (spot ? 3 + (smoothCone ? 2 : 1) : 0);
+    const std::string i = "[" + std::to_string(index++) + "]";
+    const bool packed = packer.fits(components);
+    // The GLSL that gives `uniform` (n floats of uniforms) in phong.fs.
+    auto value = [&](const std::string& uniform, int n) {
+      return packed ? packer.add(uniform, n, copies) : uniform;
+    };
+    const std::string color = value("u_color" + i, 3);
+    const std::string specular = oneColour ? color : value("u_specular_color" + i, 3);
+    const std::string posDir = value("u_pos_dir" + i, 3);
+    const std::string range = ranged ? value("u_range" + i, 1) : "0.0";
+    std::string spotDir = "vec3(0.0)", spotCos = "vec2(0.0)";
+    if (spot) {
+      spotDir = value("u_spot_dir" + i, 3);
+      // A hard-edged cone reads only cos(outer).
+      spotCos = smoothCone ? value("u_spot_cos" + i, 2)
+                           : "vec2(0.0, " + value("u_spot_cos" + i + ".y", 1) + ")";
+    }
+    list += " LIGHT(" + std::to_string(static_cast<int>(lightTypeCode(light.type))) + ", " +
+            (ranged ? "true" : "false") + ", " + (smoothCone ? "true" : "false") + ", " + posDir +
+            ", " + range + ", " + color + ", " + specular + ", " + spotDir + ", " + spotCos + ")";
+  }
+  std::string defines = "#define PHONG_LIGHTS" + list + "\n";
+  if (flatInputs)
+    defines += "#define PHONG_FLAT_INPUTS\n#define PHONG_LIGHT_VECTORS " +
+               std::to_string((packer.used() + 3) / 4) + "\n#define PHONG_PASS_LIGHTS" + copies +
+               "\n";
+  // A whole SPECULAR_POWER is raised by multiplications (see specularPow in the shaders).
+  const float power = o.specularPower;
+  if (integerPower && power >= 1.0f && power <= 255.0f && power == std::floor(power))
+    defines += "#define PHONG_INTEGER_POWER " + std::to_string(static_cast<int>(power)) + "\n";
+  return defines;
+}
+
+bool passesLights(const Shader& shader) {
+  return shader.vsSource.find("PHONG_PASS_LIGHTS") != std::string::npos;
+}
+
+std::string signatureOf(const Object& o, const LightPlan& plan, const Scene& scene,
+                        const ShaderProgram& own, int lightComponents,
+                        const std::string& clusterDefines) {
+  const Shader& shader = scene.shaders[static_cast<size_t>(o.shader)];
+  if (!specialisesLights(shader.fsSource)) return {};
+  return lightDefines(o, plan.uniformLights, scene.lights, readsSpecularPower(own),
+                      passesLights(shader), lightComponents) +
+         clusterDefines;
+}
+
+}  // namespace phong

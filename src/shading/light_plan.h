@@ -1,0 +1,41 @@
+// How an object's lights reach the engine's lit shaders (phong, paint, normalmap, terrain): a few
+// lights are compiled into a program of the object's own (the specialised path); past
+// kSpecialisedLights its ranged lights are looked up per pixel in the clusters they reach (the
+// clustered path, light_clusters.h), its unranged ones stay compiled in. Plain CPU work: the
+// renderer follows the plan, `phong check` prints it.
+#pragma once
+
+#include <span>
+#include <string>
+#include <vector>
+
+#include "scene/scene.h"
+
+namespace phong {
+
+// What the lit shaders' uniform arrays hold (lighting.fs.glsl's MAX_LIGHTS).
+inline constexpr int kSpecialisedLights = 16;
+
+enum class LightPath { Specialised, Clustered };
+
+struct LightPlan {
+  LightPath path = LightPath::Specialised;
+  // Scene light indices the uniform arrays hold, in the object's order.
+  std::vector<int> uniformLights;
+  // Clustered: scene light indices read from the cluster lists, ascending, each once.
+  std::vector<int> clusteredLights;
+};
+
+// Whether `light` has a reach: a point or spot light with RANGE > 0.
+bool isRanged(const Light& light);
+
+// The plan for `o`: with at most kSpecialisedLights lights, all of them specialised; with more,
+// its first kSpecialisedLights unranged lights specialised and every other light clustered (an
+// unranged one there reaches every cluster). Indices outside `lights` are skipped.
+LightPlan planLights(const Object& o, std::span<const Light> lights);
+
+// What `phong check` says of a plan: "specialised: 3 compiled in", "clustered: 1000 looked up
+// per pixel, 1 compiled in".
+std::string describe(const LightPlan& plan);
+
+}  // namespace phong
