@@ -1,6 +1,6 @@
 // Instructions per frame, counted by callgrind: deterministic where the frame time of a shared
-// machine is not. Draws SCENE (default, default-unlit, or sphere with LIGHTS point lights, 0:
-// unlit) at 960x720, two frames to warm up, then FRAMES frames with callgrind's
+// machine is not. Draws SCENE (default, default-unlit, sphere with LIGHTS point lights, 0:
+// unlit, or lanterns with LIGHTS lights, 4: unranged, else ranged) at 960x720, two frames to warm up, then FRAMES frames with callgrind's
 // instrumentation on: every thread's instructions in them, llvmpipe's included.
 // Run under valgrind --tool=callgrind --instr-atstart=no --smc-check=all (the JIT writes code);
 // bench/render_instructions.sh does, and prints the ratios.
@@ -17,13 +17,14 @@
 
 int main(int argc, char** argv) {
   if (argc != 4) {
-    std::cerr << "usage: " << argv[0] << " default|default-unlit|sphere LIGHTS FRAMES\n";
+    std::cerr << "usage: " << argv[0] << " default|default-unlit|sphere|lanterns LIGHTS FRAMES\n";
     return 2;
   }
   const std::string which = argv[1];
   const int lights = std::atoi(argv[2]), frames = std::atoi(argv[3]);
-  phong::Scene scene =
-      which == "sphere" ? phong_bench::sphereWithLights(lights) : phong_bench::defaultScene();
+  phong::Scene scene = which == "sphere"     ? phong_bench::sphereWithLights(lights)
+                       : which == "lanterns" ? phong_bench::lanternsWith(lights, lights > 4)
+                                             : phong_bench::defaultScene();
   if (which == "default-unlit") phong_bench::makeUnlit(scene);
 
   std::string error;

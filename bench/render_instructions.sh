@@ -19,13 +19,18 @@ count() {  # SCENE LIGHTS -> millions of instructions per frame
 }
 lit=$(count default 0); unlit=$(count default-unlit 0)
 s0=$(count sphere 0); s1=$(count sphere 1); s3=$(count sphere 3); s10=$(count sphere 10)
-python3 - "$lit" "$unlit" "$s0" "$s1" "$s3" "$s10" <<'PY'
+l4=$(count lanterns 4); l100=$(count lanterns 100); l1k=$(count lanterns 1000)
+l10k=$(count lanterns 10000)
+python3 - "$lit" "$unlit" "$s0" "$s1" "$s3" "$s10" "$l4" "$l100" "$l1k" "$l10k" <<'PY'
 import sys
-lit, unlit, base, one, three, ten = map(float, sys.argv[1:])
+lit, unlit, base, one, three, ten, l4, l100, l1k, l10k = map(float, sys.argv[1:])
 print(f"default scene: lit {lit:.2f} M instructions, unlit {unlit:.2f} M, ratio {lit / unlit:.2f}")
 print(f"one sphere unlit: {base:.2f} M")
 for n, t in ((1, one), (3, three), (10, ten)):
     print(f"one sphere, {n:2d} lights: {t:.2f} M, {t / base:.2f}x unlit")
 per = (ten - one) / 9
 print(f"each added light: {per:.2f} M, {100 * per / base:.1f}% of the unlit frame")
+print(f"many lights scene, 4 unranged lights: {l4:.2f} M")
+for n, t in ((100, l100), (1000, l1k), (10000, l10k)):
+    print(f"many lights scene, {n:5d} ranged: {t:.2f} M, {t / l4:.2f}x the 4-light frame")
 PY

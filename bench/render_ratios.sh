@@ -25,4 +25,10 @@ for n in (1, 3, 10):
     print(f"one sphere, {n:2d} lights: {t:.2f} ms, {t / base:.2f}x unlit")
 per = (runs["BM_SphereLights/10"] - runs["BM_SphereLights/1"]) / 9
 print(f"each added light: {per:.3f} ms, {100 * per / base:.1f}% of the unlit frame")
+four = runs["BM_Lanterns/4"]
+print(f"many lights scene, 4 unranged lights: {four:.2f} ms")
+for n in (100, 1000, 10000):
+    t = runs[f"BM_Lanterns/{n}"]
+    print(f"many lights scene, {n:5d} ranged: {t:.2f} ms, {t / four:.2f}x the 4-light frame, "
+          f"of which assigning them {runs[f'BM_LanternAssignment/{n}']:.3f} ms")
 PY

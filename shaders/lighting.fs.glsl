@@ -14,8 +14,8 @@
 //   PHONG_FLAT_INPUTS, PHONG_LIGHT_VECTORS, PHONG_PASS_LIGHTS: where the vertex shader is one
 //     that copies the uniforms into flat varyings (lighting.vs.glsl's passLighting).
 //   PHONG_CLUSTERED ivec3(tiles x, tiles y, slices): the object also takes the lights of the
-//     clusters (src/shading/light_clusters.h) its fragment falls in, read from textures, and with
-//     PHONG_LIGHT_MASK only those of them it lists (src/gpu/clustered_lights.h).
+//     cluster (src/shading/light_clusters.h) its fragment falls in, read from a texture, and
+//     with PHONG_LIGHT_MASK only those of them it lists (src/gpu/clustered_lights.h).
 // So each light costs only its own maths: no loop, no indexing, no branch on its type, and on
 // llvmpipe, where a uniform read in this stage is slow, no uniform read. Without PHONG_LIGHTS
 // (the shader as written, which the renderer also builds, for its messages and for objects
@@ -132,21 +132,23 @@ void addLight(int type, bool ranged, bool smoothCone, vec3 posDir, float range, 
 precision highp int;
 // Rows of this many texels (clustered_lights.h's kTextureWidth).
 const int CLUSTER_ROW = 1024;
-// Four texels per light, floats as bits: (position, RANGE), (colour, type), (specular colour,
-// cos(inner)), (spot direction, cos(outer)).
-uniform highp usampler2D u_clusterLights;
-// Per cluster its first and (the next cluster's) end index into the light list after them.
+// A texel per cluster: where its ranged point lights' texels start, where its spot lights',
+// where its unranged lights' and where they end. Then the lists: per light (position or direction, RANGE) as float bits,
+// (colour rg, colour b and specular r, specular gb as half floats, its index for the mask, its
+// top bit set for a directional light), for a spot light also (spot direction, cos(inner)),
+// (cos(outer), -, -, -).
 uniform highp usampler2D u_clusterLists;
 uniform mat4 u_clusterView;
-uniform vec4 u_clusterFrame;  // 1/tan(half fov x), 1/tan(half fov y), NEAR, slices / ln(FAR/NEAR)
+uniform vec4 u_clusterFrame;  // 1/tan(half fov x), 1/tan(half fov y), first depth, slices/ln(range)
 #ifdef PHONG_LIGHT_MASK
 uniform highp usampler2D u_lightMask;  // a row per 1024 cluster lights; 0 where not listed
 uniform int u_lightMaskRow;
 #endif
 
-ivec2 rowTexel(int i) { return ivec2(i % CLUSTER_ROW, i / CLUSTER_ROW); }
-int listEntry(int i) { return int(texelFetch(u_clusterLists, rowTexel(i), 0).r); }
-vec4 lightTexel(int i) { return uintBitsToFloat(texelFetch(u_clusterLights, rowTexel(i), 0)); }
+uvec4 listTexel(int i) {
+  uint u = uint(i);
+  return texelFetch(u_clusterLists, ivec2(u % uint(CLUSTER_ROW), u / uint(CLUSTER_ROW)), 0);
+}
 
 // The cluster of the fragment, as clusterOfViewPoint computes it.
 int fragmentCluster() {
@@ -159,21 +161,46 @@ int fragmentCluster() {
   return (slice * grid.y + tile.y) * grid.x + tile.x;
 }
 
+// Whether the object lists the light whose second texel is `b`.
+bool listed(uvec4 b) {
+#ifdef PHONG_LIGHT_MASK
+  uint k = b.w & 0x7fffffffu;
+  uint row = uint(CLUSTER_ROW);
+  return texelFetch(u_lightMask, ivec2(k % row, uint(u_lightMaskRow) + k / row), 0).r != 0u;
+#else
+  return true;
+#endif
+}
+
+// The lights of the fragment's cluster, list by list: ranged point lights, spot lights, and
+// lights without a RANGE (a point or a directional one).
 void addClusterLights(vec3 N, vec3 R, inout vec3 diffuse, inout vec3 specular) {
   int cluster = fragmentCluster();
-  int end = listEntry(cluster + 1);
-  for (int i = listEntry(cluster); i < end; ++i) {
-    int k = listEntry(i);
-#ifdef PHONG_LIGHT_MASK
-    if (texelFetch(u_lightMask, ivec2(k % CLUSTER_ROW, u_lightMaskRow + k / CLUSTER_ROW), 0).r ==
-        0u)
-      continue;
-#endif
-    vec4 a = lightTexel(4 * k), b = lightTexel(4 * k + 1), c = lightTexel(4 * k + 2),
-         d = lightTexel(4 * k + 3);
-    int type = int(b.w);
-    addLight(type, type != DIRECTIONAL && a.w > 0.0, c.w > d.w, a.xyz, a.w, b.rgb, c.rgb, d.xyz,
-             vec2(c.w, d.w), N, R, diffuse, specular);
+  uvec4 lists = listTexel(cluster);
+  for (int i = int(lists.x); i < int(lists.y); i += 2) {
+    uvec4 b = listTexel(i + 1);
+    if (!listed(b)) continue;
+    vec4 a = uintBitsToFloat(listTexel(i));
+    vec2 rg = unpackHalf2x16(b.x), bs = unpackHalf2x16(b.y), gb = unpackHalf2x16(b.z);
+    addLight(POINT, true, false, a.xyz, a.w, vec3(rg, bs.x), vec3(bs.y, gb), vec3(0.0),
+             vec2(0.0), N, R, diffuse, specular);
+  }
+  for (int i = int(lists.y); i < int(lists.z); i += 4) {
+    uvec4 b = listTexel(i + 1);
+    if (!listed(b)) continue;
+    vec4 a = uintBitsToFloat(listTexel(i)), c = uintBitsToFloat(listTexel(i + 2));
+    float cosOuter = uintBitsToFloat(listTexel(i + 3).x);
+    vec2 rg = unpackHalf2x16(b.x), bs = unpackHalf2x16(b.y), gb = unpackHalf2x16(b.z);
+    addLight(SPOT, a.w > 0.0, c.w > cosOuter, a.xyz, a.w, vec3(rg, bs.x), vec3(bs.y, gb), c.xyz,
+             vec2(c.w, cosOuter), N, R, diffuse, specular);
+  }
+  for (int i = int(lists.z); i < int(lists.w); i += 2) {
+    uvec4 b = listTexel(i + 1);
+    if (!listed(b)) continue;
+    vec4 a = uintBitsToFloat(listTexel(i));
+    vec2 rg = unpackHalf2x16(b.x), bs = unpackHalf2x16(b.y), gb = unpackHalf2x16(b.z);
+    addLight(b.w >= 0x80000000u ? DIRECTIONAL : POINT, false, false, a.xyz, 0.0, vec3(rg, bs.x),
+             vec3(bs.y, gb), vec3(0.0), vec2(0.0), N, R, diffuse, specular);
   }
 }
 #endif

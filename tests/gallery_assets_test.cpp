@@ -37,6 +37,7 @@ struct GalleryScene {
   const char* folder;  // under scenes/
   const char* subdir;  // where its files lie inside the folder ("" : models/ and textures/)
   size_t files;        // how many it writes
+  bool writesSm = false;  // and the scene's SM.txt
 };
 
 const GalleryScene kGallery[] = {
@@ -46,6 +47,7 @@ const GalleryScene kGallery[] = {
     {"glass", "glass", "", 8},
     {"fire", "fire", "", 10},
     {"normalmap", "normalmap", "", 6},
+    {"lights", "lights", "", 10, true},
     {"tarea10-materials", "tarea10", "textures/materials", 7},
 };
 
@@ -71,9 +73,14 @@ TEST_F(GalleryAssets, GeneratorWritesExactlyTheCommittedFiles) {
   for (const GalleryScene& s : kGallery) {
     SCOPED_TRACE(s.name);
     const fs::path committed = kScenes / s.folder;
-    const std::set<std::string> made = assetFiles(generated(s), s.subdir);
+    std::set<std::string> made = assetFiles(generated(s), s.subdir);
+    std::set<std::string> kept = assetFiles(committed, s.subdir);
+    if (s.writesSm) {
+      made.insert("SM.txt");
+      kept.insert("SM.txt");
+    }
     EXPECT_EQ(made.size(), s.files);
-    EXPECT_EQ(assetFiles(committed, s.subdir), made)
+    EXPECT_EQ(kept, made)
         << "regenerate with phong_make_assets " << s.name << " " << committed.string();
     for (const std::string& name : made) {
       SCOPED_TRACE(name);

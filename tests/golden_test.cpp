@@ -59,6 +59,7 @@ constexpr Picture kPictures[] = {
     {"Glass", "glass", 0.0, "docs/gallery/glass.png"},
     {"Fire", "fire", 1.0, "docs/gallery/fire.png"},
     {"NormalMap", "normalmap", 0.0, "docs/gallery/normalmap.png"},
+    {"ManyLights", "lights", 2.0, "docs/gallery/lights.png"},
 };
 
 void PrintTo(const Picture& p, std::ostream* os) { *os << p.scene << " at t=" << p.seconds; }

@@ -302,7 +302,7 @@ TEST(ShaderBinding, MeaningsAsRmTxtWritesThem) {
   EXPECT_EQ(meaningName(UniformRole::ClusterLists), "CLUSTER_LISTS");
   EXPECT_FALSE(parseMeaning("CLUSTER_LISTS", false));
   // Every other meaning named in the list parses back to itself.
-  for (UniformRole r = UniformRole::WorldViewProjection; r != UniformRole::ClusterLights;
+  for (UniformRole r = UniformRole::WorldViewProjection; r != UniformRole::ClusterLists;
        r = static_cast<UniformRole>(static_cast<int>(r) + 1)) {
     const std::optional<ParsedMeaning> m = parseMeaning(meaningName(r, 1), false);
     ASSERT_TRUE(m) << meaningName(r, 1);

@@ -45,6 +45,17 @@ TEST(CheckSummary, NamesEachObjectsShaderAndParameters) {
   EXPECT_FALSE(r.has("listed by no object")) << "the default scene uses all it loads\n" << r.output;
 }
 
+// Past 16 lights an object is drawn on the clustered path, and a run of IDs is written short.
+TEST(CheckSummary, SaysHowEachObjectsLightsReachIt) {
+  const std::filesystem::path sm =
+      std::filesystem::path(PHONG_SOURCE_DIR) / "scenes" / "lights" / "SM.txt";
+  const auto r = runCommand(shellQuote(PHONG_BINARY) + " check " + shellQuote(sm.string()));
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_TRUE(r.has("lights: 0-1200 (clustered: 1200 looked up per pixel, 1 compiled in); "
+                    "specular power 24\n"))
+      << r.output.substr(0, 2000);
+}
+
 // The resources that no object names are listed once, by ID: often a wrong ID in SM.txt.
 TEST(CheckSummary, ListsResourcesNoObjectNames) {
   phong::test::TempDir dir;

@@ -1,11 +1,13 @@
-// The gallery scenes' meshes and textures (scenes/spot, fog, sky, glass, fire, normalmap, and the
-// materials of scenes/tarea10): a sky cube map drawn from each texel's direction, a
+// The gallery scenes' meshes and textures (scenes/spot, fog, sky, glass, fire, normalmap, lights,
+// and the materials of scenes/tarea10; for lights its SM.txt too): a sky cube map drawn from each texel's direction, a
 // brick wall's colour and tangent-space normal map, the fire's colour, displacement and mask, a
 // vase for car paint, quads and a floor. Deterministic, like the rest of the tool.
 
 #include "gallery.h"
 
 #include <array>
+#include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <functional>
 #include <string>
@@ -458,6 +460,88 @@ void writeNormalMap(const fs::path& out) {
   writeImage(d.textures, "floor.tga", floorTiles(kStoneLight, kStoneDark, kStoneJoint), true);
 }
 
+// A festival of lanterns: kLanterns small moving lights of many colours over a dark floor and
+// nine pale objects, under a faint blue moon. Its SM.txt is written here too: every object lists
+// every light, which no one would type.
+constexpr int kLanterns = 1200;
+
+// A saturated colour of hue h in [0, 1).
+dvec3 hue(double h) {
+  const dvec3 k(0.0, 2.0 / 3.0, 1.0 / 3.0);
+  dvec3 c;
+  for (int i = 0; i < 3; ++i) c[i] = clamp01(std::abs(std::fmod(h + k[i], 1.0) * 6.0 - 3.0) - 1.0);
+  return c;
+}
+
+std::string lanternsSm() {
+  std::string sm =
+      "// The many lights gallery scene: " + std::to_string(kLanterns) +
+      " small moving lights (RANGE 0.6 to 1.3) of many colours\n"
+      "// over a dark floor and nine objects, a faint blue moon above. Written by\n"
+      "// tools/gallery.cpp (phong_make_assets lights scenes/lights), as its models and "
+      "textures.\n\n";
+  auto add = [&sm](const char* format, auto... values) {
+    char line[160];
+    std::snprintf(line, sizeof line, format, values...);
+    sm += line;
+  };
+  struct Thing {
+    int model, texture;
+    double x, y, z, scale, yScale, power;
+  };
+  const Thing things[] = {
+      {0, 0, 0.0, 0.0, 0.0, 12.0, 1.0, 24.0},   {1, 1, -4.0, 0.8, -3.0, 0.8, 0.8, 40.0},
+      {2, 2, 0.0, 0.6, -4.5, 0.6, 0.6, 24.0},   {3, 3, 4.0, 0.35, -3.0, 0.7, 1.0, 32.0},
+      {4, 1, -5.0, 1.05, 1.5, 0.35, 3.0, 16.0},  {1, 2, 0.0, 1.0, 0.0, 1.0, 1.0, 48.0},
+      {4, 3, 5.0, 1.05, 1.5, 0.35, 3.0, 16.0},   {2, 1, -2.5, 0.45, 4.0, 0.45, 0.45, 24.0},
+      {3, 2, 2.5, 0.3, 4.0, 0.6, 0.85, 32.0},   {1, 3, -7.5, 0.5, -6.5, 0.5, 0.5, 40.0},
+  };
+  const int lights = kLanterns + 1;
+  add("#Objects: %d\n", static_cast<int>(std::size(things)));
+  for (size_t i = 0; i < std::size(things); ++i) {
+    const Thing& t = things[i];
+    add("\nID %d\nMODEL %d\nNUM_TEXTURES 1\nTEXTURE %d\nNUM_CUBE_TEXTURES 0\nSHADER 0\n",
+        static_cast<int>(i), t.model, t.texture);
+    add("NUM_LIGHTS %d\n", lights);
+    for (int l = 0; l < lights; ++l) add("LIGHT %d\n", l);
+    add("NUM_SPECIFIC_PARAMETER 1\nSPECULAR_POWER %.1f\n", t.power);
+    add("POSITION %.2f, %.2f, %.2f\nROTATION 0.0, %.2f, 0.0\n", t.x, t.y, t.z, 0.4 * double(i));
+    add("SCALE %.2f, %.2f, %.2f\nTILING_FACTOR %.1f\n", t.scale, t.scale * t.yScale, t.scale,
+        i == 0 ? 12.0 : 1.0);
+  }
+  add("\n#LIGHTS: %d\nAMBIENTCOLOR 0.55, 0.6, 0.9\nAMBIENTWEIGHT 0.05\n", lights);
+  add("\n// The moon\nID 0\nPOS/DIR -0.3, -1.0, -0.5\nTYPE DIRECTIONAL\nCOLOR 0.12, 0.14, "
+      "0.22\n");
+  for (int l = 1; l < lights; ++l) {
+    auto at = [l](uint32_t k) { return hash01(static_cast<uint32_t>(l), k); };
+    const dvec3 c = hue(at(1)) * mix(0.7, 1.0, at(2));
+    const double speed = mix(15.0, 60.0, at(3)) * (at(4) < 0.5 ? -1.0 : 1.0);
+    add("\nID %d\nPOS/DIR %.3f, %.3f, %.3f\nTYPE POINT\nCOLOR %.3f, %.3f, %.3f\nRANGE %.3f\n", l,
+        mix(-11.5, 11.5, at(5)), mix(0.15, 1.4, at(6)), mix(-11.5, 11.5, at(7)), c.x, c.y, c.z,
+        mix(0.6, 1.3, at(8)));
+    add("MOVING CIRCLE\nRADIUS %.2f\nSPEED %.1f\n", mix(0.3, 2.0, at(9)), speed);
+  }
+  add("\n#CAMERA\nNEAR 0.1\nFAR 60.0\nFOV 0.9\nSPEED 5.0\nSPEED_ROT 1.0\n"
+      "POSITION 0.0, 8.5, 11.0\nTARGET 0.0, 0.0, -2.0\nUP 0.0, 1.0, 0.0\n");
+  return sm;
+}
+
+void writeLanterns(const fs::path& out) {
+  const Dirs d = makeDirs(out);
+  writeMesh(d.models, "floor.nfg", floorMesh());
+  writeMesh(d.models, "sphere.nfg", sphereMesh(32, 20));
+  writeMesh(d.models, "cube.nfg", cubeMesh());
+  writeMesh(d.models, "torus.nfg", torusMesh(36, 14));
+  writeMesh(d.models, "cylinder.nfg", cylinderMesh());
+  writeImage(d.textures, "floor.tga", floorTiles(rgb(92, 90, 88), rgb(78, 76, 74), rgb(40, 38, 36)),
+             true);
+  writeImage(d.textures, "white.tga", solid(236, 234, 228), true);
+  writeImage(d.textures, "stone.tga", solid(200, 196, 186), true);
+  writeImage(d.textures, "ivory.tga", solid(240, 226, 196), true);
+  const std::string sm = lanternsSm();
+  writeFile(out / "SM.txt", sm.data(), sm.size());
+}
+
 // The materials the default scene adds to the default scene's assets: the sky's six
 // faces and the car paint's colour. In a folder of their own (textures/materials/), beside the
 // files tests/assets_test.cpp counts.
@@ -478,6 +562,7 @@ bool writeGalleryScene(std::string_view name, const std::filesystem::path& out) 
       {"glass", writeGlass},
       {"fire", writeFire},
       {"normalmap", writeNormalMap},
+      {"lights", writeLanterns},
       {"tarea10-materials", writeTarea10Next},
   };
   for (const auto& [scene, write] : kWriters)

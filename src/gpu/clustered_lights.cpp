@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <glm/packing.hpp>
 #include <limits>
 
 namespace phong {
@@ -10,6 +11,9 @@ namespace phong {
 namespace {
 
 constexpr size_t kWidth = ClusteredLights::kTextureWidth;
+// Texels of one light in a list: a point (or unranged) light's two, a spot light's four.
+constexpr size_t kPointTexels = 2, kSpotTexels = 4;
+constexpr uint32_t kDirectionalBit = 1u << 31;
 
 uint32_t bits(float f) {
   uint32_t u;
@@ -17,7 +21,11 @@ uint32_t bits(float f) {
   return u;
 }
 
-int rowsFor(size_t texels) { return static_cast<int>(std::max<size_t>(1, (texels + kWidth - 1) / kWidth)); }
+uint32_t halves(float a, float b) { return glm::packHalf2x16(glm::vec2(a, b)); }
+
+int rowsFor(size_t texels) {
+  return static_cast<int>(std::max<size_t>(1, (texels + kWidth - 1) / kWidth));
+}
 
 gl::Texture integerTexture(GLenum internalFormat, GLenum format, GLenum type, int rows,
                            const void* data) {
@@ -30,10 +38,6 @@ gl::Texture integerTexture(GLenum internalFormat, GLenum format, GLenum type, in
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
   glBindTexture(GL_TEXTURE_2D, 0);
   return t;
-}
-
-float lightType(LightType t) {
-  return t == LightType::Directional ? 0.0f : t == LightType::Point ? 1.0f : 2.0f;
 }
 
 }  // namespace
@@ -51,8 +55,8 @@ ClusterView clusterViewOf(const glm::mat4& view, const glm::mat4& projection) {
 ClusteredLights::ClusteredLights(std::vector<int> lights) : lights_(std::move(lights)) {}
 
 std::string ClusteredLights::define() const {
-  return "#define PHONG_CLUSTERED ivec3(" + std::to_string(grid_.tilesX) + ", " +
-         std::to_string(grid_.tilesY) + ", " + std::to_string(grid_.slices) + ")\n";
+  return "#define PHONG_CLUSTERED ivec3(" + std::to_string(kGrid.tilesX) + ", " +
+         std::to_string(kGrid.tilesY) + ", " + std::to_string(kGrid.slices) + ")\n";
 }
 
 int ClusteredLights::addMask(std::span<const int> objectLights) {
@@ -71,63 +75,96 @@ void ClusteredLights::upload() {
   GLint maxSize = 0;
   glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxSize);
   maxRows_ = std::max(1, static_cast<int>(maxSize));
-  lightsTexture_ = integerTexture(GL_RGBA32UI, GL_RGBA_INTEGER, GL_UNSIGNED_INT,
-                                  rowsFor(4 * lights_.size()), nullptr);
   if (mask_.empty()) mask_.assign(kWidth, 0);
   maskTexture_ = integerTexture(GL_R8UI, GL_RED_INTEGER, GL_UNSIGNED_BYTE,
                                 static_cast<int>(mask_.size() / kWidth), mask_.data());
 }
 
 void ClusteredLights::update(std::span<const Light> sceneLights, const glm::mat4& view,
-                             const glm::mat4& projection, double seconds) {
-  // The lights' values, four texels each.
-  values_.assign(static_cast<size_t>(rowsFor(4 * lights_.size())) * kWidth * 4, 0);
+                             const glm::mat4& projection, glm::vec2 depths, double seconds) {
+  // Each light's texels, 4 uints each: (position or direction, RANGE), (colour and specular
+  // colour as half floats, its index for the mask | directional), for a spot also (spot
+  // direction, cos(inner)), (cos(outer), -, -, -).
+  entries_.assign(lights_.size() * kSpotTexels * 4, 0);
   ranged_.clear();
+  kinds_.resize(lights_.size());
   for (size_t k = 0; k < lights_.size(); ++k) {
-    const Light& light = sceneLights[static_cast<size_t>(lights_[k])];
-    const LightState s = lightAt(light, seconds);
+    const LightState s = lightAt(sceneLights[static_cast<size_t>(lights_[k])], seconds);
     const bool directional = s.type == LightType::Directional;
-    const glm::vec3 posDir = directional ? s.direction : s.position;
+    const glm::vec3 at = directional ? s.direction : s.position;
     const float range = directional ? 0.0f : s.range;
-    const float texels[16] = {posDir.x,          posDir.y,          posDir.z,          range,
-                              s.color.r,         s.color.g,         s.color.b,         lightType(s.type),
-                              s.specularColor.r, s.specularColor.g, s.specularColor.b, s.cosInner,
-                              s.spotDirection.x, s.spotDirection.y, s.spotDirection.z, s.cosOuter};
-    for (size_t i = 0; i < 16; ++i) values_[16 * k + i] = bits(texels[i]);
+    const uint32_t texels[16] = {bits(at.x),
+                                 bits(at.y),
+                                 bits(at.z),
+                                 bits(range),
+                                 halves(s.color.r, s.color.g),
+                                 halves(s.color.b, s.specularColor.r),
+                                 halves(s.specularColor.g, s.specularColor.b),
+                                 static_cast<uint32_t>(k) | (directional ? kDirectionalBit : 0u),
+                                 bits(s.spotDirection.x),
+                                 bits(s.spotDirection.y),
+                                 bits(s.spotDirection.z),
+                                 bits(s.cosInner),
+                                 bits(s.cosOuter),
+                                 0,
+                                 0,
+                                 0};
+    std::copy(std::begin(texels), std::end(texels), entries_.begin() + static_cast<long>(16 * k));
+    kinds_[k] = s.type == LightType::Spot ? 1 : range > 0.0f ? 0 : 2;
     // An unranged light reaches every cluster.
     ranged_.push_back({s.position, range > 0.0f ? range : std::numeric_limits<float>::infinity()});
   }
-  glBindTexture(GL_TEXTURE_2D, lightsTexture_.get());
-  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, static_cast<GLsizei>(kWidth),
-                  rowsFor(4 * lights_.size()), GL_RGBA_INTEGER, GL_UNSIGNED_INT, values_.data());
 
-  const ClusterView cv = clusterViewOf(view, projection);
-  assignLights(cv, grid_, ranged_, clusters_);
-  // One list: the offsets (absolute, into this same list), then the indices.
-  const size_t head = clusters_.offsets.size();
-  const size_t capacity = static_cast<size_t>(maxRows_) * kWidth;
-  truncated_ = head + clusters_.indices.size() > capacity;
-  lists_.resize(std::min(head + clusters_.indices.size(), capacity));
-  for (size_t c = 0; c < head; ++c)
-    lists_[c] = static_cast<uint32_t>(
-        std::min<size_t>(head + clusters_.offsets[c], lists_.size()));
-  std::copy_n(clusters_.indices.begin(), lists_.size() - head, lists_.begin() + static_cast<long>(head));
-  const int rows = rowsFor(lists_.size());
-  lists_.resize(static_cast<size_t>(rows) * kWidth, 0);
+  ClusterView cv = clusterViewOf(view, projection);
+  const float fromDepth = std::clamp(depths.x, cv.nearPlane, cv.farPlane);
+  const float toDepth = std::clamp(depths.y, cv.nearPlane, cv.farPlane);
+  if (fromDepth < toDepth * 0.999f) {
+    cv.nearPlane = fromDepth;
+    cv.farPlane = toDepth;
+  }
+  assignLights(cv, kGrid, ranged_, clusters_);
+
+  // A texel per cluster (where its ranged point lights start, its spot lights, its unranged
+  // lights, and where they end), then the lists, each light's texels copied in.
+  const size_t count = static_cast<size_t>(kGrid.count());
+  const size_t capacity = static_cast<size_t>(maxRows_) * kWidth * 4;
+  lists_.assign(count * 4, 0);
+  lists_.reserve(count * 4 + clusters_.indices.size() * 4 * kSpotTexels);
+  truncated_ = false;
+  for (size_t c = 0; c < count; ++c) {
+    const std::span<const uint32_t> in = clusters_.lightsIn(static_cast<int>(c));
+    for (size_t list = 0; list < 3; ++list) {
+      lists_[4 * c + list] = static_cast<uint32_t>(lists_.size() / 4);
+      const size_t texels = list == 1 ? kSpotTexels : kPointTexels;
+      for (uint32_t k : in) {
+        if (kinds_[k] != list) continue;
+        if (lists_.size() + 4 * texels > capacity) {
+          truncated_ = true;
+          break;
+        }
+        const auto from = entries_.begin() + static_cast<long>(16 * k);
+        lists_.insert(lists_.end(), from, from + static_cast<long>(4 * texels));
+      }
+    }
+    lists_[4 * c + 3] = static_cast<uint32_t>(lists_.size() / 4);
+  }
+  const int rows = rowsFor(lists_.size() / 4);
+  lists_.resize(static_cast<size_t>(rows) * kWidth * 4, 0);
   if (rows > listRows_) {  // grown by doubling, so a few frames settle its size
     listRows_ = std::min(std::max(rows, 2 * listRows_), maxRows_);
-    listsTexture_ = integerTexture(GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT, listRows_, nullptr);
+    listsTexture_ =
+        integerTexture(GL_RGBA32UI, GL_RGBA_INTEGER, GL_UNSIGNED_INT, listRows_, nullptr);
   }
   glBindTexture(GL_TEXTURE_2D, listsTexture_.get());
-  glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, static_cast<GLsizei>(kWidth), rows, GL_RED_INTEGER,
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, static_cast<GLsizei>(kWidth), rows, GL_RGBA_INTEGER,
                   GL_UNSIGNED_INT, lists_.data());
   glBindTexture(GL_TEXTURE_2D, 0);
 
   view_ = view;
   const float tanY = std::tan(cv.fovY * 0.5f);
   frame_ = {1.0f / (tanY * cv.aspect), 1.0f / tanY, cv.nearPlane,
-            static_cast<float>(grid_.slices) / std::log(cv.farPlane / cv.nearPlane)};
+            static_cast<float>(kGrid.slices) / std::log(cv.farPlane / cv.nearPlane)};
 }
 
 }  // namespace phong

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdio>
+#include <limits>
 #include <glm/gtc/matrix_inverse.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
@@ -310,7 +311,6 @@ void setUniform(const UniformSlot& u, const ObjectValues& v) {
       return;
     case UniformRole::LightMaskRow:
       return setValue(u, static_cast<float>(v.maskRow));
-    case UniformRole::ClusterLights:
     case UniformRole::ClusterLists:
     case UniformRole::LightMask:
     case UniformRole::Texture:
@@ -606,7 +606,21 @@ void Renderer::draw(const glm::mat4& view, const glm::mat4& projection, const gl
 
 void Renderer::Impl::prepareFrame(const glm::mat4& view, const glm::mat4& projection,
                                   double seconds) {
-  if (clustered) clustered->update(lights, view, projection, seconds);
+  if (!clustered) return;
+  // The depths the visible objects' bounds span: the clusters' slices are cut between them.
+  glm::vec2 depths(std::numeric_limits<float>::max(), 0.0f);
+  for (const Item& item : items) {
+    if (!item.object.visible) continue;
+    const glm::mat4 toView = view * item.object.world();
+    for (int corner = 0; corner < 8; ++corner) {
+      const glm::vec3 p((corner & 1) ? item.boundsMax.x : item.boundsMin.x,
+                        (corner & 2) ? item.boundsMax.y : item.boundsMin.y,
+                        (corner & 4) ? item.boundsMax.z : item.boundsMin.z);
+      const float depth = -(toView * glm::vec4(p, 1.0f)).z;
+      depths = {std::min(depths.x, depth), std::max(depths.y, depth)};
+    }
+  }
+  clustered->update(lights, view, projection, depths, seconds);
 }
 
 void Renderer::Impl::drawObject(const Item& item, const glm::mat4& view,
@@ -679,7 +693,12 @@ void Renderer::Impl::drawObject(const Item& item, const glm::mat4& view,
   for (const UniformSlot& u : program.uniforms()) {
     if (u.unit >= 0) {
       glActiveTexture(GL_TEXTURE0 + static_cast<GLenum>(u.unit));
-      if (u.type == GL_SAMPLER_CUBE) {
+      if (u.role == UniformRole::ClusterLists || u.role == UniformRole::LightMask) {
+        if (clustered)
+          glBindTexture(GL_TEXTURE_2D, u.role == UniformRole::ClusterLists
+                                           ? clustered->listsTexture()
+                                           : clustered->maskTexture());
+      } else if (u.type == GL_SAMPLER_CUBE) {
         GLuint cube = blankCube.get();
         if (u.role == UniformRole::CubeTexture && !o.cubeTextures.empty()) {
           // Its cube texture u.index, or its first when it has fewer.
@@ -699,13 +718,6 @@ void Renderer::Impl::drawObject(const Item& item, const glm::mat4& view,
             texture = textures[static_cast<size_t>(t)].get();
         }
         glBindTexture(GL_TEXTURE_2D, texture);
-      } else if (clustered && (u.role == UniformRole::ClusterLights ||
-                               u.role == UniformRole::ClusterLists ||
-                               u.role == UniformRole::LightMask)) {
-        glBindTexture(GL_TEXTURE_2D, u.role == UniformRole::ClusterLights ? clustered->lightsTexture()
-                                     : u.role == UniformRole::ClusterLists
-                                         ? clustered->listsTexture()
-                                         : clustered->maskTexture());
       }
       continue;
     }

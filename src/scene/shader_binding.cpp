@@ -147,12 +147,11 @@ constexpr UniformMeaningName kUniformMeanings[] = {
 };
 // The engine's own inputs, named in messages but not in RM.txt.
 constexpr UniformMeaningName kEngineMeanings[] = {
-    {"CLUSTER_LIGHTS", UniformRole::ClusterLights}, {"CLUSTER_LISTS", UniformRole::ClusterLists},
-    {"LIGHT_MASK", UniformRole::LightMask},         {"CLUSTER_VIEW", UniformRole::ClusterView},
-    {"CLUSTER_FRAME", UniformRole::ClusterFrame},   {"LIGHT_MASK_ROW", UniformRole::LightMaskRow},
+    {"CLUSTER_LISTS", UniformRole::ClusterLists}, {"LIGHT_MASK", UniformRole::LightMask},
+    {"CLUSTER_VIEW", UniformRole::ClusterView},   {"CLUSTER_FRAME", UniformRole::ClusterFrame},
+    {"LIGHT_MASK_ROW", UniformRole::LightMaskRow},
 };
 constexpr std::pair<const char*, UniformRole> kEngineSamplers[] = {
-    {"u_clusterLights", UniformRole::ClusterLights},
     {"u_clusterLists", UniformRole::ClusterLists},
     {"u_lightMask", UniformRole::LightMask},
 };
@@ -668,7 +667,7 @@ void bindSamplers(std::vector<UniformBinding>& samplers, InputType kind) {
     return b.input.type == kind && b.rule == BindRule::Unset && b.why.empty();
   };
   for (UniformBinding& b : samplers) {
-    if (b.input.type != kind) continue;
+    if (b.input.type != kind || b.rule == BindRule::Exact) continue;  // the engine's own
     if (b.rule == BindRule::Explicit) {
       if (b.role == role) claimed.insert(b.index);
       continue;
@@ -745,15 +744,15 @@ ShaderBindings bindShaderInputs(std::span<const ShaderInput> uniforms,
                    [](const UniformBinding& a, const UniformBinding& b) {
                      return a.input.declared < b.input.declared;
                    });
-  bindSamplers(samplers, InputType::Sampler2D);
-  bindSamplers(samplers, InputType::SamplerCube);
-  for (UniformBinding& b : samplers) {
+  for (UniformBinding& b : samplers)
     for (const auto& [name, role] : kEngineSamplers)
-      if (b.rule == BindRule::Unset && b.input.type == InputType::OtherSampler &&
-          b.input.name == name) {
+      if (b.rule == BindRule::Unset && b.input.name == name) {
         b.role = role;
         b.rule = BindRule::Exact;
       }
+  bindSamplers(samplers, InputType::Sampler2D);
+  bindSamplers(samplers, InputType::SamplerCube);
+  for (UniformBinding& b : samplers) {
     if (b.rule == BindRule::Unset && b.why.empty()) {
       b.why = "the engine has no texture of this kind: it reads a blank texture";
       b.unsupported = true;

@@ -47,11 +47,10 @@ enum class UniformRole {
   LightRange,          // u_range[]: 0 is infinite
   LightIsDirectional,  // u_light[i].isDirection: 1 for a directional light, else 0
   // The clustered path's own inputs (lighting.fs.glsl), by their exact names only:
-  ClusterLights,  // u_clusterLights: usampler2D, the lights' values
-  ClusterLists,   // u_clusterLists: usampler2D, per cluster its lights
+  ClusterLists,   // u_clusterLists: usampler2D, per cluster its lights' values
   LightMask,      // u_lightMask: usampler2D, per object which of them it lists
   ClusterView,    // u_clusterView: the view matrix the clusters are cut with
-  ClusterFrame,   // u_clusterFrame: 1/tan(half fov x), 1/tan(half fov y), NEAR, slices/ln(FAR/NEAR)
+  ClusterFrame,   // u_clusterFrame: 1/tan(half fov x), 1/tan(half fov y), first depth, slices/ln(range)
   LightMaskRow,   // u_lightMaskRow: the object's first row in u_lightMask
   Unknown,             // left unset (a sampler reads a blank texture)
 };

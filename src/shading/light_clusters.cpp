@@ -83,7 +83,7 @@ void assignLights(const ClusterView& view, const ClusterGrid& grid,
     const float first = std::max(depth - r, f.nearPlane), last = std::min(depth + r, f.farPlane);
     if (!(r > 0.0f) || first > last) continue;
     int x0 = 0, x1 = grid.tilesX - 1, y0 = 0, y1 = grid.tilesY - 1;
-    if (depth - r > f.nearPlane) {  // wholly ahead: its screen bounds from its tangents
+    if (depth > r * 1.0001f) {  // wholly ahead of the eye: its screen bounds from its tangents
       const auto [sx0, sx1] = slopeBounds(c.x, depth, r);
       const auto [sy0, sy1] = slopeBounds(c.y, depth, r);
       if (sx1 < -f.tanX || sx0 > f.tanX || sy1 < -f.tanY || sy0 > f.tanY) continue;
