@@ -132,11 +132,12 @@ void addLight(int type, bool ranged, bool smoothCone, vec3 posDir, float range, 
 precision highp int;
 // Rows of this many texels (clustered_lights.h's kTextureWidth).
 const int CLUSTER_ROW = 1024;
-// A texel per cluster: where its ranged point lights' texels start, where its spot lights',
-// where its unranged lights' and where they end. Then the lists: per light (position or direction, RANGE) as float bits,
-// (colour rg, colour b and specular r, specular gb as half floats, its index for the mask, its
-// top bit set for a directional light), for a spot light also (spot direction, cos(inner)),
-// (cos(outer), -, -, -).
+// A texel per cluster: where each of its three lists starts, and where they end. Then the
+// lists, each light's texels in it, floats as bits (clustered_lights.cpp): point lights whose
+// specular colour is their colour (position, 1/RANGE^2 or 0 without one), (colour, its index
+// for the mask); other point and directional lights (position or direction, 1/RANGE^2 or 0),
+// (colour, index | 1 << 31 for a directional one), (specular colour, -); spot lights (position,
+// RANGE), (colour, index), (specular colour, cos(outer)), (spot direction, cos(inner)).
 uniform highp usampler2D u_clusterLists;
 uniform mat4 u_clusterView;
 uniform vec4 u_clusterFrame;  // 1/tan(half fov x), 1/tan(half fov y), first depth, slices/ln(range)
@@ -172,35 +173,47 @@ bool listed(uvec4 b) {
 #endif
 }
 
-// The lights of the fragment's cluster, list by list: ranged point lights, spot lights, and
-// lights without a RANGE (a point or a directional one).
+// addLight for a point light with its falloff as 1/RANGE^2 (0: none).
+void addPointLight(vec3 position, float inverseRange2, vec3 color, vec3 specularColor, vec3 N,
+                   vec3 R, inout vec3 diffuse, inout vec3 specular) {
+  vec3 toward = v_posW - position;
+  float distance2 = dot(toward, toward);
+  float scale = inversesqrt(distance2);
+  float lambert = -dot(N, toward) * scale;
+  float RdotV = dot(toward, R) * scale;
+  float f = clamp(1.0 - distance2 * inverseRange2, 0.0, 1.0);
+  float a = f * f;
+  diffuse += color * (max(lambert, 0.0) * a);
+  specular += specularColor * ((lambert > 0.0 ? specularPow(max(RdotV, 0.0)) : 0.0) * a);
+}
+
 void addClusterLights(vec3 N, vec3 R, inout vec3 diffuse, inout vec3 specular) {
-  int cluster = fragmentCluster();
-  uvec4 lists = listTexel(cluster);
+  uvec4 lists = listTexel(fragmentCluster());
   for (int i = int(lists.x); i < int(lists.y); i += 2) {
     uvec4 b = listTexel(i + 1);
     if (!listed(b)) continue;
     vec4 a = uintBitsToFloat(listTexel(i));
-    vec2 rg = unpackHalf2x16(b.x), bs = unpackHalf2x16(b.y), gb = unpackHalf2x16(b.z);
-    addLight(POINT, true, false, a.xyz, a.w, vec3(rg, bs.x), vec3(bs.y, gb), vec3(0.0),
-             vec2(0.0), N, R, diffuse, specular);
+    vec3 color = uintBitsToFloat(b.xyz);
+    addPointLight(a.xyz, a.w, color, color, N, R, diffuse, specular);
   }
-  for (int i = int(lists.y); i < int(lists.z); i += 4) {
-    uvec4 b = listTexel(i + 1);
-    if (!listed(b)) continue;
-    vec4 a = uintBitsToFloat(listTexel(i)), c = uintBitsToFloat(listTexel(i + 2));
-    float cosOuter = uintBitsToFloat(listTexel(i + 3).x);
-    vec2 rg = unpackHalf2x16(b.x), bs = unpackHalf2x16(b.y), gb = unpackHalf2x16(b.z);
-    addLight(SPOT, a.w > 0.0, c.w > cosOuter, a.xyz, a.w, vec3(rg, bs.x), vec3(bs.y, gb), c.xyz,
-             vec2(c.w, cosOuter), N, R, diffuse, specular);
-  }
-  for (int i = int(lists.z); i < int(lists.w); i += 2) {
+  for (int i = int(lists.y); i < int(lists.z); i += 3) {
     uvec4 b = listTexel(i + 1);
     if (!listed(b)) continue;
     vec4 a = uintBitsToFloat(listTexel(i));
-    vec2 rg = unpackHalf2x16(b.x), bs = unpackHalf2x16(b.y), gb = unpackHalf2x16(b.z);
-    addLight(b.w >= 0x80000000u ? DIRECTIONAL : POINT, false, false, a.xyz, 0.0, vec3(rg, bs.x),
-             vec3(bs.y, gb), vec3(0.0), vec2(0.0), N, R, diffuse, specular);
+    vec3 color = uintBitsToFloat(b.xyz), specularColor = uintBitsToFloat(listTexel(i + 2).xyz);
+    if (b.w >= 0x80000000u)
+      addLight(DIRECTIONAL, false, false, a.xyz, 0.0, color, specularColor, vec3(0.0), vec2(0.0),
+               N, R, diffuse, specular);
+    else
+      addPointLight(a.xyz, a.w, color, specularColor, N, R, diffuse, specular);
+  }
+  for (int i = int(lists.z); i < int(lists.w); i += 4) {
+    uvec4 b = listTexel(i + 1);
+    if (!listed(b)) continue;
+    vec4 a = uintBitsToFloat(listTexel(i)), c = uintBitsToFloat(listTexel(i + 2)),
+         d = uintBitsToFloat(listTexel(i + 3));
+    addLight(SPOT, a.w > 0.0, d.w > c.w, a.xyz, a.w, uintBitsToFloat(b.xyz), c.rgb, d.xyz,
+             vec2(d.w, c.w), N, R, diffuse, specular);
   }
 }
 #endif

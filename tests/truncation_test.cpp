@@ -1,5 +1,6 @@
-// Every parser, given every prefix of a real file in a buffer of exactly that size (so that
-// AddressSanitizer sees any read past its end), returns with diagnostics placed inside the text.
+// Every parser, given every prefix of a real file (of a long one, many) in a buffer of exactly
+// that size (so that AddressSanitizer sees any read past its end), returns with diagnostics
+// placed inside the text.
 // The prefixes are also tried with their last byte made an opening quote, a string left open
 // where the file ends.
 #include <gtest/gtest.h>
@@ -11,6 +12,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "formats/diagnostics.h"
 #include "formats/nfg.h"
@@ -38,9 +40,21 @@ void parseExact(std::string_view text, Parse parse) {
   parse(std::string_view(copy.get(), text.size()));
 }
 
+// Where `text` is cut: at every byte; for a long file (the many lights scene's generated SM.txt)
+// at every byte of its first 4 KB and at 512 places spread over the rest, as every cut of it
+// would take minutes.
+std::vector<size_t> cuts(size_t size) {
+  constexpr size_t kEveryByte = 64 * 1024, kHead = 4096, kSpread = 512;
+  std::vector<size_t> out;
+  for (size_t n = 0; n <= std::min(size, size > kEveryByte ? kHead : size); ++n) out.push_back(n);
+  if (size > kEveryByte)
+    for (size_t i = 1; i <= kSpread; ++i) out.push_back(kHead + (size - kHead) * i / kSpread);
+  return out;
+}
+
 template <class Parse>
 void everyPrefix(const std::string& text, const std::string& file, Parse parse) {
-  for (size_t n = 0; n <= text.size(); ++n) {
+  for (size_t n : cuts(text.size())) {
     std::string prefix = text.substr(0, n);
     for (bool openQuote : {false, true}) {
       if (openQuote && n == 0) continue;

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <glm/packing.hpp>
 #include <limits>
 
 namespace phong {
@@ -11,8 +10,8 @@ namespace phong {
 namespace {
 
 constexpr size_t kWidth = ClusteredLights::kTextureWidth;
-// Texels of one light in a list: a point (or unranged) light's two, a spot light's four.
-constexpr size_t kPointTexels = 2, kSpotTexels = 4;
+// Texels of one light in each list (see update).
+constexpr size_t kTexels[3] = {2, 3, 4}, kSpotTexels = 4;
 constexpr uint32_t kDirectionalBit = 1u << 31;
 
 uint32_t bits(float f) {
@@ -20,8 +19,6 @@ uint32_t bits(float f) {
   std::memcpy(&u, &f, sizeof u);
   return u;
 }
-
-uint32_t halves(float a, float b) { return glm::packHalf2x16(glm::vec2(a, b)); }
 
 int rowsFor(size_t texels) {
   return static_cast<int>(std::max<size_t>(1, (texels + kWidth - 1) / kWidth));
@@ -82,35 +79,33 @@ void ClusteredLights::upload() {
 
 void ClusteredLights::update(std::span<const Light> sceneLights, const glm::mat4& view,
                              const glm::mat4& projection, glm::vec2 depths, double seconds) {
-  // Each light's texels, 4 uints each: (position or direction, RANGE), (colour and specular
-  // colour as half floats, its index for the mask | directional), for a spot also (spot
-  // direction, cos(inner)), (cos(outer), -, -, -).
+  // Each light's texels, 4 uints each, floats as bits, by its list: a point light whose
+  // specular colour is its colour (position, 1/RANGE^2 or 0 without a RANGE), (colour, its index
+  // for the mask); another point or a directional light (position or direction, 1/RANGE^2 or 0),
+  // (colour, index | directional), (specular colour, -); a spot light (position, RANGE),
+  // (colour, index), (specular colour, cos(outer)), (spot direction, cos(inner)).
   entries_.assign(lights_.size() * kSpotTexels * 4, 0);
   ranged_.clear();
   kinds_.resize(lights_.size());
   for (size_t k = 0; k < lights_.size(); ++k) {
     const LightState s = lightAt(sceneLights[static_cast<size_t>(lights_[k])], seconds);
     const bool directional = s.type == LightType::Directional;
+    const bool spot = s.type == LightType::Spot;
     const glm::vec3 at = directional ? s.direction : s.position;
     const float range = directional ? 0.0f : s.range;
-    const uint32_t texels[16] = {bits(at.x),
-                                 bits(at.y),
-                                 bits(at.z),
-                                 bits(range),
-                                 halves(s.color.r, s.color.g),
-                                 halves(s.color.b, s.specularColor.r),
-                                 halves(s.specularColor.g, s.specularColor.b),
-                                 static_cast<uint32_t>(k) | (directional ? kDirectionalBit : 0u),
-                                 bits(s.spotDirection.x),
-                                 bits(s.spotDirection.y),
-                                 bits(s.spotDirection.z),
-                                 bits(s.cosInner),
-                                 bits(s.cosOuter),
-                                 0,
-                                 0,
-                                 0};
+    const float reach = spot ? range : range > 0.0f ? 1.0f / (range * range) : 0.0f;
+    const uint32_t index = static_cast<uint32_t>(k) | (directional ? kDirectionalBit : 0u);
+    const uint32_t texels[16] = {
+        bits(at.x),              bits(at.y),
+        bits(at.z),              bits(reach),
+        bits(s.color.r),         bits(s.color.g),
+        bits(s.color.b),         index,
+        bits(s.specularColor.r), bits(s.specularColor.g),
+        bits(s.specularColor.b), bits(s.cosOuter),
+        bits(s.spotDirection.x), bits(s.spotDirection.y),
+        bits(s.spotDirection.z), bits(s.cosInner)};
     std::copy(std::begin(texels), std::end(texels), entries_.begin() + static_cast<long>(16 * k));
-    kinds_[k] = s.type == LightType::Spot ? 1 : range > 0.0f ? 0 : 2;
+    kinds_[k] = spot ? 2 : !directional && s.specularColor == s.color ? 0 : 1;
     // An unranged light reaches every cluster.
     ranged_.push_back({s.position, range > 0.0f ? range : std::numeric_limits<float>::infinity()});
   }
@@ -124,8 +119,8 @@ void ClusteredLights::update(std::span<const Light> sceneLights, const glm::mat4
   }
   assignLights(cv, kGrid, ranged_, clusters_);
 
-  // A texel per cluster (where its ranged point lights start, its spot lights, its unranged
-  // lights, and where they end), then the lists, each light's texels copied in.
+  // A texel per cluster (where each of its three lists starts, and where they end), then the
+  // lists, each light's texels copied in.
   const size_t count = static_cast<size_t>(kGrid.count());
   const size_t capacity = static_cast<size_t>(maxRows_) * kWidth * 4;
   lists_.assign(count * 4, 0);
@@ -135,7 +130,7 @@ void ClusteredLights::update(std::span<const Light> sceneLights, const glm::mat4
     const std::span<const uint32_t> in = clusters_.lightsIn(static_cast<int>(c));
     for (size_t list = 0; list < 3; ++list) {
       lists_[4 * c + list] = static_cast<uint32_t>(lists_.size() / 4);
-      const size_t texels = list == 1 ? kSpotTexels : kPointTexels;
+      const size_t texels = kTexels[list];
       for (uint32_t k : in) {
         if (kinds_[k] != list) continue;
         if (lists_.size() + 4 * texels > capacity) {

@@ -1,8 +1,9 @@
 // The clustered path's GPU half (issue 9): each frame the cluster lists (shading/
 // light_clusters.h) go into an integer texture that lighting.fs.glsl reads with texelFetch, as
 // OpenGL ES 3.0 (and so WebGL2) has them. Each list holds its lights' values themselves, so a
-// light costs the fragment two texel reads (a spot light four); per object that lists only
-// some of the clustered lights, a row of a mask texture says which.
+// point light costs the fragment two texel reads (three with its own specular colour, a spot
+// light four); per object that lists only some of the clustered lights, a row of a mask
+// texture says which.
 #pragma once
 
 #include <glm/mat4x4.hpp>
@@ -55,7 +56,7 @@ class ClusteredLights {
   int listRows_ = 0, maxRows_ = 1;
   std::vector<RangedLight> ranged_;
   std::vector<uint32_t> entries_;  // per light its texels, as the lists hold them
-  std::vector<uint8_t> kinds_;     // per light its list: 0 ranged point, 1 spot, 2 unranged
+  std::vector<uint8_t> kinds_;     // per light its list (see update)
   std::vector<uint32_t> lists_;
   LightClusters clusters_;
   glm::mat4 view_{1.0f};
