@@ -51,9 +51,10 @@ ClusterView clusterViewOf(const glm::mat4& view, const glm::mat4& projection) {
 
 ClusteredLights::ClusteredLights(std::vector<int> lights) : lights_(std::move(lights)) {}
 
-std::string ClusteredLights::define() const {
+std::string ClusteredLights::defines(bool masked) {
   return "#define PHONG_CLUSTERED ivec3(" + std::to_string(kGrid.tilesX) + ", " +
-         std::to_string(kGrid.tilesY) + ", " + std::to_string(kGrid.slices) + ")\n";
+         std::to_string(kGrid.tilesY) + ", " + std::to_string(kGrid.slices) + ")\n" +
+         (masked ? "#define PHONG_LIGHT_MASK\n" : "");
 }
 
 int ClusteredLights::addMask(std::span<const int> objectLights) {
@@ -125,7 +126,7 @@ void ClusteredLights::update(std::span<const Light> sceneLights, const glm::mat4
   const size_t capacity = static_cast<size_t>(maxRows_) * kWidth * 4;
   lists_.assign(count * 4, 0);
   lists_.reserve(count * 4 + clusters_.indices.size() * 4 * kSpotTexels);
-  truncated_ = false;
+  // Past what the largest texture holds (16 M texels on llvmpipe) the rest is dropped.
   for (size_t c = 0; c < count; ++c) {
     const std::span<const uint32_t> in = clusters_.lightsIn(static_cast<int>(c));
     for (size_t list = 0; list < 3; ++list) {
@@ -133,10 +134,7 @@ void ClusteredLights::update(std::span<const Light> sceneLights, const glm::mat4
       const size_t texels = kTexels[list];
       for (uint32_t k : in) {
         if (kinds_[k] != list) continue;
-        if (lists_.size() + 4 * texels > capacity) {
-          truncated_ = true;
-          break;
-        }
+        if (lists_.size() + 4 * texels > capacity) break;
         const auto from = entries_.begin() + static_cast<long>(16 * k);
         lists_.insert(lists_.end(), from, from + static_cast<long>(4 * texels));
       }

@@ -28,8 +28,9 @@ class ClusteredLights {
   // `lights`: the scene light indices the clusters hold, ascending.
   explicit ClusteredLights(std::vector<int> lights);
 
-  // The variant's define: "#define PHONG_CLUSTERED ivec3(32, 18, 32)\n".
-  std::string define() const;
+  // A variant's defines: "#define PHONG_CLUSTERED ivec3(48, 27, 48)\n", and for an object that
+  // needs a mask (`masked`) PHONG_LIGHT_MASK.
+  static std::string defines(bool masked);
 
   // Reserves the mask rows of an object clustering `objectLights` (ascending, a subset of the
   // lights); -1 when it takes all of them and needs no mask. Call before upload().
@@ -46,8 +47,6 @@ class ClusteredLights {
   GLuint maskTexture() const { return maskTexture_.get(); }
   const glm::mat4& view() const { return view_; }
   glm::vec4 frame() const { return frame_; }
-  // Whether the last update had more list entries than the texture holds (the rest dropped).
-  bool truncated() const { return truncated_; }
 
  private:
   std::vector<int> lights_;
@@ -61,7 +60,6 @@ class ClusteredLights {
   LightClusters clusters_;
   glm::mat4 view_{1.0f};
   glm::vec4 frame_{1.0f};
-  bool truncated_ = false;
 };
 
 // The camera of a perspective projection matrix (glm::perspective's): fov, aspect, near, far.

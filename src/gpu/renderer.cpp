@@ -473,7 +473,7 @@ std::optional<Renderer> Renderer::create(const Scene& scene, Diagnostics& out) {
     std::string clusterDefines;
     if (plan.path == LightPath::Clustered) {
       maskRow = r->clustered->addMask(plan.clusteredLights);
-      clusterDefines = r->clustered->define() + (maskRow >= 0 ? "#define PHONG_LIGHT_MASK\n" : "");
+      clusterDefines = r->clustered->defines(maskRow >= 0);
     }
     std::string defines;
     const ShaderProgram* program = programFor(o, plan, clusterDefines, defines);
@@ -536,10 +536,9 @@ bool Renderer::setValues(const Scene& scene) {
          plan.clusteredLights != item.plan.clusteredLights))
       return false;
     const ShaderProgram& own = *r.programs[static_cast<size_t>(o.shader)];
-    const std::string clusterDefines =
-        item.plan.path == LightPath::Clustered
-            ? r.clustered->define() + (item.maskRow >= 0 ? "#define PHONG_LIGHT_MASK\n" : "")
-            : std::string();
+    const std::string clusterDefines = item.plan.path == LightPath::Clustered
+                                           ? r.clustered->defines(item.maskRow >= 0)
+                                           : std::string();
     if (signatureOf(o, item.plan, scene, own, r.lightComponents, clusterDefines) !=
         item.lightDefines)
       return false;
@@ -607,10 +606,11 @@ void Renderer::draw(const glm::mat4& view, const glm::mat4& projection, const gl
 void Renderer::Impl::prepareFrame(const glm::mat4& view, const glm::mat4& projection,
                                   double seconds) {
   if (!clustered) return;
-  // The depths the visible objects' bounds span: the clusters' slices are cut between them.
+  // The depths the bounds of the visible objects that look lights up span: the clusters'
+  // slices are cut between them.
   glm::vec2 depths(std::numeric_limits<float>::max(), 0.0f);
   for (const Item& item : items) {
-    if (!item.object.visible) continue;
+    if (!item.object.visible || item.plan.path != LightPath::Clustered) continue;
     const glm::mat4 toView = view * item.object.world();
     for (int corner = 0; corner < 8; ++corner) {
       const glm::vec3 p((corner & 1) ? item.boundsMax.x : item.boundsMin.x,
