@@ -94,7 +94,11 @@ void ClusteredLights::update(std::span<const Light> sceneLights, const glm::mat4
     const bool spot = s.type == LightType::Spot;
     const glm::vec3 at = directional ? s.direction : s.position;
     const float range = directional ? 0.0f : s.range;
-    const float reach = spot ? range : range > 0.0f ? 1.0f / (range * range) : 0.0f;
+    // 1/RANGE^2 held finite for a tiny RANGE, so that a fragment at the light gets 0 * it.
+    const float reach = spot             ? range
+                        : range > 0.0f ? std::min(1.0f / (range * range),
+                                                  std::numeric_limits<float>::max())
+                                       : 0.0f;
     const uint32_t index = static_cast<uint32_t>(k) | (directional ? kDirectionalBit : 0u);
     const uint32_t texels[16] = {
         bits(at.x),              bits(at.y),
