@@ -132,6 +132,20 @@ TEST_F(ManyLightsRender, MovingLightsAreExactAcrossClusterBorders) {
   compareWithReference(1.3);
 }
 
+// The viewer's panel changes values through setValues: clustered lights follow without a rebuild.
+TEST_F(ManyLightsRender, NewLightValuesNeedNoNewRenderer) {
+  ASSERT_TRUE(loadAndUpload(writeScene(dir_.path(), manyLights())));
+  for (size_t i = 3; i < 300; i += 2) {
+    scene_->lights[i].color = glm::vec3(0.3f, 0.0f, 0.2f);
+    scene_->lights[i].range *= 1.5f;
+  }
+  ASSERT_TRUE(renderer_->setValues(*scene_));
+  EXPECT_GT(compareWithReference(0.0), kSize * kSize / 2);
+  // A light's RANGE taken away moves it to another list: that needs a new renderer.
+  scene_->lights[5].range = 0.0f;
+  EXPECT_FALSE(renderer_->setValues(*scene_));
+}
+
 TEST_F(ManyLightsRender, TheCameraInsideALightsSphere) {
   ManyLights m = manyLights();
   m.camera = {0.0f, 1.2f, 1.8f};  // inside the reach of light 2 and near several small ones
