@@ -510,8 +510,8 @@ std::string lanternsSm() {
         i == 0 ? 12.0 : 1.0);
   }
   add("\n#LIGHTS: %d\nAMBIENTCOLOR 0.55, 0.6, 0.9\nAMBIENTWEIGHT 0.05\n", lights);
-  add("\n// The moon\nID 0\nPOS/DIR -0.3, -1.0, -0.5\nTYPE DIRECTIONAL\nCOLOR 0.12, 0.14, "
-      "0.22\n");
+  sm += "\n// The moon\nID 0\nPOS/DIR -0.3, -1.0, -0.5\nTYPE DIRECTIONAL\nCOLOR 0.12, 0.14, "
+      "0.22\n";
   for (int l = 1; l < lights; ++l) {
     auto at = [l](uint32_t k) { return hash01(static_cast<uint32_t>(l), k); };
     const dvec3 c = hue(at(1)) * mix(0.7, 1.0, at(2));
@@ -521,8 +521,8 @@ std::string lanternsSm() {
         mix(0.6, 1.3, at(8)));
     add("MOVING CIRCLE\nRADIUS %.2f\nSPEED %.1f\n", mix(0.3, 2.0, at(9)), speed);
   }
-  add("\n#CAMERA\nNEAR 0.1\nFAR 60.0\nFOV 0.9\nSPEED 5.0\nSPEED_ROT 1.0\n"
-      "POSITION 0.0, 8.5, 11.0\nTARGET 0.0, 0.0, -2.0\nUP 0.0, 1.0, 0.0\n");
+  sm += "\n#CAMERA\nNEAR 0.1\nFAR 60.0\nFOV 0.9\nSPEED 5.0\nSPEED_ROT 1.0\n"
+      "POSITION 0.0, 8.5, 11.0\nTARGET 0.0, 0.0, -2.0\nUP 0.0, 1.0, 0.0\n";
   return sm;
 }
 
