@@ -185,7 +185,7 @@ TEST(LightPlan, SixteenLightsAreCompiledInAndMoreAreClustered) {
   for (int i = 0; i < 30; ++i) lights.push_back(light(i % 3 != 0));
   phong::Object o;
   for (int i = 0; i < 16; ++i) o.lights.push_back(i);
-  phong::LightPlan plan = phong::planLights(o, lights);
+  phong::LightPlan plan = phong::planLights(o, lights, true);
   EXPECT_EQ(plan.path, phong::LightPath::Specialised);
   EXPECT_EQ(plan.uniformLights, o.lights);
   EXPECT_TRUE(plan.clusteredLights.empty());
@@ -193,12 +193,17 @@ TEST(LightPlan, SixteenLightsAreCompiledInAndMoreAreClustered) {
   o.lights = {29, 0, 40, -1, 3, 1};  // out-of-range indices are skipped
   for (int i = 4; i < 20; ++i) o.lights.push_back(i);
   o.lights.push_back(1);  // listed twice: clustered once
-  plan = phong::planLights(o, lights);
+  plan = phong::planLights(o, lights, true);
   EXPECT_EQ(plan.path, phong::LightPath::Clustered);
   EXPECT_EQ(plan.uniformLights, (std::vector<int>{0, 3, 6, 9, 12, 15, 18}));
   EXPECT_EQ(plan.clusteredLights,
             (std::vector<int>{1, 4, 5, 7, 8, 10, 11, 13, 14, 16, 17, 19, 29}));
   EXPECT_EQ(phong::describe(plan), "clustered: 13 looked up per pixel, 7 compiled in");
+  // A shader that cannot look lights up gets them all in its uniforms, in the object's order.
+  plan = phong::planLights(o, lights, false);
+  EXPECT_EQ(plan.path, phong::LightPath::Specialised);
+  EXPECT_EQ(plan.uniformLights.size(), 21u);
+  EXPECT_TRUE(plan.clusteredLights.empty());
 }
 
 }  // namespace

@@ -379,14 +379,20 @@ Dirs makeDirs(const fs::path& out) {
 const dvec3 kStoneLight = rgb(196, 194, 188), kStoneDark = rgb(168, 164, 156),
             kStoneJoint = rgb(110, 106, 100);
 
+// A floor and the plastic objects' shapes, the sphere and torus of these tessellations.
+void writeFloorAndShapes(const fs::path& models, int sphereAround, int sphereRings,
+                         int torusAround, int torusTube) {
+  writeMesh(models, "floor.nfg", floorMesh());
+  writeMesh(models, "sphere.nfg", sphereMesh(sphereAround, sphereRings));
+  writeMesh(models, "cube.nfg", cubeMesh());
+  writeMesh(models, "torus.nfg", torusMesh(torusAround, torusTube));
+  writeMesh(models, "cylinder.nfg", cylinderMesh());
+}
+
 // A spot light's soft cone over a floor and four objects.
 void writeSpot(const fs::path& out) {
   const Dirs d = makeDirs(out);
-  writeMesh(d.models, "floor.nfg", floorMesh());
-  writeMesh(d.models, "sphere.nfg", sphereMesh(40, 24));
-  writeMesh(d.models, "cube.nfg", cubeMesh());
-  writeMesh(d.models, "torus.nfg", torusMesh(48, 18));
-  writeMesh(d.models, "cylinder.nfg", cylinderMesh());
+  writeFloorAndShapes(d.models, 40, 24, 48, 18);
   writeImage(d.textures, "floor.tga", floorTiles(kStoneLight, kStoneDark, kStoneJoint), true);
   writeImage(d.textures, "red.tga", solid(200, 40, 36), true);
   writeImage(d.textures, "blue.tga", solid(44, 92, 200), true);
@@ -528,11 +534,7 @@ std::string lanternsSm() {
 
 void writeLanterns(const fs::path& out) {
   const Dirs d = makeDirs(out);
-  writeMesh(d.models, "floor.nfg", floorMesh());
-  writeMesh(d.models, "sphere.nfg", sphereMesh(32, 20));
-  writeMesh(d.models, "cube.nfg", cubeMesh());
-  writeMesh(d.models, "torus.nfg", torusMesh(36, 14));
-  writeMesh(d.models, "cylinder.nfg", cylinderMesh());
+  writeFloorAndShapes(d.models, 32, 20, 36, 14);
   writeImage(d.textures, "floor.tga", floorTiles(rgb(92, 90, 88), rgb(78, 76, 74), rgb(40, 38, 36)),
              true);
   writeImage(d.textures, "white.tga", solid(236, 234, 228), true);

@@ -120,7 +120,7 @@ std::string summarize(const Scene& s) {
            (sh.states.blend ? "on" : "off") + ")\n";
     std::string lights = lightIds(s, o);
     if (!lights.empty() && specialisesLights(sh.fsSource))
-      lights += " (" + describe(planLights(o, s.lights)) + ")";
+      lights += " (" + describe(planLights(o, s.lights, true)) + ")";
     out += "    lights: " + (lights.empty() ? std::string("none (ambient only)") : lights) +
            "; specular power " + num(o.specularPower);
     for (const auto& [name, value] : o.parameters)

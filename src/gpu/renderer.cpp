@@ -433,15 +433,8 @@ std::optional<Renderer> Renderer::create(const Scene& scene, Diagnostics& out) {
                           o.shader >= 0 && o.shader < static_cast<int>(r->programs.size());
     if (!drawable || !r->programs[static_cast<size_t>(o.shader)]) continue;
     const ShaderProgram& program = *r->programs[static_cast<size_t>(o.shader)];
-    LightPlan plan = planLights(o, scene.lights);
-    const bool engineLit = specialisesLights(scene.shaders[static_cast<size_t>(o.shader)].fsSource);
-    if (!engineLit && plan.path == LightPath::Clustered) {
-      plan.path = LightPath::Specialised;  // its own lights, in its order, for its arrays
-      plan.uniformLights.clear();
-      for (int l : o.lights)
-        if (l >= 0 && l < static_cast<int>(scene.lights.size())) plan.uniformLights.push_back(l);
-      plan.clusteredLights.clear();
-    }
+    LightPlan plan = planLights(
+        o, scene.lights, specialisesLights(scene.shaders[static_cast<size_t>(o.shader)].fsSource));
     if (static_cast<int>(plan.uniformLights.size()) > program.maxLights()) {
       Diagnostic d;
       d.severity = Severity::Warning;
@@ -530,7 +523,7 @@ bool Renderer::setValues(const Scene& scene) {
     if (!sameStructure(scene.objects[i], r.objects[i])) return false;
   for (const Impl::Item& item : r.items) {
     const Object& o = scene.objects[item.sceneIndex];
-    const LightPlan plan = planLights(o, scene.lights);
+    const LightPlan plan = planLights(o, scene.lights, true);  // compared for clustered ones
     if (item.plan.path == LightPath::Clustered &&
         (plan.uniformLights != item.plan.uniformLights ||
          plan.clusteredLights != item.plan.clusteredLights))

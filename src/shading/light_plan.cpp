@@ -8,12 +8,12 @@ bool isRanged(const Light& light) {
   return light.type != LightType::Directional && light.range > 0.0f;
 }
 
-LightPlan planLights(const Object& o, std::span<const Light> lights) {
+LightPlan planLights(const Object& o, std::span<const Light> lights, bool mayCluster) {
   LightPlan plan;
   std::vector<int> valid;
   for (int l : o.lights)
     if (l >= 0 && l < static_cast<int>(lights.size())) valid.push_back(l);
-  if (static_cast<int>(valid.size()) <= kSpecialisedLights) {
+  if (!mayCluster || static_cast<int>(valid.size()) <= kSpecialisedLights) {
     plan.uniformLights = std::move(valid);
     return plan;
   }

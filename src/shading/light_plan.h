@@ -29,10 +29,11 @@ struct LightPlan {
 // Whether `light` has a reach: a point or spot light with RANGE > 0.
 bool isRanged(const Light& light);
 
-// The plan for `o`: with at most kSpecialisedLights lights, all of them specialised; with more,
-// its first kSpecialisedLights unranged lights specialised and every other light clustered (an
-// unranged one there reaches every cluster). Indices outside `lights` are skipped.
-LightPlan planLights(const Object& o, std::span<const Light> lights);
+// The plan for `o`: with at most kSpecialisedLights lights, or a shader that cannot look lights
+// up (`mayCluster` false: not one of the engine's lit shaders), all of them in the uniforms;
+// with more, its first kSpecialisedLights unranged lights specialised and every other light
+// clustered (an unranged one there reaches every cluster). Indices outside `lights` are skipped.
+LightPlan planLights(const Object& o, std::span<const Light> lights, bool mayCluster);
 
 // What `phong check` says of a plan: "specialised: 3 compiled in", "clustered: 1000 looked up
 // per pixel, 1 compiled in".
