@@ -7,7 +7,7 @@
 // per light signature of the objects drawn with it (Renderer::create, lightDefines). After the
 // #version line of both stages it then defines:
 //   PHONG_LIGHTS: one entry per light of the object, in order,
-//     LIGHT(type, ranged, smoothCone, posDir, range, color, specularColor, spotDir, spotCos)
+//     LIGHT(type, ranged, smoothCone, posDir, invRange2, color, specularColor, spotDir, spotCos)
 //     with constants type (0 directional, 1 point, 2 spot), ranged (RANGE > 0) and smoothCone
 //     (inner > outer), and the light's values, each a constant, a uniform, or a flat input;
 //   PHONG_INTEGER_POWER: the object's SPECULAR_POWER, where it is a whole number up to 255;
@@ -90,10 +90,11 @@ float specularPow(float x) {
 }
 
 // Adds one light's diffuse and specular terms, for a fragment with unit normal N and
-// R = reflect(V, N), V its unit view vector. The engine sets directions as unit vectors.
-void addLight(int type, bool ranged, bool smoothCone, vec3 posDir, float range, vec3 color,
-              vec3 specularColor, vec3 spotDir, vec2 spotCos, vec3 N, vec3 R, inout vec3 diffuse,
-              inout vec3 specular) {
+// R = reflect(V, N), V its unit view vector. The engine sets directions as unit vectors; the
+// range falloff takes 1/RANGE^2.
+void addLight(int type, bool ranged, bool smoothCone, vec3 posDir, float inverseRange2,
+              vec3 color, vec3 specularColor, vec3 spotDir, vec2 spotCos, vec3 N, vec3 R,
+              inout vec3 diffuse, inout vec3 specular) {
   // L, the incident direction from the light towards the fragment, is toward * scale; the dot
   // products take `toward` and are scaled afterwards, which saves normalising it.
   vec3 toward = posDir;
@@ -117,7 +118,7 @@ void addLight(int type, bool ranged, bool smoothCone, vec3 posDir, float range, 
   }
   if (type != DIRECTIONAL && ranged) {
     // (distance / range)^2, without the square root.
-    float f = clamp(1.0 - distance2 / (range * range), 0.0, 1.0);
+    float f = clamp(1.0 - distance2 * inverseRange2, 0.0, 1.0);
     a *= f * f;
   }
 
@@ -137,7 +138,7 @@ const int CLUSTER_ROW = 1024;
 // specular colour is their colour (position, 1/RANGE^2 or 0 without one), (colour, its index
 // for the mask); other point and directional lights (position or direction, 1/RANGE^2 or 0),
 // (colour, index | 1 << 31 for a directional one), (specular colour, -); spot lights (position,
-// RANGE), (colour, index), (specular colour, cos(outer)), (spot direction, cos(inner)).
+// 1/RANGE^2 or 0), (colour, index), (specular colour, cos(outer)), (spot direction, cos(inner)).
 uniform highp usampler2D u_clusterLists;
 uniform mat4 u_clusterView;
 uniform vec4 u_clusterFrame;  // 1/tan(half fov x), 1/tan(half fov y), first depth, slices/ln(range)
@@ -173,20 +174,6 @@ bool listed(uvec4 b) {
 #endif
 }
 
-// addLight for a point light with its falloff as 1/RANGE^2 (0: none).
-void addPointLight(vec3 position, float inverseRange2, vec3 color, vec3 specularColor, vec3 N,
-                   vec3 R, inout vec3 diffuse, inout vec3 specular) {
-  vec3 toward = v_posW - position;
-  float distance2 = dot(toward, toward);
-  float scale = inversesqrt(distance2);
-  float lambert = -dot(N, toward) * scale;
-  float RdotV = dot(toward, R) * scale;
-  float f = clamp(1.0 - distance2 * inverseRange2, 0.0, 1.0);
-  float a = f * f;
-  diffuse += color * (max(lambert, 0.0) * a);
-  specular += specularColor * ((lambert > 0.0 ? specularPow(max(RdotV, 0.0)) : 0.0) * a);
-}
-
 void addClusterLights(vec3 N, vec3 R, inout vec3 diffuse, inout vec3 specular) {
   uvec4 lists = listTexel(fragmentCluster());
   for (int i = int(lists.x); i < int(lists.y); i += 2) {
@@ -194,25 +181,23 @@ void addClusterLights(vec3 N, vec3 R, inout vec3 diffuse, inout vec3 specular) {
     if (!listed(b)) continue;
     vec4 a = uintBitsToFloat(listTexel(i));
     vec3 color = uintBitsToFloat(b.xyz);
-    addPointLight(a.xyz, a.w, color, color, N, R, diffuse, specular);
+    addLight(POINT, true, false, a.xyz, a.w, color, color, vec3(0.0), vec2(0.0), N, R, diffuse,
+             specular);
   }
   for (int i = int(lists.y); i < int(lists.z); i += 3) {
     uvec4 b = listTexel(i + 1);
     if (!listed(b)) continue;
     vec4 a = uintBitsToFloat(listTexel(i));
     vec3 color = uintBitsToFloat(b.xyz), specularColor = uintBitsToFloat(listTexel(i + 2).xyz);
-    if (b.w >= 0x80000000u)
-      addLight(DIRECTIONAL, false, false, a.xyz, 0.0, color, specularColor, vec3(0.0), vec2(0.0),
-               N, R, diffuse, specular);
-    else
-      addPointLight(a.xyz, a.w, color, specularColor, N, R, diffuse, specular);
+    addLight(b.w >= 0x80000000u ? DIRECTIONAL : POINT, true, false, a.xyz, a.w, color,
+             specularColor, vec3(0.0), vec2(0.0), N, R, diffuse, specular);
   }
   for (int i = int(lists.z); i < int(lists.w); i += 4) {
     uvec4 b = listTexel(i + 1);
     if (!listed(b)) continue;
     vec4 a = uintBitsToFloat(listTexel(i)), c = uintBitsToFloat(listTexel(i + 2)),
          d = uintBitsToFloat(listTexel(i + 3));
-    addLight(SPOT, a.w > 0.0, d.w > c.w, a.xyz, a.w, uintBitsToFloat(b.xyz), c.rgb, d.xyz,
+    addLight(SPOT, true, d.w > c.w, a.xyz, a.w, uintBitsToFloat(b.xyz), c.rgb, d.xyz,
              vec2(d.w, c.w), N, R, diffuse, specular);
   }
 }
@@ -225,9 +210,9 @@ void sumLights(vec3 N, vec3 R, out vec3 diffuse, out vec3 specular) {
   diffuse = vec3(0.0);
   specular = vec3(0.0);
 #ifdef PHONG_LIGHTS
-#define LIGHT(type, ranged, smoothCone, posDir, range, color, specularColor, spotDir, spotCos)    \
-  addLight(type, ranged, smoothCone, posDir, range, color, specularColor, spotDir, spotCos, N, R, \
-           diffuse, specular);
+#define LIGHT(type, ranged, smoothCone, posDir, invRange2, color, specularColor, spotDir, spotCos) \
+  addLight(type, ranged, smoothCone, posDir, invRange2, color, specularColor, spotDir, spotCos, N, \
+           R, diffuse, specular);
   PHONG_LIGHTS
 #ifdef PHONG_CLUSTERED
   addClusterLights(N, R, diffuse, specular);
@@ -235,7 +220,8 @@ void sumLights(vec3 N, vec3 R, out vec3 diffuse, out vec3 specular) {
 #else
   for (int i = 0; i < u_numLights && i < MAX_LIGHTS; ++i) {
     vec2 c = u_spot_cos[i];
-    addLight(u_light_type[i], u_range[i] > 0.0, c.x > c.y, u_pos_dir[i], u_range[i], u_color[i],
+    float r = u_range[i];
+    addLight(u_light_type[i], r > 0.0, c.x > c.y, u_pos_dir[i], 1.0 / (r * r), u_color[i],
              u_specular_color[i], u_spot_dir[i], c, N, R, diffuse, specular);
   }
 #endif

@@ -83,7 +83,7 @@ void ClusteredLights::update(std::span<const Light> sceneLights, const glm::mat4
   // Each light's texels, 4 uints each, floats as bits, by its list: a point light whose
   // specular colour is its colour (position, 1/RANGE^2 or 0 without a RANGE), (colour, its index
   // for the mask); another point or a directional light (position or direction, 1/RANGE^2 or 0),
-  // (colour, index | directional), (specular colour, -); a spot light (position, RANGE),
+  // (colour, index | directional), (specular colour, -); a spot light (position, 1/RANGE^2 or 0),
   // (colour, index), (specular colour, cos(outer)), (spot direction, cos(inner)).
   entries_.assign(lights_.size() * kSpotTexels * 4, 0);
   ranged_.clear();
@@ -95,10 +95,8 @@ void ClusteredLights::update(std::span<const Light> sceneLights, const glm::mat4
     const glm::vec3 at = directional ? s.direction : s.position;
     const float range = directional ? 0.0f : s.range;
     // 1/RANGE^2 held finite for a tiny RANGE, so that a fragment at the light gets 0 * it.
-    const float reach = spot             ? range
-                        : range > 0.0f ? std::min(1.0f / (range * range),
-                                                  std::numeric_limits<float>::max())
-                                       : 0.0f;
+    const float reach =
+        range > 0.0f ? std::min(1.0f / (range * range), std::numeric_limits<float>::max()) : 0.0f;
     const uint32_t index = static_cast<uint32_t>(k) | (directional ? kDirectionalBit : 0u);
     const uint32_t texels[16] = {
         bits(at.x),              bits(at.y),

@@ -73,8 +73,8 @@ bool readsSpecularPower(const ShaderProgram& program) {
 }
 
 // The defines that specialise the engine's phong shader for `o` (see shaders/phong.fs):
-// PHONG_LIGHTS, one LIGHT(...) per light of `lightIndices` (the order drawObject sets them), and with
-// `integerPower` (a program that reads the power) PHONG_INTEGER_POWER for a whole
+// PHONG_LIGHTS, one LIGHT(...) per light of `lightIndices` (the order drawObject sets them), and
+// with `integerPower` (a program that reads the power) PHONG_INTEGER_POWER for a whole
 // SPECULAR_POWER. With `flatInputs` (a vertex shader that copies uniforms into flat varyings, as
 // phong.vs does) also PHONG_FLAT_INPUTS, PHONG_LIGHT_VECTORS and PHONG_PASS_LIGHTS: the lights'
 // values travel as flat varyings while `varyingComponents` last, the rest are read from the
@@ -106,7 +106,11 @@ std::string lightDefines(const Object& o, std::span<const int> lightIndices,
     const std::string color = value("u_color" + i, 3);
     const std::string specular = oneColour ? color : value("u_specular_color" + i, 3);
     const std::string posDir = value("u_pos_dir" + i, 3);
-    const std::string range = ranged ? value("u_range" + i, 1) : "0.0";
+    std::string inverseRange2 = "0.0";
+    if (ranged) {
+      const std::string range = value("u_range" + i, 1);
+      inverseRange2 = "1.0 / (" + range + " * " + range + ")";
+    }
     std::string spotDir = "vec3(0.0)", spotCos = "vec2(0.0)";
     if (spot) {
       spotDir = value("u_spot_dir" + i, 3);
@@ -116,7 +120,8 @@ std::string lightDefines(const Object& o, std::span<const int> lightIndices,
     }
     list += " LIGHT(" + std::to_string(static_cast<int>(lightTypeCode(light.type))) + ", " +
             (ranged ? "true" : "false") + ", " + (smoothCone ? "true" : "false") + ", " + posDir +
-            ", " + range + ", " + color + ", " + specular + ", " + spotDir + ", " + spotCos + ")";
+            ", " + inverseRange2 + ", " + color + ", " + specular + ", " + spotDir + ", " +
+            spotCos + ")";
   }
   std::string defines = "#define PHONG_LIGHTS" + list + "\n";
   if (flatInputs)
