@@ -15,7 +15,8 @@
 //     that copies the uniforms into flat varyings (lighting.vs.glsl's passLighting).
 //   PHONG_CLUSTERED ivec3(tiles x, tiles y, slices): the object also takes the lights of the
 //     cluster (src/shading/light_clusters.h) its fragment falls in, read from a texture, and
-//     with PHONG_LIGHT_MASK only those of them it lists (src/gpu/clustered_lights.h).
+//     with PHONG_LIGHT_MASK only those of them it lists (src/gpu/clustered_lights.h); of its
+//     three lists, those PHONG_CLUSTER_LIST0..2 name.
 // So each light costs only its own maths: no loop, no indexing, no branch on its type, and on
 // llvmpipe, where a uniform read in this stage is slow, no uniform read. Without PHONG_LIGHTS
 // (the shader as written, which the renderer also builds, for its messages and for objects
@@ -176,6 +177,7 @@ bool listed(uvec4 b) {
 
 void addClusterLights(vec3 N, vec3 R, inout vec3 diffuse, inout vec3 specular) {
   uvec4 lists = listTexel(fragmentCluster());
+#ifdef PHONG_CLUSTER_LIST0
   for (int i = int(lists.x); i < int(lists.y); i += 2) {
     uvec4 b = listTexel(i + 1);
     if (!listed(b)) continue;
@@ -184,6 +186,8 @@ void addClusterLights(vec3 N, vec3 R, inout vec3 diffuse, inout vec3 specular) {
     addLight(POINT, true, false, a.xyz, a.w, color, color, vec3(0.0), vec2(0.0), N, R, diffuse,
              specular);
   }
+#endif
+#ifdef PHONG_CLUSTER_LIST1
   for (int i = int(lists.y); i < int(lists.z); i += 3) {
     uvec4 b = listTexel(i + 1);
     if (!listed(b)) continue;
@@ -192,6 +196,8 @@ void addClusterLights(vec3 N, vec3 R, inout vec3 diffuse, inout vec3 specular) {
     addLight(b.w >= 0x80000000u ? DIRECTIONAL : POINT, true, false, a.xyz, a.w, color,
              specularColor, vec3(0.0), vec2(0.0), N, R, diffuse, specular);
   }
+#endif
+#ifdef PHONG_CLUSTER_LIST2
   for (int i = int(lists.z); i < int(lists.w); i += 4) {
     uvec4 b = listTexel(i + 1);
     if (!listed(b)) continue;
@@ -200,6 +206,7 @@ void addClusterLights(vec3 N, vec3 R, inout vec3 diffuse, inout vec3 specular) {
     addLight(SPOT, true, d.w > c.w, a.xyz, a.w, uintBitsToFloat(b.xyz), c.rgb, d.xyz,
              vec2(d.w, c.w), N, R, diffuse, specular);
   }
+#endif
 }
 #endif
 

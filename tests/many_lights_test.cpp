@@ -56,10 +56,10 @@ fs::path writeScene(const fs::path& dir, const ManyLights& m) {
   return dir / "SM.txt";
 }
 
-// 300 small ranged lights of many colours over both halves, a few moving; among them lights
-// exactly at their range above the floor (the point below them gets nothing), one behind the
-// camera reaching into the view and one reaching the whole view; then a directional light and
-// two unranged point lights.
+// 300 small ranged lights of many colours over both halves, a few moving, some spots or with
+// a specular colour of their own; among them lights exactly at their range above the floor
+// (the point below them gets nothing), one behind the camera reaching into the view and one
+// reaching the whole view; then a directional light and two unranged point lights.
 ManyLights manyLights() {
   ManyLights m;
   std::mt19937 random(9);
@@ -71,8 +71,13 @@ ManyLights manyLights() {
     // Every tenth exactly at its range above the floor, the others within it.
     const float y = i % 10 == 0 ? r : r * 0.5f;
     std::string light = "POS/DIR " + vec({x(random), y, z(random)}) +
-                        "\nTYPE POINT\nCOLOR " + c() + "\nRANGE " + std::to_string(r);
+                        "\nTYPE " + (i % 13 == 6 ? "SPOT" : "POINT") + "\nCOLOR " + c() +
+                        "\nRANGE " + std::to_string(r);
     if (i % 7 == 0) light += "\nMOVING CIRCLE\nRADIUS 0.8\nSPEED 90";
+    if (i % 11 == 5) light += "\nSPECULAR_COLOR " + c();
+    if (i % 13 == 6)
+      light += "\nSPOT_DIRECTION 0.2, -1.0, 0.1\nSPOT_ANGLE " + std::to_string(20 + i % 30) +
+               ", " + std::to_string(40 + i % 30);
     m.lights.push_back(light);
   }
   m.lights[1] = "POS/DIR 0.0, 6.0, 6.0\nTYPE POINT\nCOLOR 0.3, 0.2, 0.1\nRANGE 9.0";  // behind
@@ -136,12 +141,15 @@ TEST_F(ManyLightsRender, MovingLightsAreExactAcrossClusterBorders) {
 TEST_F(ManyLightsRender, NewLightValuesNeedNoNewRenderer) {
   ASSERT_TRUE(loadAndUpload(writeScene(dir_.path(), manyLights())));
   for (size_t i = 3; i < 300; i += 2) {
-    scene_->lights[i].color = glm::vec3(0.3f, 0.0f, 0.2f);
+    scene_->lights[i].color = scene_->lights[i].specularColor = glm::vec3(0.3f, 0.0f, 0.2f);
     scene_->lights[i].range *= 1.5f;
   }
+  // A specular colour of its own moves a point light to another of the lists both objects
+  // look at.
+  scene_->lights[3].specularColor = glm::vec3(0.5f, 0.4f, 0.0f);
   ASSERT_TRUE(renderer_->setValues(*scene_));
   EXPECT_GT(compareWithReference(0.0), kSize * kSize / 2);
-  // A light's RANGE taken away moves it to another list: that needs a new renderer.
+  // A RANGE taken away moves a light to the compiled-in ones: that needs a new renderer.
   scene_->lights[5].range = 0.0f;
   EXPECT_FALSE(renderer_->setValues(*scene_));
 }
@@ -169,6 +177,9 @@ TEST_F(ManyLightsRender, UnrangedLightsPastSixteenAreLookedUpToo) {
   EXPECT_EQ(plan->clusteredLights.size(), 4u);
   EXPECT_EQ(renderer_->lightPlan(1)->path, phong::LightPath::Specialised);
   EXPECT_GT(compareWithReference(0.0), kSize * kSize / 2);
+  // Its program looks at one list only: a light moved to another needs a new renderer.
+  scene_->lights[18].specularColor = glm::vec3(0.1f);
+  EXPECT_FALSE(renderer_->setValues(*scene_));
 }
 
 // ---- The plan, without a context ----------------------------------------------------------

@@ -51,10 +51,20 @@ ClusterView clusterViewOf(const glm::mat4& view, const glm::mat4& projection) {
 
 ClusteredLights::ClusteredLights(std::vector<int> lights) : lights_(std::move(lights)) {}
 
-std::string ClusteredLights::defines(bool masked) {
-  return "#define PHONG_CLUSTERED ivec3(" + std::to_string(kGrid.tilesX) + ", " +
-         std::to_string(kGrid.tilesY) + ", " + std::to_string(kGrid.slices) + ")\n" +
-         (masked ? "#define PHONG_LIGHT_MASK\n" : "");
+int ClusteredLights::listOf(const Light& l) {
+  if (l.type == LightType::Spot) return 2;
+  return l.type == LightType::Point && l.specularColor == l.color ? 0 : 1;
+}
+
+std::string ClusteredLights::defines(bool masked, std::span<const Light> sceneLights,
+                                     std::span<const int> objectLights) {
+  std::string d = "#define PHONG_CLUSTERED ivec3(" + std::to_string(kGrid.tilesX) + ", " +
+                  std::to_string(kGrid.tilesY) + ", " + std::to_string(kGrid.slices) + ")\n";
+  bool filled[3] = {};
+  for (int l : objectLights) filled[listOf(sceneLights[static_cast<size_t>(l)])] = true;
+  for (int list = 0; list < 3; ++list)
+    if (filled[list]) d += "#define PHONG_CLUSTER_LIST" + std::to_string(list) + "\n";
+  return d + (masked ? "#define PHONG_LIGHT_MASK\n" : "");
 }
 
 int ClusteredLights::addMask(std::span<const int> objectLights) {
@@ -91,7 +101,6 @@ void ClusteredLights::update(std::span<const Light> sceneLights, const glm::mat4
   for (size_t k = 0; k < lights_.size(); ++k) {
     const LightState s = lightAt(sceneLights[static_cast<size_t>(lights_[k])], seconds);
     const bool directional = s.type == LightType::Directional;
-    const bool spot = s.type == LightType::Spot;
     const glm::vec3 at = directional ? s.direction : s.position;
     const float range = directional ? 0.0f : s.range;
     // 1/RANGE^2 held finite for a tiny RANGE, so that a fragment at the light gets 0 * it.
@@ -108,7 +117,7 @@ void ClusteredLights::update(std::span<const Light> sceneLights, const glm::mat4
         bits(s.spotDirection.x), bits(s.spotDirection.y),
         bits(s.spotDirection.z), bits(s.cosInner)};
     std::copy(std::begin(texels), std::end(texels), entries_.begin() + static_cast<long>(16 * k));
-    kinds_[k] = spot ? 2 : !directional && s.specularColor == s.color ? 0 : 1;
+    kinds_[k] = static_cast<uint8_t>(listOf(sceneLights[static_cast<size_t>(lights_[k])]));
     // An unranged light reaches every cluster.
     ranged_.push_back({s.position, range > 0.0f ? range : std::numeric_limits<float>::infinity()});
   }

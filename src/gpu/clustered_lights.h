@@ -28,9 +28,14 @@ class ClusteredLights {
   // `lights`: the scene light indices the clusters hold, ascending.
   explicit ClusteredLights(std::vector<int> lights);
 
-  // A variant's defines: "#define PHONG_CLUSTERED ivec3(48, 27, 48)\n", and for an object that
-  // needs a mask (`masked`) PHONG_LIGHT_MASK.
-  static std::string defines(bool masked);
+  // Which of the three lists a light goes in (see update).
+  static int listOf(const Light& light);
+  // A variant's defines: "#define PHONG_CLUSTERED ivec3(48, 27, 48)\n", the lists its
+  // `objectLights` (scene light indices) fill (PHONG_CLUSTER_LIST0..2: llvmpipe runs a loop's
+  // body once even when it has nothing to do), and for an object that needs a mask (`masked`)
+  // PHONG_LIGHT_MASK.
+  static std::string defines(bool masked, std::span<const Light> sceneLights,
+                             std::span<const int> objectLights);
 
   // Reserves the mask rows of an object clustering `objectLights` (ascending, a subset of the
   // lights); -1 when it takes all of them and needs no mask. Call before upload().

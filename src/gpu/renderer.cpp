@@ -466,7 +466,8 @@ std::optional<Renderer> Renderer::create(const Scene& scene, Diagnostics& out) {
     std::string clusterDefines;
     if (plan.path == LightPath::Clustered) {
       maskRow = r->clustered->addMask(plan.clusteredLights);
-      clusterDefines = r->clustered->defines(maskRow >= 0);
+      clusterDefines =
+          ClusteredLights::defines(maskRow >= 0, scene.lights, plan.clusteredLights);
     }
     std::string defines;
     const ShaderProgram* program = programFor(o, plan, clusterDefines, defines);
@@ -530,7 +531,9 @@ bool Renderer::setValues(const Scene& scene) {
       return false;
     const ShaderProgram& own = *r.programs[static_cast<size_t>(o.shader)];
     const std::string clusterDefines = item.plan.path == LightPath::Clustered
-                                           ? r.clustered->defines(item.maskRow >= 0)
+                                           ? ClusteredLights::defines(item.maskRow >= 0,
+                                                                      scene.lights,
+                                                                      item.plan.clusteredLights)
                                            : std::string();
     if (signatureOf(o, item.plan, scene, own, r.lightComponents, clusterDefines) !=
         item.lightDefines)
