@@ -9,6 +9,7 @@
 #include "app/engine_paths.h"
 #include "app/exit_status.h"
 #include "app/render_cmd.h"
+#include "app/set_cmd.h"
 #include "app/summary.h"
 #include "app/view_cmd.h"
 #include "gpu/context.h"
@@ -26,6 +27,7 @@ struct SceneArgs {
   std::string rm;
   std::vector<std::string> bases;
   std::string angles = "auto";  // auto, deg or rad
+  std::vector<std::string> sets;  // --set KEY=VALUE
 };
 
 std::string lowercase(std::string s) {
@@ -45,6 +47,10 @@ void addSceneOptions(CLI::App* cmd, SceneArgs& a) {
         if (unit == "auto" || unit == "deg" || unit == "rad") return "";
         return "expected auto, deg or rad, found '" + v + "'";
       });
+  cmd->add_option("--set", a.sets,
+                  "KEY=VALUE: a value of the SM.txt changed for this run only, as phong set "
+                  "would write it (repeatable)")
+      ->check(phong::checkEditArgument);
 }
 
 phong::LoadOptions loadOptions(const SceneArgs& a) {
@@ -57,6 +63,10 @@ phong::LoadOptions loadOptions(const SceneArgs& a) {
              : unit == "rad" ? phong::AngleUnit::Radians
                              : phong::AngleUnit::Auto;
   o.engineShaders = phong::engineShaderDir();
+  for (const std::string& s : a.sets) {
+    std::string error;
+    o.edits.push_back(*phong::parseSmEdit(s, error));  // checked by the option's validator
+  }
   return o;
 }
 
@@ -124,6 +134,10 @@ int main(int argc, char** argv) {
       app.add_subcommand("bench", "time loading the scene and drawing frames, lit and unlit");
   addSceneOptions(benchCmd, benchScene);
   phong::addBenchOptions(benchCmd, benchArgs);
+  phong::SetArgs setArgs;
+  CLI::App* setCmd =
+      app.add_subcommand("set", "write values into an SM.txt, changing nothing else");
+  phong::addSetOptions(setCmd, setArgs);
   phong::ConvertArgs convertArgs;
   CLI::App* convertCmd = app.add_subcommand("convert", "write an OBJ or glTF model as an NFG mesh");
   phong::addConvertOptions(convertCmd, convertArgs);
@@ -140,5 +154,6 @@ int main(int argc, char** argv) {
   if (*viewCmd) return phong::runView(loadOptions(viewScene), viewArgs);
   if (*benchCmd) return phong::runBench(loadOptions(benchScene), benchArgs);
   if (*convertCmd) return phong::runConvert(convertArgs);
+  if (*setCmd) return phong::runSet(setArgs);
   return kUsage;
 }

@@ -115,9 +115,13 @@ class Loader {
     std::optional<std::string> smText = readText(scene_.smPath, "scene file (SM.txt)");
     std::optional<std::string> rmText = readText(scene_.rmPath, "resource file (RM.txt)");
     if (!smText || !rmText) return std::nullopt;
+    const std::string rmName = scene_.rmPath.string(), smName = scene_.smPath.string();
+    if (!opt_.edits.empty()) {
+      smText = editSm(*smText, smName, opt_.edits, out_);
+      if (!smText) return std::nullopt;
+    }
     rmText_ = std::move(*rmText);
     smText_ = std::move(*smText);
-    const std::string rmName = scene_.rmPath.string(), smName = scene_.smPath.string();
     SourceReporter rmReport(out_, rmName, rmText_);
     SourceReporter smReport(out_, smName, smText_);
 

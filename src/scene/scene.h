@@ -16,6 +16,7 @@
 #include "formats/nfg.h"
 #include "formats/rm.h"
 #include "formats/sm.h"
+#include "formats/sm_edit.h"
 #include "formats/tga.h"
 #include "scene/shader_binding.h"
 #include "scene/shader_source.h"
@@ -30,6 +31,7 @@ struct LoadOptions {
   std::vector<std::filesystem::path> bases;  // --base, searched first
   AngleUnit angles = AngleUnit::Auto;
   std::filesystem::path engineShaders;       // the engine's shaders/ folder; searched last
+  std::vector<SmEdit> edits;                 // --set: made to the SM.txt's text as it is read
 };
 
 struct HeightMap {

@@ -1,0 +1,56 @@
+#include "app/set_cmd.h"
+
+#include <iostream>
+
+#include "app/exit_status.h"
+#include "formats/sm_edit.h"
+#include "scene/paths.h"
+
+namespace phong {
+
+std::string checkEditArgument(const std::string& text) {
+  std::string error;
+  return parseSmEdit(text, error) ? std::string() : error;
+}
+
+void addSetOptions(CLI::App* cmd, SetArgs& args) {
+  cmd->add_option("scene", args.sm, "the SM.txt to write")->required();
+  cmd->add_option("edits", args.edits,
+                  "KEY=VALUE: object.ID.FIELD, light.ID.FIELD, camera.FIELD, ambient.COLOR, "
+                  "ambient.WEIGHT, fog.COLOR|START|RANGE (FIELD: a keyword of the record)")
+      ->required()
+      ->check(checkEditArgument);
+}
+
+int runSet(const SetArgs& args) {
+  std::vector<SmEdit> edits;
+  for (const std::string& a : args.edits) {
+    std::string error;
+    edits.push_back(*parseSmEdit(a, error));  // checked by the option's validator
+  }
+  std::string why;
+  std::optional<std::string> text = readFile(args.sm, size_t(64) << 20, why);
+  if (!text) {
+    std::cerr << args.sm << ": error: cannot read the scene file: " << why << "\n";
+    return kBadInput;
+  }
+  Diagnostics diags;
+  std::optional<std::string> edited = editSm(*text, args.sm, edits, diags);
+  std::cerr << format(diags);
+  if (!edited) {
+    std::cerr << "phong set: " << args.sm << " is unchanged\n";
+    return kBadInput;
+  }
+  if (*edited == *text) {
+    std::cout << "phong set: " << args.sm << " already holds these values: unchanged\n";
+    return kOk;
+  }
+  if (!replaceFile(args.sm, *edited, why)) {
+    std::cerr << "phong set: " << why << "\n";
+    return kBadInput;
+  }
+  std::cout << "phong set: wrote " << args.sm << "\n";
+  return kOk;
+}
+
+}  // namespace phong
