@@ -387,3 +387,42 @@ TEST(SmEdit, ReplaceFileKeepsNothingButTheNewFile) {
             fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read);
   EXPECT_EQ(std::distance(fs::directory_iterator(dir.path()), fs::directory_iterator()), 1);
 }
+
+TEST(SmEdit, StarKeepsAComponentAsWritten) {
+  Edited e = edit(kCourse, {"object.0.ROTATION=*,0.5,*"});
+  ASSERT_TRUE(e.text) << phong::format(e.diags);
+  EXPECT_EQ(*e.text, with(kCourse, "ROTATION 0.0, 0.0, 0.0", "ROTATION 0.0, 0.5, 0.0"));
+  // Nothing to keep on a line that is not there.
+  EXPECT_FALSE(edit(kCourse, {"light.0.SPOT_DIRECTION=*,-1,*"}).text);
+}
+
+TEST(SmEdit, TheProgramsOwnEdits) {
+  const std::string text =
+      "#Objects\nID 0\nMODEL 0\nSHADER 0\n\n#Skybox\nID 0\nMODEL 1\nSHADER 1\n"
+      "#LIGHTS\nID 2\nTYPE POINT\nPOS/DIR 0, 1, 0\nCOLOR 1, 1, 1\nRANGE 4\n";
+  auto make = [](phong::SmRecord r, int id, const char* field, const char* value) {
+    phong::SmEdit e;
+    e.record = r;
+    e.id = id;
+    e.field = field;
+    e.value = value;
+    e.spelled = field;
+    return e;
+  };
+  // IDs repeat across object sections: the section says which.
+  phong::SmEdit sky = make(phong::SmRecord::Object, 0, "SCALE", "50, 50, 50");
+  Diagnostics d;
+  EXPECT_FALSE(phong::editSm(text, "SM.txt", std::vector{sky}, d));
+  EXPECT_NE(phong::format(d).find("is in both #Objects (line 2) and #Skybox (line 7)"),
+            std::string::npos)
+      << phong::format(d);
+  sky.purpose = phong::Purpose::Skybox;
+  phong::SmEdit noRange = make(phong::SmRecord::Light, 2, "RANGE", "");
+  noRange.remove = true;
+  phong::SmEdit follows = make(phong::SmRecord::Light, 2, "SPECULAR_COLOR", "0.5, 0.5, 0.5");
+  follows.onlyWhereWritten = true;
+  std::optional<std::string> out =
+      phong::editSm(text, "SM.txt", std::vector{sky, noRange, follows}, d);
+  ASSERT_TRUE(out) << phong::format(d);
+  EXPECT_EQ(*out, with(with(text, "SHADER 1\n", "SHADER 1\nSCALE 50, 50, 50\n"), "RANGE 4\n", ""));
+}

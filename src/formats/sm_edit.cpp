@@ -40,6 +40,7 @@ struct Site {
 struct Record {
   SmRecord kind;
   int id = 0;
+  Purpose purpose = Purpose::General;
   std::string section;  // its header as written
   size_t head = 0;      // the ID line (or the header of a camera or fog without one)
   size_t last = 0;      // its last line the reader takes as its own
@@ -66,14 +67,15 @@ class Index {
     SourceReporter report(ignored, "", text);
     lines_ = tokenize(text, report);
     SmSection section = SmSection::None;
+    Purpose purpose = Purpose::General;
     std::string spelled;
     int current = -1;
     for (size_t i = 0; i < lines_.size(); ++i) {
       const Line& line = lines_[i];
       if (isHeader(line)) {
         std::optional<SectionHeader> h = parseHeader(line, report);
-        section = h ? smSectionOf(h->name) : SmSection::None;
-        spelled = h ? "#" + h->spelled : "";
+        section = h ? smSectionOf(h->name, &purpose) : SmSection::None;
+        spelled = h ? h->spelled : "";
         current = -1;
         if (section == SmSection::Lights && !lightsHeader) lightsHeader = i;
         if (section == SmSection::Camera && h->name == "CAMERA" && !find(SmRecord::Camera))
@@ -95,8 +97,10 @@ class Index {
         if (line.tokens.size() < 2 || !parseInteger(line.tokens[1].text, id) || id < 0 ||
             id > 1'000'000'000)
           continue;
-        if (section == SmSection::Objects)
+        if (section == SmSection::Objects) {
           current = open(SmRecord::Object, static_cast<int>(id), spelled, i);
+          records.back().purpose = purpose;
+        }
         else if (section == SmSection::Lights)
           current = open(SmRecord::Light, static_cast<int>(id), spelled, i);
         else if (const Record* camera = find(SmRecord::Camera); !camera)
@@ -147,7 +151,7 @@ class Index {
 
  private:
   int open(SmRecord kind, int id, const std::string& section, size_t line) {
-    records.push_back({kind, id, section, line, line, {}, {}, {}});
+    records.push_back({kind, id, Purpose::General, section, line, line, {}, {}, {}});
     return static_cast<int>(records.size()) - 1;
   }
 
@@ -291,6 +295,12 @@ class Editor {
   }
 
   bool edit(const SmEdit& e, const SmField& f) {
+    if (e.remove) {
+      const Record* r = record(e);
+      if (r)
+        if (auto at = r->fields.find(&f); at != r->fields.end()) removeLine(at->second.line);
+      return r || (e.record != SmRecord::Object && e.record != SmRecord::Light);
+    }
     std::vector<std::string> values;
     if (f.value == SmValue::Text) {
       const size_t from = e.value.find_first_not_of(" \t"), to = e.value.find_last_not_of(" \t");
@@ -309,6 +319,7 @@ class Editor {
                          f.what + "), given " + std::to_string(n));
     }
     for (const std::string& v : values) {
+      if (v == "*" && f.value == SmValue::Numbers) continue;
       double d = 0;
       long long i = 0;
       const bool fits = f.value == SmValue::Numbers ? parseDouble(v, d) == NumberStatus::Ok
@@ -320,14 +331,19 @@ class Editor {
 
     const Record* r = record(e);
     if (!r && (e.record == SmRecord::Object || e.record == SmRecord::Light)) return false;
-    if (!r) {
-      addSection(e.record, f, values);
-      return true;
-    }
-    if (auto at = r->fields.find(&f); at != r->fields.end())
-      replace(f, at->second, values);
-    else
+    if (r)
+      if (auto at = r->fields.find(&f); at != r->fields.end()) {
+        replace(f, at->second, values);
+        return true;
+      }
+    if (e.onlyWhereWritten) return true;
+    if (std::find(values.begin(), values.end(), "*") != values.end())
+      return fail(e, field + ": '*' keeps a value the line has, but the record has no " +
+                         f.name + " line");
+    if (r)
       insert(*r, f, values);
+    else
+      addSection(e.record, f, values);
     return true;
   }
 
@@ -338,7 +354,7 @@ class Editor {
     std::vector<const Record*> found;
     std::vector<int> ids;
     for (const Record& r : index_.records)
-      if (r.kind == e.record) {
+      if (r.kind == e.record && (!e.purpose || r.purpose == *e.purpose)) {
         ids.push_back(r.id);
         if (r.id == e.id) found.push_back(&r);
       }
@@ -376,6 +392,7 @@ class Editor {
       return;
     }
     for (size_t k = 0; k < values.size(); ++k) {
+      if (values[k] == "*") continue;
       if (k < written) {
         const Token& t = l.tokens[site.value + k];
         if (!sameValue(f.value, t.text, values[k]))
@@ -416,6 +433,16 @@ class Editor {
     line += keyword;
     for (size_t k = 0; k < values.size(); ++k) line += (k ? style_.separator : " ") + values[k];
     return line;
+  }
+
+  // Takes line `index` away with its line ending.
+  void removeLine(size_t index) {
+    const Line& l = index_.lines()[index];
+    const size_t start = static_cast<size_t>(l.raw.data() - text_.data());
+    size_t end = start + l.raw.size();
+    if (end < text_.size() && text_[end] == '\r') ++end;
+    if (end < text_.size()) ++end;  // its '\n'
+    changes_.push_back({start, end - start, ""});
   }
 
   // Inserts `lines` (each without its ending) after line `after`.

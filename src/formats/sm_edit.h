@@ -22,8 +22,15 @@ struct SmEdit {
   SmRecord record = SmRecord::Object;
   int id = 0;  // objects and lights
   std::string field;
+  // Its values, as they are written; a component given as `*` keeps the one the line has.
   std::string value;
   std::string spelled;  // KEY=VALUE as given, for messages
+  // What the program's own edits (the panel's Save) may also say: the object section it is in
+  // (IDs may repeat across #Objects and #Skybox), to change the field only where the record
+  // writes it, or to take its line away (a RANGE of 0: none).
+  std::optional<Purpose> purpose;
+  bool onlyWhereWritten = false;
+  bool remove = false;
 };
 
 // Reads "light.1.COLOR=1,0.5,0"; nothing, with `error` saying what was expected, when it is not

@@ -97,9 +97,13 @@ constexpr SmField kFog[] = {
 
 }  // namespace
 
-SmSection smSectionOf(std::string_view name) {
-  for (const char* n : {"OBJECTS", "OBJECT", "TERRAIN", "TERRAINS", "SKYBOX", "FIRE"})
-    if (name == n) return SmSection::Objects;
+SmSection smSectionOf(std::string_view name, Purpose* purpose) {
+  const Purpose p = name == "TERRAIN" || name == "TERRAINS" ? Purpose::Terrain
+                    : name == "SKYBOX"                      ? Purpose::Skybox
+                    : name == "FIRE"                        ? Purpose::Fire
+                                                            : Purpose::General;
+  if (purpose) *purpose = p;
+  if (p != Purpose::General || name == "OBJECTS" || name == "OBJECT") return SmSection::Objects;
   if (name == "LIGHTS" || name == "LIGHT") return SmSection::Lights;
   if (name == "CAMERA" || name == "CAMERAS") return SmSection::Camera;
   if (name == "FOG") return SmSection::Fog;

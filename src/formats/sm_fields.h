@@ -5,12 +5,15 @@
 #include <span>
 #include <string_view>
 
+#include "formats/rm.h"
+
 namespace phong {
 
 enum class SmSection { None, Objects, Lights, Camera, Fog };
 
-// The section a header names (its upper-case name without blanks, "LIGHTS"), or None.
-SmSection smSectionOf(std::string_view headerName);
+// The section a header names (its upper-case name without blanks, "LIGHTS"), or None; for an
+// object section also what its objects are for (#Skybox).
+SmSection smSectionOf(std::string_view headerName, Purpose* purpose = nullptr);
 
 // What an edit is about: an object or light record (by ID), the active camera, the scene's
 // ambient light (AMBIENTCOLOR / AMBIENTWEIGHT lines of #LIGHTS) or the scene's fog.
