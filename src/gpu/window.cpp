@@ -35,6 +35,10 @@ int glfwKey(Key k) {
     case Key::P: return GLFW_KEY_P;
     case Key::L: return GLFW_KEY_L;
     case Key::R: return GLFW_KEY_R;
+    case Key::Z: return GLFW_KEY_Z;
+    case Key::Y: return GLFW_KEY_Y;
+    case Key::Control: return GLFW_KEY_LEFT_CONTROL;
+    case Key::Shift: return GLFW_KEY_LEFT_SHIFT;
     case Key::F12: return GLFW_KEY_F12;
     case Key::Escape: return GLFW_KEY_ESCAPE;
     case Key::Count: break;
@@ -103,7 +107,12 @@ void Window::framebufferSize(int& width, int& height) const {
 }
 double Window::time() const { return glfwGetTime(); }
 
-bool Window::isDown(Key k) const { return glfwGetKey(state_->window, glfwKey(k)) == GLFW_PRESS; }
+bool Window::isDown(Key k) const {
+  auto down = [&](int key) { return glfwGetKey(state_->window, key) == GLFW_PRESS; };
+  if (k == Key::Control) return down(GLFW_KEY_LEFT_CONTROL) || down(GLFW_KEY_RIGHT_CONTROL);
+  if (k == Key::Shift) return down(GLFW_KEY_LEFT_SHIFT) || down(GLFW_KEY_RIGHT_SHIFT);
+  return down(glfwKey(k));
+}
 
 bool Window::wasPressed(Key k) {
   bool& p = state_->pressed[static_cast<size_t>(k)];

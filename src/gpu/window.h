@@ -7,7 +7,11 @@
 
 namespace phong {
 
-enum class Key { W, A, S, D, Q, E, Up, Down, Left, Right, P, L, R, F12, Escape, Count };
+enum class Key {
+  W, A, S, D, Q, E, Up, Down, Left, Right, P, L, R, Z, Y, F12, Escape,
+  Control, Shift,  // either of the two
+  Count
+};
 
 class Window {
  public:
