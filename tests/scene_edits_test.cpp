@@ -1,13 +1,14 @@
 // What the panel's Save writes (scene/scene_edits.h), and undo and redo over its edits.
+#include "scene/scene_edits.h"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <set>
 #include <glm/trigonometric.hpp>
+#include <set>
 #include <string>
 
 #include "formats/sm_edit.h"
-#include "scene/scene_edits.h"
 #include "support.h"
 
 namespace fs = std::filesystem;
@@ -38,7 +39,8 @@ class SaveEdits : public testing::Test {
     const std::string before = phong::test::readFile(sm());
     phong::Diagnostics d;
     std::optional<std::string> after =
-        phong::editSm(before, sm().string(), phong::editsBetween(saved, now), d);
+        phong::editSm(before, sm().string(),
+                      phong::editsBetween(phong::valuesOf(saved), now, saved.anglesInDegrees), d);
     EXPECT_TRUE(after) << phong::format(d);
     if (after) phong::test::writeFile(sm(), *after);
     return before;
@@ -62,8 +64,10 @@ int newLines(const std::string& a, const std::string& b) {
   int n = 0;
   for (const std::string& l : lines(b)) {
     auto at = have.find(l);
-    if (at == have.end()) ++n;
-    else have.erase(at);
+    if (at == have.end())
+      ++n;
+    else
+      have.erase(at);
   }
   return n;
 }
@@ -95,12 +99,12 @@ TEST_F(SaveEdits, WritesWhatChangedAndReadsBackAsEdited) {
   EXPECT_EQ(again.objects[2].position, now.objects[2].position);
   EXPECT_EQ(again.objects[3].specularPower, 64.0f);
   EXPECT_EQ(again.ambientWeight, 0.35f);
-  EXPECT_TRUE(phong::editsBetween(again, now).empty());
+  EXPECT_TRUE(phong::editsBetween(phong::valuesOf(again), now, again.anglesInDegrees).empty());
 }
 
 TEST_F(SaveEdits, NothingChangedWritesNothing) {
   const phong::Scene saved = load();
-  EXPECT_TRUE(phong::editsBetween(saved, phong::valuesOf(saved)).empty());
+  EXPECT_TRUE(phong::editsBetween(phong::valuesOf(saved), phong::valuesOf(saved), false).empty());
 }
 
 TEST_F(SaveEdits, RotationInDegreesKeepsTheComponentsNotTouched) {

@@ -30,13 +30,13 @@ class SetCommand : public testing::Test {
 }  // namespace
 
 TEST_F(SetCommand, WritesTheValuesAndNothingElse) {
-  const auto r = phong("set " + shellQuote(sm().string()) +
-                       " light.1.COLOR=1,0.5,0 object.2.position=0,1,0");
+  const auto r =
+      phong("set " + shellQuote(sm().string()) + " light.1.COLOR=1,0.5,0 object.2.position=0,1,0");
   ASSERT_EQ(r.exitCode, 0) << r.output;
   std::string want = original_;
-  for (const auto& [from, to] : {std::pair<std::string, std::string>{"COLOR 0.2, 0.4, 1.0",
-                                                                     "COLOR 1, 0.5, 0"},
-                                 {"POSITION -2.2, 0.65, 1.2", "POSITION 0, 1, 0"}}) {
+  for (const auto& [from, to] :
+       {std::pair<std::string, std::string>{"COLOR 0.2, 0.4, 1.0", "COLOR 1, 0.5, 0"},
+        {"POSITION -2.2, 0.65, 1.2", "POSITION 0, 1, 0"}}) {
     ASSERT_NE(want.find(from), std::string::npos) << from;
     want.replace(want.find(from), from.size(), to);
   }
@@ -48,8 +48,8 @@ TEST_F(SetCommand, WritesTheValuesAndNothingElse) {
 
 TEST_F(SetCommand, BadEditsLeaveTheFileAsItWas) {
   const std::string file = shellQuote(sm().string());
-  for (const char* bad : {"light.9.COLOR=1,1,1", "object.2.SHINE=3", "object.2.POSITION=0,1",
-                          "light.1.RANGE=far"}) {
+  for (const char* bad :
+       {"light.9.COLOR=1,1,1", "object.2.SHINE=3", "object.2.POSITION=0,1", "light.1.RANGE=far"}) {
     const auto r = phong("set " + file + " light.0.RADIUS=3 " + bad);
     EXPECT_EQ(r.exitCode, 2) << bad << "\n" << r.output;
     EXPECT_TRUE(r.has("is unchanged")) << r.output;
@@ -66,11 +66,12 @@ TEST_F(SetCommand, BadEditsLeaveTheFileAsItWas) {
 }
 
 TEST_F(SetCommand, RenderWithSetEqualsTheEditedFilesRender) {
-  const std::string edits = " --set light.0.COLOR=0.2,1,0.3 --set object.1.SCALE=2,2,2"
-                            " --set ambient.WEIGHT=0.4";
+  const std::string edits =
+      " --set light.0.COLOR=0.2,1,0.3 --set object.1.SCALE=2,2,2"
+      " --set ambient.WEIGHT=0.4";
   const fs::path inMemory = dir_ / "set.png", written = dir_ / "file.png";
-  const auto a = phong("render " + shellQuote(sm().string()) + edits + " --time 1.5 --size 320x240 -o " +
-                       shellQuote(inMemory.string()));
+  const auto a = phong("render " + shellQuote(sm().string()) + edits +
+                       " --time 1.5 --size 320x240 -o " + shellQuote(inMemory.string()));
   ASSERT_EQ(a.exitCode, 0) << a.output;
   EXPECT_EQ(phong::test::readFile(sm()), original_);  // --set leaves the file alone
   const auto set = phong("set " + shellQuote(sm().string()) +
@@ -94,17 +95,17 @@ TEST_F(SetCommand, RenderWithSetEqualsTheEditedFilesRender) {
 }
 
 TEST_F(SetCommand, CheckAndBenchTakeSetToo) {
-  const auto check = phong("check --no-compile " + shellQuote(sm().string()) +
-                           " --set light.2.COLOR=0.5,0.25,1");
+  const auto check =
+      phong("check --no-compile " + shellQuote(sm().string()) + " --set light.2.COLOR=0.5,0.25,1");
   EXPECT_EQ(check.exitCode, 0) << check.output;
   EXPECT_TRUE(check.lineHas({"light 2:", "colour (0.5, 0.25, 1)"})) << check.output;
-  const auto bad = phong("check --no-compile " + shellQuote(sm().string()) +
-                         " --set light.2.COLOR=0.5");
+  const auto bad =
+      phong("check --no-compile " + shellQuote(sm().string()) + " --set light.2.COLOR=0.5");
   EXPECT_EQ(bad.exitCode, 2) << bad.output;
   EXPECT_TRUE(bad.has("light COLOR takes 3 to 4 values")) << bad.output;
   const auto malformed = phong("render " + shellQuote(sm().string()) + " --set light.2.COLOR");
   EXPECT_EQ(malformed.exitCode, 1) << malformed.output;
-  const auto bench = phong("bench " + shellQuote(sm().string()) +
-                           " --frames 2 --set camera.POSITION=0,3,9");
+  const auto bench =
+      phong("bench " + shellQuote(sm().string()) + " --frames 2 --set camera.POSITION=0,3,9");
   EXPECT_EQ(bench.exitCode, 0) << bench.output;
 }

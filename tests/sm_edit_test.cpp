@@ -1,17 +1,17 @@
 // The SM.txt writer (formats/sm_edit.h): only the values that change, in the file's own style.
+#include "formats/sm_edit.h"
+
 #include <fcntl.h>
+#include <gtest/gtest.h>
 #include <linux/fs.h>
 #include <sys/ioctl.h>
 #include <sys/stat.h>
-
-#include <gtest/gtest.h>
 
 #include <filesystem>
 #include <string>
 #include <vector>
 
 #include "formats/sm.h"
-#include "formats/sm_edit.h"
 #include "support.h"
 
 namespace fs = std::filesystem;
@@ -127,8 +127,8 @@ TEST(SmEdit, ChangesOnlyTheComponentsThatDiffer) {
 }
 
 TEST(SmEdit, KeepsTabsCommentsAndTheMissingFinalNewline) {
-  Edited e = edit(kCourse, {"object.0.SCALE=2,1,1", "object.0.rotation=0,1.5,0",
-                            "camera.SPEED_ROT=2"});
+  Edited e =
+      edit(kCourse, {"object.0.SCALE=2,1,1", "object.0.rotation=0,1.5,0", "camera.SPEED_ROT=2"});
   ASSERT_TRUE(e.text) << phong::format(e.diags);
   std::string want = with(kCourse, "SCALE\t1.0,", "SCALE\t2,");
   want = with(want, "ROTATION 0.0, 0.0, 0.0   // radians", "ROTATION 0.0, 1.5, 0.0   // radians");
@@ -148,8 +148,8 @@ TEST(SmEdit, EqualValuesLeaveTheBytes) {
 TEST(SmEdit, InsertsAMissingFieldInTheRecordsStyle) {
   Edited e = edit(kCourse, {"light.0.SPECULAR_COLOR=0.5,0.5,0.5", "light.0.RANGE=5"});
   ASSERT_TRUE(e.text) << phong::format(e.diags);
-  EXPECT_EQ(*e.text, with(kCourse, "SPEED 0\r\n",
-                          "SPEED 0\r\nSPECULAR_COLOR 0.5, 0.5, 0.5\r\nRANGE 5\r\n"));
+  EXPECT_EQ(*e.text,
+            with(kCourse, "SPEED 0\r\n", "SPEED 0\r\nSPECULAR_COLOR 0.5, 0.5, 0.5\r\nRANGE 5\r\n"));
   const phong::SmFile sm = parse(*e.text);
   EXPECT_EQ(sm.lights[0].specularColor, glm::vec3(0.5f));
   EXPECT_EQ(sm.lights[0].range, 5.0f);
@@ -298,9 +298,9 @@ TEST(SmEdit, RoundTripOnEveryBundledAndCorpusScene) {
     // A value as it stands: the same bytes.
     if (!sm.lights.empty()) {
       const glm::vec4 c = sm.lights[0].color;
-      Edited same = edit(text, {"light." + std::to_string(sm.lights[0].head.id) + ".COLOR=" +
-                                phong::smNumber(c.r) + "," + phong::smNumber(c.g) + "," +
-                                phong::smNumber(c.b)});
+      Edited same = edit(text, {"light." + std::to_string(sm.lights[0].head.id) +
+                                ".COLOR=" + phong::smNumber(c.r) + "," + phong::smNumber(c.g) +
+                                "," + phong::smNumber(c.b)});
       ASSERT_TRUE(same.text) << phong::format(same.diags);
       EXPECT_EQ(*same.text, text);
     }
@@ -309,9 +309,9 @@ TEST(SmEdit, RoundTripOnEveryBundledAndCorpusScene) {
 
 // Every keyword the writer knows for a field is one the reader takes in that record.
 TEST(SmEdit, EveryFieldKeywordIsRead) {
-  for (const phong::SmRecord r : {phong::SmRecord::Object, phong::SmRecord::Light,
-                                  phong::SmRecord::Camera, phong::SmRecord::Ambient,
-                                  phong::SmRecord::Fog})
+  for (const phong::SmRecord r :
+       {phong::SmRecord::Object, phong::SmRecord::Light, phong::SmRecord::Camera,
+        phong::SmRecord::Ambient, phong::SmRecord::Fog})
     for (const phong::SmField& f : phong::smFields(r))
       for (const char* keyword : f.keywords) {
         SCOPED_TRACE(keyword);
@@ -326,10 +326,10 @@ TEST(SmEdit, EveryFieldKeywordIsRead) {
         std::string text;
         switch (r) {
           case phong::SmRecord::Object:
-            text = "#Objects\nID 0\nMODEL 0\nSHADER 0\n" +
-                   (std::string(keyword) == "MODEL" || std::string(keyword) == "SHADER"
-                        ? std::string()
-                        : line);
+            text =
+                "#Objects\nID 0\nMODEL 0\nSHADER 0\n" +
+                (std::string(keyword) == "MODEL" || std::string(keyword) == "SHADER" ? std::string()
+                                                                                     : line);
             break;
           case phong::SmRecord::Light:
             text = "#LIGHTS\nID 0\n" + line +
@@ -337,9 +337,15 @@ TEST(SmEdit, EveryFieldKeywordIsRead) {
                    (f.name == std::string("POS/DIR") ? "" : "POS/DIR 0, 1, 0\n") +
                    (f.name == std::string("COLOR") ? "" : "COLOR 1, 1, 1\n");
             break;
-          case phong::SmRecord::Camera: text = "#CAMERA\n" + line; break;
-          case phong::SmRecord::Ambient: text = "#LIGHTS\n" + line; break;
-          case phong::SmRecord::Fog: text = "#FOG\n" + line; break;
+          case phong::SmRecord::Camera:
+            text = "#CAMERA\n" + line;
+            break;
+          case phong::SmRecord::Ambient:
+            text = "#LIGHTS\n" + line;
+            break;
+          case phong::SmRecord::Fog:
+            text = "#FOG\n" + line;
+            break;
         }
         Diagnostics d;
         phong::parseSm(text, "SM.txt", d);

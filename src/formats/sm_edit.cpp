@@ -15,11 +15,16 @@ namespace {
 
 const char* recordWord(SmRecord r) {
   switch (r) {
-    case SmRecord::Object: return "object";
-    case SmRecord::Light: return "light";
-    case SmRecord::Camera: return "camera";
-    case SmRecord::Ambient: return "ambient";
-    case SmRecord::Fog: return "fog";
+    case SmRecord::Object:
+      return "object";
+    case SmRecord::Light:
+      return "light";
+    case SmRecord::Camera:
+      return "camera";
+    case SmRecord::Ambient:
+      return "ambient";
+    case SmRecord::Fog:
+      return "fog";
   }
   return "?";
 }
@@ -100,8 +105,7 @@ class Index {
         if (section == SmSection::Objects) {
           current = open(SmRecord::Object, static_cast<int>(id), spelled, i);
           records.back().purpose = purpose;
-        }
-        else if (section == SmSection::Lights)
+        } else if (section == SmSection::Lights)
           current = open(SmRecord::Light, static_cast<int>(id), spelled, i);
         else if (const Record* camera = find(SmRecord::Camera); !camera)
           current = open(SmRecord::Camera, static_cast<int>(id), spelled, i);
@@ -112,16 +116,17 @@ class Index {
       if (section == SmSection::Lights) {
         if (const SmField* f = findSmField(SmRecord::Ambient, kw, false)) {
           const Record* a = find(SmRecord::Ambient);
-          add(a ? static_cast<int>(a - records.data()) : open(SmRecord::Ambient, 0, spelled, i),
-              f, i, value);
+          add(a ? static_cast<int>(a - records.data()) : open(SmRecord::Ambient, 0, spelled, i), f,
+              i, value);
           continue;
         }
       }
-      if ((section == SmSection::Lights || section == SmSection::Camera) && kw.starts_with("FOG_")) {
+      if ((section == SmSection::Lights || section == SmSection::Camera) &&
+          kw.starts_with("FOG_")) {
         if (const SmField* f = findSmField(SmRecord::Fog, kw, false)) {
           const Record* fog = find(SmRecord::Fog);
-          add(fog ? static_cast<int>(fog - records.data()) : open(SmRecord::Fog, 0, spelled, i),
-              f, i, value);
+          add(fog ? static_cast<int>(fog - records.data()) : open(SmRecord::Fog, 0, spelled, i), f,
+              i, value);
         }
         continue;
       }
@@ -192,8 +197,10 @@ bool sameValue(SmValue kind, std::string_view written, std::string_view wanted) 
       return parseInteger(written, a) && parseInteger(wanted, b) && a == b;
     }
     case SmValue::LightType:
-    case SmValue::Motion: return wordMeaning(kind, written) == wordMeaning(kind, wanted);
-    case SmValue::Text: return written == wanted;
+    case SmValue::Motion:
+      return wordMeaning(kind, written) == wordMeaning(kind, wanted);
+    case SmValue::Text:
+      return written == wanted;
   }
   return false;
 }
@@ -231,7 +238,8 @@ Style styleOf(std::string_view text, const std::vector<Line>& lines) {
     if (l.tokens.size() >= 3 && parseDouble(l.tokens[1].text, a) == NumberStatus::Ok &&
         parseDouble(l.tokens[2].text, b) == NumberStatus::Ok) {
       const size_t from = static_cast<size_t>(l.tokens[1].col - 1 + l.tokens[1].width());
-      s.separator = std::string(l.raw.substr(from, static_cast<size_t>(l.tokens[2].col - 1) - from));
+      s.separator =
+          std::string(l.raw.substr(from, static_cast<size_t>(l.tokens[2].col - 1) - from));
       break;
     }
   }
@@ -247,7 +255,9 @@ struct Change {
 class Editor {
  public:
   Editor(std::string_view text, std::string_view file, Diagnostics& out)
-      : text_(text), report_(out, std::string(file), text), index_(text),
+      : text_(text),
+        report_(out, std::string(file), text),
+        index_(text),
         style_(styleOf(text, index_.lines())) {}
 
   bool apply(std::span<const SmEdit> edits) {
@@ -311,10 +321,9 @@ class Editor {
     const std::string field = std::string(recordWord(e.record)) + " " + f.name;
     const int n = static_cast<int>(values.size());
     if (n < f.minCount || n > f.maxCount) {
-      const std::string counts = f.minCount == f.maxCount
-                                     ? std::to_string(f.minCount)
-                                     : std::to_string(f.minCount) + " to " +
-                                           std::to_string(f.maxCount);
+      const std::string counts = f.minCount == f.maxCount ? std::to_string(f.minCount)
+                                                          : std::to_string(f.minCount) + " to " +
+                                                                std::to_string(f.maxCount);
       return fail(e, field + " takes " + counts + " value" + (f.maxCount > 1 ? "s" : "") + " (" +
                          f.what + "), given " + std::to_string(n));
     }
@@ -322,7 +331,7 @@ class Editor {
       if (v == "*" && f.value == SmValue::Numbers) continue;
       double d = 0;
       long long i = 0;
-      const bool fits = f.value == SmValue::Numbers ? parseDouble(v, d) == NumberStatus::Ok
+      const bool fits = f.value == SmValue::Numbers   ? parseDouble(v, d) == NumberStatus::Ok
                         : f.value == SmValue::Integer ? parseInteger(v, i) && i >= 0
                         : f.value == SmValue::Text    ? true
                                                       : wordMeaning(f.value, v) >= 0;
@@ -338,8 +347,8 @@ class Editor {
       }
     if (e.onlyWhereWritten) return true;
     if (std::find(values.begin(), values.end(), "*") != values.end())
-      return fail(e, field + ": '*' keeps a value the line has, but the record has no " +
-                         f.name + " line");
+      return fail(
+          e, field + ": '*' keeps a value the line has, but the record has no " + f.name + " line");
     if (r)
       insert(*r, f, values);
     else
@@ -409,8 +418,8 @@ class Editor {
       } else if (written == 0) {
         separator = " ";
       }
-      changes_.push_back({offsetOf(l, last) + static_cast<size_t>(last.width()), 0,
-                          separator + values[k]});
+      changes_.push_back(
+          {offsetOf(l, last) + static_cast<size_t>(last.width()), 0, separator + values[k]});
     }
   }
 
@@ -421,8 +430,10 @@ class Editor {
     std::string keyword = f.keywords[0];
     const std::string_view kw = like.tokens[0].text;
     if (!isHeader(like) && keywordOf(like.tokens[0]) != "ID") {
-      const bool hasUpper = std::any_of(kw.begin(), kw.end(), [](char c) { return c >= 'A' && c <= 'Z'; });
-      const bool hasLower = std::any_of(kw.begin(), kw.end(), [](char c) { return c >= 'a' && c <= 'z'; });
+      const bool hasUpper =
+          std::any_of(kw.begin(), kw.end(), [](char c) { return c >= 'A' && c <= 'Z'; });
+      const bool hasLower =
+          std::any_of(kw.begin(), kw.end(), [](char c) { return c >= 'a' && c <= 'z'; });
       if (hasLower && !hasUpper)
         for (char& c : keyword) c = static_cast<char>(c >= 'A' && c <= 'Z' ? c + 32 : c);
       else if (hasLower && f.mixedCase)
@@ -482,7 +493,9 @@ class Editor {
       insertAfter(*index_.lightsHeader, line);
       return;
     }
-    const char* header = kind == SmRecord::Camera ? "#CAMERA" : kind == SmRecord::Fog ? "#FOG" : "#LIGHTS";
+    const char* header = kind == SmRecord::Camera ? "#CAMERA"
+                         : kind == SmRecord::Fog  ? "#FOG"
+                                                  : "#LIGHTS";
     std::string& section = sections_[header];
     if (section.empty()) section = header;
     section += style_.eol + line;
@@ -493,9 +506,9 @@ class Editor {
   void appendSections() {
     for (const auto& [header, body] : sections_) {
       const bool endsWithLine = text_.empty() || text_.back() == '\n';
-      changes_.push_back({text_.size(), 0,
-                          endsWithLine ? style_.eol + body + style_.eol
-                                       : style_.eol + style_.eol + body});
+      changes_.push_back(
+          {text_.size(), 0,
+           endsWithLine ? style_.eol + body + style_.eol : style_.eol + style_.eol + body});
     }
   }
 
@@ -534,18 +547,24 @@ std::optional<SmEdit> parseSmEdit(std::string_view text, std::string& error) {
   e.spelled = std::string(text);
   const std::string record = upper(parts[0]);
   const bool withId = record == "OBJECT" || record == "LIGHT";
-  if (record == "OBJECT") e.record = SmRecord::Object;
-  else if (record == "LIGHT") e.record = SmRecord::Light;
-  else if (record == "CAMERA") e.record = SmRecord::Camera;
-  else if (record == "AMBIENT") e.record = SmRecord::Ambient;
-  else if (record == "FOG") e.record = SmRecord::Fog;
-  else return bad(form);
+  if (record == "OBJECT")
+    e.record = SmRecord::Object;
+  else if (record == "LIGHT")
+    e.record = SmRecord::Light;
+  else if (record == "CAMERA")
+    e.record = SmRecord::Camera;
+  else if (record == "AMBIENT")
+    e.record = SmRecord::Ambient;
+  else if (record == "FOG")
+    e.record = SmRecord::Fog;
+  else
+    return bad(form);
   if (parts.size() != (withId ? 3u : 2u) || parts.back().empty()) return bad(form);
   if (withId) {
     long long id = 0;
     if (!parseInteger(parts[1], id) || id < 0 || id > 1'000'000'000)
-      return bad("'" + std::string(parts[1]) + "' is not an ID: expected " +
-                 std::string(parts[0]) + ".ID.FIELD with ID a whole number");
+      return bad("'" + std::string(parts[1]) + "' is not an ID: expected " + std::string(parts[0]) +
+                 ".ID.FIELD with ID a whole number");
     e.id = static_cast<int>(id);
   }
   e.field = std::string(parts.back());
@@ -574,8 +593,7 @@ std::optional<std::string> editSm(std::string_view text, std::string_view file,
   return edited;
 }
 
-bool replaceFile(const std::filesystem::path& path, std::string_view contents,
-                 std::string& error) {
+bool replaceFile(const std::filesystem::path& path, std::string_view contents, std::string& error) {
   namespace fs = std::filesystem;
   const fs::path temp = path.parent_path() / ("." + path.filename().string() + ".phong-" +
                                               std::to_string(::getpid()) + ".tmp");

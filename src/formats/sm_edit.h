@@ -49,7 +49,6 @@ std::optional<std::string> editSm(std::string_view text, std::string_view file,
 
 // Writes `contents` to a temporary file beside `path` and renames it over `path`, so that a
 // failure leaves the old file whole; false with `error` saying why.
-bool replaceFile(const std::filesystem::path& path, std::string_view contents,
-                 std::string& error);
+bool replaceFile(const std::filesystem::path& path, std::string_view contents, std::string& error);
 
 }  // namespace phong

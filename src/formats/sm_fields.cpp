@@ -11,11 +11,10 @@ constexpr Words kModel = {"MODEL"}, kShader = {"SHADER"}, kHeightMap = {"HEIGHTM
                 kPosition = {"POSITION"}, kRotation = {"ROTATION"}, kScale = {"SCALE"},
                 kTiling = {"TILING_FACTOR", "TILING"}, kVisible = {"VISIBLE"},
                 kAmbientWeight = {"AMBIENT_WEIGHT"}, kLabel = {"TYPE"},
-                kSpecularPower = {"SPECULAR_POWER", "SPEC_POWER"},
-                kReflectivity = {"REFLECTIVITY"}, kRefraction = {"REFRACTION_INDEX"},
-                kFireDmax = {"FIRE_DMAX"}, kHeightScale = {"HEIGHT_SCALE"},
-                kFogColor = {"FOG_COLOR"}, kFogStart = {"FOG_START"},
-                kFogRange = {"FOG_RANGE", "FOG_LENGTH"};
+                kSpecularPower = {"SPECULAR_POWER", "SPEC_POWER"}, kReflectivity = {"REFLECTIVITY"},
+                kRefraction = {"REFRACTION_INDEX"}, kFireDmax = {"FIRE_DMAX"},
+                kHeightScale = {"HEIGHT_SCALE"}, kFogColor = {"FOG_COLOR"},
+                kFogStart = {"FOG_START"}, kFogRange = {"FOG_RANGE", "FOG_LENGTH"};
 
 constexpr SmField kObject[] = {
     {"MODEL", kModel, SmValue::Integer, 1, 1, "a model ID"},
@@ -112,11 +111,16 @@ SmSection smSectionOf(std::string_view name, Purpose* purpose) {
 
 std::span<const SmField> smFields(SmRecord record) {
   switch (record) {
-    case SmRecord::Object: return kObject;
-    case SmRecord::Light: return kLight;
-    case SmRecord::Camera: return kCamera;
-    case SmRecord::Ambient: return kAmbient;
-    case SmRecord::Fog: return kFog;
+    case SmRecord::Object:
+      return kObject;
+    case SmRecord::Light:
+      return kLight;
+    case SmRecord::Camera:
+      return kCamera;
+    case SmRecord::Ambient:
+      return kAmbient;
+    case SmRecord::Fog:
+      return kFog;
   }
   return {};
 }

@@ -34,8 +34,8 @@ struct SmField {
   std::span<const char* const> keywords;
   SmValue value = SmValue::Numbers;
   int minCount = 1, maxCount = 1;
-  const char* what = "a number";  // for messages
-  bool parameter = false;         // an object's specific parameter (NUM_SPECIFIC_PARAMETER)
+  const char* what = "a number";    // for messages
+  bool parameter = false;           // an object's specific parameter (NUM_SPECIFIC_PARAMETER)
   const char* mixedCase = nullptr;  // written in a file whose keywords are such: AmbientColor
 };
 

@@ -10,10 +10,14 @@ namespace {
 
 const char* keyWord(SmRecord r) {
   switch (r) {
-    case SmRecord::Object: return "object.";
-    case SmRecord::Light: return "light.";
-    case SmRecord::Ambient: return "ambient.";
-    default: return "";
+    case SmRecord::Object:
+      return "object.";
+    case SmRecord::Light:
+      return "light.";
+    case SmRecord::Ambient:
+      return "ambient.";
+    default:
+      return "";
   }
 }
 
@@ -59,14 +63,14 @@ class Edits {
   // Components as the file has them where unchanged; with `degrees`, radians written in
   // degrees, an unchanged one kept as written (its text is not known).
   template <int N>
-  SmEdit* vector(const char* field, const glm::vec<N, float>& before,
-                 const glm::vec<N, float>& now, bool degrees = false) {
+  SmEdit* vector(const char* field, const glm::vec<N, float>& before, const glm::vec<N, float>& now,
+                 bool degrees = false) {
     if (before == now) return nullptr;
     std::string value;
     for (int k = 0; k < N; ++k) {
-      const std::string c = !degrees                                   ? smNumber(now[k])
+      const std::string c = !degrees                                ? smNumber(now[k])
                             : before[k] == now[k] && now[k] != 0.0f ? std::string("*")
-                                                                       : degreesText(now[k]);
+                                                                    : degreesText(now[k]);
       value += (k ? ", " : "") + c;
     }
     return &add(field, value);
@@ -112,7 +116,7 @@ void applyValues(Scene& scene, const SceneValues& values) {
   scene.objects = values.objects;
 }
 
-std::vector<SmEdit> editsBetween(const Scene& saved, const SceneValues& now) {
+std::vector<SmEdit> editsBetween(const SceneValues& saved, const SceneValues& now, bool degrees) {
   std::vector<SmEdit> out;
   Edits e(out);
   e.about(SmRecord::Ambient, 0);
@@ -120,7 +124,6 @@ std::vector<SmEdit> editsBetween(const Scene& saved, const SceneValues& now) {
   e.number("WEIGHT", saved.ambientWeight, now.ambientWeight);
   for (size_t i = 0; i < saved.lights.size() && i < now.lights.size(); ++i)
     lightEdits(e, saved.lights[i], now.lights[i]);
-  const bool degrees = saved.anglesInDegrees;
   for (size_t i = 0; i < saved.objects.size() && i < now.objects.size(); ++i) {
     const Object &was = saved.objects[i], &is = now.objects[i];
     e.about(SmRecord::Object, is.head.id, is.head.purpose);

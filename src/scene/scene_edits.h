@@ -20,9 +20,11 @@ SceneValues valuesOf(const Scene& scene);
 // `scene` with `values` (taken from it or a scene with the same lights and objects).
 void applyValues(Scene& scene, const SceneValues& values);
 
-// The edits that turn the SM.txt `saved` was read from into one that reads as `now`: only the
-// fields that differ, a vector's unchanged components as written, ROTATION in the file's unit.
-std::vector<SmEdit> editsBetween(const Scene& saved, const SceneValues& now);
+// The edits that turn the SM.txt that reads as `saved` into one that reads as `now`: only the
+// fields that differ, a vector's unchanged components as written, ROTATION in the file's unit
+// (Scene::anglesInDegrees).
+std::vector<SmEdit> editsBetween(const SceneValues& saved, const SceneValues& now,
+                                 bool anglesInDegrees);
 
 // Undo and redo over whole edits (a drag of a slider is one).
 class EditHistory {
