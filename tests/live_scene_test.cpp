@@ -154,5 +154,64 @@ TEST_F(Reload, AFailedReloadWaitsForTheNextChange) {
   EXPECT_EQ(spotColour(), glm::vec3(0.2f, 0.4f, 0.6f));
 }
 
+// A scene that does not load at start: nothing shown, its errors kept, its SM.txt watched; the
+// fix shows it.
+TEST_F(Reload, AStartWithErrorsWaitsForAFix) {
+  live_.reset();
+  test::writeFile(dir_ / "SM.txt", replaced(sm_, "COLOR 1.0, 0.9, 0.72", "COLOR 0.2, 0.4"));
+  Diagnostics d;
+  std::optional<Scene> scene = loadScene(options_, d);
+  ASSERT_FALSE(scene);
+  std::ostringstream out;
+  LiveScene live = LiveScene::start(options_, std::move(scene), std::move(d), out);
+  EXPECT_FALSE(live.loaded());
+  EXPECT_TRUE(live.failure().hasErrors());
+  EXPECT_NE(format(live.failure()).find("SM.txt:102:"), std::string::npos)
+      << format(live.failure());
+  EXPECT_EQ(live.changedFile(), fs::path());
+  test::writeFile(dir_ / "SM.txt", sm_);
+  touch(dir_ / "SM.txt");
+  EXPECT_EQ(live.changedFile(), dir_ / "SM.txt");
+  EXPECT_TRUE(live.reload(out)) << out.str();
+  EXPECT_TRUE(live.loaded());
+  EXPECT_FALSE(live.failure().hasErrors());
+  EXPECT_EQ(live.scene().lights.at(0).color, glm::vec3(1.0f, 0.9f, 0.72f));
+  live.renderer().draw(live.scene().camera, 0.0, 16, 16);
+}
+
+// A shader that does not compile at start: its file is watched, as are the files its load read.
+TEST_F(Reload, AStartWhoseShaderDoesNotCompileWatchesIt) {
+  live_.reset();
+  const std::string fs = test::readFile(dir_ / "phong.fs");
+  test::writeFile(dir_ / "phong.fs",
+                  replaced(fs, "vec3 N = normalize(v_normW);", "vec3 N = normalize(v_normW) +;"));
+  Diagnostics d;
+  std::optional<Scene> scene = loadScene(options_, d);
+  ASSERT_TRUE(scene) << format(d);
+  std::ostringstream out;
+  LiveScene live = LiveScene::start(options_, std::move(scene), std::move(d), out);
+  EXPECT_FALSE(live.loaded());
+  EXPECT_NE(format(live.failure()).find("phong.fs:"), std::string::npos) << out.str();
+  EXPECT_EQ(out.str(), format(live.failure()));  // the terminal has the renderer's messages
+  test::writeFile(dir_ / "phong.fs", fs);
+  touch(dir_ / "phong.fs");
+  EXPECT_EQ(live.changedFile(), dir_ / "phong.fs");
+  EXPECT_TRUE(live.reload(out)) << out.str();
+  EXPECT_TRUE(live.loaded());
+}
+
+// After a failed reload, a file only the failed attempt read is watched too.
+TEST_F(Reload, AFailedReloadWatchesTheFilesItRead) {
+  const fs::path mesh = dir_ / "extra.nfg";
+  test::writeFile(mesh, "NrVertices: 1\n");
+  test::writeFile(dir_ / "RM.txt", replaced(test::readFile(dir_ / "RM.txt"),
+                                            "FILE models/cylinder.nfg", "FILE extra.nfg"));
+  std::ostringstream out;
+  EXPECT_FALSE(live_->reload(out)) << out.str();
+  EXPECT_NE(out.str().find("extra.nfg"), std::string::npos) << out.str();
+  touch(mesh);
+  EXPECT_EQ(live_->changedFile(), mesh) << out.str();
+}
+
 }  // namespace
 }  // namespace phong

@@ -1,5 +1,7 @@
 #include "app/live_scene.h"
 
+#include <set>
+
 namespace phong {
 namespace fs = std::filesystem;
 
@@ -34,7 +36,19 @@ fs::file_time_type timeOf(const fs::path& p) {
 
 LiveScene::LiveScene(LoadOptions options, Scene scene, Renderer renderer)
     : options_(std::move(options)), scene_(std::move(scene)), renderer_(std::move(renderer)) {
-  noteFileTimes();
+  noteFileTimes(nullptr);
+}
+
+LiveScene LiveScene::start(LoadOptions options, std::optional<Scene> scene, Diagnostics diags,
+                           std::ostream& out) {
+  LiveScene live(std::move(options));
+  Diagnostics gpuDiags;
+  std::optional<Renderer> renderer;
+  if (scene) renderer = Renderer::create(*scene, gpuDiags);
+  out << format(gpuDiags);
+  for (const Diagnostic& d : gpuDiags.items()) diags.add(d);
+  live.take(std::move(scene), std::move(renderer), std::move(diags));
+  return live;
 }
 
 bool LiveScene::reload(std::ostream& out) {
@@ -43,23 +57,33 @@ bool LiveScene::reload(std::ostream& out) {
   std::optional<Renderer> renderer;
   if (scene) renderer = Renderer::create(*scene, diags);
   out << format(diags);
-  if (renderer) {
-    scene_ = std::move(*scene);
-    renderer_ = std::move(*renderer);
+  return take(std::move(scene), std::move(renderer), std::move(diags));
+}
+
+bool LiveScene::take(std::optional<Scene> scene, std::optional<Renderer> renderer,
+                     Diagnostics diags) {
+  const bool ok = scene && renderer;
+  if (ok) {
+    scene_ = std::move(scene);
+    renderer_ = std::move(renderer);
+    failure_ = Diagnostics();
+  } else {
+    failure_ = std::move(diags);
   }
-  noteFileTimes();  // a failed attempt is not retried until a file changes again
-  return renderer.has_value();
+  noteFileTimes(ok ? nullptr : scene ? &*scene : nullptr);  // not retried until a file changes
+  return ok;
 }
 
 bool LiveScene::apply(const Scene& edited, std::ostream& out) {
-  if (renderer_.setValues(edited)) {
+  if (!loaded()) return false;
+  if (renderer_->setValues(edited)) {
     // Only the values setValues takes can differ: the meshes and images need no copy.
-    scene_.lights = edited.lights;
-    scene_.objects = edited.objects;
-    scene_.ambientColor = edited.ambientColor;
-    scene_.ambientWeight = edited.ambientWeight;
-    scene_.fog = edited.fog;
-    scene_.camera = edited.camera;
+    scene_->lights = edited.lights;
+    scene_->objects = edited.objects;
+    scene_->ambientColor = edited.ambientColor;
+    scene_->ambientWeight = edited.ambientWeight;
+    scene_->fog = edited.fog;
+    scene_->camera = edited.camera;
     return true;
   }
   Diagnostics diags;
@@ -77,9 +101,22 @@ fs::path LiveScene::changedFile() const {
   return {};
 }
 
-void LiveScene::noteFileTimes() {
+void LiveScene::noteFileTimes(const Scene* attempted) {
+  // What is shown, what a failed attempt read, and the files its messages name.
+  std::vector<fs::path> files;
+  if (scene_) files = filesOf(*scene_);
+  if (attempted) {
+    const std::vector<fs::path> more = filesOf(*attempted);
+    files.insert(files.end(), more.begin(), more.end());
+  }
+  files.push_back(options_.sm);
+  files.push_back(options_.rm.empty() ? options_.sm.parent_path() / "RM.txt" : options_.rm);
+  for (const Diagnostic& d : failure_.items())
+    if (!d.file.empty()) files.emplace_back(d.file);
   files_.clear();
-  for (const fs::path& p : filesOf(scene_)) files_.emplace_back(p, timeOf(p));
+  std::set<fs::path> seen;
+  for (const fs::path& p : files)
+    if (seen.insert(p).second) files_.emplace_back(p, timeOf(p));
 }
 
 }  // namespace phong
