@@ -4,7 +4,8 @@ include(GoogleTest)
 file(GLOB PHONG_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(phong_tests ${PHONG_TEST_SOURCES})
 target_include_directories(phong_tests PRIVATE ${CMAKE_SOURCE_DIR}/src)
-target_sources(phong_tests PRIVATE ${CMAKE_SOURCE_DIR}/src/app/fly_camera.cpp
+target_sources(phong_tests PRIVATE ${CMAKE_SOURCE_DIR}/src/app/error_overlay.cpp
+                                   ${CMAKE_SOURCE_DIR}/src/app/fly_camera.cpp
                                    ${CMAKE_SOURCE_DIR}/src/app/live_scene.cpp)
 target_link_libraries(phong_tests PRIVATE phong_gpu phong_shading phong_scene GTest::gtest GTest::gtest_main phong_warnings)
 # GCC 12 at -O3 warns falsely inside libstdc++ when a test fills an empty std::vector by insert
