@@ -1,22 +1,150 @@
-// phong view under a virtual display (Xvfb): opens, draws, saves a screenshot, exits.
+// phong view under a virtual display (Xvfb): opens, draws, saves a screenshot, exits; shows a
+// scene's errors in the window until its files are fixed.
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
 
+#include <chrono>
+#include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <string>
+#include <thread>
 
 #include "gpu/pixels.h"
 #include "support.h"
 
 namespace fs = std::filesystem;
+using phong::test::TempDir;
 
 namespace {
 
 fs::path tempPng(const char* name) {
   return fs::temp_directory_path() / (std::string("phong_view_") + std::to_string(getpid()) + name);
 }
+
+// The X11 GL driver is unloaded before exit, so LeakSanitizer cannot tell its allocations from
+// ours: leak checks stay on for every other test, off for these processes.
+const std::string kXvfb =
+    "ASAN_OPTIONS=${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0 "
+    "xvfb-run -a -s '-screen 0 1280x1024x24' ";
+
+// The default scene copied into `dir`; its SM.txt's text.
+std::string copyDefaultScene(const TempDir& dir) {
+  fs::copy(fs::path(PHONG_SOURCE_DIR) / "scenes" / "tarea10", dir.path(),
+           fs::copy_options::recursive);
+  return phong::test::readFile(dir / "SM.txt");
+}
+
+// `sm` with an unknown keyword in place of the sky's SCALE.
+std::string broken(std::string sm) {
+  const size_t at = sm.find("SCALE 10.0");
+  EXPECT_NE(at, std::string::npos);
+  if (at != std::string::npos) sm.replace(at, 5, "SCALLE");
+  return sm;
+}
+
+// Written, with its modification time a second on (an editor's save on a coarse clock).
+void save(const fs::path& p, const std::string& text) {
+  phong::test::writeFile(p, text);
+  fs::last_write_time(p, fs::last_write_time(p) + std::chrono::seconds(1));
+}
+
+// `phong view` running in the background under Xvfb, in `dir`, its output in a file.
+class Viewer {
+ public:
+  Viewer(const TempDir& dir, const std::string& args) : dir_(dir.path()) {
+    // exec: the pid written is the viewer's own, for the signal that closes it.
+    phong::test::writeFile(
+        dir_ / "run.sh",
+        "echo $$ > pid\nexec " + phong::test::shellQuote(PHONG_BINARY) + " view " + args + "\n");
+    const std::string q = phong::test::shellQuote(dir_.string());
+    const std::string command =
+        "cd " + q + " && (" + kXvfb + "sh run.sh > log 2>&1; echo $? > rc) &";
+    if (std::system(command.c_str()) != 0) ADD_FAILURE() << "cannot start: " << command;
+  }
+  ~Viewer() {
+    if (!exited()) {
+      if (const int pid = this->pid(); pid > 0) kill(pid, SIGKILL);
+      waitUntil([&] { return exited(); });
+    }
+  }
+
+  std::string output() const { return phong::test::readFile(dir_ / "log"); }
+  // One line of the output holding every one of `words`.
+  bool outputLineHas(const std::vector<std::string>& words) const {
+    phong::test::CommandResult r;
+    r.output = output();
+    return r.lineHas(words);
+  }
+  bool exited() const { return fs::exists(dir_ / "rc"); }
+
+  // Whether the output came to hold `text` in time (generous: a slow machine under ASan).
+  bool waitFor(const std::string& text) {
+    return waitUntil([&] { return output().find(text) != std::string::npos || exited(); }) &&
+           output().find(text) != std::string::npos;
+  }
+
+  // Closes the window as Esc does (the last frame saved by --screenshot); the exit status.
+  int close() {
+    const int pid = this->pid();
+    if (pid <= 0) return -1;
+    kill(pid, SIGTERM);
+    if (!waitUntil([&] { return exited() && !phong::test::readFile(dir_ / "rc").empty(); }))
+      return -1;
+    return std::atoi(phong::test::readFile(dir_ / "rc").c_str());
+  }
+
+ private:
+  int pid() const { return std::atoi(phong::test::readFile(dir_ / "pid").c_str()); }
+
+  template <class Done>
+  static bool waitUntil(Done done) {
+    for (int i = 0; i < 3000; ++i) {  // 150 s
+      if (done()) return true;
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+    return false;
+  }
+
+  fs::path dir_;
+};
+
+phong::Pixels readShot(const fs::path& path) {
+  std::string error;
+  phong::Pixels px = phong::readPng(path, error);
+  EXPECT_TRUE(error.empty()) << error;
+  return px;
+}
+
+// Pixels in rows [y0, y1) of the error box's light red (the text of an "error:" line).
+int errorRedPixels(const phong::Pixels& px, int y0, int y1) {
+  int n = 0;
+  for (int y = y0; y < y1; ++y)
+    for (int x = 0; x < px.width; ++x) {
+      const uint8_t* p = px.at(x, y);
+      n += p[0] >= 240 && p[1] >= 90 && p[1] <= 125 && p[2] >= 90 && p[2] <= 125;
+    }
+  return n;
+}
+
+// Pixels in rows [y0, y1) more than 12 away (in some channel) from the viewer's clear colour.
+int notClearPixels(const phong::Pixels& px, int y0, int y1) {
+  const int clear[3] = {26, 31, 41};  // kClearColour, 0.1 0.12 0.16
+  int n = 0;
+  for (int y = y0; y < y1; ++y)
+    for (int x = 0; x < px.width; ++x) {
+      const uint8_t* p = px.at(x, y);
+      bool differs = false;
+      for (int c = 0; c < 3; ++c) differs |= std::abs(p[c] - clear[c]) > 12;
+      n += differs;
+    }
+  return n;
+}
+
+// The box runs along the bottom of the window: its rows, and the rows at the top it leaves.
+constexpr int kBoxRows = 70, kTopRows = 200;
 
 }  // namespace
 
@@ -85,4 +213,65 @@ TEST(View, PanelDrawsOverTheTopLeftCorner) {
   const uint8_t* a = plain.at(plain.width - 4, 4);
   const uint8_t* b = panel.at(panel.width - 4, 4);
   for (int c = 0; c < 3; ++c) EXPECT_NEAR(a[c], b[c], 8) << "channel " << c;
+}
+
+// A scene that does not load opens the window all the same, with its errors over a cleared frame.
+TEST(View, ABrokenSceneShowsItsErrors) {
+  TempDir dir;
+  phong::test::writeFile(dir / "SM.txt", broken(copyDefaultScene(dir)));
+  const fs::path shot = dir / "shot.png";
+  phong::test::CommandResult r = phong::test::runCommand(
+      "cd " + phong::test::shellQuote(dir.path().string()) + " && " + kXvfb +
+      std::string(PHONG_BINARY) + " view SM.txt --exit-after 5 --screenshot " + shot.string());
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_TRUE(r.lineHas({"SM.txt:", "error:", "SCALLE"})) << r.output;  // the terminal too
+  EXPECT_TRUE(r.has("waiting for a file to change")) << r.output;
+  const phong::Pixels px = readShot(shot);
+  ASSERT_EQ(px.height, 720);
+  EXPECT_GT(errorRedPixels(px, px.height - kBoxRows, px.height), 200);
+  EXPECT_GT(notClearPixels(px, px.height - kBoxRows, px.height), px.width * kBoxRows / 2);
+  // Above the box: the cleared frame, and no text.
+  EXPECT_EQ(notClearPixels(px, 0, kTopRows), 0);
+}
+
+// Fixing the file clears the errors and shows the scene.
+TEST(View, AFixClearsTheErrors) {
+  TempDir dir;
+  const std::string sm = copyDefaultScene(dir);
+  save(dir / "SM.txt", broken(sm));
+  Viewer viewer(dir, "SM.txt --screenshot shot.png");
+  ASSERT_TRUE(viewer.waitFor("waiting for a file to change")) << viewer.output();
+  save(dir / "SM.txt", sm);
+  ASSERT_TRUE(viewer.waitFor("no errors now")) << viewer.output();
+  ASSERT_EQ(viewer.close(), 0) << viewer.output();
+  const phong::Pixels px = readShot(dir / "shot.png");
+  ASSERT_EQ(px.height, 720) << viewer.output();
+  EXPECT_LT(errorRedPixels(px, px.height - kBoxRows, px.height), 20);
+  EXPECT_GT(notClearPixels(px, 0, kTopRows), px.width * kTopRows / 2);  // the sky
+}
+
+// A reload that fails keeps drawing the scene as it was, with the errors over it.
+TEST(View, AFailedReloadShowsItsErrorsOverTheScene) {
+  TempDir dir;
+  const std::string sm = copyDefaultScene(dir);
+  Viewer viewer(dir, "SM.txt --screenshot shot.png");
+  ASSERT_TRUE(viewer.waitFor("Esc quit")) << viewer.output();  // in the frame loop
+  save(dir / "SM.txt", broken(sm));
+  ASSERT_TRUE(viewer.waitFor("still showing the scene as it was")) << viewer.output();
+  ASSERT_EQ(viewer.close(), 0) << viewer.output();
+  EXPECT_TRUE(viewer.outputLineHas({"SM.txt:", "error:", "SCALLE"})) << viewer.output();
+  const phong::Pixels px = readShot(dir / "shot.png");
+  ASSERT_EQ(px.height, 720) << viewer.output();
+  EXPECT_GT(errorRedPixels(px, px.height - kBoxRows, px.height), 200);
+  EXPECT_GT(notClearPixels(px, 0, kTopRows), px.width * kTopRows / 2);  // the sky
+}
+
+TEST(View, ABrokenSceneWithoutADisplayIsBadInput) {
+  TempDir dir;
+  phong::test::writeFile(dir / "SM.txt", broken(copyDefaultScene(dir)));
+  phong::test::CommandResult r =
+      phong::test::runCommand("env -u DISPLAY -u WAYLAND_DISPLAY " + std::string(PHONG_BINARY) +
+                              " view " + (dir / "SM.txt").string() + " --exit-after 1");
+  EXPECT_EQ(r.exitCode, 2) << r.output;
+  EXPECT_TRUE(r.lineHas({"SM.txt:", "error:", "SCALLE"})) << r.output;
 }

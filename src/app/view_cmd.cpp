@@ -1,8 +1,10 @@
 #include "app/view_cmd.h"
 
+#include <csignal>
 #include <cstdio>
 #include <iostream>
 
+#include "app/error_overlay.h"
 #include "app/exit_status.h"
 #include "app/fly_camera.h"
 #include "app/live_scene.h"
@@ -18,6 +20,7 @@ namespace {
 
 constexpr int kWidth = 960, kHeight = 720;
 constexpr double kWatchSeconds = 0.5;  // how often the scene's files are looked at
+constexpr const char* kWaiting = "phong view: the scene has errors; waiting for a file to change\n";
 
 float axis(const Window& w, Key plus, Key minus) {
   return (w.isDown(plus) ? 1.0f : 0.0f) - (w.isDown(minus) ? 1.0f : 0.0f);
@@ -33,6 +36,14 @@ std::vector<Marker> lightMarkers(const Scene& scene, double t, glm::vec3 eye) {
     out.push_back({s.position, s.color, size});
   }
   return out;
+}
+
+// SIGINT and SIGTERM close the window as Esc does (--screenshot still saves the last frame); a
+// second one ends the process at once.
+volatile std::sig_atomic_t closeAsked = 0;
+void onCloseSignal(int sig) {
+  closeAsked = 1;
+  std::signal(sig, SIG_DFL);
 }
 
 bool saveScreenshot(const std::string& path, int width, int height) {
@@ -59,36 +70,37 @@ void addViewOptions(CLI::App* cmd, ViewArgs& args) {
 }
 
 int runView(const LoadOptions& options, const ViewArgs& args) {
+  std::signal(SIGINT, onCloseSignal);
+  std::signal(SIGTERM, onCloseSignal);
   Diagnostics diags;
   std::optional<Scene> scene = loadScene(options, diags);
   std::cerr << format(diags);
-  if (!scene) return kBadInput;
 
   std::string error;
   std::optional<Window> window = Window::open(kWidth, kHeight, "phong", error);
   if (!window) {
+    if (!scene) return kBadInput;  // its errors are printed, and there is nowhere to show them
     std::cerr << "phong view: " << error << "\n"
               << "phong view: without a display, draw to a file instead: phong render "
               << options.sm.string() << " -o frame.png\n";
     return kGraphics;
   }
-  Diagnostics gpuDiags;
-  std::optional<Renderer> renderer = Renderer::create(*scene, gpuDiags);
-  std::cerr << format(gpuDiags);
-  if (!renderer) return kGraphics;
-  LiveScene live(options, std::move(*scene), std::move(*renderer));
+  // A scene with errors (or whose shaders do not compile) waits, shown as its errors, for a fix.
+  LiveScene live = LiveScene::start(options, std::move(scene), std::move(diags), std::cerr);
+  if (!live.loaded()) std::cerr << kWaiting;
   std::optional<MarkerPainter> markers = MarkerPainter::create(error);
   if (!markers) {
     std::cerr << "phong view: " << error << "\n";
     return kGraphics;
   }
 
-  // Without a panel the viewer still runs, only without Tab.
+  // Without a panel the viewer still runs, only without Tab, and errors go to the terminal alone.
   std::optional<Panel> panel = Panel::create(*window, error);
   if (!panel) std::cerr << "phong view: no panel: " << error << "\n";
-  Scene edited = live.scene();  // what the panel changes; applied each frame it changes
+  // What the panel changes; applied each frame it changes.
+  Scene edited = live.loaded() ? live.scene() : Scene{};
 
-  FlyCamera camera(live.scene().camera);
+  FlyCamera camera(live.loaded() ? live.scene().camera : Camera{});
   bool paused = false, showLights = args.showLights, panelOpen = args.panel && panel;
   double sceneTime = 0.0, last = window->time(), fpsStart = last, nextWatch = last;
   int frames = 0, fpsFrames = 0;
@@ -104,7 +116,7 @@ int runView(const LoadOptions& options, const ViewArgs& args) {
     const bool keys = !(panelOpen && panel->wantsKeyboard());
     const bool mouse = !(panelOpen && panel->wantsMouse());
     if (panel && panelTogglePressed()) panelOpen = !panelOpen;
-    if (window->wasPressed(Key::Escape)) window->requestClose();
+    if (window->wasPressed(Key::Escape) || closeAsked) window->requestClose();
     if (window->wasPressed(Key::P) && keys) paused = !paused;
     if (window->wasPressed(Key::L) && keys) showLights = !showLights;
     bool reload = window->wasPressed(Key::R) && keys;
@@ -119,11 +131,21 @@ int runView(const LoadOptions& options, const ViewArgs& args) {
     if (reload) {
       // The camera stays where the user took it, and time goes on.
       std::cerr << "phong view: reloading " << options.sm.string() << "\n";
-      if (!live.reload(std::cerr))
-        std::cerr << "phong view: the files have errors; still showing the scene as it was\n";
-      edited = live.scene();  // the panel's edits give way to the files
+      const bool wasLoaded = live.loaded(), hadErrors = live.failure().hasErrors();
+      if (live.reload(std::cerr)) {
+        if (!wasLoaded) {  // the first scene: its camera and time start as at a start
+          camera = FlyCamera(live.scene().camera);
+          sceneTime = 0.0;
+        }
+        if (hadErrors) std::cerr << "phong view: no errors now\n";
+        edited = live.scene();  // the panel's edits give way to the files
+      } else {
+        std::cerr << (wasLoaded ? "phong view: the files have errors; still showing the scene as "
+                                  "it was\n"
+                                : kWaiting);
+      }
     }
-    if (panelOpen && scenePanel(edited, live.renderer(), sceneTime) &&
+    if (panelOpen && live.loaded() && scenePanel(edited, live.renderer(), sceneTime) &&
         !live.apply(edited, std::cerr))
       std::cerr << "phong view: the edited scene does not build; still showing it as it was\n";
 
@@ -151,17 +173,23 @@ int runView(const LoadOptions& options, const ViewArgs& args) {
       continue;
     }
     window->bindFramebuffer();
-    const Camera cam = camera.camera();
-    const glm::mat4 view = camera.view(), projection = projectionMatrix(cam, width, height);
-    live.renderer().draw(view, projection, camera.position(), sceneTime, width, height);
-    if (showLights) {
-      std::vector<Marker> m = lightMarkers(live.scene(), sceneTime, camera.position());
-      markers->draw(projection * view, m);
+    if (live.loaded()) {
+      const Camera cam = camera.camera();
+      const glm::mat4 view = camera.view(), projection = projectionMatrix(cam, width, height);
+      live.renderer().draw(view, projection, camera.position(), sceneTime, width, height);
+      if (showLights) {
+        std::vector<Marker> m = lightMarkers(live.scene(), sceneTime, camera.position());
+        markers->draw(projection * view, m);
+      }
+    } else {
+      window->clear(kClearColour.r, kClearColour.g, kClearColour.b);
     }
+    if (panel && live.failure().hasErrors()) errorOverlay(live.failure(), live.loaded());
     if (panel) panel->render();
     ++frames;
     ++fpsFrames;
-    const bool lastFrame = args.exitAfter > 0 && frames >= args.exitAfter;
+    const bool lastFrame =
+        (args.exitAfter > 0 && frames >= args.exitAfter) || window->shouldClose();
     if (window->wasPressed(Key::F12)) {
       char name[64];
       std::snprintf(name, sizeof name, "phong_%04d.png", frames);
@@ -172,9 +200,10 @@ int runView(const LoadOptions& options, const ViewArgs& args) {
     window->swapBuffers();
     if (now - fpsStart >= 0.5) {
       char title[128];
-      std::snprintf(title, sizeof title, "phong - %s - %.0f FPS, t = %.1f s%s",
+      std::snprintf(title, sizeof title, "phong - %s%s - %.0f FPS, t = %.1f s%s",
                     (options.sm.parent_path().filename() / options.sm.filename()).string().c_str(),
-                    fpsFrames / (now - fpsStart), sceneTime, paused ? " (paused)" : "");
+                    live.failure().hasErrors() ? " (errors)" : "", fpsFrames / (now - fpsStart),
+                    sceneTime, paused ? " (paused)" : "");
       window->setTitle(title);
       fpsStart = now;
       fpsFrames = 0;

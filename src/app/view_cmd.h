@@ -18,7 +18,8 @@ struct ViewArgs {
 
 void addViewOptions(CLI::App* cmd, ViewArgs& args);
 
-// Exit status: 0 ok, 2 bad scene, 3 no window or GL failure.
+// Exit status: 0 ok, 2 bad scene (and no window to show its errors in), 3 no window or GL failure.
+// With a window, a scene with errors shows them and waits for its files to change.
 int runView(const LoadOptions& scene, const ViewArgs& args);
 
 }  // namespace phong

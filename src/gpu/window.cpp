@@ -128,4 +128,11 @@ void Window::mouseDelta(double& dx, double& dy) {
 
 void Window::bindFramebuffer() { glBindFramebuffer(GL_FRAMEBUFFER, 0); }
 
+void Window::clear(float r, float g, float b) {
+  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  glDepthMask(GL_TRUE);
+  glClearColor(r, g, b, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+}
+
 }  // namespace phong

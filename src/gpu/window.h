@@ -36,6 +36,8 @@ class Window {
 
   // Binds the window's own framebuffer for drawing and reading.
   void bindFramebuffer();
+  // Clears the bound framebuffer to one colour (a frame with no scene to draw).
+  void clear(float r, float g, float b);
 
   struct State;
 
