@@ -58,7 +58,8 @@ class Viewer {
     // exec: the pid written is the viewer's own, for the signal that closes it.
     phong::test::writeFile(
         dir_ / "run.sh",
-        "echo $$ > pid\nexec " + phong::test::shellQuote(PHONG_BINARY) + " view " + args + "\n");
+        "echo $$ > pid\necho \"$DISPLAY\" > display\necho \"$XAUTHORITY\" > xauthority\nexec " +
+            phong::test::shellQuote(PHONG_BINARY) + " view " + args + "\n");
     const std::string q = phong::test::shellQuote(dir_.string());
     const std::string command =
         "cd " + q + " && (" + kXvfb + "sh run.sh > log 2>&1; echo $? > rc) &";
@@ -86,6 +87,31 @@ class Viewer {
            output().find(text) != std::string::npos;
   }
 
+  // Whether the output came to hold `text` `times` times.
+  bool waitFor(const std::string& text, int times) {
+    auto count = [&] {
+      const std::string out = output();
+      int n = 0;
+      for (size_t at = out.find(text); at != std::string::npos; at = out.find(text, at + 1)) ++n;
+      return n;
+    };
+    return waitUntil([&] { return count() >= times || exited(); }) && count() >= times;
+  }
+
+  // Runs xdotool on the viewer's display with `commands`, %w standing for its window.
+  bool xdotool(const std::string& commands) const {
+    std::string c = commands;
+    for (size_t at = c.find("%w"); at != std::string::npos; at = c.find("%w"))
+      c.replace(at, 2, "$w");
+    const std::string display = trimmed(phong::test::readFile(dir_ / "display")),
+                      auth = trimmed(phong::test::readFile(dir_ / "xauthority"));
+    return std::system(("export DISPLAY=" + phong::test::shellQuote(display) +
+                        " XAUTHORITY=" + phong::test::shellQuote(auth) +
+                        "; w=$(xdotool search --name '^phong' | head -n 1) && [ -n \"$w\" ] && "
+                        "xdotool windowfocus $w " + c)
+                           .c_str()) == 0;
+  }
+
   // Closes the window as Esc does (the last frame saved by --screenshot); the exit status.
   int close() {
     const int pid = this->pid();
@@ -98,6 +124,10 @@ class Viewer {
 
  private:
   int pid() const { return std::atoi(phong::test::readFile(dir_ / "pid").c_str()); }
+  static std::string trimmed(std::string s) {
+    while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) s.pop_back();
+    return s;
+  }
 
   template <class Done>
   static bool waitUntil(Done done) {
@@ -274,4 +304,48 @@ TEST(View, ABrokenSceneWithoutADisplayIsBadInput) {
                               " view " + (dir / "SM.txt").string() + " --exit-after 1");
   EXPECT_EQ(r.exitCode, 2) << r.output;
   EXPECT_TRUE(r.lineHas({"SM.txt:", "error:", "SCALLE"})) << r.output;
+}
+
+// The panel's edit saved with Ctrl+S changes exactly its line; undone and saved again, the file
+// is as it was, byte for byte.
+TEST(View, SaveWritesThePanelsEditAndUndoTakesItBack) {
+  TempDir dir;
+  const std::string sm = copyDefaultScene(dir);
+  Viewer viewer(dir, "SM.txt --panel");
+  ASSERT_TRUE(viewer.waitFor("Esc quit")) << viewer.output();
+  // A click on the AMBIENT WEIGHT slider (the panel's fifth row) sets it where it lands.
+  ASSERT_TRUE(viewer.xdotool("mousemove --window %w 190 136 click 1 sleep 0.5 key ctrl+s"));
+  ASSERT_TRUE(viewer.waitFor("phong view: saved SM.txt")) << viewer.output();
+  const std::string saved = phong::test::readFile(dir / "SM.txt");
+  const size_t at = sm.find("AMBIENTWEIGHT 0.2\n");
+  ASSERT_NE(at, std::string::npos);
+  const size_t end = saved.find('\n', at);
+  ASSERT_NE(end, std::string::npos) << saved;
+  EXPECT_EQ(saved.substr(0, at), sm.substr(0, at));
+  EXPECT_EQ(saved.substr(end), sm.substr(at + std::string("AMBIENTWEIGHT 0.2").size()));
+  const std::string line = saved.substr(at, end - at);
+  EXPECT_NE(line, "AMBIENTWEIGHT 0.2");
+  EXPECT_EQ(line.rfind("AMBIENTWEIGHT 0.", 0), 0u) << line;
+  // The watcher reads the saved file again; then undo, and save.
+  ASSERT_TRUE(viewer.waitFor("reloading")) << viewer.output();
+  ASSERT_TRUE(viewer.xdotool("sleep 0.5 key ctrl+z sleep 0.5 key ctrl+s"));
+  ASSERT_TRUE(viewer.waitFor("phong view: saved SM.txt", 2)) << viewer.output();
+  EXPECT_EQ(phong::test::readFile(dir / "SM.txt"), sm);
+  EXPECT_EQ(viewer.close(), 0) << viewer.output();
+}
+
+// --set in the window, then Ctrl+S: the file gets the edits.
+TEST(View, SaveWritesTheSetEdits) {
+  TempDir dir;
+  const std::string sm = copyDefaultScene(dir);
+  Viewer viewer(dir, "SM.txt --set light.1.COLOR=1,0.5,0");
+  ASSERT_TRUE(viewer.waitFor("Esc quit")) << viewer.output();
+  ASSERT_TRUE(viewer.xdotool("key ctrl+s"));
+  ASSERT_TRUE(viewer.waitFor("phong view: saved SM.txt")) << viewer.output();
+  std::string want = sm;
+  const std::string from = "COLOR 0.2, 0.4, 1.0";
+  ASSERT_NE(want.find(from), std::string::npos);
+  want.replace(want.find(from), from.size(), "COLOR 1, 0.5, 0");
+  EXPECT_EQ(phong::test::readFile(dir / "SM.txt"), want);
+  EXPECT_EQ(viewer.close(), 0) << viewer.output();
 }

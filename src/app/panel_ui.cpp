@@ -65,11 +65,17 @@ bool objectWidgets(Object& o, const Renderer::ReadValues& reads) {
 
 }  // namespace
 
-bool scenePanel(Scene& scene, const Renderer& renderer, double& sceneTime) {
+bool scenePanel(Scene& scene, const Renderer& renderer, double& sceneTime, bool unsaved,
+                PanelActions& actions) {
   bool changed = false;
   ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowSize(ImVec2(360, 520), ImGuiCond_FirstUseEver);
   ImGui::Begin("Scene (Tab hides)");
+  actions.save = ImGui::Button(unsaved ? "Save* (Ctrl+S)" : "Save (Ctrl+S)");
+  ImGui::SameLine();
+  actions.undo = ImGui::Button("Undo (Ctrl+Z)");
+  ImGui::SameLine();
+  actions.redo = ImGui::Button("Redo (Ctrl+Y)");
   ImGui::DragScalar("time (s)", ImGuiDataType_Double, &sceneTime, 0.05f, nullptr, nullptr, "%.2f");
   if (ImGui::CollapsingHeader("Ambient", ImGuiTreeNodeFlags_DefaultOpen)) {
     changed |= colour("AMBIENT COLOR", scene.ambientColor);
@@ -95,6 +101,8 @@ bool scenePanel(Scene& scene, const Renderer& renderer, double& sceneTime) {
   ImGui::End();
   return changed;
 }
+
+bool panelHolding() { return ImGui::IsAnyItemActive(); }
 
 bool panelTogglePressed() {
   return !ImGui::GetIO().WantTextInput &&

@@ -9,6 +9,7 @@
 #include "app/fly_camera.h"
 #include "app/live_scene.h"
 #include "app/panel_ui.h"
+#include "app/scene_editor.h"
 #include "gpu/markers.h"
 #include "gpu/panel.h"
 #include "gpu/pixels.h"
@@ -99,13 +100,20 @@ int runView(const LoadOptions& options, const ViewArgs& args) {
   if (!panel) std::cerr << "phong view: no panel: " << error << "\n";
   // What the panel changes; applied each frame it changes.
   Scene edited = live.loaded() ? live.scene() : Scene{};
+  SceneEditor editor(options);
+  if (live.loaded()) editor.loaded(live.scene());
+  auto show = [&] {
+    if (!live.apply(edited, std::cerr))
+      std::cerr << "phong view: the edited scene does not build; still showing it as it was\n";
+  };
 
   FlyCamera camera(live.loaded() ? live.scene().camera : Camera{});
   bool paused = false, showLights = args.showLights, panelOpen = args.panel && panel;
   double sceneTime = 0.0, last = window->time(), fpsStart = last, nextWatch = last;
   int frames = 0, fpsFrames = 0;
-  std::cerr << "phong view: W/S A/D Q/E move, arrows or mouse drag look, P pause, L lights, "
-               "R reload the files, Tab panel, F12 screenshot, Esc quit\n";
+  std::cerr
+      << "phong view: W/S A/D Q/E move, arrows or mouse drag look, P pause, L lights, "
+         "R reload the files, Tab panel, Ctrl+S save, Ctrl+Z undo, F12 screenshot, Esc quit\n";
   while (!window->shouldClose()) {
     window->pollEvents();
     if (panel) panel->newFrame();
@@ -139,18 +147,35 @@ int runView(const LoadOptions& options, const ViewArgs& args) {
         }
         if (hadErrors) std::cerr << "phong view: no errors now\n";
         edited = live.scene();  // the panel's edits give way to the files
+        editor.loaded(edited);
       } else {
         std::cerr << (wasLoaded ? "phong view: the files have errors; still showing the scene as "
                                   "it was\n"
                                 : kWaiting);
       }
     }
-    if (panelOpen && live.loaded() && scenePanel(edited, live.renderer(), sceneTime) &&
-        !live.apply(edited, std::cerr))
-      std::cerr << "phong view: the edited scene does not build; still showing it as it was\n";
+    PanelActions actions;
+    if (panelOpen && live.loaded() &&
+        scenePanel(edited, live.renderer(), sceneTime, editor.unsaved(), actions)) {
+      editor.changed(edited, panelHolding());
+      show();
+    }
+    // Ctrl+S saves, Ctrl+Z undoes, Ctrl+Shift+Z or Ctrl+Y redoes (not while typing in a field).
+    const KeyPress s = window->takePress(Key::S), z = window->takePress(Key::Z),
+                   y = window->takePress(Key::Y);
+    if (live.loaded() && keys) {
+      actions.undo |= z.control && !z.shift;
+      actions.redo |= (z.control && z.shift) || y.control;
+      actions.save |= s.control;
+    }
+    if (live.loaded()) {
+      if (actions.undo && editor.undo(edited)) show();
+      if (actions.redo && editor.redo(edited)) show();
+      if (actions.save) editor.save(std::cerr);
+    }
 
     FlyInput in;
-    if (keys) {
+    if (keys && !window->controlDown()) {  // Ctrl+S is no step back
       in.forward = axis(*window, Key::W, Key::S);
       in.right = axis(*window, Key::D, Key::A);
       in.up = axis(*window, Key::E, Key::Q);
@@ -184,7 +209,8 @@ int runView(const LoadOptions& options, const ViewArgs& args) {
     } else {
       window->clear(kClearColour.r, kClearColour.g, kClearColour.b);
     }
-    if (panel && live.failure().hasErrors()) errorOverlay(live.failure(), live.loaded());
+    const Diagnostics& errors = live.failure().hasErrors() ? live.failure() : editor.failure();
+    if (panel && errors.hasErrors()) errorOverlay(errors, live.loaded());
     if (panel) panel->render();
     ++frames;
     ++fpsFrames;
@@ -200,8 +226,9 @@ int runView(const LoadOptions& options, const ViewArgs& args) {
     window->swapBuffers();
     if (now - fpsStart >= 0.5) {
       char title[128];
-      std::snprintf(title, sizeof title, "phong - %s%s - %.0f FPS, t = %.1f s%s",
+      std::snprintf(title, sizeof title, "phong - %s%s%s - %.0f FPS, t = %.1f s%s",
                     (options.sm.parent_path().filename() / options.sm.filename()).string().c_str(),
+                    editor.unsaved() ? " (unsaved)" : "",
                     live.failure().hasErrors() ? " (errors)" : "", fpsFrames / (now - fpsStart),
                     sceneTime, paused ? " (paused)" : "");
       window->setTitle(title);

@@ -9,7 +9,7 @@ namespace phong {
 
 struct Window::State {
   GLFWwindow* window = nullptr;
-  std::array<bool, static_cast<size_t>(Key::Count)> pressed{};
+  std::array<KeyPress, static_cast<size_t>(Key::Count)> pressed{};
   double lastX = 0, lastY = 0;
   bool haveMouse = false;
   ~State() {
@@ -22,35 +22,52 @@ namespace {
 
 int glfwKey(Key k) {
   switch (k) {
-    case Key::W: return GLFW_KEY_W;
-    case Key::A: return GLFW_KEY_A;
-    case Key::S: return GLFW_KEY_S;
-    case Key::D: return GLFW_KEY_D;
-    case Key::Q: return GLFW_KEY_Q;
-    case Key::E: return GLFW_KEY_E;
-    case Key::Up: return GLFW_KEY_UP;
-    case Key::Down: return GLFW_KEY_DOWN;
-    case Key::Left: return GLFW_KEY_LEFT;
-    case Key::Right: return GLFW_KEY_RIGHT;
-    case Key::P: return GLFW_KEY_P;
-    case Key::L: return GLFW_KEY_L;
-    case Key::R: return GLFW_KEY_R;
-    case Key::Z: return GLFW_KEY_Z;
-    case Key::Y: return GLFW_KEY_Y;
-    case Key::Control: return GLFW_KEY_LEFT_CONTROL;
-    case Key::Shift: return GLFW_KEY_LEFT_SHIFT;
-    case Key::F12: return GLFW_KEY_F12;
-    case Key::Escape: return GLFW_KEY_ESCAPE;
-    case Key::Count: break;
+    case Key::W:
+      return GLFW_KEY_W;
+    case Key::A:
+      return GLFW_KEY_A;
+    case Key::S:
+      return GLFW_KEY_S;
+    case Key::D:
+      return GLFW_KEY_D;
+    case Key::Q:
+      return GLFW_KEY_Q;
+    case Key::E:
+      return GLFW_KEY_E;
+    case Key::Up:
+      return GLFW_KEY_UP;
+    case Key::Down:
+      return GLFW_KEY_DOWN;
+    case Key::Left:
+      return GLFW_KEY_LEFT;
+    case Key::Right:
+      return GLFW_KEY_RIGHT;
+    case Key::P:
+      return GLFW_KEY_P;
+    case Key::L:
+      return GLFW_KEY_L;
+    case Key::R:
+      return GLFW_KEY_R;
+    case Key::Z:
+      return GLFW_KEY_Z;
+    case Key::Y:
+      return GLFW_KEY_Y;
+    case Key::F12:
+      return GLFW_KEY_F12;
+    case Key::Escape:
+      return GLFW_KEY_ESCAPE;
+    case Key::Count:
+      break;
   }
   return GLFW_KEY_UNKNOWN;
 }
 
-void onKey(GLFWwindow* w, int key, int, int action, int) {
+void onKey(GLFWwindow* w, int key, int, int action, int mods) {
   auto* s = static_cast<Window::State*>(glfwGetWindowUserPointer(w));
   if (action != GLFW_PRESS) return;
   for (size_t i = 0; i < s->pressed.size(); ++i)
-    if (glfwKey(static_cast<Key>(i)) == key) s->pressed[i] = true;
+    if (glfwKey(static_cast<Key>(i)) == key)
+      s->pressed[i] = {true, (mods & GLFW_MOD_CONTROL) != 0, (mods & GLFW_MOD_SHIFT) != 0};
 }
 
 std::string lastGlfwError() {
@@ -101,23 +118,25 @@ bool Window::shouldClose() const { return glfwWindowShouldClose(state_->window);
 void Window::requestClose() { glfwSetWindowShouldClose(state_->window, GLFW_TRUE); }
 void Window::pollEvents() { glfwPollEvents(); }
 void Window::swapBuffers() { glfwSwapBuffers(state_->window); }
-void Window::setTitle(const std::string& title) { glfwSetWindowTitle(state_->window, title.c_str()); }
+void Window::setTitle(const std::string& title) {
+  glfwSetWindowTitle(state_->window, title.c_str());
+}
 void Window::framebufferSize(int& width, int& height) const {
   glfwGetFramebufferSize(state_->window, &width, &height);
 }
 double Window::time() const { return glfwGetTime(); }
 
-bool Window::isDown(Key k) const {
-  auto down = [&](int key) { return glfwGetKey(state_->window, key) == GLFW_PRESS; };
-  if (k == Key::Control) return down(GLFW_KEY_LEFT_CONTROL) || down(GLFW_KEY_RIGHT_CONTROL);
-  if (k == Key::Shift) return down(GLFW_KEY_LEFT_SHIFT) || down(GLFW_KEY_RIGHT_SHIFT);
-  return down(glfwKey(k));
+bool Window::isDown(Key k) const { return glfwGetKey(state_->window, glfwKey(k)) == GLFW_PRESS; }
+
+bool Window::controlDown() const {
+  return glfwGetKey(state_->window, GLFW_KEY_LEFT_CONTROL) == GLFW_PRESS ||
+         glfwGetKey(state_->window, GLFW_KEY_RIGHT_CONTROL) == GLFW_PRESS;
 }
 
-bool Window::wasPressed(Key k) {
-  bool& p = state_->pressed[static_cast<size_t>(k)];
-  bool was = p;
-  p = false;
+KeyPress Window::takePress(Key k) {
+  KeyPress& p = state_->pressed[static_cast<size_t>(k)];
+  const KeyPress was = p;
+  p = KeyPress{};
   return was;
 }
 

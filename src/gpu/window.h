@@ -7,10 +7,12 @@
 
 namespace phong {
 
-enum class Key {
-  W, A, S, D, Q, E, Up, Down, Left, Right, P, L, R, Z, Y, F12, Escape,
-  Control, Shift,  // either of the two
-  Count
+enum class Key { W, A, S, D, Q, E, Up, Down, Left, Right, P, L, R, Z, Y, F12, Escape, Count };
+
+// A key pressed since it was last asked about, and the modifiers held as it went down.
+struct KeyPress {
+  bool pressed = false;
+  bool control = false, shift = false;
 };
 
 class Window {
@@ -34,7 +36,9 @@ class Window {
   double time() const;  // seconds since the window opened
 
   bool isDown(Key k) const;
-  bool wasPressed(Key k);  // pressed since the last call (edge, not level)
+  bool wasPressed(Key k) { return takePress(k).pressed; }  // since the last call (an edge)
+  KeyPress takePress(Key k);
+  bool controlDown() const;  // either Ctrl key
   bool mouseDragging() const;
   void mouseDelta(double& dx, double& dy);  // movement since the last call
 
