@@ -4,6 +4,7 @@
 #include <string_view>
 
 #include "formats/sm.h"
+#include "formats/sm_edit.h"
 #include "fuzz_common.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
@@ -28,6 +29,33 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     if (!diags.hasErrors() && l.type == phong::LightType::Directional) {
       PHONG_FUZZ_CHECK(!(l.posDir == glm::vec3(0.0f)));
       PHONG_FUZZ_CHECK(l.motion == phong::Motion::None);
+    }
+  }
+
+  // The writer on the same text: an edit of each kind of record, and its value read back.
+  std::vector<phong::SmEdit> edits;
+  for (const char* key : {"camera.FAR=77", "fog.START=2", "ambient.WEIGHT=0.5"}) {
+    std::string error;
+    edits.push_back(*phong::parseSmEdit(key, error));
+  }
+  if (!sm.lights.empty()) {
+    phong::SmEdit e;
+    e.record = phong::SmRecord::Light;
+    e.id = sm.lights[0].head.id;
+    e.field = "COLOR";
+    e.value = "0.5, 0.25, *";
+    e.spelled = "light COLOR";
+    edits.push_back(e);
+  }
+  phong::Diagnostics editDiags;
+  if (const std::optional<std::string> edited = phong::editSm(text, "SM.txt", edits, editDiags)) {
+    phong::Diagnostics again;
+    const phong::SmFile back = phong::parseSm(*edited, "SM.txt", again);
+    PHONG_FUZZ_CHECK(again.errorCount() <= diags.errorCount());
+    if (!diags.hasErrors()) {
+      PHONG_FUZZ_CHECK(!back.cameras.empty() && back.cameras[0].farPlane == 77.0f);
+      PHONG_FUZZ_CHECK(back.fog && back.fog->start == 2.0f);
+      PHONG_FUZZ_CHECK(back.ambientWeight == 0.5f);
     }
   }
   return 0;

@@ -34,13 +34,6 @@ constexpr SectionInfo kSections[] = {
     {"FOG", Section::Fog, Purpose::General},
 };
 
-// A keyword as written, upper case, without a trailing colon ("LightsCount:" -> LIGHTSCOUNT).
-std::string keywordOf(const Token& t) {
-  std::string k = upper(t.text);
-  if (k.size() > 1 && k.back() == ':') k.pop_back();
-  return k;
-}
-
 bool isOneOf(const std::string& k, std::initializer_list<const char*> names) {
   for (const char* n : names)
     if (k == n) return true;

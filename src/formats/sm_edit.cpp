@@ -29,12 +29,6 @@ const char* recordWord(SmRecord r) {
   return "?";
 }
 
-std::string keywordOf(const Token& t) {
-  std::string k = upper(t.text);
-  if (k.size() > 1 && k.back() == ':') k.pop_back();
-  return k;
-}
-
 // Where one field's line is: its values start at token `value`.
 struct Site {
   size_t line = 0;

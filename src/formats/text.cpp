@@ -109,6 +109,12 @@ bool iequals(std::string_view a, std::string_view b) {
   return true;
 }
 
+std::string keywordOf(const Token& t) {
+  std::string k = upper(t.text);
+  if (k.size() > 1 && k.back() == ':') k.pop_back();
+  return k;
+}
+
 std::string upper(std::string_view s) {
   std::string out(s);
   for (char& c : out)

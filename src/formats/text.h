@@ -35,6 +35,8 @@ struct Line {
 std::vector<Line> tokenize(std::string_view text, SourceReporter& report);
 
 bool iequals(std::string_view a, std::string_view b);
+// A keyword as written, upper case, without a trailing colon ("LightsCount:" -> LIGHTSCOUNT).
+std::string keywordOf(const Token& t);
 std::string upper(std::string_view s);
 
 // Strict numbers: "-1", "0.5", ".5", "1e-3", "+2". NaN, infinities and overflow are refused.
