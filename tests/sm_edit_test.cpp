@@ -432,3 +432,34 @@ TEST(SmEdit, TheProgramsOwnEdits) {
   ASSERT_TRUE(out) << phong::format(d);
   EXPECT_EQ(*out, with(with(text, "SHADER 1\n", "SHADER 1\nSCALE 50, 50, 50\n"), "RANGE 4\n", ""));
 }
+
+// #Cameras with ID records, camera speeds in two words, fog lines without #FOG among them.
+TEST(SmEdit, CamerasByIdTwoWordSpeedsAndHeaderlessFog) {
+  const std::string text =
+      "#Cameras: 2\n"
+      "ID 0\n"
+      "POSITION 0, 1, 5\n"
+      "MOVING SPEED 10\n"
+      "ROTATING SPEED 1\n"
+      "ID 1\n"
+      "POSITION 9, 9, 9\n"
+      "\n"
+      "FOG_START 10.0\n"
+      "FOG_LENGTH 200.0\n";
+  Edited e = edit(text, {"camera.SPEED=4", "camera.SPEED_ROT=0.5", "camera.POSITION=0,2,5",
+                         "fog.RANGE=150", "fog.COLOR=0.5,0.5,0.5"});
+  ASSERT_TRUE(e.text) << phong::format(e.diags);
+  std::string want = with(text, "MOVING SPEED 10", "MOVING SPEED 4");
+  want = with(want, "ROTATING SPEED 1", "ROTATING SPEED 0.5");
+  want = with(want, "POSITION 0, 1, 5", "POSITION 0, 2, 5");
+  want = with(want, "FOG_LENGTH 200.0\n", "FOG_LENGTH 150\nFOG_COLOR 0.5, 0.5, 0.5\n");
+  EXPECT_EQ(*e.text, want);
+  Diagnostics d;
+  const phong::SmFile sm = phong::parseSm(*e.text, "SM.txt", d);
+  ASSERT_EQ(sm.cameras.size(), 2u);
+  EXPECT_EQ(sm.cameras[0].speed, 4.0f);
+  EXPECT_EQ(sm.cameras[1].position, glm::vec3(9.0f));
+  ASSERT_TRUE(sm.fog);
+  EXPECT_EQ(sm.fog->range, 150.0f);
+  EXPECT_EQ(sm.fog->color, glm::vec4(0.5f, 0.5f, 0.5f, 1.0f));
+}
