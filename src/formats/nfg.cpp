@@ -11,6 +11,8 @@
 #include <string>
 #include <system_error>
 
+#include "formats/numbers.h"
+
 namespace phong {
 namespace {
 
@@ -149,18 +151,18 @@ Integer Parser::readInteger() {
 // 0: a finite number; 1: not a number; 2: not finite (nan, inf, overflow).
 int Parser::readFloat(float& v) {
   const char* s = p_;
-  // std::from_chars takes no leading '+'.
+  // from_chars takes no leading '+'.
   if (s < end_ && *s == '+') {
     ++s;
     if (s == end_ || !(isDigit(*s) || *s == '.')) return 1;
   }
-  auto [ptr, ec] = std::from_chars(s, end_, v);
+  auto [ptr, ec] = numberFromChars(s, end_, v);
   if (ec == std::errc::invalid_argument) return 1;
   if (ec == std::errc::result_out_of_range) {
     // Too small for a float is zero (or a denormal); too large is infinite.
     p_ = ptr;
     double d = 0.0;
-    auto [dptr, dec] = std::from_chars(s, ptr, d);
+    auto [dptr, dec] = numberFromChars(s, ptr, d);
     if (dec == std::errc() && dptr == ptr) {
       if (std::fabs(d) > double(std::numeric_limits<float>::max())) return 2;
       v = static_cast<float>(d);

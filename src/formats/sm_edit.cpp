@@ -7,6 +7,7 @@
 #include <fstream>
 #include <map>
 
+#include "formats/numbers.h"
 #include "formats/sm.h"
 #include "formats/text.h"
 
@@ -565,11 +566,7 @@ std::optional<SmEdit> parseSmEdit(std::string_view text, std::string& error) {
   return e;
 }
 
-std::string smNumber(float v) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
+std::string smNumber(float v) { return shortestNumber(v); }
 
 std::optional<std::string> editSm(std::string_view text, std::string_view file,
                                   std::span<const SmEdit> edits, Diagnostics& out) {

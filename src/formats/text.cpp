@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "formats/numbers.h"
+
 namespace phong {
 namespace {
 
@@ -129,7 +131,7 @@ NumberStatus parseDouble(std::string_view s, double& out) {
   char first = s[0] == '-' ? (s.size() > 1 ? s[1] : '\0') : s[0];
   if (!(first == '.' || (first >= '0' && first <= '9'))) return NumberStatus::NotANumber;
   double v = 0;
-  auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+  auto [ptr, ec] = numberFromChars(s.data(), s.data() + s.size(), v);
   if (ptr != s.data() + s.size()) return NumberStatus::NotANumber;
   if (ec == std::errc::result_out_of_range) return NumberStatus::NotFinite;
   if (ec != std::errc() || !std::isfinite(v)) return NumberStatus::NotANumber;
