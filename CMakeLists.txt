@@ -14,6 +14,7 @@ option(PHONG_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitize
 option(PHONG_FUZZ "Build libFuzzer targets (clang only)" OFF)
 option(PHONG_BENCH "Build benchmarks" OFF)
 option(PHONG_TESTS "Build tests" ON)
+option(PHONG_WEB "Build for the browser with Emscripten (scripts/web.sh): the parsers and their tests for node" OFF)
 
 include(GNUInstallDirs)
 
@@ -32,8 +33,19 @@ if(PHONG_FUZZ)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-find_package(glm REQUIRED)
-find_package(CLI11 CONFIG REQUIRED)
+if(PHONG_WEB)
+  # Host headers come from a folder of links (glm, stb, tinygltf, tinyobjloader, nlohmann): never
+  # /usr/include itself, whose glibc headers would shadow Emscripten's libc.
+  set(PHONG_WEB_INCLUDE "${CMAKE_BINARY_DIR}/include" CACHE PATH "Links to the host's header-only libraries")
+  add_library(glm::glm INTERFACE IMPORTED)
+  target_include_directories(glm::glm INTERFACE ${PHONG_WEB_INCLUDE})
+  # Exceptions are off by default in Emscripten (a throw aborts); the parsers' libraries throw.
+  add_compile_options(-fwasm-exceptions)
+  add_link_options(-fwasm-exceptions -sALLOW_MEMORY_GROWTH=1)
+else()
+  find_package(glm REQUIRED)
+  find_package(CLI11 CONFIG REQUIRED)
+endif()
 
 # Pure parsers: text or bytes in, plain structs and diagnostics out.
 file(GLOB PHONG_FORMATS_SOURCES CONFIGURE_DEPENDS src/formats/*.cpp)
@@ -50,6 +62,15 @@ target_link_libraries(phong_scene PUBLIC phong_formats PRIVATE phong_warnings)
 file(GLOB PHONG_SHADING_SOURCES CONFIGURE_DEPENDS src/shading/*.cpp)
 add_library(phong_shading STATIC ${PHONG_SHADING_SOURCES})
 target_link_libraries(phong_shading PUBLIC phong_scene PRIVATE phong_warnings)
+
+# The web build shares the libraries above; what else it builds is in web/.
+if(PHONG_WEB)
+  if(PHONG_TESTS)
+    enable_testing()
+  endif()
+  add_subdirectory(web)
+  return()
+endif()
 
 # Every GL call lives here: EGL/GLFW contexts, RAII handles, the renderer, PNG output (it follows
 # shading/'s light plans and clusters).

@@ -3,9 +3,11 @@
 
 #include <fcntl.h>
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+#if !defined(__EMSCRIPTEN__)
 #include <linux/fs.h>
 #include <sys/ioctl.h>
-#include <sys/stat.h>
+#endif
 
 #include <filesystem>
 #include <string>
@@ -353,6 +355,8 @@ TEST(SmEdit, EveryFieldKeywordIsRead) {
       }
 }
 
+// Not in the web build: node's file access has no immutable flag, and root writes anywhere.
+#if !defined(__EMSCRIPTEN__)
 TEST(SmEdit, AReadOnlyFolderLeavesTheFileWhole) {
   phong::test::TempDir dir;
   const fs::path file = dir / "SM.txt";
@@ -380,6 +384,7 @@ TEST(SmEdit, AReadOnlyFolderLeavesTheFileWhole) {
   EXPECT_EQ(phong::test::readFile(file), kCourse);
   EXPECT_EQ(std::distance(fs::directory_iterator(dir.path()), fs::directory_iterator()), 1);
 }
+#endif
 
 TEST(SmEdit, ReplaceFileKeepsNothingButTheNewFile) {
   phong::test::TempDir dir;

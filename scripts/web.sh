@@ -1,0 +1,47 @@
+#!/usr/bin/env bash
+# The web build: Emscripten (WebGL2 = OpenGL ES 3.0) into build-web/.
+# Usage: scripts/web.sh          installs what it needs and builds
+#        scripts/web.sh test     builds and runs the parser tests under node
+# Idempotent: packages already present are left alone; apt-get update runs at most once.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+mode=${1:-build}
+dir=build-web
+
+# ---- Packages: emscripten 3.1.6 and binaryen from Debian, GoogleTest's sources, the header-only
+# libraries the shared code includes.
+packages=(emscripten binaryen googletest
+  libglm-dev libstb-dev libtinygltf-dev libtinyobjloader-dev nlohmann-json3-dev)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")
+done
+# node and npm may come from another packaging than Debian's; any will do.
+command -v node >/dev/null || missing+=(nodejs)
+command -v npm >/dev/null || missing+=(npm)
+if ((${#missing[@]})); then
+  sudo_cmd=()
+  [[ $(id -u) -eq 0 ]] || sudo_cmd=(sudo)
+  export DEBIAN_FRONTEND=noninteractive
+  "${sudo_cmd[@]}" apt-get update -qq
+  "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+# Emscripten's tools are node programs that need Debian's node modules (acorn, ...).
+export NODE_PATH=/usr/share/nodejs${NODE_PATH:+:$NODE_PATH}
+
+# ---- Host headers the shared code needs, as links: never -I/usr/include (glibc's headers).
+mkdir -p "$dir/include"
+for h in /usr/include/glm /usr/include/nlohmann /usr/include/tiny_gltf.h /usr/include/tiny_obj_loader.h \
+         /usr/include/stb/stb_image.h /usr/include/stb/stb_image_write.h; do
+  ln -sfn "$h" "$dir/include/$(basename "$h")"
+done
+
+if [[ ! -f $dir/CMakeCache.txt ]]; then
+  emcmake cmake -S . -B "$dir" -G Ninja -DPHONG_WEB=ON -DCMAKE_BUILD_TYPE=Release >/dev/null
+fi
+cmake --build "$dir" --target phong_web_tests
+
+if [[ $mode == test ]]; then
+  ctest --test-dir "$dir" --output-on-failure
+fi
