@@ -1,16 +1,22 @@
 #!/usr/bin/env bash
 # The web build: Emscripten (WebGL2 = OpenGL ES 3.0) into build-web/.
 # Usage: scripts/web.sh          installs what it needs and builds
-#        scripts/web.sh test     builds and runs the parser tests under node
+#        scripts/web.sh test     builds, runs the parser tests under node and the page in
+#                                headless Chromium (compared with the golden image)
+#        scripts/web.sh serve    serves build-web/ on 127.0.0.1:8080
 # Idempotent: packages already present are left alone; apt-get update runs at most once.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 mode=${1:-build}
 dir=build-web
 
+if [[ $mode == serve ]]; then
+  exec python3 -m http.server 8080 --bind 127.0.0.1 --directory "$dir"
+fi
+
 # ---- Packages: emscripten 3.1.6 and binaryen from Debian, GoogleTest's sources, the header-only
-# libraries the shared code includes.
-packages=(emscripten binaryen googletest
+# libraries the shared code includes; chromium and python3 for the page and its test.
+packages=(emscripten binaryen chromium googletest python3
   libglm-dev libstb-dev libtinygltf-dev libtinyobjloader-dev nlohmann-json3-dev)
 missing=()
 for p in "${packages[@]}"; do
@@ -40,8 +46,13 @@ done
 if [[ ! -f $dir/CMakeCache.txt ]]; then
   emcmake cmake -S . -B "$dir" -G Ninja -DPHONG_WEB=ON -DCMAKE_BUILD_TYPE=Release >/dev/null
 fi
-cmake --build "$dir" --target phong_web_tests
+cmake --build "$dir" --target phong_web_tests phong_web
 
 if [[ $mode == test ]]; then
   ctest --test-dir "$dir" --output-on-failure
+  # puppeteer-core drives the machine's chromium; it never downloads a browser.
+  if [[ ! -d $dir/npm/node_modules/puppeteer-core ]]; then
+    PUPPETEER_SKIP_DOWNLOAD=1 npm install --no-audit --no-fund --prefix "$dir/npm" puppeteer-core@24
+  fi
+  NODE_PATH=$PWD/$dir/npm/node_modules:$NODE_PATH PHONG_WEB_DIR=$PWD/$dir node --test web/page_test.cjs
 fi

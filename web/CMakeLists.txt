@@ -24,3 +24,27 @@ if(PHONG_TESTS)
   add_test(NAME WebParsers COMMAND node --no-experimental-fetch $<TARGET_FILE:phong_web_tests>)
 endif()
 
+# The page: the renderer and the viewer's input on WebGL2 (OpenGL ES 3.0) through Emscripten's
+# GLFW. No EGL context (context.cpp) and no panel (panel.cpp) yet.
+file(GLOB PHONG_WEB_GPU_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/gpu/*.cpp)
+list(REMOVE_ITEM PHONG_WEB_GPU_SOURCES ${CMAKE_SOURCE_DIR}/src/gpu/context.cpp
+                                       ${CMAKE_SOURCE_DIR}/src/gpu/panel.cpp)
+add_library(phong_web_gpu STATIC ${PHONG_WEB_GPU_SOURCES})
+target_link_libraries(phong_web_gpu PUBLIC phong_scene phong_shading PRIVATE phong_warnings)
+
+add_executable(phong_web ${CMAKE_SOURCE_DIR}/src/web/main.cpp ${CMAKE_SOURCE_DIR}/src/app/fly_camera.cpp)
+target_include_directories(phong_web PRIVATE ${CMAKE_SOURCE_DIR}/src)
+target_link_libraries(phong_web PRIVATE phong_web_gpu phong_warnings)
+# build-web/ is the site: index.html, phong.js, phong.wasm and phong.data (scenes and shaders).
+set_target_properties(phong_web PROPERTIES OUTPUT_NAME phong RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+target_link_options(phong_web PRIVATE
+  -sUSE_GLFW=3 -sUSE_WEBGL2=1 -sMIN_WEBGL_VERSION=2 -sMAX_WEBGL_VERSION=2
+  # Keeps the drawn frame in the canvas for whoever reads it back (tests, screenshots).
+  -sGL_TESTING=1
+  "SHELL:--preload-file ${CMAKE_SOURCE_DIR}/scenes@/scenes"
+  "SHELL:--preload-file ${CMAKE_SOURCE_DIR}/shaders@/shaders")
+# The preloaded files are packed at link time: a changed scene or shader links again.
+file(GLOB_RECURSE PHONG_WEB_DATA CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/scenes/* ${CMAKE_SOURCE_DIR}/shaders/*)
+set_property(TARGET phong_web APPEND PROPERTY LINK_DEPENDS ${CMAKE_SOURCE_DIR}/web/index.html ${PHONG_WEB_DATA})
+add_custom_command(TARGET phong_web POST_BUILD
+  COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_SOURCE_DIR}/web/index.html ${CMAKE_BINARY_DIR}/index.html)

@@ -31,12 +31,18 @@ Mesh uploadMesh(const NfgMesh& mesh) {
   glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(mesh.vertices.size() * sizeof(NfgVertex)),
                mesh.vertices.data(), GL_STATIC_DRAW);
   glBindBuffer(GL_ARRAY_BUFFER, 0);
-  // The element buffer is bound with each object's vertex array; here it is only filled.
-  glBindBuffer(GL_COPY_WRITE_BUFFER, m.indices.get());
-  glBufferData(GL_COPY_WRITE_BUFFER,
+  // The element buffer is bound with each object's vertex array; here it is only filled. WebGL
+  // fixes a buffer's kind at its first binding, so it is filled bound as an element buffer, in a
+  // vertex array of its own: no other vertex array's state changes.
+  GLint boundArray = 0;
+  glGetIntegerv(GL_VERTEX_ARRAY_BINDING, &boundArray);
+  const gl::VertexArray filling = gl::VertexArray::create();
+  glBindVertexArray(filling.get());
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, m.indices.get());
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER,
                static_cast<GLsizeiptr>(mesh.indices.size() * sizeof(uint32_t)), mesh.indices.data(),
                GL_STATIC_DRAW);
-  glBindBuffer(GL_COPY_WRITE_BUFFER, 0);
+  glBindVertexArray(static_cast<GLuint>(boundArray));
   m.indexCount = static_cast<GLsizei>(mesh.indices.size());
   return m;
 }

@@ -71,15 +71,20 @@ void onKey(GLFWwindow* w, int key, int, int action, int mods) {
 }
 
 std::string lastGlfwError() {
+#if defined(__EMSCRIPTEN__)
+  // Emscripten's GLFW is 3.2, without glfwGetError.
+  return "the browser gives no WebGL2 context";
+#else
   const char* text = nullptr;
   glfwGetError(&text);
   return text ? text : "unknown error";
+#endif
 }
 
 }  // namespace
 
 std::optional<Window> Window::open(int width, int height, const std::string& title,
-                                   std::string& error) {
+                                   std::string& error, int samples) {
   if (!glfwInit()) {
     error = "cannot open a window: " + lastGlfwError() +
             " (no display? use 'phong render' to draw without one)";
@@ -90,7 +95,11 @@ std::optional<Window> Window::open(int width, int height, const std::string& tit
   glfwWindowHint(GLFW_CLIENT_API, GLFW_OPENGL_ES_API);
   glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
   glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 0);
-  glfwWindowHint(GLFW_SAMPLES, 4);
+  glfwWindowHint(GLFW_SAMPLES, samples);
+#if defined(__EMSCRIPTEN__)
+  // An opaque canvas: where blending leaves alpha below 1 the page must not show through.
+  glfwWindowHint(GLFW_ALPHA_BITS, 0);
+#endif
   // The native context API first, then EGL, which some drivers only offer for GL ES.
   for (int api : {GLFW_NATIVE_CONTEXT_API, GLFW_EGL_CONTEXT_API}) {
     glfwWindowHint(GLFW_CONTEXT_CREATION_API, api);

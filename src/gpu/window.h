@@ -18,8 +18,9 @@ struct KeyPress {
 class Window {
  public:
   // Nothing, with `error` saying why, when there is no display or no GL ES context.
+  // `samples`: multisampling of the window's framebuffer (0: one sample per pixel).
   static std::optional<Window> open(int width, int height, const std::string& title,
-                                    std::string& error);
+                                    std::string& error, int samples = 4);
 
   Window(Window&&) noexcept;
   Window& operator=(Window&&) noexcept;

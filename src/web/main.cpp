@@ -1,0 +1,211 @@
+// The browser's phong: a bundled scene from the preloaded files, drawn by the native renderer on
+// WebGL2 through Emscripten's GLFW. The page's address picks what to show:
+//   ?scene=NAME&time=T&size=WxH&paused=1   (panel=0 is accepted; there is no panel yet)
+// document.title becomes "phong: ready" once the first frame is drawn, "phong: error" when there
+// is none to draw; diagnostics go to the page (index.html shows stderr).
+#include <emscripten.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "app/fly_camera.h"
+#include "gpu/markers.h"
+#include "gpu/renderer.h"
+#include "gpu/window.h"
+#include "scene/scene.h"
+
+namespace phong {
+namespace {
+
+// Where --preload-file puts the bundled data.
+const std::filesystem::path kScenes = "/scenes", kShaders = "/shaders";
+
+struct PageOptions {
+  std::string scene = "tarea10";
+  double time = 0;
+  int width = 960, height = 720;
+  bool paused = false;
+};
+
+// The value of `key` in a query string "?a=1&b=2"; empty when absent.
+std::string queryValue(std::string_view query, std::string_view key) {
+  if (!query.empty() && query[0] == '?') query.remove_prefix(1);
+  while (!query.empty()) {
+    const size_t amp = query.find('&');
+    const std::string_view pair = query.substr(0, amp);
+    const size_t eq = pair.find('=');
+    if (pair.substr(0, eq) == key) return eq == std::string_view::npos ? "" : std::string(pair.substr(eq + 1));
+    if (amp == std::string_view::npos) break;
+    query.remove_prefix(amp + 1);
+  }
+  return {};
+}
+
+// Nothing, with a message on stderr, when a value is malformed.
+std::optional<PageOptions> readOptions(std::string_view query) {
+  PageOptions o;
+  if (std::string s = queryValue(query, "scene"); !s.empty()) o.scene = s;
+  // A name, not a path: only the bundled scenes.
+  if (o.scene.find_first_of("/\\") != std::string::npos || o.scene.starts_with(".")) {
+    std::cerr << "phong: scene=" << o.scene << " is not the name of a bundled scene\n";
+    return std::nullopt;
+  }
+  if (std::string s = queryValue(query, "time"); !s.empty()) {
+    char* end = nullptr;
+    o.time = std::strtod(s.c_str(), &end);
+    if (*end != '\0') {
+      std::cerr << "phong: time=" << s << " is not a number of seconds\n";
+      return std::nullopt;
+    }
+  }
+  if (std::string s = queryValue(query, "size"); !s.empty()) {
+    int w = 0, h = 0;
+    char rest = 0;
+    if (std::sscanf(s.c_str(), "%dx%d%c", &w, &h, &rest) != 2 || w <= 0 || h <= 0 || w > 8192 ||
+        h > 8192) {
+      std::cerr << "phong: size=" << s << " is not WIDTHxHEIGHT (for example 960x720)\n";
+      return std::nullopt;
+    }
+    o.width = w;
+    o.height = h;
+  }
+  o.paused = queryValue(query, "paused") == "1";
+  return o;
+}
+
+float axis(const Window& w, Key plus, Key minus) {
+  return (w.isDown(plus) ? 1.0f : 0.0f) - (w.isDown(minus) ? 1.0f : 0.0f);
+}
+
+std::vector<Marker> lightMarkers(const Scene& scene, double t, glm::vec3 eye) {
+  std::vector<Marker> out;
+  for (const Light& l : scene.lights) {
+    if (l.type == LightType::Directional) continue;
+    const LightState s = lightAt(l, t);
+    out.push_back({s.position, s.color, 0.015f * glm::length(s.position - eye)});
+  }
+  return out;
+}
+
+void setTitle(const char* title) {
+  const std::string script = std::string("document.title = '") + title + "'";
+  emscripten_run_script(script.c_str());
+}
+
+// Everything a frame needs; lives as long as the page.
+struct Viewer {
+  Viewer(const PageOptions& o, Window w, Scene s, Renderer r, MarkerPainter m)
+      : options(o), window(std::move(w)), scene(std::move(s)), renderer(std::move(r)),
+        markers(std::move(m)), camera(scene.camera), sceneTime(o.time), last(window.time()),
+        paused(o.paused) {}
+
+  PageOptions options;
+  Window window;
+  Scene scene;
+  Renderer renderer;
+  MarkerPainter markers;
+  FlyCamera camera;
+  double sceneTime = 0, last = 0;
+  bool paused = false, showLights = false, drawn = false;
+
+  void frame() {
+    window.pollEvents();
+    const double now = window.time();
+    const float dt = static_cast<float>(now - last);
+    last = now;
+    if (window.wasPressed(Key::P)) paused = !paused;
+    if (window.wasPressed(Key::L)) showLights = !showLights;
+    FlyInput in;
+    in.forward = axis(window, Key::W, Key::S);
+    in.right = axis(window, Key::D, Key::A);
+    in.up = axis(window, Key::E, Key::Q);
+    in.turn = axis(window, Key::Right, Key::Left);
+    in.tilt = axis(window, Key::Up, Key::Down);
+    double mx = 0, my = 0;
+    window.mouseDelta(mx, my);
+    if (window.mouseDragging()) {
+      in.mouseDx = static_cast<float>(mx);
+      in.mouseDy = static_cast<float>(my);
+    }
+    camera.update(in, dt);
+    if (!paused) sceneTime += dt;
+
+    window.bindFramebuffer();
+    const Camera cam = camera.camera();
+    const glm::mat4 view = camera.view();
+    const glm::mat4 projection = projectionMatrix(cam, options.width, options.height);
+    renderer.draw(view, projection, camera.position(), sceneTime, options.width, options.height);
+    if (showLights) {
+      const std::vector<Marker> m = lightMarkers(scene, sceneTime, camera.position());
+      markers.draw(projection * view, m);
+    }
+    if (!drawn) {
+      drawn = true;
+      setTitle("phong: ready");
+    }
+  }
+};
+
+std::unique_ptr<Viewer> viewer;
+
+void onFrame() { viewer->frame(); }
+
+int run() {
+  const char* query = emscripten_run_script_string("location.search");
+  std::optional<PageOptions> options = readOptions(query ? query : "");
+  if (!options) return 1;
+
+  LoadOptions load;
+  load.sm = kScenes / options->scene / "SM.txt";
+  load.engineShaders = kShaders;
+  std::error_code ec;
+  if (!std::filesystem::exists(load.sm, ec)) {
+    std::cerr << "phong: no bundled scene '" << options->scene << "'\n";
+    return 1;
+  }
+  Diagnostics diags;
+  std::optional<Scene> scene = loadScene(load, diags);
+  std::cerr << format(diags);
+  if (!scene) return 1;
+
+  std::string error;
+  // One sample per pixel: the same pixels as `phong render`.
+  std::optional<Window> window = Window::open(options->width, options->height, "phong", error, 0);
+  if (!window) {
+    std::cerr << "phong: " << error << "\n";
+    return 1;
+  }
+  Diagnostics gpuDiags;
+  std::optional<Renderer> renderer = Renderer::create(*scene, gpuDiags);
+  std::cerr << format(gpuDiags);
+  if (!renderer) return 1;
+  std::optional<MarkerPainter> markers = MarkerPainter::create(error);
+  if (!markers) {
+    std::cerr << "phong: " << error << "\n";
+    return 1;
+  }
+  viewer = std::make_unique<Viewer>(*options, std::move(*window), std::move(*scene),
+                                    std::move(*renderer), std::move(*markers));
+  std::cerr << "phong: W/S A/D Q/E move, arrows or mouse drag look, P pause, L lights\n";
+  return 0;
+}
+
+}  // namespace
+}  // namespace phong
+
+int main() {
+  if (phong::run() != 0) {
+    phong::setTitle("phong: error");
+    return 1;
+  }
+  // The browser calls a frame per display refresh; main returns and the page keeps running.
+  emscripten_set_main_loop(phong::onFrame, 0, false);
+  return 0;
+}
