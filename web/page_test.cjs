@@ -95,6 +95,15 @@ test('tarea10 at t=2.5 matches the golden image', async () => {
   await page.close();
 });
 
+test('the picker lists the bundled scenes', async () => {
+  const { page, title } = await open('?scene=fog&paused=1', 960, 720);
+  assert.equal(title, 'phong: ready');
+  const names = await page.$$eval('#scenes option', (os) => os.map((o) => o.value));
+  assert.ok(names.includes('tarea10') && names.includes('fog') && names.length >= 9, names.join(' '));
+  assert.equal(await page.$eval('#scenes', (s) => s.value), 'fog');
+  await page.close();
+});
+
 test('an unknown scene says so on the page', async () => {
   const { page, title, diagnostics } = await open('?scene=nosuchscene', 960, 720);
   assert.equal(title, 'phong: error');

@@ -5,6 +5,7 @@
 // is none to draw; diagnostics go to the page (index.html shows stderr).
 #include <emscripten.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -94,6 +95,26 @@ std::vector<Marker> lightMarkers(const Scene& scene, double t, glm::vec3 eye) {
   return out;
 }
 
+// Fills the page's scene picker: every folder under /scenes with an SM.txt.
+void listScenes(const std::string& current) {
+  std::vector<std::string> names;
+  std::error_code ec;
+  for (const auto& entry : std::filesystem::directory_iterator(kScenes, ec)) {
+    const std::string name = entry.path().filename().string();
+    // Names go into a script: letters, digits, '_' and '-' only.
+    const bool plain = name.find_first_not_of(
+                           "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-") ==
+                       std::string::npos;
+    if (plain && std::filesystem::exists(entry.path() / "SM.txt", ec)) names.push_back(name);
+  }
+  std::sort(names.begin(), names.end());
+  std::string script = "phongScenes([";
+  for (const std::string& n : names) script += "'" + n + "',";
+  const bool plainCurrent = std::find(names.begin(), names.end(), current) != names.end();
+  script += "], '" + (plainCurrent ? current : std::string()) + "')";
+  emscripten_run_script(script.c_str());
+}
+
 void setTitle(const char* title) {
   const std::string script = std::string("document.title = '") + title + "'";
   emscripten_run_script(script.c_str());
@@ -160,6 +181,7 @@ void onFrame() { viewer->frame(); }
 int run() {
   const char* query = emscripten_run_script_string("location.search");
   std::optional<PageOptions> options = readOptions(query ? query : "");
+  listScenes(options ? options->scene : "");
   if (!options) return 1;
 
   LoadOptions load;
