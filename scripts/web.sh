@@ -25,9 +25,9 @@ done
 # node and npm may come from another packaging than Debian's; any will do.
 command -v node >/dev/null || missing+=(nodejs)
 command -v npm >/dev/null || missing+=(npm)
+sudo_cmd=()
+[[ $(id -u) -eq 0 ]] || sudo_cmd=(sudo)
 if ((${#missing[@]})); then
-  sudo_cmd=()
-  [[ $(id -u) -eq 0 ]] || sudo_cmd=(sudo)
   export DEBIAN_FRONTEND=noninteractive
   "${sudo_cmd[@]}" apt-get update -qq
   "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
@@ -42,6 +42,27 @@ for h in /usr/include/glm /usr/include/nlohmann /usr/include/tiny_gltf.h /usr/in
          /usr/include/stb/stb_image.h /usr/include/stb/stb_image_write.h; do
   ln -sfn "$h" "$dir/include/$(basename "$h")"
 done
+
+# ---- Dear ImGui's core sources (Debian ships its headers only): apt-get source, with a deb-src
+# entry in a private sources folder so that /etc/apt stays as it is.
+imgui=$dir/imgui-src/imgui-1.86+ds
+if [[ ! -f $imgui/imgui.cpp ]]; then
+  command -v dpkg-source >/dev/null || "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends dpkg-dev
+  parts=$PWD/$dir/apt/sources.list.d
+  mkdir -p "$parts" "$dir/imgui-src"
+  # The machine's own sources, each with its deb-src twin (the lists of all of them stay).
+  for f in /etc/apt/sources.list.d/*.sources; do
+    if [[ -f $f ]]; then sed 's/^Types: deb$/Types: deb deb-src/' "$f" >"$parts/$(basename "$f")"; fi
+  done
+  for f in /etc/apt/sources.list.d/*.list; do
+    if [[ -f $f ]]; then sed 'p;s/^deb /deb-src /;t;d' "$f" >"$parts/$(basename "$f")"; fi
+  done
+  if [[ -f /etc/apt/sources.list ]]; then
+    sed -n 's/^deb /deb-src /p' /etc/apt/sources.list >"$parts/sources-src.list"
+  fi
+  "${sudo_cmd[@]}" apt-get -qq -o Dir::Etc::SourceParts="$parts" update
+  (cd "$dir/imgui-src" && apt-get -qq -o Dir::Etc::SourceParts="$parts" source imgui=1.86+ds-1)
+fi
 
 if [[ ! -f $dir/CMakeCache.txt ]]; then
   emcmake cmake -S . -B "$dir" -G Ninja -DPHONG_WEB=ON -DCMAKE_BUILD_TYPE=Release >/dev/null

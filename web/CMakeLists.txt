@@ -24,15 +24,25 @@ if(PHONG_TESTS)
   add_test(NAME WebParsers COMMAND node --no-experimental-fetch $<TARGET_FILE:phong_web_tests>)
 endif()
 
-# The page: the renderer and the viewer's input on WebGL2 (OpenGL ES 3.0) through Emscripten's
-# GLFW. No EGL context (context.cpp) and no panel (panel.cpp) yet.
-file(GLOB PHONG_WEB_GPU_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/gpu/*.cpp)
-list(REMOVE_ITEM PHONG_WEB_GPU_SOURCES ${CMAKE_SOURCE_DIR}/src/gpu/context.cpp
-                                       ${CMAKE_SOURCE_DIR}/src/gpu/panel.cpp)
-add_library(phong_web_gpu STATIC ${PHONG_WEB_GPU_SOURCES})
-target_link_libraries(phong_web_gpu PUBLIC phong_scene phong_shading PRIVATE phong_warnings)
+# Dear ImGui with its GLFW and OpenGL3 backends, from Debian's sources of it (scripts/web.sh
+# fetches them with apt-get source): Debian's libimgui-dev has no core sources.
+set(PHONG_IMGUI_SOURCE "${CMAKE_BINARY_DIR}/imgui-src/imgui-1.86+ds" CACHE PATH "Dear ImGui's sources")
+set(I ${PHONG_IMGUI_SOURCE})
+add_library(phong_web_imgui STATIC ${I}/imgui.cpp ${I}/imgui_draw.cpp ${I}/imgui_tables.cpp
+            ${I}/imgui_widgets.cpp ${I}/backends/imgui_impl_glfw.cpp ${I}/backends/imgui_impl_opengl3.cpp)
+target_include_directories(phong_web_imgui SYSTEM PUBLIC ${I})
+# WebGL2 is GL ES 3 (the backend would take Emscripten for ES 2).
+target_compile_definitions(phong_web_imgui PUBLIC IMGUI_IMPL_OPENGL_ES3)
 
-add_executable(phong_web ${CMAKE_SOURCE_DIR}/src/web/main.cpp ${CMAKE_SOURCE_DIR}/src/app/fly_camera.cpp)
+# The page: the renderer, the viewer's input and its panel on WebGL2 (OpenGL ES 3.0) through
+# Emscripten's GLFW. No EGL context (context.cpp).
+file(GLOB PHONG_WEB_GPU_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/gpu/*.cpp)
+list(REMOVE_ITEM PHONG_WEB_GPU_SOURCES ${CMAKE_SOURCE_DIR}/src/gpu/context.cpp)
+add_library(phong_web_gpu STATIC ${PHONG_WEB_GPU_SOURCES})
+target_link_libraries(phong_web_gpu PUBLIC phong_scene phong_shading phong_web_imgui PRIVATE phong_warnings)
+
+add_executable(phong_web ${CMAKE_SOURCE_DIR}/src/web/main.cpp ${CMAKE_SOURCE_DIR}/src/app/fly_camera.cpp
+               ${CMAKE_SOURCE_DIR}/src/app/panel_ui.cpp)
 target_include_directories(phong_web PRIVATE ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(phong_web PRIVATE phong_web_gpu phong_warnings)
 # build-web/ is the site: index.html, phong.js, phong.wasm and phong.data (scenes and shaders).

@@ -51,17 +51,11 @@ async function open(query, width, height) {
   return { page, title, diagnostics };
 }
 
-test('tarea10 at t=2.5 matches the golden image', async () => {
-  const { page, title, diagnostics } = await open('?scene=tarea10&time=2.5&size=960x720&panel=0&paused=1', 960, 720);
-  assert.equal(title, 'phong: ready', diagnostics);
-  const box = await page.$eval('#canvas', (c) => {
-    const r = c.getBoundingClientRect();
-    return [r.left, r.top, r.width, r.height, c.width, c.height];
-  });
-  assert.deepEqual(box, [0, 0, 960, 720, 960, 720]);
-
-  const golden = readFileSync(join(source, 'tests/golden/tarea10_t2.5.png')).toString('base64');
-  const result = await page.evaluate(async (png) => {
+// The canvas against a golden PNG: mean difference per channel (0..255) and the share of
+// pixels with a channel off by more than 16; `shot` is the canvas as a PNG data URL.
+async function compareWithGolden(page, goldenPath) {
+  const golden = readFileSync(join(source, goldenPath)).toString('base64');
+  return page.evaluate(async (png) => {
     const pixelsOf = (image, w, h) => {
       const c = new OffscreenCanvas(w, h).getContext('2d', { willReadFrequently: true });
       c.drawImage(image, 0, 0);
@@ -85,6 +79,18 @@ test('tarea10 at t=2.5 matches the golden image', async () => {
     const pixels = got.length / 4;
     return { mean: sum / (pixels * 3), farShare: far / pixels, shot: canvas.toDataURL('image/png') };
   }, golden);
+}
+
+test('tarea10 at t=2.5 matches the golden image', async () => {
+  const { page, title, diagnostics } = await open('?scene=tarea10&time=2.5&size=960x720&panel=0&paused=1', 960, 720);
+  assert.equal(title, 'phong: ready', diagnostics);
+  const box = await page.$eval('#canvas', (c) => {
+    const r = c.getBoundingClientRect();
+    return [r.left, r.top, r.width, r.height, c.width, c.height];
+  });
+  assert.deepEqual(box, [0, 0, 960, 720, 960, 720]);
+
+  const result = await compareWithGolden(page, 'tests/golden/tarea10_t2.5.png');
   // What the page drew, to look at beside the golden image.
   mkdirSync(join(site, 'test-out'), { recursive: true });
   writeFileSync(join(site, 'test-out', 'tarea10_t2.5.png'), Buffer.from(result.shot.split(',')[1], 'base64'));
@@ -101,6 +107,32 @@ test('the picker lists the bundled scenes', async () => {
   const names = await page.$$eval('#scenes option', (os) => os.map((o) => o.value));
   assert.ok(names.includes('tarea10') && names.includes('fog') && names.length >= 9, names.join(' '));
   assert.equal(await page.$eval('#scenes', (s) => s.value), 'fog');
+  await page.close();
+});
+
+test('the panel opens unless panel=0', async () => {
+  const { page, title, diagnostics } = await open('?scene=tarea10&time=2.5&size=960x720&paused=1', 960, 720);
+  assert.equal(title, 'phong: ready', diagnostics);
+  assert.doesNotMatch(diagnostics, /no panel/);
+  // The panel's window covers part of the frame: the picture is no longer the golden one.
+  const result = await compareWithGolden(page, 'tests/golden/tarea10_t2.5.png');
+  mkdirSync(join(site, 'test-out'), { recursive: true });
+  writeFileSync(join(site, 'test-out', 'tarea10_t2.5_panel.png'), Buffer.from(result.shot.split(',')[1], 'base64'));
+  assert.ok(result.farShare > 0.05, `only ${100 * result.farShare}% of pixels changed`);
+  await page.close();
+});
+
+test('W moves the camera', async () => {
+  const { page, title, diagnostics } = await open('?scene=tarea10&time=2.5&size=960x720&panel=0&paused=1', 960, 720);
+  assert.equal(title, 'phong: ready', diagnostics);
+  await page.click('#canvas');
+  await page.keyboard.down('w');
+  await new Promise((ok) => setTimeout(ok, 700));
+  await page.keyboard.up('w');
+  await new Promise((ok) => setTimeout(ok, 300));
+  // Paused: only the camera changed, and the picture with it.
+  const result = await compareWithGolden(page, 'tests/golden/tarea10_t2.5.png');
+  assert.ok(result.farShare > 0.05, `only ${100 * result.farShare}% of pixels changed`);
   await page.close();
 });
 

@@ -59,6 +59,9 @@ void Panel::newFrame() {
   ImGui::SetCurrentContext(state_->context);
   ImGui_ImplOpenGL3_NewFrame();
   ImGui_ImplGlfw_NewFrame();
+  // A browser's clock can stand still between frames; ImGui needs time to pass.
+  ImGuiIO& io = ImGui::GetIO();
+  if (io.DeltaTime <= 0.0f) io.DeltaTime = 1e-6f;
   ImGui::NewFrame();
 }
 

@@ -1,6 +1,6 @@
 // The browser's phong: a bundled scene from the preloaded files, drawn by the native renderer on
 // WebGL2 through Emscripten's GLFW. The page's address picks what to show:
-//   ?scene=NAME&time=T&size=WxH&paused=1   (panel=0 is accepted; there is no panel yet)
+//   ?scene=NAME&time=T&size=WxH&paused=1&panel=0   (panel=0: start with the panel closed)
 // document.title becomes "phong: ready" once the first frame is drawn, "phong: error" when there
 // is none to draw; diagnostics go to the page (index.html shows stderr).
 #include <emscripten.h>
@@ -17,7 +17,9 @@
 #include <vector>
 
 #include "app/fly_camera.h"
+#include "app/panel_ui.h"
 #include "gpu/markers.h"
+#include "gpu/panel.h"
 #include "gpu/renderer.h"
 #include "gpu/window.h"
 #include "scene/scene.h"
@@ -33,6 +35,7 @@ struct PageOptions {
   double time = 0;
   int width = 960, height = 720;
   bool paused = false;
+  bool panel = true;
 };
 
 // The value of `key` in a query string "?a=1&b=2"; empty when absent.
@@ -78,6 +81,7 @@ std::optional<PageOptions> readOptions(std::string_view query) {
     o.height = h;
   }
   o.paused = queryValue(query, "paused") == "1";
+  o.panel = queryValue(query, "panel") != "0";
   return o;
 }
 
@@ -125,7 +129,12 @@ struct Viewer {
   Viewer(const PageOptions& o, Window w, Scene s, Renderer r, MarkerPainter m)
       : options(o), window(std::move(w)), scene(std::move(s)), renderer(std::move(r)),
         markers(std::move(m)), camera(scene.camera), sceneTime(o.time), last(window.time()),
-        paused(o.paused) {}
+        paused(o.paused) {
+    std::string error;
+    panel = Panel::create(window, error);
+    if (!panel) std::cerr << "phong: no panel: " << error << "\n";
+    panelOpen = o.panel && panel;
+  }
 
   PageOptions options;
   Window window;
@@ -135,23 +144,40 @@ struct Viewer {
   FlyCamera camera;
   double sceneTime = 0, last = 0;
   bool paused = false, showLights = false, drawn = false;
+  std::optional<Panel> panel;
+  bool panelOpen = false;
 
   void frame() {
     window.pollEvents();
+    if (panel) panel->newFrame();
     const double now = window.time();
     const float dt = static_cast<float>(now - last);
     last = now;
-    if (window.wasPressed(Key::P)) paused = !paused;
-    if (window.wasPressed(Key::L)) showLights = !showLights;
+    // While the panel takes the keyboard or the mouse, the viewer's controls do not see them.
+    const bool keys = !(panelOpen && panel->wantsKeyboard());
+    const bool mouse = !(panelOpen && panel->wantsMouse());
+    if (panel && panelTogglePressed()) panelOpen = !panelOpen;
+    if (window.wasPressed(Key::P) && keys) paused = !paused;
+    if (window.wasPressed(Key::L) && keys) showLights = !showLights;
+    // The panel edits the scene in place; the renderer takes its values, or is made anew.
+    PanelActions actions;  // Save, Undo and Redo: nothing to write to in a page yet
+    if (panelOpen && scenePanel(scene, renderer, sceneTime, false, actions) &&
+        !renderer.setValues(scene)) {
+      Diagnostics diags;
+      if (std::optional<Renderer> r = Renderer::create(scene, diags)) renderer = std::move(*r);
+      std::cerr << format(diags);
+    }
     FlyInput in;
-    in.forward = axis(window, Key::W, Key::S);
-    in.right = axis(window, Key::D, Key::A);
-    in.up = axis(window, Key::E, Key::Q);
-    in.turn = axis(window, Key::Right, Key::Left);
-    in.tilt = axis(window, Key::Up, Key::Down);
+    if (keys) {
+      in.forward = axis(window, Key::W, Key::S);
+      in.right = axis(window, Key::D, Key::A);
+      in.up = axis(window, Key::E, Key::Q);
+      in.turn = axis(window, Key::Right, Key::Left);
+      in.tilt = axis(window, Key::Up, Key::Down);
+    }
     double mx = 0, my = 0;
     window.mouseDelta(mx, my);
-    if (window.mouseDragging()) {
+    if (window.mouseDragging() && mouse) {
       in.mouseDx = static_cast<float>(mx);
       in.mouseDy = static_cast<float>(my);
     }
@@ -167,6 +193,7 @@ struct Viewer {
       const std::vector<Marker> m = lightMarkers(scene, sceneTime, camera.position());
       markers.draw(projection * view, m);
     }
+    if (panel) panel->render();
     if (!drawn) {
       drawn = true;
       setTitle("phong: ready");
@@ -215,7 +242,7 @@ int run() {
   }
   viewer = std::make_unique<Viewer>(*options, std::move(*window), std::move(*scene),
                                     std::move(*renderer), std::move(*markers));
-  std::cerr << "phong: W/S A/D Q/E move, arrows or mouse drag look, P pause, L lights\n";
+  std::cerr << "phong: W/S A/D Q/E move, arrows or mouse drag look, P pause, L lights, Tab panel\n";
   return 0;
 }
 
