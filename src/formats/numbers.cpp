@@ -72,7 +72,8 @@ std::from_chars_result fromCharsPortable(const char* first, const char* last, T&
   else
     r = std::strtod(copy.c_str(), &stop);
   if (stop != copy.c_str() + copy.size()) return {first, std::errc::invalid_argument};
-  if (!special && (std::isinf(r) || (r == 0 && nonzero))) return {end, std::errc::result_out_of_range};
+  if (!special && (std::isinf(r) || (r == 0 && nonzero)))
+    return {end, std::errc::result_out_of_range};
   v = r;
   return {end, std::errc()};
 }

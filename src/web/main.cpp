@@ -45,7 +45,8 @@ std::string queryValue(std::string_view query, std::string_view key) {
     const size_t amp = query.find('&');
     const std::string_view pair = query.substr(0, amp);
     const size_t eq = pair.find('=');
-    if (pair.substr(0, eq) == key) return eq == std::string_view::npos ? "" : std::string(pair.substr(eq + 1));
+    if (pair.substr(0, eq) == key)
+      return eq == std::string_view::npos ? "" : std::string(pair.substr(eq + 1));
     if (amp == std::string_view::npos) break;
     query.remove_prefix(amp + 1);
   }
@@ -127,8 +128,14 @@ void setTitle(const char* title) {
 // Everything a frame needs; lives as long as the page.
 struct Viewer {
   Viewer(const PageOptions& o, Window w, Scene s, Renderer r, MarkerPainter m)
-      : options(o), window(std::move(w)), scene(std::move(s)), renderer(std::move(r)),
-        markers(std::move(m)), camera(scene.camera), sceneTime(o.time), last(window.time()),
+      : options(o),
+        window(std::move(w)),
+        scene(std::move(s)),
+        renderer(std::move(r)),
+        markers(std::move(m)),
+        camera(scene.camera),
+        sceneTime(o.time),
+        last(window.time()),
         paused(o.paused) {
     std::string error;
     panel = Panel::create(window, error);
