@@ -1,0 +1,79 @@
+#!/usr/bin/env bash
+# The web build: Emscripten (WebGL2 = OpenGL ES 3.0) into build-web/.
+# Usage: scripts/web.sh          installs what it needs and builds
+#        scripts/web.sh test     builds, runs the parser tests under node and the page in
+#                                headless Chromium (compared with the golden image)
+#        scripts/web.sh serve    serves build-web/ on 127.0.0.1:8080
+# Idempotent: packages already present are left alone; apt-get update runs at most once.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+mode=${1:-build}
+dir=build-web
+
+if [[ $mode == serve ]]; then
+  exec python3 -m http.server 8080 --bind 127.0.0.1 --directory "$dir"
+fi
+
+# ---- Packages: emscripten 3.1.6 and binaryen from Debian, GoogleTest's sources, the header-only
+# libraries the shared code includes; chromium and python3 for the page and its test.
+packages=(emscripten binaryen chromium googletest python3
+  libglm-dev libstb-dev libtinygltf-dev libtinyobjloader-dev nlohmann-json3-dev)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")
+done
+# node and npm may come from another packaging than Debian's; any will do.
+command -v node >/dev/null || missing+=(nodejs)
+command -v npm >/dev/null || missing+=(npm)
+sudo_cmd=()
+[[ $(id -u) -eq 0 ]] || sudo_cmd=(sudo)
+if ((${#missing[@]})); then
+  export DEBIAN_FRONTEND=noninteractive
+  "${sudo_cmd[@]}" apt-get update -qq
+  "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+# Emscripten's tools are node programs that need Debian's node modules (acorn, ...).
+export NODE_PATH=/usr/share/nodejs${NODE_PATH:+:$NODE_PATH}
+
+# ---- Host headers the shared code needs, as links: never -I/usr/include (glibc's headers).
+mkdir -p "$dir/include"
+for h in /usr/include/glm /usr/include/nlohmann /usr/include/tiny_gltf.h /usr/include/tiny_obj_loader.h \
+         /usr/include/stb/stb_image.h /usr/include/stb/stb_image_write.h; do
+  ln -sfn "$h" "$dir/include/$(basename "$h")"
+done
+
+# ---- Dear ImGui's core sources (Debian ships its headers only): apt-get source, with a deb-src
+# entry in a private sources folder so that /etc/apt stays as it is.
+imgui=$dir/imgui-src/imgui-1.86+ds
+if [[ ! -f $imgui/imgui.cpp ]]; then
+  command -v dpkg-source >/dev/null || "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends dpkg-dev
+  parts=$PWD/$dir/apt/sources.list.d
+  mkdir -p "$parts" "$dir/imgui-src"
+  # The machine's own sources, each with its deb-src twin (the lists of all of them stay).
+  for f in /etc/apt/sources.list.d/*.sources; do
+    if [[ -f $f ]]; then sed 's/^Types: deb$/Types: deb deb-src/' "$f" >"$parts/$(basename "$f")"; fi
+  done
+  for f in /etc/apt/sources.list.d/*.list; do
+    if [[ -f $f ]]; then sed 'p;s/^deb /deb-src /;t;d' "$f" >"$parts/$(basename "$f")"; fi
+  done
+  if [[ -f /etc/apt/sources.list ]]; then
+    sed -n 's/^deb /deb-src /p' /etc/apt/sources.list >"$parts/sources-src.list"
+  fi
+  "${sudo_cmd[@]}" apt-get -qq -o Dir::Etc::SourceParts="$parts" update
+  (cd "$dir/imgui-src" && apt-get -qq -o Dir::Etc::SourceParts="$parts" source imgui=1.86+ds-1)
+fi
+
+if [[ ! -f $dir/CMakeCache.txt ]]; then
+  emcmake cmake -S . -B "$dir" -G Ninja -DPHONG_WEB=ON -DCMAKE_BUILD_TYPE=Release >/dev/null
+fi
+cmake --build "$dir" --target phong_web_tests phong_web
+
+if [[ $mode == test ]]; then
+  ctest --test-dir "$dir" --output-on-failure
+  # puppeteer-core drives the machine's chromium; it never downloads a browser.
+  if [[ ! -d $dir/npm/node_modules/puppeteer-core ]]; then
+    PUPPETEER_SKIP_DOWNLOAD=1 npm install --no-audit --no-fund --prefix "$dir/npm" puppeteer-core@24
+  fi
+  NODE_PATH=$PWD/$dir/npm/node_modules:$NODE_PATH PHONG_WEB_DIR=$PWD/$dir node --test web/page_test.cjs
+fi
