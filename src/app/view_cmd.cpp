@@ -10,6 +10,7 @@
 #include "app/live_scene.h"
 #include "app/panel_ui.h"
 #include "app/scene_editor.h"
+#include "app/window_input.h"
 #include "gpu/markers.h"
 #include "gpu/panel.h"
 #include "gpu/pixels.h"
@@ -22,22 +23,6 @@ namespace {
 constexpr int kWidth = 960, kHeight = 720;
 constexpr double kWatchSeconds = 0.5;  // how often the scene's files are looked at
 constexpr const char* kWaiting = "phong view: the scene has errors; waiting for a file to change\n";
-
-float axis(const Window& w, Key plus, Key minus) {
-  return (w.isDown(plus) ? 1.0f : 0.0f) - (w.isDown(minus) ? 1.0f : 0.0f);
-}
-
-// Markers at every light that has a position, as it stands at `t`.
-std::vector<Marker> lightMarkers(const Scene& scene, double t, glm::vec3 eye) {
-  std::vector<Marker> out;
-  for (const Light& l : scene.lights) {
-    if (l.type == LightType::Directional) continue;
-    LightState s = lightAt(l, t);
-    float size = 0.015f * glm::length(s.position - eye);  // about the same size on screen
-    out.push_back({s.position, s.color, size});
-  }
-  return out;
-}
 
 // SIGINT and SIGTERM close the window as Esc does (--screenshot still saves the last frame); a
 // second one ends the process at once.
@@ -174,20 +159,8 @@ int runView(const LoadOptions& options, const ViewArgs& args) {
       if (actions.save) editor.save(std::cerr);
     }
 
-    FlyInput in;
-    if (keys && !window->controlDown()) {  // Ctrl+S is no step back
-      in.forward = axis(*window, Key::W, Key::S);
-      in.right = axis(*window, Key::D, Key::A);
-      in.up = axis(*window, Key::E, Key::Q);
-      in.turn = axis(*window, Key::Right, Key::Left);
-      in.tilt = axis(*window, Key::Up, Key::Down);
-    }
-    double mx = 0, my = 0;
-    window->mouseDelta(mx, my);
-    if (window->mouseDragging() && mouse) {
-      in.mouseDx = static_cast<float>(mx);
-      in.mouseDy = static_cast<float>(my);
-    }
+    // Ctrl+S is no step back.
+    const FlyInput in = flyInput(*window, keys && !window->controlDown(), mouse);
     camera.update(in, dt);
     if (!paused) sceneTime += dt;
 
@@ -203,8 +176,7 @@ int runView(const LoadOptions& options, const ViewArgs& args) {
       const glm::mat4 view = camera.view(), projection = projectionMatrix(cam, width, height);
       live.renderer().draw(view, projection, camera.position(), sceneTime, width, height);
       if (showLights) {
-        std::vector<Marker> m = lightMarkers(live.scene(), sceneTime, camera.position());
-        markers->draw(projection * view, m);
+        markers->draw(projection * view, lightMarkers(live.scene(), sceneTime, camera.position()));
       }
     } else {
       window->clear(kClearColour.r, kClearColour.g, kClearColour.b);

@@ -14,22 +14,6 @@
 namespace phong {
 namespace {
 
-const char* recordWord(SmRecord r) {
-  switch (r) {
-    case SmRecord::Object:
-      return "object";
-    case SmRecord::Light:
-      return "light";
-    case SmRecord::Camera:
-      return "camera";
-    case SmRecord::Ambient:
-      return "ambient";
-    case SmRecord::Fog:
-      return "fog";
-  }
-  return "?";
-}
-
 // Where one field's line is: its values start at token `value`.
 struct Site {
   size_t line = 0;
@@ -263,7 +247,7 @@ class Editor {
     for (const SmEdit& e : edits) {
       const SmField* f = findSmField(e.record, e.field, true);
       if (!f) {
-        report_.error("'" + e.spelled + "': a " + std::string(recordWord(e.record)) +
+        report_.error("'" + e.spelled + "': a " + std::string(smRecordName(e.record)) +
                       " has no field '" + e.field + "': expected " + fieldNames(e.record));
         ok = false;
         continue;
@@ -313,7 +297,7 @@ class Editor {
     } else {
       values = splitValues(e.value);
     }
-    const std::string field = std::string(recordWord(e.record)) + " " + f.name;
+    const std::string field = std::string(smRecordName(e.record)) + " " + f.name;
     const int n = static_cast<int>(values.size());
     if (n < f.minCount || n > f.maxCount) {
       const std::string counts = f.minCount == f.maxCount ? std::to_string(f.minCount)
@@ -362,7 +346,7 @@ class Editor {
         ids.push_back(r.id);
         if (r.id == e.id) found.push_back(&r);
       }
-    const std::string what = recordWord(e.record);
+    const std::string what = smRecordName(e.record);
     if (found.size() == 1) return found[0];
     if (found.empty()) {
       std::sort(ids.begin(), ids.end());

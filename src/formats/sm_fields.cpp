@@ -96,6 +96,22 @@ constexpr SmField kFog[] = {
 
 }  // namespace
 
+const char* smRecordName(SmRecord r) {
+  switch (r) {
+    case SmRecord::Object:
+      return "object";
+    case SmRecord::Light:
+      return "light";
+    case SmRecord::Camera:
+      return "camera";
+    case SmRecord::Ambient:
+      return "ambient";
+    case SmRecord::Fog:
+      return "fog";
+  }
+  return "?";
+}
+
 SmSection smSectionOf(std::string_view name, Purpose* purpose) {
   const Purpose p = name == "TERRAIN" || name == "TERRAINS" ? Purpose::Terrain
                     : name == "SKYBOX"                      ? Purpose::Skybox

@@ -18,6 +18,8 @@ SmSection smSectionOf(std::string_view headerName, Purpose* purpose = nullptr);
 // What an edit is about: an object or light record (by ID), the active camera, the scene's
 // ambient light (AMBIENTCOLOR / AMBIENTWEIGHT lines of #LIGHTS) or the scene's fog.
 enum class SmRecord { Object, Light, Camera, Ambient, Fog };
+// As keys name it: "object", "light", "camera", "ambient", "fog".
+const char* smRecordName(SmRecord record);
 
 enum class SmValue {
   Numbers,    // minCount..maxCount numbers

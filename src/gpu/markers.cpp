@@ -1,12 +1,23 @@
 #include "gpu/markers.h"
 
 #include <array>
-
+#include <glm/geometric.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
 #include "gpu/gl.h"
 
 namespace phong {
+
+std::vector<Marker> lightMarkers(const Scene& scene, double seconds, glm::vec3 eye) {
+  std::vector<Marker> out;
+  for (const Light& l : scene.lights) {
+    if (l.type == LightType::Directional) continue;
+    const LightState s = lightAt(l, seconds);
+    out.push_back({s.position, s.color, 0.015f * glm::length(s.position - eye)});
+  }
+  return out;
+}
+
 namespace {
 
 constexpr const char* kVertex = R"(#version 300 es

@@ -1,32 +1,22 @@
 #include "scene/scene_edits.h"
 
 #include <cstdio>
-#include <cstdlib>
 #include <glm/trigonometric.hpp>
 #include <string>
 
+#include "formats/text.h"
+
 namespace phong {
 namespace {
-
-const char* keyWord(SmRecord r) {
-  switch (r) {
-    case SmRecord::Object:
-      return "object.";
-    case SmRecord::Light:
-      return "light.";
-    case SmRecord::Ambient:
-      return "ambient.";
-    default:
-      return "";
-  }
-}
 
 // The shortest text for the radians `r` written in degrees that the loader reads back as `r`.
 std::string degreesText(float r) {
   for (int digits = 1; digits < 9; ++digits) {
     char text[32];
     std::snprintf(text, sizeof text, "%.*g", digits, static_cast<double>(glm::degrees(r)));
-    if (glm::radians(std::strtof(text, nullptr)) == r) return text;
+    double read = 0;  // as the loader reads it
+    if (parseDouble(text, read) == NumberStatus::Ok && glm::radians(static_cast<float>(read)) == r)
+      return text;
   }
   return smNumber(glm::degrees(r));
 }
@@ -49,7 +39,7 @@ class Edits {
     e.field = field;
     e.value = value;
     e.purpose = purpose_;
-    e.spelled = std::string(keyWord(record_)) +
+    e.spelled = std::string(smRecordName(record_)) + "." +
                 (record_ == SmRecord::Ambient ? "" : std::to_string(id_) + ".") + field + "=" +
                 value;
     out_.push_back(std::move(e));

@@ -18,6 +18,7 @@
 
 #include "app/fly_camera.h"
 #include "app/panel_ui.h"
+#include "app/window_input.h"
 #include "gpu/markers.h"
 #include "gpu/panel.h"
 #include "gpu/renderer.h"
@@ -84,20 +85,6 @@ std::optional<PageOptions> readOptions(std::string_view query) {
   o.paused = queryValue(query, "paused") == "1";
   o.panel = queryValue(query, "panel") != "0";
   return o;
-}
-
-float axis(const Window& w, Key plus, Key minus) {
-  return (w.isDown(plus) ? 1.0f : 0.0f) - (w.isDown(minus) ? 1.0f : 0.0f);
-}
-
-std::vector<Marker> lightMarkers(const Scene& scene, double t, glm::vec3 eye) {
-  std::vector<Marker> out;
-  for (const Light& l : scene.lights) {
-    if (l.type == LightType::Directional) continue;
-    const LightState s = lightAt(l, t);
-    out.push_back({s.position, s.color, 0.015f * glm::length(s.position - eye)});
-  }
-  return out;
 }
 
 // Fills the page's scene picker: every folder under /scenes with an SM.txt.
@@ -174,20 +161,7 @@ struct Viewer {
       if (std::optional<Renderer> r = Renderer::create(scene, diags)) renderer = std::move(*r);
       std::cerr << format(diags);
     }
-    FlyInput in;
-    if (keys) {
-      in.forward = axis(window, Key::W, Key::S);
-      in.right = axis(window, Key::D, Key::A);
-      in.up = axis(window, Key::E, Key::Q);
-      in.turn = axis(window, Key::Right, Key::Left);
-      in.tilt = axis(window, Key::Up, Key::Down);
-    }
-    double mx = 0, my = 0;
-    window.mouseDelta(mx, my);
-    if (window.mouseDragging() && mouse) {
-      in.mouseDx = static_cast<float>(mx);
-      in.mouseDy = static_cast<float>(my);
-    }
+    const FlyInput in = flyInput(window, keys, mouse);
     camera.update(in, dt);
     if (!paused) sceneTime += dt;
 
