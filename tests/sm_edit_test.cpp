@@ -428,14 +428,20 @@ TEST(SmEdit, TheProgramsOwnEdits) {
             std::string::npos)
       << phong::format(d);
   sky.purpose = phong::Purpose::Skybox;
+  // The same field of the other object 0 is another edit.
+  phong::SmEdit ground = sky;
+  ground.purpose = phong::Purpose::General;
+  ground.value = "2, 2, 2";
   phong::SmEdit noRange = make(phong::SmRecord::Light, 2, "RANGE", "");
   noRange.remove = true;
   phong::SmEdit follows = make(phong::SmRecord::Light, 2, "SPECULAR_COLOR", "0.5, 0.5, 0.5");
   follows.onlyWhereWritten = true;
   std::optional<std::string> out =
-      phong::editSm(text, "SM.txt", std::vector{sky, noRange, follows}, d);
+      phong::editSm(text, "SM.txt", std::vector{ground, sky, noRange, follows}, d);
   ASSERT_TRUE(out) << phong::format(d);
-  EXPECT_EQ(*out, with(with(text, "SHADER 1\n", "SHADER 1\nSCALE 50, 50, 50\n"), "RANGE 4\n", ""));
+  EXPECT_EQ(*out, with(with(with(text, "SHADER 1\n", "SHADER 1\nSCALE 50, 50, 50\n"), "SHADER 0\n",
+                            "SHADER 0\nSCALE 2, 2, 2\n"),
+                       "RANGE 4\n", ""));
 }
 
 // #Cameras with ID records, camera speeds in two words, fog lines without #FOG among them.

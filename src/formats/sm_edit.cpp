@@ -253,7 +253,8 @@ class Editor {
         continue;
       }
       for (size_t k = 0; k < kept.size(); ++k)
-        if (fields[k] == f && kept[k]->record == e.record && kept[k]->id == e.id) {
+        if (fields[k] == f && kept[k]->record == e.record && kept[k]->id == e.id &&
+            kept[k]->purpose == e.purpose) {
           kept.erase(kept.begin() + static_cast<long>(k));
           fields.erase(fields.begin() + static_cast<long>(k));
           break;
