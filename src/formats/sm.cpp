@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "formats/sm_fields.h"
 #include "formats/text.h"
 
 namespace phong {
@@ -17,22 +18,7 @@ const char* lightTypeName(LightType t) {
 
 namespace {
 
-enum class Section { None, Objects, Lights, Camera, Fog };
-
-struct SectionInfo {
-  const char* name;
-  Section section;
-  Purpose purpose;
-};
-
-constexpr SectionInfo kSections[] = {
-    {"OBJECTS", Section::Objects, Purpose::General}, {"OBJECT", Section::Objects, Purpose::General},
-    {"TERRAIN", Section::Objects, Purpose::Terrain}, {"TERRAINS", Section::Objects, Purpose::Terrain},
-    {"SKYBOX", Section::Objects, Purpose::Skybox},   {"FIRE", Section::Objects, Purpose::Fire},
-    {"LIGHTS", Section::Lights, Purpose::General},   {"LIGHT", Section::Lights, Purpose::General},
-    {"CAMERA", Section::Camera, Purpose::General},   {"CAMERAS", Section::Camera, Purpose::General},
-    {"FOG", Section::Fog, Purpose::General},
-};
+using Section = SmSection;
 
 bool isOneOf(const std::string& k, std::initializer_list<const char*> names) {
   for (const char* n : names)
@@ -126,7 +112,7 @@ class SmParser {
     lastLine_ = line.number;
     if (isHeader(line)) {
       endSection();
-      auto opened = openSection(line, report_, std::span<const SectionInfo>(kSections), "SM.txt",
+      auto opened = openSection(line, report_, smSections(), "SM.txt",
                                 "#Objects, #LIGHTS, #CAMERA, #Cameras or #FOG (or #Terrain, "
                                 "#Skybox, #Fire object lists)");
       if (!opened) {

@@ -112,16 +112,30 @@ const char* smRecordName(SmRecord r) {
   return "?";
 }
 
+std::span<const SmSectionInfo> smSections() {
+  static constexpr SmSectionInfo kSections[] = {
+      {"OBJECTS", SmSection::Objects, Purpose::General},
+      {"OBJECT", SmSection::Objects, Purpose::General},
+      {"TERRAIN", SmSection::Objects, Purpose::Terrain},
+      {"TERRAINS", SmSection::Objects, Purpose::Terrain},
+      {"SKYBOX", SmSection::Objects, Purpose::Skybox},
+      {"FIRE", SmSection::Objects, Purpose::Fire},
+      {"LIGHTS", SmSection::Lights, Purpose::General},
+      {"LIGHT", SmSection::Lights, Purpose::General},
+      {"CAMERA", SmSection::Camera, Purpose::General},
+      {"CAMERAS", SmSection::Camera, Purpose::General},
+      {"FOG", SmSection::Fog, Purpose::General},
+  };
+  return kSections;
+}
+
 SmSection smSectionOf(std::string_view name, Purpose* purpose) {
-  const Purpose p = name == "TERRAIN" || name == "TERRAINS" ? Purpose::Terrain
-                    : name == "SKYBOX"                      ? Purpose::Skybox
-                    : name == "FIRE"                        ? Purpose::Fire
-                                                            : Purpose::General;
-  if (purpose) *purpose = p;
-  if (p != Purpose::General || name == "OBJECTS" || name == "OBJECT") return SmSection::Objects;
-  if (name == "LIGHTS" || name == "LIGHT") return SmSection::Lights;
-  if (name == "CAMERA" || name == "CAMERAS") return SmSection::Camera;
-  if (name == "FOG") return SmSection::Fog;
+  for (const SmSectionInfo& s : smSections())
+    if (name == s.name) {
+      if (purpose) *purpose = s.purpose;
+      return s.section;
+    }
+  if (purpose) *purpose = Purpose::General;
   return SmSection::None;
 }
 

@@ -11,8 +11,15 @@ namespace phong {
 
 enum class SmSection { None, Objects, Lights, Camera, Fog };
 
-// The section a header names (its upper-case name without blanks, "LIGHTS"), or None; for an
-// object section also what its objects are for (#Skybox).
+// The sections a header may name (its upper-case name without blanks, "LIGHTS"), and for an
+// object section what its objects are for (#Skybox).
+struct SmSectionInfo {
+  const char* name;
+  SmSection section;
+  Purpose purpose;
+};
+std::span<const SmSectionInfo> smSections();
+// The section `headerName` names, or None.
 SmSection smSectionOf(std::string_view headerName, Purpose* purpose = nullptr);
 
 // What an edit is about: an object or light record (by ID), the active camera, the scene's
