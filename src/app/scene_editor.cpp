@@ -1,7 +1,5 @@
 #include "app/scene_editor.h"
 
-#include "scene/paths.h"
-
 namespace phong {
 
 void SceneEditor::loaded(const Scene& scene) {
@@ -44,30 +42,15 @@ bool SceneEditor::save(std::ostream& out) {
   const std::string file = options_.sm.string();
   std::vector<SmEdit> edits = options_.edits;
   for (SmEdit& e : editsBetween(saved_, shown_, degrees_)) edits.push_back(std::move(e));
-  std::string why;
-  std::optional<std::string> text = readFile(options_.sm, size_t(64) << 20, why);
-  if (!text) {
-    Diagnostic d;
-    d.file = file;
-    d.message = "cannot read the scene file to save into it: " + why;
-    failure_.add(std::move(d));
-  }
-  std::optional<std::string> edited =
-      text ? editSm(*text, file, edits, failure_) : std::optional<std::string>();
-  if (edited && *edited != *text && !replaceFile(options_.sm, *edited, why)) {
-    Diagnostic d;
-    d.file = file;
-    d.message = why;
-    failure_.add(std::move(d));
-    edited.reset();
-  }
+  const SmWrite written = writeSmEdits(options_.sm, edits, failure_);
   out << format(failure_);
-  if (!edited) {
+  if (written == SmWrite::Failed) {
     out << "phong view: not saved; " << file << " is as it was\n";
     return false;
   }
-  out << (*edited == *text ? "phong view: nothing to save: " + file + " holds these values\n"
-                           : "phong view: saved " + file + "\n");
+  out << (written == SmWrite::Unchanged
+              ? "phong view: nothing to save: " + file + " holds these values\n"
+              : "phong view: saved " + file + "\n");
   saved_ = shown_;
   unsaved_ = false;
   return true;

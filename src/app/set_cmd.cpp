@@ -4,7 +4,7 @@
 
 #include "app/exit_status.h"
 #include "formats/sm_edit.h"
-#include "scene/paths.h"
+#include "scene/scene_edits.h"
 
 namespace phong {
 
@@ -28,28 +28,20 @@ int runSet(const SetArgs& args) {
     std::string error;
     edits.push_back(*parseSmEdit(a, error));  // checked by the option's validator
   }
-  std::string why;
-  std::optional<std::string> text = readFile(args.sm, size_t(64) << 20, why);
-  if (!text) {
-    std::cerr << args.sm << ": error: cannot read the scene file: " << why << "\n";
-    return kBadInput;
-  }
   Diagnostics diags;
-  std::optional<std::string> edited = editSm(*text, args.sm, edits, diags);
+  const SmWrite written = writeSmEdits(args.sm, edits, diags);
   std::cerr << format(diags);
-  if (!edited) {
-    std::cerr << "phong set: " << args.sm << " is unchanged\n";
-    return kBadInput;
+  switch (written) {
+    case SmWrite::Failed:
+      std::cerr << "phong set: " << args.sm << " is unchanged\n";
+      return kBadInput;
+    case SmWrite::Unchanged:
+      std::cout << "phong set: " << args.sm << " already holds these values: unchanged\n";
+      break;
+    case SmWrite::Written:
+      std::cout << "phong set: wrote " << args.sm << "\n";
+      break;
   }
-  if (*edited == *text) {
-    std::cout << "phong set: " << args.sm << " already holds these values: unchanged\n";
-    return kOk;
-  }
-  if (!replaceFile(args.sm, *edited, why)) {
-    std::cerr << "phong set: " << why << "\n";
-    return kBadInput;
-  }
-  std::cout << "phong set: wrote " << args.sm << "\n";
   return kOk;
 }
 

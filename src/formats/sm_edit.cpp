@@ -420,27 +420,36 @@ class Editor {
         keyword = f.mixedCase;
       if (kw.size() > 1 && kw.back() == ':') keyword += ':';
     }
-    std::string line(like.raw.substr(0, static_cast<size_t>(like.tokens[0].col - 1)));
-    line += keyword;
-    for (size_t k = 0; k < values.size(); ++k) line += (k ? style_.separator : " ") + values[k];
-    return line;
+    return std::string(like.raw.substr(0, static_cast<size_t>(like.tokens[0].col - 1))) +
+           fieldText(keyword, values);
+  }
+
+  // "KEYWORD v1, v2, v3" with the file's separator between the values.
+  std::string fieldText(const std::string& keyword, const std::vector<std::string>& values) const {
+    std::string text = keyword;
+    for (size_t k = 0; k < values.size(); ++k) text += (k ? style_.separator : " ") + values[k];
+    return text;
+  }
+
+  // The offset just past line `l` and its '\r', before its '\n' (or at the end of the text).
+  size_t endOf(const Line& l) const {
+    size_t end = static_cast<size_t>(l.raw.data() - text_.data()) + l.raw.size();
+    if (end < text_.size() && text_[end] == '\r') ++end;
+    return end;
   }
 
   // Takes line `index` away with its line ending.
   void removeLine(size_t index) {
     const Line& l = index_.lines()[index];
     const size_t start = static_cast<size_t>(l.raw.data() - text_.data());
-    size_t end = start + l.raw.size();
-    if (end < text_.size() && text_[end] == '\r') ++end;
+    size_t end = endOf(l);
     if (end < text_.size()) ++end;  // its '\n'
     changes_.push_back({start, end - start, ""});
   }
 
   // Inserts `lines` (each without its ending) after line `after`.
   void insertAfter(size_t after, const std::string& lines) {
-    const Line& l = index_.lines()[after];
-    size_t end = static_cast<size_t>(l.raw.data() - text_.data()) + l.raw.size();
-    if (end < text_.size() && text_[end] == '\r') ++end;
+    const size_t end = endOf(index_.lines()[after]);
     if (end < text_.size()) {  // its '\n'
       changes_.push_back({end + 1, 0, lines + style_.eol});
     } else {  // the last line, maybe without an ending: the file keeps ending as it did
@@ -467,8 +476,7 @@ class Editor {
   // A camera, ambient light or fog the file does not have: a section of its own at the end (or
   // the ambient lines after the #LIGHTS header).
   void addSection(SmRecord kind, const SmField& f, const std::vector<std::string>& values) {
-    std::string line = f.keywords[0];
-    for (size_t k = 0; k < values.size(); ++k) line += (k ? style_.separator : " ") + values[k];
+    const std::string line = fieldText(f.keywords[0], values);
     if (kind == SmRecord::Ambient && index_.lightsHeader) {
       insertAfter(*index_.lightsHeader, line);
       return;

@@ -19,7 +19,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr size_t kMaxTextFile = size_t(64) << 20;
 constexpr size_t kMaxMeshFile = size_t(1) << 30;
 constexpr size_t kMaxImageFile = size_t(256) << 20;
 

@@ -23,6 +23,9 @@ std::optional<Resolved> resolvePath(const std::string& written,
 // The last component of `path`: "textures/wood.tga" is "wood.tga".
 std::string fileName(const std::string& path);
 
+// The largest text file (SM.txt, RM.txt, a shader) read.
+constexpr size_t kMaxTextFile = size_t(64) << 20;
+
 // Reads a whole file; nothing when it cannot be opened or is larger than `limit` bytes.
 std::optional<std::string> readFile(const std::filesystem::path& p, size_t limit, std::string& why);
 

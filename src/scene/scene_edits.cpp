@@ -5,6 +5,7 @@
 #include <string>
 
 #include "formats/text.h"
+#include "scene/paths.h"
 
 namespace phong {
 namespace {
@@ -127,6 +128,25 @@ std::vector<SmEdit> editsBetween(const SceneValues& saved, const SceneValues& no
     e.number("TILING_FACTOR", was.tiling, is.tiling);
   }
   return out;
+}
+
+SmWrite writeSmEdits(const std::filesystem::path& path, std::span<const SmEdit> edits,
+                     Diagnostics& out) {
+  auto failed = [&](const std::string& why) {
+    Diagnostic d;
+    d.file = path.string();
+    d.message = why;
+    out.add(std::move(d));
+    return SmWrite::Failed;
+  };
+  std::string why;
+  const std::optional<std::string> text = readFile(path, kMaxTextFile, why);
+  if (!text) return failed("cannot read the scene file: " + why);
+  const std::optional<std::string> edited = editSm(*text, path.string(), edits, out);
+  if (!edited) return SmWrite::Failed;
+  if (*edited == *text) return SmWrite::Unchanged;
+  if (!replaceFile(path, *edited, why)) return failed(why);
+  return SmWrite::Written;
 }
 
 void EditHistory::record(SceneValues before) {

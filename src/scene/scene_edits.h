@@ -2,6 +2,8 @@
 // step through, and the SM.txt edits that Save writes for them (formats/sm_edit.h).
 #pragma once
 
+#include <filesystem>
+#include <span>
 #include <vector>
 
 #include "formats/sm_edit.h"
@@ -25,6 +27,13 @@ void applyValues(Scene& scene, const SceneValues& values);
 // (Scene::anglesInDegrees).
 std::vector<SmEdit> editsBetween(const SceneValues& saved, const SceneValues& now,
                                  bool anglesInDegrees);
+
+// Makes `edits` in the SM.txt at `path` and replaces the file when that changes it
+// (replaceFile); Failed, with the reasons on `out` and the file as it was, when the file cannot
+// be read or written or an edit does not fit it (editSm).
+enum class SmWrite { Failed, Unchanged, Written };
+SmWrite writeSmEdits(const std::filesystem::path& path, std::span<const SmEdit> edits,
+                     Diagnostics& out);
 
 // Undo and redo over whole edits (a drag of a slider is one).
 class EditHistory {
