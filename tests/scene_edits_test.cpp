@@ -18,8 +18,7 @@ namespace {
 class SaveEdits : public testing::Test {
  protected:
   SaveEdits() {
-    fs::copy(fs::path(PHONG_SOURCE_DIR) / "scenes" / "tarea10", dir_.path(),
-             fs::copy_options::recursive);
+    phong::test::copyDefaultScene(dir_.path());
   }
   fs::path sm() const { return dir_ / "SM.txt"; }
 

@@ -14,11 +14,7 @@ namespace {
 
 class SetCommand : public testing::Test {
  protected:
-  SetCommand() {
-    fs::copy(fs::path(PHONG_SOURCE_DIR) / "scenes" / "tarea10", dir_.path(),
-             fs::copy_options::recursive);
-    original_ = phong::test::readFile(sm());
-  }
+  SetCommand() { original_ = phong::test::copyDefaultScene(dir_.path()); }
   fs::path sm() const { return dir_ / "SM.txt"; }
   phong::test::CommandResult phong(const std::string& args) const {
     return runCommand(shellQuote(PHONG_BINARY) + " " + args);
@@ -33,13 +29,9 @@ TEST_F(SetCommand, WritesTheValuesAndNothingElse) {
   const auto r =
       phong("set " + shellQuote(sm().string()) + " light.1.COLOR=1,0.5,0 object.2.position=0,1,0");
   ASSERT_EQ(r.exitCode, 0) << r.output;
-  std::string want = original_;
-  for (const auto& [from, to] :
-       {std::pair<std::string, std::string>{"COLOR 0.2, 0.4, 1.0", "COLOR 1, 0.5, 0"},
-        {"POSITION -2.2, 0.65, 1.2", "POSITION 0, 1, 0"}}) {
-    ASSERT_NE(want.find(from), std::string::npos) << from;
-    want.replace(want.find(from), from.size(), to);
-  }
+  const std::string want = phong::test::replacedOnce(
+      phong::test::replacedOnce(original_, "COLOR 0.2, 0.4, 1.0", "COLOR 1, 0.5, 0"),
+      "POSITION -2.2, 0.65, 1.2", "POSITION 0, 1, 0");
   EXPECT_EQ(phong::test::readFile(sm()), want);
   const auto check = phong("check --no-compile " + shellQuote(sm().string()));
   EXPECT_EQ(check.exitCode, 0) << check.output;

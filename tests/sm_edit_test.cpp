@@ -46,13 +46,7 @@ phong::SmFile parse(const std::string& text) {
   return sm;
 }
 
-// The text with `from` replaced by `to` (which must occur once).
-std::string with(std::string text, const std::string& from, const std::string& to) {
-  const size_t at = text.find(from);
-  EXPECT_NE(at, std::string::npos) << from;
-  EXPECT_EQ(text.find(from, at + 1), std::string::npos) << from;
-  return at == std::string::npos ? text : text.replace(at, from.size(), to);
-}
+using phong::test::replacedOnce;
 
 // A course dialect file: CRLF, tabs, a comment, a 4-component colour, mixed-case keywords in
 // #LIGHTS, and no final newline.
@@ -124,7 +118,8 @@ testing::AssertionResult oneLineChanged(const std::string& before, const std::st
 TEST(SmEdit, ChangesOnlyTheComponentsThatDiffer) {
   Edited e = edit(kCourse, {"light.0.COLOR=1,0.25,0"});
   ASSERT_TRUE(e.text) << phong::format(e.diags);
-  EXPECT_EQ(*e.text, with(kCourse, "COLOR 1.0, 0.5, 0.0, 1.0", "COLOR 1.0, 0.25, 0.0, 1.0"));
+  EXPECT_EQ(*e.text,
+            replacedOnce(kCourse, "COLOR 1.0, 0.5, 0.0, 1.0", "COLOR 1.0, 0.25, 0.0, 1.0"));
   EXPECT_EQ(parse(*e.text).lights[0].color, glm::vec4(1.0f, 0.25f, 0.0f, 1.0f));
 }
 
@@ -132,9 +127,10 @@ TEST(SmEdit, KeepsTabsCommentsAndTheMissingFinalNewline) {
   Edited e =
       edit(kCourse, {"object.0.SCALE=2,1,1", "object.0.rotation=0,1.5,0", "camera.SPEED_ROT=2"});
   ASSERT_TRUE(e.text) << phong::format(e.diags);
-  std::string want = with(kCourse, "SCALE\t1.0,", "SCALE\t2,");
-  want = with(want, "ROTATION 0.0, 0.0, 0.0   // radians", "ROTATION 0.0, 1.5, 0.0   // radians");
-  want = with(want, "SPEED_ROT 1", "SPEED_ROT 2");
+  std::string want = replacedOnce(kCourse, "SCALE\t1.0,", "SCALE\t2,");
+  want = replacedOnce(want, "ROTATION 0.0, 0.0, 0.0   // radians",
+                      "ROTATION 0.0, 1.5, 0.0   // radians");
+  want = replacedOnce(want, "SPEED_ROT 1", "SPEED_ROT 2");
   EXPECT_EQ(*e.text, want);
 }
 
@@ -150,8 +146,8 @@ TEST(SmEdit, EqualValuesLeaveTheBytes) {
 TEST(SmEdit, InsertsAMissingFieldInTheRecordsStyle) {
   Edited e = edit(kCourse, {"light.0.SPECULAR_COLOR=0.5,0.5,0.5", "light.0.RANGE=5"});
   ASSERT_TRUE(e.text) << phong::format(e.diags);
-  EXPECT_EQ(*e.text,
-            with(kCourse, "SPEED 0\r\n", "SPEED 0\r\nSPECULAR_COLOR 0.5, 0.5, 0.5\r\nRANGE 5\r\n"));
+  EXPECT_EQ(*e.text, replacedOnce(kCourse, "SPEED 0\r\n",
+                                  "SPEED 0\r\nSPECULAR_COLOR 0.5, 0.5, 0.5\r\nRANGE 5\r\n"));
   const phong::SmFile sm = parse(*e.text);
   EXPECT_EQ(sm.lights[0].specularColor, glm::vec3(0.5f));
   EXPECT_EQ(sm.lights[0].range, 5.0f);
@@ -169,11 +165,11 @@ TEST(SmEdit, InsertsAtTheEndOfAFileWithoutAFinalNewline) {
 }
 
 TEST(SmEdit, AmbientLinesInTheFilesSpelling) {
-  const std::string noWeight = with(kCourse, "AmbientWeight 0.2\r\n", "");
+  const std::string noWeight = replacedOnce(kCourse, "AmbientWeight 0.2\r\n", "");
   Edited e = edit(noWeight, {"ambient.WEIGHT=0.3", "ambient.color=0.5,0.5,0.5"});
   ASSERT_TRUE(e.text) << phong::format(e.diags);
-  EXPECT_EQ(*e.text, with(noWeight, "AmbientColor 1.0, 1.0, 1.0, 1.0\r\n",
-                          "AmbientColor 0.5, 0.5, 0.5, 1.0\r\nAmbientWeight 0.3\r\n"));
+  EXPECT_EQ(*e.text, replacedOnce(noWeight, "AmbientColor 1.0, 1.0, 1.0, 1.0\r\n",
+                                  "AmbientColor 0.5, 0.5, 0.5, 1.0\r\nAmbientWeight 0.3\r\n"));
   EXPECT_FLOAT_EQ(parse(*e.text).ambientWeight, 0.3f);
 }
 
@@ -200,15 +196,15 @@ TEST(SmEdit, AParameterJoinsItsCountedBlock) {
       "POSITION 0, 0, 0\n";
   Edited e = edit(text, {"object.0.SPECULAR_POWER=32"});
   ASSERT_TRUE(e.text) << phong::format(e.diags);
-  EXPECT_EQ(*e.text, with(with(text, "PARAMETER 1", "PARAMETER 2"), "REFLECTIVITY 0.5\n",
-                          "REFLECTIVITY 0.5\nSPECULAR_POWER 32\n"));
+  EXPECT_EQ(*e.text, replacedOnce(replacedOnce(text, "PARAMETER 1", "PARAMETER 2"),
+                                  "REFLECTIVITY 0.5\n", "REFLECTIVITY 0.5\nSPECULAR_POWER 32\n"));
   EXPECT_EQ(parse(*e.text).objects[0].specularPower(), 32.0f);
 }
 
 TEST(SmEdit, ALaterEditOfAFieldWins) {
   Edited e = edit(kCourse, {"light.0.RADIUS=3", "light.0.RADIUS=4"});
   ASSERT_TRUE(e.text) << phong::format(e.diags);
-  EXPECT_EQ(*e.text, with(kCourse, "RADIUS 0", "RADIUS 4"));
+  EXPECT_EQ(*e.text, replacedOnce(kCourse, "RADIUS 0", "RADIUS 4"));
 }
 
 TEST(SmEdit, BadEditsSayWhatExists) {
@@ -402,7 +398,7 @@ TEST(SmEdit, ReplaceFileKeepsNothingButTheNewFile) {
 TEST(SmEdit, StarKeepsAComponentAsWritten) {
   Edited e = edit(kCourse, {"object.0.ROTATION=*,0.5,*"});
   ASSERT_TRUE(e.text) << phong::format(e.diags);
-  EXPECT_EQ(*e.text, with(kCourse, "ROTATION 0.0, 0.0, 0.0", "ROTATION 0.0, 0.5, 0.0"));
+  EXPECT_EQ(*e.text, replacedOnce(kCourse, "ROTATION 0.0, 0.0, 0.0", "ROTATION 0.0, 0.5, 0.0"));
   // Nothing to keep on a line that is not there.
   EXPECT_FALSE(edit(kCourse, {"light.0.SPOT_DIRECTION=*,-1,*"}).text);
 }
@@ -439,9 +435,10 @@ TEST(SmEdit, TheProgramsOwnEdits) {
   std::optional<std::string> out =
       phong::editSm(text, "SM.txt", std::vector{ground, sky, noRange, follows}, d);
   ASSERT_TRUE(out) << phong::format(d);
-  EXPECT_EQ(*out, with(with(with(text, "SHADER 1\n", "SHADER 1\nSCALE 50, 50, 50\n"), "SHADER 0\n",
-                            "SHADER 0\nSCALE 2, 2, 2\n"),
-                       "RANGE 4\n", ""));
+  EXPECT_EQ(*out, replacedOnce(
+                      replacedOnce(replacedOnce(text, "SHADER 1\n", "SHADER 1\nSCALE 50, 50, 50\n"),
+                                   "SHADER 0\n", "SHADER 0\nSCALE 2, 2, 2\n"),
+                      "RANGE 4\n", ""));
 }
 
 // #Cameras with ID records, camera speeds in two words, fog lines without #FOG among them.
@@ -460,10 +457,10 @@ TEST(SmEdit, CamerasByIdTwoWordSpeedsAndHeaderlessFog) {
   Edited e = edit(text, {"camera.SPEED=4", "camera.SPEED_ROT=0.5", "camera.POSITION=0,2,5",
                          "fog.RANGE=150", "fog.COLOR=0.5,0.5,0.5"});
   ASSERT_TRUE(e.text) << phong::format(e.diags);
-  std::string want = with(text, "MOVING SPEED 10", "MOVING SPEED 4");
-  want = with(want, "ROTATING SPEED 1", "ROTATING SPEED 0.5");
-  want = with(want, "POSITION 0, 1, 5", "POSITION 0, 2, 5");
-  want = with(want, "FOG_LENGTH 200.0\n", "FOG_LENGTH 150\nFOG_COLOR 0.5, 0.5, 0.5\n");
+  std::string want = replacedOnce(text, "MOVING SPEED 10", "MOVING SPEED 4");
+  want = replacedOnce(want, "ROTATING SPEED 1", "ROTATING SPEED 0.5");
+  want = replacedOnce(want, "POSITION 0, 1, 5", "POSITION 0, 2, 5");
+  want = replacedOnce(want, "FOG_LENGTH 200.0\n", "FOG_LENGTH 150\nFOG_COLOR 0.5, 0.5, 0.5\n");
   EXPECT_EQ(*e.text, want);
   Diagnostics d;
   const phong::SmFile sm = phong::parseSm(*e.text, "SM.txt", d);

@@ -113,6 +113,21 @@ inline std::string readFile(const std::filesystem::path& path) {
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
+// `text` with `from`, which must be there once, replaced by `to`.
+inline std::string replacedOnce(std::string text, const std::string& from, const std::string& to) {
+  const size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  EXPECT_EQ(text.find(from, at + 1), std::string::npos) << from;
+  return at == std::string::npos ? text : text.replace(at, from.size(), to);
+}
+
+// The default scene (scenes/tarea10) copied into `dir`; its SM.txt's text.
+inline std::string copyDefaultScene(const std::filesystem::path& dir) {
+  std::filesystem::copy(std::filesystem::path(PHONG_SOURCE_DIR) / "scenes" / "tarea10", dir,
+                        std::filesystem::copy_options::recursive);
+  return readFile(dir / "SM.txt");
+}
+
 // A folder of its own per test (ctest runs tests in parallel processes), removed afterwards.
 class TempDir {
  public:

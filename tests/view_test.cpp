@@ -1,7 +1,6 @@
 // phong view under a virtual display (Xvfb): opens, draws, saves a screenshot, exits; shows a
 // scene's errors in the window until its files are fixed.
 #include <gtest/gtest.h>
-
 #include <sys/wait.h>
 
 #include <chrono>
@@ -30,19 +29,9 @@ const std::string kXvfb =
     "ASAN_OPTIONS=${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0 "
     "xvfb-run -a -s '-screen 0 1280x1024x24' ";
 
-// The default scene copied into `dir`; its SM.txt's text.
-std::string copyDefaultScene(const TempDir& dir) {
-  fs::copy(fs::path(PHONG_SOURCE_DIR) / "scenes" / "tarea10", dir.path(),
-           fs::copy_options::recursive);
-  return phong::test::readFile(dir / "SM.txt");
-}
-
 // `sm` with an unknown keyword in place of the sky's SCALE.
-std::string broken(std::string sm) {
-  const size_t at = sm.find("SCALE 10.0");
-  EXPECT_NE(at, std::string::npos);
-  if (at != std::string::npos) sm.replace(at, 5, "SCALLE");
-  return sm;
+std::string broken(const std::string& sm) {
+  return phong::test::replacedOnce(sm, "SCALE 10.0", "SCALLE 10.0");
 }
 
 // Written, with its modification time a second on (an editor's save on a coarse clock).
@@ -108,7 +97,8 @@ class Viewer {
     return std::system(("export DISPLAY=" + phong::test::shellQuote(display) +
                         " XAUTHORITY=" + phong::test::shellQuote(auth) +
                         "; w=$(xdotool search --name '^phong' | head -n 1) && [ -n \"$w\" ] && "
-                        "xdotool windowfocus $w " + c)
+                        "xdotool windowfocus $w " +
+                        c)
                            .c_str()) == 0;
   }
 
@@ -182,9 +172,11 @@ TEST(View, OpensDrawsSavesAScreenshotAndExits) {
   const fs::path shot = tempPng("_shot.png");
   // The X11 GL driver is unloaded before exit, so LeakSanitizer cannot tell its allocations
   // from ours: leak checks stay on for every other test, off for this one process.
-  phong::test::CommandResult r = phong::test::runCommand("ASAN_OPTIONS=${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0 "
-                 "xvfb-run -a -s '-screen 0 1280x1024x24' " + std::string(PHONG_BINARY) +
-              " view --exit-after 5 --show-lights --screenshot " + shot.string());
+  phong::test::CommandResult r = phong::test::runCommand(
+      "ASAN_OPTIONS=${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0 "
+      "xvfb-run -a -s '-screen 0 1280x1024x24' " +
+      std::string(PHONG_BINARY) + " view --exit-after 5 --show-lights --screenshot " +
+      shot.string());
   ASSERT_EQ(r.exitCode, 0) << r.output;
   std::string error;
   phong::Pixels px = phong::readPng(shot, error);
@@ -199,7 +191,8 @@ TEST(View, OpensDrawsSavesAScreenshotAndExits) {
 }
 
 TEST(View, WithoutADisplayPointsToRender) {
-  phong::test::CommandResult r = phong::test::runCommand("env -u DISPLAY -u WAYLAND_DISPLAY " + std::string(PHONG_BINARY) + " view --exit-after 1");
+  phong::test::CommandResult r = phong::test::runCommand(
+      "env -u DISPLAY -u WAYLAND_DISPLAY " + std::string(PHONG_BINARY) + " view --exit-after 1");
   EXPECT_EQ(r.exitCode, 3) << r.output;
   EXPECT_NE(r.output.find("phong render"), std::string::npos) << r.output;
 }
@@ -248,7 +241,7 @@ TEST(View, PanelDrawsOverTheTopLeftCorner) {
 // A scene that does not load opens the window all the same, with its errors over a cleared frame.
 TEST(View, ABrokenSceneShowsItsErrors) {
   TempDir dir;
-  phong::test::writeFile(dir / "SM.txt", broken(copyDefaultScene(dir)));
+  phong::test::writeFile(dir / "SM.txt", broken(phong::test::copyDefaultScene(dir.path())));
   const fs::path shot = dir / "shot.png";
   phong::test::CommandResult r = phong::test::runCommand(
       "cd " + phong::test::shellQuote(dir.path().string()) + " && " + kXvfb +
@@ -267,7 +260,7 @@ TEST(View, ABrokenSceneShowsItsErrors) {
 // Fixing the file clears the errors and shows the scene.
 TEST(View, AFixClearsTheErrors) {
   TempDir dir;
-  const std::string sm = copyDefaultScene(dir);
+  const std::string sm = phong::test::copyDefaultScene(dir.path());
   save(dir / "SM.txt", broken(sm));
   Viewer viewer(dir, "SM.txt --screenshot shot.png");
   ASSERT_TRUE(viewer.waitFor("waiting for a file to change")) << viewer.output();
@@ -283,7 +276,7 @@ TEST(View, AFixClearsTheErrors) {
 // A reload that fails keeps drawing the scene as it was, with the errors over it.
 TEST(View, AFailedReloadShowsItsErrorsOverTheScene) {
   TempDir dir;
-  const std::string sm = copyDefaultScene(dir);
+  const std::string sm = phong::test::copyDefaultScene(dir.path());
   Viewer viewer(dir, "SM.txt --screenshot shot.png");
   ASSERT_TRUE(viewer.waitFor("Esc quit")) << viewer.output();  // in the frame loop
   save(dir / "SM.txt", broken(sm));
@@ -298,7 +291,7 @@ TEST(View, AFailedReloadShowsItsErrorsOverTheScene) {
 
 TEST(View, ABrokenSceneWithoutADisplayIsBadInput) {
   TempDir dir;
-  phong::test::writeFile(dir / "SM.txt", broken(copyDefaultScene(dir)));
+  phong::test::writeFile(dir / "SM.txt", broken(phong::test::copyDefaultScene(dir.path())));
   phong::test::CommandResult r =
       phong::test::runCommand("env -u DISPLAY -u WAYLAND_DISPLAY " + std::string(PHONG_BINARY) +
                               " view " + (dir / "SM.txt").string() + " --exit-after 1");
@@ -310,7 +303,7 @@ TEST(View, ABrokenSceneWithoutADisplayIsBadInput) {
 // is as it was, byte for byte.
 TEST(View, SaveWritesThePanelsEditAndUndoTakesItBack) {
   TempDir dir;
-  const std::string sm = copyDefaultScene(dir);
+  const std::string sm = phong::test::copyDefaultScene(dir.path());
   Viewer viewer(dir, "SM.txt --panel");
   ASSERT_TRUE(viewer.waitFor("Esc quit")) << viewer.output();
   // A click on the AMBIENT WEIGHT slider (the panel's fifth row) sets it where it lands.
@@ -337,15 +330,12 @@ TEST(View, SaveWritesThePanelsEditAndUndoTakesItBack) {
 // --set in the window, then Ctrl+S: the file gets the edits.
 TEST(View, SaveWritesTheSetEdits) {
   TempDir dir;
-  const std::string sm = copyDefaultScene(dir);
+  const std::string sm = phong::test::copyDefaultScene(dir.path());
   Viewer viewer(dir, "SM.txt --set light.1.COLOR=1,0.5,0");
   ASSERT_TRUE(viewer.waitFor("Esc quit")) << viewer.output();
   ASSERT_TRUE(viewer.xdotool("key ctrl+s"));
   ASSERT_TRUE(viewer.waitFor("phong view: saved SM.txt")) << viewer.output();
-  std::string want = sm;
-  const std::string from = "COLOR 0.2, 0.4, 1.0";
-  ASSERT_NE(want.find(from), std::string::npos);
-  want.replace(want.find(from), from.size(), "COLOR 1, 0.5, 0");
-  EXPECT_EQ(phong::test::readFile(dir / "SM.txt"), want);
+  EXPECT_EQ(phong::test::readFile(dir / "SM.txt"),
+            phong::test::replacedOnce(sm, "COLOR 0.2, 0.4, 1.0", "COLOR 1, 0.5, 0"));
   EXPECT_EQ(viewer.close(), 0) << viewer.output();
 }
