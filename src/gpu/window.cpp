@@ -22,42 +22,24 @@ namespace {
 
 int glfwKey(Key k) {
   switch (k) {
-    case Key::W:
-      return GLFW_KEY_W;
-    case Key::A:
-      return GLFW_KEY_A;
-    case Key::S:
-      return GLFW_KEY_S;
-    case Key::D:
-      return GLFW_KEY_D;
-    case Key::Q:
-      return GLFW_KEY_Q;
-    case Key::E:
-      return GLFW_KEY_E;
-    case Key::Up:
-      return GLFW_KEY_UP;
-    case Key::Down:
-      return GLFW_KEY_DOWN;
-    case Key::Left:
-      return GLFW_KEY_LEFT;
-    case Key::Right:
-      return GLFW_KEY_RIGHT;
-    case Key::P:
-      return GLFW_KEY_P;
-    case Key::L:
-      return GLFW_KEY_L;
-    case Key::R:
-      return GLFW_KEY_R;
-    case Key::Z:
-      return GLFW_KEY_Z;
-    case Key::Y:
-      return GLFW_KEY_Y;
-    case Key::F12:
-      return GLFW_KEY_F12;
-    case Key::Escape:
-      return GLFW_KEY_ESCAPE;
-    case Key::Count:
-      break;
+    case Key::W: return GLFW_KEY_W;
+    case Key::A: return GLFW_KEY_A;
+    case Key::S: return GLFW_KEY_S;
+    case Key::D: return GLFW_KEY_D;
+    case Key::Q: return GLFW_KEY_Q;
+    case Key::E: return GLFW_KEY_E;
+    case Key::Up: return GLFW_KEY_UP;
+    case Key::Down: return GLFW_KEY_DOWN;
+    case Key::Left: return GLFW_KEY_LEFT;
+    case Key::Right: return GLFW_KEY_RIGHT;
+    case Key::P: return GLFW_KEY_P;
+    case Key::L: return GLFW_KEY_L;
+    case Key::R: return GLFW_KEY_R;
+    case Key::Z: return GLFW_KEY_Z;
+    case Key::Y: return GLFW_KEY_Y;
+    case Key::F12: return GLFW_KEY_F12;
+    case Key::Escape: return GLFW_KEY_ESCAPE;
+    case Key::Count: break;
   }
   return GLFW_KEY_UNKNOWN;
 }
@@ -127,9 +109,7 @@ bool Window::shouldClose() const { return glfwWindowShouldClose(state_->window);
 void Window::requestClose() { glfwSetWindowShouldClose(state_->window, GLFW_TRUE); }
 void Window::pollEvents() { glfwPollEvents(); }
 void Window::swapBuffers() { glfwSwapBuffers(state_->window); }
-void Window::setTitle(const std::string& title) {
-  glfwSetWindowTitle(state_->window, title.c_str());
-}
+void Window::setTitle(const std::string& title) { glfwSetWindowTitle(state_->window, title.c_str()); }
 void Window::framebufferSize(int& width, int& height) const {
   glfwGetFramebufferSize(state_->window, &width, &height);
 }
