@@ -2,7 +2,8 @@
 # The web build: Emscripten (WebGL2 = OpenGL ES 3.0) into build-web/.
 # Usage: scripts/web.sh          installs what it needs and builds
 #        scripts/web.sh test     builds, runs the parser tests under node and the page in
-#                                headless Chromium (compared with the golden image)
+#                                headless Chromium (compared with the golden image and with
+#                                the native build's renders of every bundled scene)
 #        scripts/web.sh serve    serves build-web/ on 127.0.0.1:8080
 # Idempotent: packages already present are left alone; apt-get update runs at most once.
 set -euo pipefail
@@ -69,11 +70,26 @@ if [[ ! -f $dir/CMakeCache.txt ]]; then
 fi
 cmake --build "$dir" --target phong_web_tests phong_web
 
+# ---- npm packages, into the build folder only: fflate reads a dropped .zip in the page
+# (its browser build is copied beside index.html); puppeteer-core drives the machine's chromium
+# in the test and never downloads a browser.
+npm_packages=(fflate@0.8)
+[[ $mode == test ]] && npm_packages+=(puppeteer-core@24)
+need=()
+for p in "${npm_packages[@]}"; do
+  [[ -f $dir/npm/node_modules/${p%@*}/package.json ]] || need+=("$p")
+done
+if ((${#need[@]})); then
+  PUPPETEER_SKIP_DOWNLOAD=1 npm install --no-audit --no-fund --prefix "$dir/npm" "${need[@]}"
+fi
+cp "$dir/npm/node_modules/fflate/umd/index.js" "$dir/fflate.js"
+
 if [[ $mode == test ]]; then
   ctest --test-dir "$dir" --output-on-failure
-  # puppeteer-core drives the machine's chromium; it never downloads a browser.
-  if [[ ! -d $dir/npm/node_modules/puppeteer-core ]]; then
-    PUPPETEER_SKIP_DOWNLOAD=1 npm install --no-audit --no-fund --prefix "$dir/npm" puppeteer-core@24
-  fi
-  NODE_PATH=$PWD/$dir/npm/node_modules:$NODE_PATH PHONG_WEB_DIR=$PWD/$dir node --test web/page_test.cjs
+  # The page is compared with the native renderer's pictures: build/phong.
+  bash scripts/install-deps.sh
+  [[ -f build/CMakeCache.txt ]] || bash scripts/build.sh build
+  cmake --build build --target phong
+  NODE_PATH=$PWD/$dir/npm/node_modules:$NODE_PATH PHONG_WEB_DIR=$PWD/$dir PHONG_NATIVE=$PWD/build/phong \
+    node --test web/page_test.cjs
 fi

@@ -41,8 +41,9 @@ list(REMOVE_ITEM PHONG_WEB_GPU_SOURCES ${CMAKE_SOURCE_DIR}/src/gpu/context.cpp)
 add_library(phong_web_gpu STATIC ${PHONG_WEB_GPU_SOURCES})
 target_link_libraries(phong_web_gpu PUBLIC phong_scene phong_shading phong_web_imgui PRIVATE phong_warnings)
 
-add_executable(phong_web ${CMAKE_SOURCE_DIR}/src/web/main.cpp ${CMAKE_SOURCE_DIR}/src/app/fly_camera.cpp
-               ${CMAKE_SOURCE_DIR}/src/app/panel_ui.cpp)
+set(A ${CMAKE_SOURCE_DIR}/src/app)
+add_executable(phong_web ${CMAKE_SOURCE_DIR}/src/web/main.cpp ${A}/fly_camera.cpp ${A}/panel_ui.cpp
+               ${A}/live_scene.cpp ${A}/scene_editor.cpp ${A}/error_overlay.cpp)
 target_include_directories(phong_web PRIVATE ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(phong_web PRIVATE phong_web_gpu phong_warnings)
 # build-web/ is the site: index.html, phong.js, phong.wasm and phong.data (scenes and shaders).
@@ -51,6 +52,8 @@ target_link_options(phong_web PRIVATE
   -sUSE_GLFW=3 -sUSE_WEBGL2=1 -sMIN_WEBGL_VERSION=2 -sMAX_WEBGL_VERSION=2
   # Keeps the drawn frame in the canvas for whoever reads it back (tests, screenshots).
   -sGL_TESTING=1
+  # index.html writes an opened folder into the memory file system and calls phong_open.
+  "-sEXPORTED_RUNTIME_METHODS=['FS','ccall']"
   "SHELL:--preload-file ${CMAKE_SOURCE_DIR}/scenes@/scenes"
   "SHELL:--preload-file ${CMAKE_SOURCE_DIR}/shaders@/shaders")
 # The preloaded files are packed at link time: a changed scene or shader links again.

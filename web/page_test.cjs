@@ -1,9 +1,13 @@
-// The page in headless Chromium (SwiftShader's WebGL2), driven by puppeteer-core: a bundled scene
-// opened by its address matches the native golden image. Usage: node --test web/page_test.cjs
-// with PHONG_WEB_DIR (default build-web) holding the built site.
+// The page in headless Chromium (SwiftShader's WebGL2), driven by puppeteer-core: bundled scenes
+// opened by their address match the native golden image and the native renderer's pictures,
+// opened folders and .zip files load as `phong check` loads them, the keys, the mouse and the
+// panel act. Usage: node --test web/page_test.cjs with PHONG_WEB_DIR (default build-web) holding
+// the built site and PHONG_NATIVE (default build/phong) the native phong.
 // CommonJS, so that NODE_PATH finds puppeteer-core where scripts/web.sh installed it.
 const assert = require('node:assert/strict');
-const { readFileSync, mkdirSync, writeFileSync, existsSync } = require('node:fs');
+const { execFileSync, spawnSync } = require('node:child_process');
+const { cpSync, existsSync, mkdirSync, mkdtempSync, readFileSync, readdirSync, rmSync, writeFileSync } = require('node:fs');
+const { tmpdir } = require('node:os');
 const { createServer } = require('node:http');
 const { extname, join, normalize, resolve } = require('node:path');
 const { after, before, test } = require('node:test');
@@ -11,6 +15,10 @@ const puppeteer = require('puppeteer-core');
 
 const source = resolve(__dirname, '..');
 const site = resolve(process.env.PHONG_WEB_DIR ?? join(source, 'build-web'));
+const native = resolve(process.env.PHONG_NATIVE ?? join(source, 'build', 'phong'));
+const corpus = resolve(source, '..', 'shared', 'corpus');
+const out = join(site, 'test-out');
+const work = mkdtempSync(join(tmpdir(), 'phong-page-'));
 const types = { '.html': 'text/html', '.js': 'text/javascript', '.wasm': 'application/wasm',
                 '.data': 'application/octet-stream' };
 
@@ -38,6 +46,7 @@ before(async () => {
 after(async () => {
   await browser?.close();
   server?.close();
+  rmSync(work, { recursive: true, force: true });
 });
 
 // Opens `query` and waits for phong to say how it went; returns the title and the diagnostics.
@@ -51,10 +60,11 @@ async function open(query, width, height) {
   return { page, title, diagnostics };
 }
 
-// The canvas against a golden PNG: mean difference per channel (0..255) and the share of
-// pixels with a channel off by more than 16; `shot` is the canvas as a PNG data URL.
+// The canvas against a PNG (a path from the source folder, or absolute): mean difference per
+// channel (0..255) and the share of pixels with a channel off by more than 16; `shot` is the
+// canvas as a PNG data URL.
 async function compareWithGolden(page, goldenPath) {
-  const golden = readFileSync(join(source, goldenPath)).toString('base64');
+  const golden = readFileSync(resolve(source, goldenPath)).toString('base64');
   return page.evaluate(async (png) => {
     const pixelsOf = (image, w, h) => {
       const c = new OffscreenCanvas(w, h).getContext('2d', { willReadFrequently: true });
@@ -140,5 +150,271 @@ test('an unknown scene says so on the page', async () => {
   const { page, title, diagnostics } = await open('?scene=nosuchscene', 960, 720);
   assert.equal(title, 'phong: error');
   assert.match(diagnostics, /no bundled scene 'nosuchscene'/);
+  await page.close();
+});
+
+// ---- Helpers for the tests below.
+
+const sleep = (ms) => new Promise((ok) => setTimeout(ok, ms));
+
+function saveShot(result, name) {
+  mkdirSync(out, { recursive: true });
+  writeFileSync(join(out, name), Buffer.from(result.shot.split(',')[1], 'base64'));
+}
+
+// The page's picture matches `png` within the golden test's thresholds.
+async function expectMatch(page, png, label) {
+  const result = await compareWithGolden(page, png);
+  saveShot(result, label + '.png');
+  console.log(`${label}: mean difference ${result.mean.toFixed(3)}/255, ` +
+              `${(100 * result.farShare).toFixed(3)}% of pixels off by more than 16/255`);
+  assert.ok(result.mean <= 2, `${label}: mean difference ${result.mean} > 2/255`);
+  assert.ok(result.farShare <= 0.01, `${label}: ${100 * result.farShare}% of pixels off by > 16/255`);
+}
+
+// Runs the native phong in `cwd`; its exit status, stdout and stderr.
+function phong(args, cwd = source) {
+  assert.ok(existsSync(native), `no native phong at ${native}: build it first (scripts/build.sh)`);
+  const r = spawnSync(native, args, { cwd, encoding: 'utf8', timeout: 120000 });
+  return { status: r.status, stdout: r.stdout, stderr: r.stderr };
+}
+
+// The native renderer's picture of a scene, run in `cwd` as a user would.
+function nativeRender(args, png, cwd = source) {
+  const r = phong(['render', ...args, '-o', png], cwd);
+  assert.equal(r.status, 0, `phong render ${args.join(' ')}: ${r.stderr}`);
+}
+
+// Waits for a few of the page's frames.
+async function frames(page, n = 3) {
+  await page.evaluate((k) => new Promise((ok) => {
+    const step = () => (k-- > 0 ? requestAnimationFrame(step) : ok());
+    step();
+  }), n);
+}
+
+// The canvas's pixels kept in the page, and the share of pixels (with a channel off by more than
+// 16) that differ from them now; `fromX`: only the columns from there on.
+async function keepPicture(page) {
+  await page.evaluate(() => {
+    const c = document.getElementById('canvas');
+    const g = new OffscreenCanvas(c.width, c.height).getContext('2d', { willReadFrequently: true });
+    g.drawImage(c, 0, 0);
+    window.keptPicture = g.getImageData(0, 0, c.width, c.height).data;
+  });
+}
+async function changedShare(page, fromX = 0) {
+  return page.evaluate((x0) => {
+    const c = document.getElementById('canvas');
+    const g = new OffscreenCanvas(c.width, c.height).getContext('2d', { willReadFrequently: true });
+    g.drawImage(c, 0, 0);
+    const now = g.getImageData(0, 0, c.width, c.height).data, was = window.keptPicture;
+    let far = 0, all = 0;
+    for (let y = 0; y < c.height; ++y)
+      for (let x = x0; x < c.width; ++x) {
+        const i = 4 * (y * c.width + x);
+        let worst = 0;
+        for (let k = 0; k < 3; ++k) worst = Math.max(worst, Math.abs(now[i + k] - was[i + k]));
+        if (worst > 16) ++far;
+        ++all;
+      }
+    return far / all;
+  }, fromX);
+}
+
+// Waits for the title phong gives after an open: 'phong: ready' or 'phong: error'.
+async function settled(page) {
+  await page.waitForFunction(() => document.title === 'phong: ready' || document.title === 'phong: error',
+                             { timeout: 120000 });
+  return { title: await page.title(), diagnostics: await page.$eval('#diagnostics', (e) => e.textContent) };
+}
+
+// Drops `files` ([{ name, base64 }]) on the page as a drag and drop of plain files does.
+async function dropFiles(page, files) {
+  await page.evaluate(async (list) => {
+    const dt = new DataTransfer();
+    for (const f of list) {
+      const bytes = Uint8Array.from(atob(f.base64), (ch) => ch.charCodeAt(0));
+      dt.items.add(new File([bytes], f.name));
+    }
+    document.body.dispatchEvent(new DragEvent('drop', { dataTransfer: dt, bubbles: true, cancelable: true }));
+  }, files);
+}
+
+// A course folder as course programs lay them out: Resources/ with SM.txt, RM.txt and the
+// assets, RM.txt's paths written from the program's working folder ("../Resources/..."), and a
+// second, broken SM file.
+function writeCourseFolder() {
+  const dir = join(work, 'course');
+  const res = join(dir, 'Resources');
+  mkdirSync(res, { recursive: true });
+  cpSync(join(source, 'scenes/spot/models'), join(res, 'models'), { recursive: true });
+  cpSync(join(source, 'scenes/spot/textures'), join(res, 'textures'), { recursive: true });
+  const rm = readFileSync(join(source, 'scenes/spot/RM.txt'), 'utf8')
+    .replace(/^FILE (models|textures)\//gm, 'FILE ../Resources/$1/');
+  assert.match(rm, /FILE \.\.\/Resources\/models\//);
+  writeFileSync(join(res, 'RM.txt'), rm);
+  writeFileSync(join(res, 'SM.txt'), readFileSync(join(source, 'scenes/spot/SM.txt')));
+  const broken = readFileSync(join(source, 'scenes/spot/SM.txt'), 'utf8').replace('SCALE 10.0, 1.0, 10.0', 'SCALE 10.0, oops, 10.0');
+  writeFileSync(join(res, 'SM1.txt'), broken);
+  return dir;
+}
+
+// ---- Every bundled scene against the native renderer at the same time and size.
+
+const gallery = readdirSync(join(source, 'scenes')).filter((n) => existsSync(join(source, 'scenes', n, 'SM.txt'))).sort();
+
+test('every bundled scene matches its native render', async () => {
+  assert.ok(gallery.length >= 9, gallery.join(' '));
+  mkdirSync(out, { recursive: true });
+  for (const name of gallery) {
+    const t = '1.5';
+    const png = join(out, `${name}_native.png`);
+    nativeRender([`scenes/${name}/SM.txt`, '--time', t, '--size', '960x720'], png);
+    const { page, title, diagnostics } = await open(`?scene=${name}&time=${t}&size=960x720&panel=0&paused=1`, 960, 720);
+    assert.equal(title, 'phong: ready', `${name}: ${diagnostics}`);
+    await expectMatch(page, png, `${name}_page`);
+    await page.close();
+  }
+});
+
+// ---- Opening folders and .zip files.
+
+test('a course folder opened through the folder input loads as phong check loads it', async () => {
+  const dir = writeCourseFolder();
+  const png = join(out, 'course_native.png');
+  mkdirSync(out, { recursive: true });
+  nativeRender(['Resources/SM.txt', '--size', '480x360'], png, dir);
+  const { page, title } = await open('?scene=tarea10&size=480x360&panel=0&paused=1', 480, 360);
+  assert.equal(title, 'phong: ready');
+  const input = await page.$('#folder');
+  await page.evaluate(() => { document.title = 'phong: opening'; });
+  await input.uploadFile(dir);
+  let r = await settled(page);
+  assert.equal(r.title, 'phong: ready', r.diagnostics);
+  await frames(page);
+  await expectMatch(page, png, 'course_page');
+  // Two SM files: the picker offers both, SM.txt first; SM1.txt's errors are phong check's.
+  const sms = await page.$$eval('#sm option', (os) => os.map((o) => o.value));
+  assert.deepEqual(sms, ['Resources/SM.txt', 'Resources/SM1.txt']);
+  assert.equal(await page.$eval('#choices', (e) => e.hidden), false);
+  await page.select('#sm', 'Resources/SM1.txt');
+  r = await settled(page);
+  assert.equal(r.title, 'phong: error');
+  const check = phong(['check', '--no-compile', 'Resources/SM1.txt'], dir);
+  assert.notEqual(check.status, 0);
+  const messages = check.stderr.split('\n').filter((l) => !l.startsWith('phong check:')).join('\n');
+  assert.match(messages, /SM1\.txt:\d+:\d+: error/);
+  assert.ok(r.diagnostics.includes(messages), `the page says:\n${r.diagnostics}\nphong check says:\n${messages}`);
+  // Back to SM.txt: the scene again.
+  await page.select('#sm', 'Resources/SM.txt');
+  r = await settled(page);
+  assert.equal(r.title, 'phong: ready', r.diagnostics);
+  await page.close();
+});
+
+test('a course .zip dropped on the page loads with the --base picked', async () => {
+  const entry = join(corpus, 'precision19__Kien_3D_Training');
+  assert.ok(existsSync(entry), `no corpus at ${corpus}`);
+  const { zipSync } = require('fflate');
+  const files = {};
+  const walk = (dir, rel) => {
+    for (const e of readdirSync(dir, { withFileTypes: true })) {
+      if (e.isDirectory()) walk(join(dir, e.name), rel + e.name + '/');
+      else files[rel + e.name] = readFileSync(join(dir, e.name));
+    }
+  };
+  walk(entry, 'Kien_3D_Training/');
+  const zip = Buffer.from(zipSync(files));
+  const png = join(out, 'kien_native.png');
+  mkdirSync(out, { recursive: true });
+  nativeRender(['Resources/SM.txt', '--rm', 'Resources/RM.txt', '--base', 'ResourcesPacket', '--size', '480x360'], png, entry);
+
+  const { page, title } = await open('?scene=tarea10&size=480x360&panel=0&paused=1', 480, 360);
+  assert.equal(title, 'phong: ready');
+  await page.evaluate(() => { document.title = 'phong: opening'; });
+  await dropFiles(page, [{ name: 'kien.zip', base64: zip.toString('base64') }]);
+  // Without --base its models are not found, as phong check finds them.
+  let r = await settled(page);
+  assert.equal(r.title, 'phong: error', r.diagnostics);
+  const check = phong(['check', '--no-compile', 'Resources/SM.txt'], entry);
+  const messages = check.stderr.split('\n').filter((l) => !l.startsWith('phong check:')).join('\n');
+  assert.match(messages, /Woman1\.nfg/);
+  assert.ok(r.diagnostics.includes(messages), `the page says:\n${r.diagnostics}\nphong check says:\n${messages}`);
+  await page.select('#base', 'ResourcesPacket');
+  r = await settled(page);
+  assert.equal(r.title, 'phong: ready', r.diagnostics);
+  await frames(page);
+  await expectMatch(page, png, 'kien_page');
+  await page.close();
+});
+
+test('a broken .zip and a folder with no scene say so on the page', async () => {
+  const { page, title } = await open('?scene=tarea10&size=320x240&panel=0&paused=1', 320, 240);
+  assert.equal(title, 'phong: ready');
+  await dropFiles(page, [{ name: 'broken.zip', base64: Buffer.from('PK\x03\x04 not really a zip').toString('base64') }]);
+  let r = await settled(page);
+  assert.equal(r.title, 'phong: error');
+  assert.match(r.diagnostics, /broken\.zip: not a \.zip that can be read/);
+  await page.evaluate(() => { document.title = 'phong: opening'; });
+  await dropFiles(page, [{ name: 'notes.txt', base64: Buffer.from('hello').toString('base64') }]);
+  r = await settled(page);
+  assert.equal(r.title, 'phong: error');
+  assert.match(r.diagnostics, /no SM\.txt in it/);
+  // The page still works: the bundled scene opens again.
+  await page.goto(base + 'index.html?scene=spot&size=320x240&panel=0&paused=1');
+  r = await settled(page);
+  assert.equal(r.title, 'phong: ready', r.diagnostics);
+  await page.close();
+});
+
+// ---- Input: every key of the fly camera, the mouse, P, L and the panel.
+
+test('every fly camera key and a mouse drag move the camera; P and L act', async () => {
+  const { page, title, diagnostics } = await open('?scene=tarea10&time=2.5&size=480x360&panel=0&paused=1', 480, 360);
+  assert.equal(title, 'phong: ready', diagnostics);
+  await page.click('#canvas');
+  for (const key of ['w', 's', 'a', 'd', 'q', 'e', 'ArrowLeft', 'ArrowRight', 'ArrowUp', 'ArrowDown']) {
+    await frames(page);
+    await keepPicture(page);
+    await page.keyboard.down(key);
+    await sleep(500);
+    await page.keyboard.up(key);
+    await frames(page);
+    const share = await changedShare(page);
+    assert.ok(share > 0.02, `${key}: only ${100 * share}% of pixels changed`);
+  }
+  await keepPicture(page);
+  await page.mouse.move(240, 180);
+  await page.mouse.down();
+  for (let i = 1; i <= 10; ++i) {
+    await page.mouse.move(240 + 12 * i, 180 + 4 * i);
+    await frames(page, 1);
+  }
+  await page.mouse.up();
+  await frames(page);
+  let share = await changedShare(page);
+  assert.ok(share > 0.02, `mouse drag: only ${100 * share}% of pixels changed`);
+  // Paused: nothing changes by itself; P lets the lights move, P again stops them.
+  await keepPicture(page);
+  await sleep(400);
+  await frames(page);
+  assert.equal(await changedShare(page), 0, 'the picture changed while paused');
+  await page.keyboard.press('p');
+  await sleep(800);
+  await frames(page);
+  share = await changedShare(page);
+  assert.ok(share > 0.005, `after P only ${100 * share}% of pixels changed`);
+  await page.keyboard.press('p');
+  await frames(page);
+  await keepPicture(page);
+  await sleep(400);
+  await frames(page);
+  assert.equal(await changedShare(page), 0, 'the picture changed after P paused it again');
+  // L: markers at the lights.
+  await page.keyboard.press('l');
+  await frames(page);
+  share = await changedShare(page);
+  assert.ok(share > 0.0005, `after L only ${100 * share}% of pixels changed`);
   await page.close();
 });

@@ -1,8 +1,9 @@
-// The browser's phong: a bundled scene from the preloaded files, drawn by the native renderer on
-// WebGL2 through Emscripten's GLFW. The page's address picks what to show:
+// The browser's phong: a scene from the preloaded files (or a folder the user opens, written into
+// the page's memory file system by index.html), drawn by the native renderer on WebGL2 through
+// Emscripten's GLFW. The page's address picks what to show first:
 //   ?scene=NAME&time=T&size=WxH&paused=1&panel=0   (panel=0: start with the panel closed)
-// document.title becomes "phong: ready" once the first frame is drawn, "phong: error" when there
-// is none to draw; diagnostics go to the page (index.html shows stderr).
+// document.title becomes "phong: ready" once a scene's first frame is drawn, "phong: error" when
+// it cannot be shown; diagnostics go to the page (index.html shows stdout and stderr).
 #include <emscripten.h>
 
 #include <algorithm>
@@ -16,8 +17,11 @@
 #include <string_view>
 #include <vector>
 
+#include "app/error_overlay.h"
 #include "app/fly_camera.h"
+#include "app/live_scene.h"
 #include "app/panel_ui.h"
+#include "app/scene_editor.h"
 #include "app/window_input.h"
 #include "gpu/markers.h"
 #include "gpu/panel.h"
@@ -58,11 +62,6 @@ std::string queryValue(std::string_view query, std::string_view key) {
 std::optional<PageOptions> readOptions(std::string_view query) {
   PageOptions o;
   if (std::string s = queryValue(query, "scene"); !s.empty()) o.scene = s;
-  // A name, not a path: only the bundled scenes.
-  if (o.scene.find_first_of("/\\") != std::string::npos || o.scene.starts_with(".")) {
-    std::cerr << "phong: scene=" << o.scene << " is not the name of a bundled scene\n";
-    return std::nullopt;
-  }
   if (std::string s = queryValue(query, "time"); !s.empty()) {
     char* end = nullptr;
     o.time = std::strtod(s.c_str(), &end);
@@ -87,24 +86,30 @@ std::optional<PageOptions> readOptions(std::string_view query) {
   return o;
 }
 
+// Letters, digits, '_' and '-' only: safe inside a script's string and as a folder name.
+bool plainName(const std::string& name) {
+  return !name.empty() &&
+         name.find_first_not_of(
+             "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-") ==
+             std::string::npos;
+}
+
 // Fills the page's scene picker: every folder under /scenes with an SM.txt.
-void listScenes(const std::string& current) {
+std::vector<std::string> listScenes(const std::string& current) {
   std::vector<std::string> names;
   std::error_code ec;
   for (const auto& entry : std::filesystem::directory_iterator(kScenes, ec)) {
     const std::string name = entry.path().filename().string();
-    // Names go into a script: letters, digits, '_' and '-' only.
-    const bool plain = name.find_first_not_of(
-                           "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-") ==
-                       std::string::npos;
-    if (plain && std::filesystem::exists(entry.path() / "SM.txt", ec)) names.push_back(name);
+    if (plainName(name) && std::filesystem::exists(entry.path() / "SM.txt", ec))
+      names.push_back(name);
   }
   std::sort(names.begin(), names.end());
   std::string script = "phongScenes([";
   for (const std::string& n : names) script += "'" + n + "',";
-  const bool plainCurrent = std::find(names.begin(), names.end(), current) != names.end();
-  script += "], '" + (plainCurrent ? current : std::string()) + "')";
+  const bool known = std::find(names.begin(), names.end(), current) != names.end();
+  script += "], '" + (known ? current : std::string()) + "')";
   emscripten_run_script(script.c_str());
+  return names;
 }
 
 void setTitle(const char* title) {
@@ -112,18 +117,28 @@ void setTitle(const char* title) {
   emscripten_run_script(script.c_str());
 }
 
-// Everything a frame needs; lives as long as the page.
-struct Viewer {
-  Viewer(const PageOptions& o, Window w, Scene s, Renderer r, MarkerPainter m)
-      : options(o),
-        window(std::move(w)),
-        scene(std::move(s)),
-        renderer(std::move(r)),
-        markers(std::move(m)),
-        camera(scene.camera),
-        sceneTime(o.time),
-        last(window.time()),
-        paused(o.paused) {
+// The file the page's Save wrote, offered as a download (index.html's phongDownload).
+void offerDownload(const std::filesystem::path& file) {
+  std::string path = file.string(), quoted;
+  for (char c : path) {
+    if (c == '\\' || c == '\'') quoted += '\\';
+    if (c == '\n') continue;
+    quoted += c;
+  }
+  emscripten_run_script(("phongDownload('" + quoted + "')").c_str());
+}
+
+std::string counts(const Diagnostics& d) {
+  auto plural = [](size_t n, const char* w) {
+    return std::to_string(n) + " " + w + (n == 1 ? "" : "s");
+  };
+  return plural(d.errorCount(), "error") + ", " + plural(d.warningCount(), "warning");
+}
+
+// The window, its panel and the scene shown; lives as long as the page.
+struct Page {
+  Page(const PageOptions& o, Window w, MarkerPainter m)
+      : options(o), window(std::move(w)), markers(std::move(m)), last(window.time()), paused(o.paused) {
     std::string error;
     panel = Panel::create(window, error);
     if (!panel) std::cerr << "phong: no panel: " << error << "\n";
@@ -132,14 +147,46 @@ struct Viewer {
 
   PageOptions options;
   Window window;
-  Scene scene;
-  Renderer renderer;
   MarkerPainter markers;
-  FlyCamera camera;
-  double sceneTime = 0, last = 0;
-  bool paused = false, showLights = false, drawn = false;
   std::optional<Panel> panel;
-  bool panelOpen = false;
+  std::optional<LiveScene> live;
+  std::optional<SceneEditor> editor;
+  Scene edited;  // what the panel changes; shown each frame it changes
+  FlyCamera camera{Camera{}};
+  double sceneTime = 0, last = 0;
+  bool paused = false, showLights = false, panelOpen = false;
+  bool announce = false;  // "phong: ready" once the next frame is drawn
+
+  // Loads `load` (its paths relative to the current folder) and shows it from `time`; false,
+  // with its messages on the page, when it cannot be shown.
+  bool open(const LoadOptions& load, double time) {
+    Diagnostics diags;
+    std::optional<Scene> scene = loadScene(load, diags);
+    std::cerr << format(diags);
+    live = LiveScene::start(load, std::move(scene), std::move(diags), std::cerr);
+    editor.reset();
+    if (!live->loaded()) {
+      std::cerr << "phong: " << load.sm.string() << " is not valid (" << counts(live->failure())
+                << ")\n";
+      announce = false;
+      setTitle("phong: error");
+      return false;
+    }
+    edited = live->scene();
+    editor.emplace(load);
+    editor->loaded(edited);
+    camera = FlyCamera(edited.camera);
+    sceneTime = time;
+    announce = true;
+    std::cout << "phong: " << load.sm.string() << ": " << edited.objects.size() << " objects, "
+              << edited.lights.size() << " lights (" << counts(diags) << ")\n";
+    return true;
+  }
+
+  void show() {
+    if (!live->apply(edited, std::cerr))
+      std::cerr << "phong: the edited scene does not build; still showing it as it was\n";
+  }
 
   void frame() {
     window.pollEvents();
@@ -147,63 +194,69 @@ struct Viewer {
     const double now = window.time();
     const float dt = static_cast<float>(now - last);
     last = now;
+    const bool loaded = live && live->loaded();
     // While the panel takes the keyboard or the mouse, the viewer's controls do not see them.
     const bool keys = !(panelOpen && panel->wantsKeyboard());
     const bool mouse = !(panelOpen && panel->wantsMouse());
     if (panel && panelTogglePressed()) panelOpen = !panelOpen;
     if (window.wasPressed(Key::P) && keys) paused = !paused;
     if (window.wasPressed(Key::L) && keys) showLights = !showLights;
-    // The panel edits the scene in place; the renderer takes its values, or is made anew.
-    PanelActions actions;  // Save, Undo and Redo: nothing to write to in a page yet
-    if (panelOpen && scenePanel(scene, renderer, sceneTime, false, actions) &&
-        !renderer.setValues(scene)) {
-      Diagnostics diags;
-      if (std::optional<Renderer> r = Renderer::create(scene, diags)) renderer = std::move(*r);
-      std::cerr << format(diags);
+    PanelActions actions;
+    if (panelOpen && loaded &&
+        scenePanel(edited, live->renderer(), sceneTime, editor->unsaved(), actions)) {
+      editor->changed(edited, panelHolding());
+      show();
     }
-    const FlyInput in = flyInput(window, keys, mouse);
+    // Ctrl+S saves (a download), Ctrl+Z undoes, Ctrl+Shift+Z or Ctrl+Y redoes.
+    const KeyPress s = window.takePress(Key::S), z = window.takePress(Key::Z),
+                   y = window.takePress(Key::Y);
+    if (loaded && keys) {
+      actions.undo |= z.control && !z.shift;
+      actions.redo |= (z.control && z.shift) || y.control;
+      actions.save |= s.control;
+    }
+    if (loaded) {
+      if (actions.undo && editor->undo(edited)) show();
+      if (actions.redo && editor->redo(edited)) show();
+      if (actions.save && editor->save(std::cerr)) offerDownload(edited.smPath);
+    }
+    const FlyInput in = flyInput(window, keys && !window.controlDown(), mouse);
     camera.update(in, dt);
     if (!paused) sceneTime += dt;
 
     window.bindFramebuffer();
-    const Camera cam = camera.camera();
-    const glm::mat4 view = camera.view();
-    const glm::mat4 projection = projectionMatrix(cam, options.width, options.height);
-    renderer.draw(view, projection, camera.position(), sceneTime, options.width, options.height);
-    if (showLights) {
-      const std::vector<Marker> m = lightMarkers(scene, sceneTime, camera.position());
-      markers.draw(projection * view, m);
+    if (loaded) {
+      const Camera cam = camera.camera();
+      const glm::mat4 view = camera.view();
+      const glm::mat4 projection = projectionMatrix(cam, options.width, options.height);
+      live->renderer().draw(view, projection, camera.position(), sceneTime, options.width,
+                            options.height);
+      if (showLights) markers.draw(projection * view, lightMarkers(live->scene(), sceneTime, camera.position()));
+    } else {
+      window.clear(kClearColour.r, kClearColour.g, kClearColour.b);
+    }
+    if (live) {
+      const Diagnostics& errors = live->failure().hasErrors() || !editor ? live->failure()
+                                                                          : editor->failure();
+      if (panel && errors.hasErrors()) errorOverlay(errors, loaded);
     }
     if (panel) panel->render();
-    if (!drawn) {
-      drawn = true;
+    if (announce) {
+      announce = false;
       setTitle("phong: ready");
     }
   }
 };
 
-std::unique_ptr<Viewer> viewer;
+std::unique_ptr<Page> page;
 
-void onFrame() { viewer->frame(); }
+void onFrame() { page->frame(); }
 
 int run() {
   const char* query = emscripten_run_script_string("location.search");
   std::optional<PageOptions> options = readOptions(query ? query : "");
-  listScenes(options ? options->scene : "");
+  const std::vector<std::string> names = listScenes(options ? options->scene : "");
   if (!options) return 1;
-
-  LoadOptions load;
-  load.sm = kScenes / options->scene / "SM.txt";
-  load.engineShaders = kShaders;
-  std::error_code ec;
-  if (!std::filesystem::exists(load.sm, ec)) {
-    std::cerr << "phong: no bundled scene '" << options->scene << "'\n";
-    return 1;
-  }
-  Diagnostics diags;
-  std::optional<Scene> scene = loadScene(load, diags);
-  std::cerr << format(diags);
-  if (!scene) return 1;
 
   std::string error;
   // One sample per pixel: the same pixels as `phong render`.
@@ -212,23 +265,61 @@ int run() {
     std::cerr << "phong: " << error << "\n";
     return 1;
   }
-  Diagnostics gpuDiags;
-  std::optional<Renderer> renderer = Renderer::create(*scene, gpuDiags);
-  std::cerr << format(gpuDiags);
-  if (!renderer) return 1;
   std::optional<MarkerPainter> markers = MarkerPainter::create(error);
   if (!markers) {
     std::cerr << "phong: " << error << "\n";
     return 1;
   }
-  viewer = std::make_unique<Viewer>(*options, std::move(*window), std::move(*scene),
-                                    std::move(*renderer), std::move(*markers));
-  std::cerr << "phong: W/S A/D Q/E move, arrows or mouse drag look, P pause, L lights, Tab panel\n";
+  page = std::make_unique<Page>(*options, std::move(*window), std::move(*markers));
+  std::cerr << "phong: W/S A/D Q/E move, arrows or mouse drag look, P pause, L lights, Tab panel, "
+               "Ctrl+S save, Ctrl+Z undo\n";
+  // A name, not a path: only the bundled scenes.
+  if (std::find(names.begin(), names.end(), options->scene) == names.end()) {
+    std::cerr << "phong: no bundled scene '" << options->scene << "'\n";
+    setTitle("phong: error");
+    return 0;
+  }
+  LoadOptions load;
+  load.sm = kScenes / options->scene / "SM.txt";
+  load.engineShaders = kShaders;
+  page->open(load, options->time);
   return 0;
+}
+
+// Lines of `text`, each one a path.
+std::vector<std::filesystem::path> linesOf(std::string_view text) {
+  std::vector<std::filesystem::path> out;
+  while (!text.empty()) {
+    const size_t end = std::min(text.find('\n'), text.size());
+    if (end > 0) out.emplace_back(std::string(text.substr(0, end)));
+    text.remove_prefix(std::min(end + 1, text.size()));
+  }
+  return out;
 }
 
 }  // namespace
 }  // namespace phong
+
+// Called by index.html once it has written an opened folder under `root`: loads `sm` with `rm`
+// (empty: RM.txt beside it) and the --base folders `bases` (one a line), all relative to `root`,
+// which becomes the current folder (as `phong check` run there). 1 when the scene is shown.
+extern "C" EMSCRIPTEN_KEEPALIVE int phong_open(const char* root, const char* sm, const char* rm,
+                                               const char* bases) {
+  if (!phong::page) return 0;
+  std::error_code ec;
+  std::filesystem::current_path(root, ec);
+  if (ec) {
+    std::cerr << "phong: cannot open " << root << ": " << ec.message() << "\n";
+    phong::setTitle("phong: error");
+    return 0;
+  }
+  phong::LoadOptions load;
+  load.sm = sm;
+  load.rm = rm;
+  load.bases = phong::linesOf(bases);
+  load.engineShaders = phong::kShaders;
+  return phong::page->open(load, 0) ? 1 : 0;
+}
 
 int main() {
   if (phong::run() != 0) {
