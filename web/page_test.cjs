@@ -132,20 +132,6 @@ test('the panel opens unless panel=0', async () => {
   await page.close();
 });
 
-test('W moves the camera', async () => {
-  const { page, title, diagnostics } = await open('?scene=tarea10&time=2.5&size=960x720&panel=0&paused=1', 960, 720);
-  assert.equal(title, 'phong: ready', diagnostics);
-  await page.click('#canvas');
-  await page.keyboard.down('w');
-  await new Promise((ok) => setTimeout(ok, 700));
-  await page.keyboard.up('w');
-  await new Promise((ok) => setTimeout(ok, 300));
-  // Paused: only the camera changed, and the picture with it.
-  const result = await compareWithGolden(page, 'tests/golden/tarea10_t2.5.png');
-  assert.ok(result.farShare > 0.05, `only ${100 * result.farShare}% of pixels changed`);
-  await page.close();
-});
-
 test('an unknown scene says so on the page', async () => {
   const { page, title, diagnostics } = await open('?scene=nosuchscene', 960, 720);
   assert.equal(title, 'phong: error');
@@ -374,6 +360,16 @@ test('every fly camera key and a mouse drag move the camera; P and L act', async
   const { page, title, diagnostics } = await open('?scene=tarea10&time=2.5&size=480x360&panel=0&paused=1', 480, 360);
   assert.equal(title, 'phong: ready', diagnostics);
   await page.click('#canvas');
+  // L: small markers at the two point lights in view; L again takes them away.
+  await frames(page);
+  await keepPicture(page);
+  await page.keyboard.press('l');
+  await frames(page);
+  const markers = await changedShare(page);
+  assert.ok(markers > 0.0002, `after L only ${100 * markers}% of pixels changed`);
+  await page.keyboard.press('l');
+  await frames(page);
+  assert.equal(await changedShare(page), 0, 'the markers stayed after L again');
   for (const key of ['w', 's', 'a', 'd', 'q', 'e', 'ArrowLeft', 'ArrowRight', 'ArrowUp', 'ArrowDown']) {
     await frames(page);
     await keepPicture(page);
@@ -411,10 +407,66 @@ test('every fly camera key and a mouse drag move the camera; P and L act', async
   await sleep(400);
   await frames(page);
   assert.equal(await changedShare(page), 0, 'the picture changed after P paused it again');
-  // L: markers at the lights.
-  await page.keyboard.press('l');
+  await page.close();
+});
+
+test('the panel edits a light; undo, redo and Save (a download of the SM.txt) work', async () => {
+  const { page, title, diagnostics } = await open('?scene=tarea10&time=2.5&size=960x720&paused=1', 960, 720);
+  assert.equal(title, 'phong: ready', diagnostics);
+  const downloads = join(work, 'downloads');
+  mkdirSync(downloads, { recursive: true });
+  const cdp = await page.createCDPSession();
+  await cdp.send('Browser.setDownloadBehavior', { behavior: 'allow', downloadPath: downloads });
+  // The panel's layout (as in tests/../test-out/panel_*.png): Light 0's header, then its COLOR's
+  // B field, dragged to the left (blue 148 down to 0), the pointer inside the canvas.
+  await page.mouse.move(100, 160);
   await frames(page);
-  share = await changedShare(page);
-  assert.ok(share > 0.0005, `after L only ${100 * share}% of pixels changed`);
+  await page.mouse.click(100, 160);
+  await frames(page);
+  const fromX = 380;  // right of the panel's window
+  await keepPicture(page);
+  await page.mouse.move(192, 199);
+  await frames(page);
+  await page.mouse.down();
+  for (let i = 1; i <= 10; ++i) {
+    await page.mouse.move(192 - 15 * i, 199);
+    await frames(page, 1);
+  }
+  await page.mouse.up();
+  await frames(page);
+  const edited = await changedShare(page, fromX);
+  saveShot(await compareWithGolden(page, 'tests/golden/tarea10_t2.5.png'), 'panel_edited.png');
+  assert.ok(edited > 0.05, `the light's edit changed only ${100 * edited}% of pixels`);
+  // Ctrl+Z: the picture as before the edit, exactly.
+  // The pointer goes to a place first, then clicks (as a hand does; a jump and a press in one
+  // frame would read as a drag of the camera).
+  const clickAt = async (x, y) => {
+    await page.mouse.move(x, y);
+    await frames(page);
+    await page.mouse.click(x, y);
+    await frames(page);
+  };
+  await clickAt(700, 600);
+  await page.keyboard.down('Control');
+  await page.keyboard.press('z');
+  await page.keyboard.up('Control');
+  await frames(page);
+  assert.equal(await changedShare(page, fromX), 0, 'Ctrl+Z did not undo the edit');
+  // The Redo button: the edit again.
+  await clickAt(279, 45);
+  const redone = await changedShare(page, fromX);
+  saveShot(await compareWithGolden(page, 'tests/golden/tarea10_t2.5.png'), 'panel_redone.png');
+  assert.ok(Math.abs(redone - edited) < 0.001, `redo: ${100 * redone}% changed, the edit ${100 * edited}%`);
+  // Save: the SM.txt with the edited COLOR, downloaded.
+  await clickAt(64, 45);
+  const saved = join(downloads, 'SM.txt');
+  for (let i = 0; i < 100 && !existsSync(saved); ++i) await sleep(100);
+  assert.ok(existsSync(saved), 'no SM.txt downloaded');
+  const before = readFileSync(join(source, 'scenes/tarea10/SM.txt'), 'utf8').split('\n');
+  const after = readFileSync(saved, 'utf8').split('\n');
+  assert.equal(after.length, before.length);
+  const changed = after.filter((line, i) => line !== before[i]);
+  assert.ok(changed.length >= 1 && changed.length <= 2 && changed.every((l) => /COLOR/.test(l)), changed.join('\n'));
+  assert.match(await page.$eval('#diagnostics', (e) => e.textContent), /saved \/scenes\/tarea10\/SM\.txt/);
   await page.close();
 });
