@@ -4,6 +4,8 @@
 #        scripts/web.sh test     builds, runs the parser tests under node and the page in
 #                                headless Chromium (compared with the golden image and with
 #                                the native build's renders of every bundled scene)
+#        scripts/web.sh bench    builds, prints the download sizes (gzip) and the default scene's
+#                                frame time in headless Chromium
 #        scripts/web.sh serve    serves build-web/ on 127.0.0.1:8080
 # Idempotent: packages already present are left alone; apt-get update runs at most once.
 set -euo pipefail
@@ -74,7 +76,7 @@ cmake --build "$dir" --target phong_web_tests phong_web
 # (its browser build is copied beside index.html); puppeteer-core drives the machine's chromium
 # in the test and never downloads a browser.
 npm_packages=(fflate@0.8)
-[[ $mode == test ]] && npm_packages+=(puppeteer-core@24)
+[[ $mode == test || $mode == bench ]] && npm_packages+=(puppeteer-core@24)
 need=()
 for p in "${npm_packages[@]}"; do
   [[ -f $dir/npm/node_modules/${p%@*}/package.json ]] || need+=("$p")
@@ -92,4 +94,16 @@ if [[ $mode == test ]]; then
   cmake --build build --target phong
   NODE_PATH=$PWD/$dir/npm/node_modules:$NODE_PATH PHONG_WEB_DIR=$PWD/$dir PHONG_NATIVE=$PWD/build/phong \
     node --test web/page_test.cjs
+fi
+
+if [[ $mode == bench ]]; then
+  total=0
+  for f in phong.wasm phong.js phong.data fflate.js index.html; do
+    raw=$(stat -c %s "$dir/$f")
+    gz=$(gzip -9 -c "$dir/$f" | wc -c)
+    total=$((total + gz))
+    printf '%-11s %9d bytes, %9d gzip -9\n' "$f" "$raw" "$gz"
+  done
+  printf 'download   %9s        %9d gzip -9\n' "" "$total"
+  NODE_PATH=$PWD/$dir/npm/node_modules:$NODE_PATH PHONG_WEB_DIR=$PWD/$dir node web/page_bench.cjs tarea10 5
 fi

@@ -5,13 +5,12 @@
 // the built site and PHONG_NATIVE (default build/phong) the native phong.
 // CommonJS, so that NODE_PATH finds puppeteer-core where scripts/web.sh installed it.
 const assert = require('node:assert/strict');
-const { execFileSync, spawnSync } = require('node:child_process');
+const { spawnSync } = require('node:child_process');
 const { cpSync, existsSync, mkdirSync, mkdtempSync, readFileSync, readdirSync, rmSync, writeFileSync } = require('node:fs');
 const { tmpdir } = require('node:os');
-const { createServer } = require('node:http');
-const { extname, join, normalize, resolve } = require('node:path');
+const { join, resolve } = require('node:path');
 const { after, before, test } = require('node:test');
-const puppeteer = require('puppeteer-core');
+const { launchBrowser, serveSite } = require('./site.cjs');
 
 const source = resolve(__dirname, '..');
 const site = resolve(process.env.PHONG_WEB_DIR ?? join(source, 'build-web'));
@@ -19,28 +18,13 @@ const native = resolve(process.env.PHONG_NATIVE ?? join(source, 'build', 'phong'
 const corpus = resolve(source, '..', 'shared', 'corpus');
 const out = join(site, 'test-out');
 const work = mkdtempSync(join(tmpdir(), 'phong-page-'));
-const types = { '.html': 'text/html', '.js': 'text/javascript', '.wasm': 'application/wasm',
-                '.data': 'application/octet-stream' };
-
 let server, browser, base;
 
 before(async () => {
   assert.ok(existsSync(join(site, 'index.html')), `no site in ${site}: run scripts/web.sh first`);
-  // The built folder, on 127.0.0.1 only, at a free port.
-  server = createServer((req, res) => {
-    const path = normalize(decodeURIComponent(new URL(req.url, 'http://x').pathname));
-    const file = join(site, path === '/' ? 'index.html' : path);
-    if (!file.startsWith(site) || !existsSync(file)) { res.writeHead(404).end(); return; }
-    res.writeHead(200, { 'Content-Type': types[extname(file)] ?? 'application/octet-stream' });
-    res.end(readFileSync(file));
-  });
-  await new Promise((ok) => server.listen(0, '127.0.0.1', ok));
-  base = `http://127.0.0.1:${server.address().port}/`;
-  browser = await puppeteer.launch({
-    executablePath: process.env.PHONG_CHROMIUM ?? '/usr/bin/chromium',
-    headless: true,
-    args: ['--headless=new', '--no-sandbox', '--use-angle=swiftshader', '--enable-unsafe-swiftshader'],
-  });
+  server = await serveSite(site);
+  base = server.base;
+  browser = await launchBrowser();
 });
 
 after(async () => {
@@ -300,8 +284,16 @@ test('a course folder opened through the folder input loads as phong check loads
 });
 
 test('a course .zip dropped on the page loads with the --base picked', async () => {
-  const entry = join(corpus, 'precision19__Kien_3D_Training');
-  assert.ok(existsSync(entry), `no corpus at ${corpus}`);
+  const original = join(corpus, 'precision19__Kien_3D_Training');
+  assert.ok(existsSync(original), `no corpus at ${corpus}`);
+  // Its terrain's vertex shader lifts each vertex by the height map read with LINEAR filtering:
+  // the filter's sub-texel precision is the GPU's own (SwiftShader's and llvmpipe's differ), and
+  // x10 in height it moves the near ground by a few pixels. Read NEAREST, the heights are the
+  // texels' on both, and the pictures agree within the gallery's thresholds.
+  const entry = join(work, 'kien');
+  cpSync(original, entry, { recursive: true });
+  const rmPath = join(entry, 'Resources/RM.txt');
+  writeFileSync(rmPath, readFileSync(rmPath, 'utf8').replace(/(heightmap\.tga\s+WRAP REPEAT\s+)FILTER LINEAR LINEAR/, '$1FILTER NEAREST NEAREST'));
   const { zipSync } = require('fflate');
   const files = {};
   const walk = (dir, rel) => {

@@ -64,7 +64,7 @@ std::vector<ErrorLine> errorLines(const Diagnostics& diags) {
   return out;
 }
 
-void errorOverlay(const Diagnostics& diags, bool sceneShown) {
+void errorOverlay(const Diagnostics& diags, bool sceneShown, const char* next) {
   constexpr float kMargin = 4.0f, kPadding = 6.0f;
   const ImGuiViewport* vp = ImGui::GetMainViewport();
   const float width = vp->WorkSize.x - 2 * kMargin;
@@ -83,10 +83,9 @@ void errorOverlay(const Diagnostics& diags, bool sceneShown) {
   ImGui::Begin("##errors", nullptr, flags);
   const float wrapAt = width - kPadding - ImGui::GetStyle().ScrollbarSize;
   const size_t errors = diags.errorCount();
-  ImGui::TextColored(ImVec4(0.75f, 0.75f, 0.75f, 1.0f),
-                     "%zu error%s: %s; the files are read again when one changes", errors,
+  ImGui::TextColored(ImVec4(0.75f, 0.75f, 0.75f, 1.0f), "%zu error%s: %s; %s", errors,
                      errors == 1 ? "" : "s",
-                     sceneShown ? "showing the scene as it was" : "nothing to show");
+                     sceneShown ? "showing the scene as it was" : "nothing to show", next);
   for (const ErrorLine& line : errorLines(diags)) {
     std::string_view text = line.text;
     if (line.kind == ErrorLine::Kind::Caret) {  // its margin as the source line's, the caret green

@@ -20,7 +20,9 @@ struct ErrorLine {
 std::vector<ErrorLine> errorLines(const Diagnostics& diags);
 
 // A box along the bottom of the window with errorLines(diags) in the default (monospace) font,
-// under a line saying what is shown meanwhile: the scene as it was (`sceneShown`), or nothing.
-void errorOverlay(const Diagnostics& diags, bool sceneShown);
+// under a line saying what is shown meanwhile: the scene as it was (`sceneShown`), or nothing;
+// `next`: what brings the fix in.
+void errorOverlay(const Diagnostics& diags, bool sceneShown,
+                  const char* next = "the files are read again when one changes");
 
 }  // namespace phong

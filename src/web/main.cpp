@@ -88,10 +88,9 @@ std::optional<PageOptions> readOptions(std::string_view query) {
 
 // Letters, digits, '_' and '-' only: safe inside a script's string and as a folder name.
 bool plainName(const std::string& name) {
-  return !name.empty() &&
-         name.find_first_not_of(
-             "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-") ==
-             std::string::npos;
+  return !name.empty() && name.find_first_not_of(
+                              "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-") ==
+                              std::string::npos;
 }
 
 // Fills the page's scene picker: every folder under /scenes with an SM.txt.
@@ -138,7 +137,11 @@ std::string counts(const Diagnostics& d) {
 // The window, its panel and the scene shown; lives as long as the page.
 struct Page {
   Page(const PageOptions& o, Window w, MarkerPainter m)
-      : options(o), window(std::move(w)), markers(std::move(m)), last(window.time()), paused(o.paused) {
+      : options(o),
+        window(std::move(w)),
+        markers(std::move(m)),
+        last(window.time()),
+        paused(o.paused) {
     std::string error;
     panel = Panel::create(window, error);
     if (!panel) std::cerr << "phong: no panel: " << error << "\n";
@@ -231,14 +234,16 @@ struct Page {
       const glm::mat4 projection = projectionMatrix(cam, options.width, options.height);
       live->renderer().draw(view, projection, camera.position(), sceneTime, options.width,
                             options.height);
-      if (showLights) markers.draw(projection * view, lightMarkers(live->scene(), sceneTime, camera.position()));
+      if (showLights)
+        markers.draw(projection * view, lightMarkers(live->scene(), sceneTime, camera.position()));
     } else {
       window.clear(kClearColour.r, kClearColour.g, kClearColour.b);
     }
     if (live) {
-      const Diagnostics& errors = live->failure().hasErrors() || !editor ? live->failure()
-                                                                          : editor->failure();
-      if (panel && errors.hasErrors()) errorOverlay(errors, loaded);
+      const Diagnostics& errors =
+          live->failure().hasErrors() || !editor ? live->failure() : editor->failure();
+      if (panel && errors.hasErrors())
+        errorOverlay(errors, loaded, "open the folder again once it is fixed");
     }
     if (panel) panel->render();
     if (announce) {
