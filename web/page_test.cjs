@@ -276,6 +276,20 @@ test('a course folder opened through the folder input loads as phong check loads
   const messages = check.stderr.split('\n').filter((l) => !l.startsWith('phong check:')).join('\n');
   assert.match(messages, /SM1\.txt:\d+:\d+: error/);
   assert.ok(r.diagnostics.includes(messages), `the page says:\n${r.diagnostics}\nphong check says:\n${messages}`);
+  // The error box over the frame: more than the clear colour is drawn.
+  await frames(page);
+  const drawn = await page.evaluate(() => {
+    const c = document.getElementById('canvas');
+    const g = new OffscreenCanvas(c.width, c.height).getContext('2d', { willReadFrequently: true });
+    g.drawImage(c, 0, 0);
+    const d = g.getImageData(0, 0, c.width, c.height).data;
+    let other = 0;
+    for (let i = 0; i < d.length; i += 4)
+      if (Math.abs(d[i] - 26) + Math.abs(d[i + 1] - 31) + Math.abs(d[i + 2] - 41) > 12) ++other;
+    return other / (d.length / 4);
+  });
+  saveShot(await compareWithGolden(page, png), 'course_error.png');
+  assert.ok(drawn > 0.01, `the error box covers only ${100 * drawn}% of the frame`);
   // Back to SM.txt: the scene again.
   await page.select('#sm', 'Resources/SM.txt');
   r = await settled(page);

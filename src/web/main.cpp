@@ -152,7 +152,8 @@ struct Page {
   Window window;
   MarkerPainter markers;
   std::optional<Panel> panel;
-  std::optional<LiveScene> live;
+  std::optional<LiveScene> live;  // the scene shown, with its renderer
+  Diagnostics failure;            // why the last one opened is not shown
   std::optional<SceneEditor> editor;
   Scene edited;  // what the panel changes; shown each frame it changes
   FlyCamera camera{Camera{}};
@@ -165,17 +166,22 @@ struct Page {
   bool open(const LoadOptions& load, double time) {
     Diagnostics diags;
     std::optional<Scene> scene = loadScene(load, diags);
+    std::optional<Renderer> renderer;
+    if (scene) renderer = Renderer::create(*scene, diags);
+    // As `phong check` prints them: the files' messages, then the shaders'.
     std::cerr << format(diags);
-    live = LiveScene::start(load, std::move(scene), std::move(diags), std::cerr);
+    live.reset();
     editor.reset();
-    if (!live->loaded()) {
-      std::cerr << "phong: " << load.sm.string() << " is not valid (" << counts(live->failure())
-                << ")\n";
+    if (!renderer) {
+      std::cerr << "phong: " << load.sm.string() << " is not valid (" << counts(diags) << ")\n";
+      failure = std::move(diags);
       announce = false;
       setTitle("phong: error");
       return false;
     }
-    edited = live->scene();
+    failure = Diagnostics();
+    live.emplace(load, *scene, std::move(*renderer));
+    edited = std::move(*scene);
     editor.emplace(load);
     editor->loaded(edited);
     camera = FlyCamera(edited.camera);
@@ -239,12 +245,9 @@ struct Page {
     } else {
       window.clear(kClearColour.r, kClearColour.g, kClearColour.b);
     }
-    if (live) {
-      const Diagnostics& errors =
-          live->failure().hasErrors() || !editor ? live->failure() : editor->failure();
-      if (panel && errors.hasErrors())
-        errorOverlay(errors, loaded, "open the folder again once it is fixed");
-    }
+    const Diagnostics& errors = failure.hasErrors() || !editor ? failure : editor->failure();
+    if (panel && errors.hasErrors())
+      errorOverlay(errors, loaded, "open the folder again once it is fixed");
     if (panel) panel->render();
     if (announce) {
       announce = false;
