@@ -313,7 +313,11 @@ std::vector<std::filesystem::path> linesOf(std::string_view text) {
 // which becomes the current folder (as `phong check` run there). 1 when the scene is shown.
 extern "C" EMSCRIPTEN_KEEPALIVE int phong_open(const char* root, const char* sm, const char* rm,
                                                const char* bases) {
-  if (!phong::page) return 0;
+  if (!phong::page) {
+    std::cerr << "phong: there is no canvas to draw on (see above)\n";
+    phong::setTitle("phong: error");
+    return 0;
+  }
   std::error_code ec;
   std::filesystem::current_path(root, ec);
   if (ec) {
