@@ -476,3 +476,23 @@ test('the panel edits a light; undo, redo and Save (a download of the SM.txt) wo
   assert.match(await page.$eval('#diagnostics', (e) => e.textContent), /saved \/scenes\/tarea10\/SM\.txt/);
   await page.close();
 });
+
+test('the screenshot button downloads the frame as a PNG', async () => {
+  const { page, title, diagnostics } = await open('?scene=spot&size=320x240&panel=0&paused=1', 320, 240);
+  assert.equal(title, 'phong: ready', diagnostics);
+  const downloads = join(work, 'shots');
+  mkdirSync(downloads, { recursive: true });
+  const cdp = await page.createCDPSession();
+  await cdp.send('Browser.setDownloadBehavior', { behavior: 'allow', downloadPath: downloads });
+  await page.click('#screenshot');
+  const shot = join(downloads, 'phong_spot.png');
+  for (let i = 0; i < 100 && !existsSync(shot); ++i) await sleep(100);
+  assert.ok(existsSync(shot), 'no phong_spot.png downloaded');
+  const png = readFileSync(shot);
+  assert.equal(png.subarray(1, 4).toString(), 'PNG');
+  assert.deepEqual([png.readUInt32BE(16), png.readUInt32BE(20)], [320, 240]);
+  // The picture is the frame: as the canvas shows it.
+  const result = await compareWithGolden(page, shot);
+  assert.equal(result.farShare, 0);
+  await page.close();
+});
