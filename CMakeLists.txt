@@ -75,7 +75,7 @@ endif()
 # Every GL call lives here: EGL/GLFW contexts, RAII handles, the renderer, PNG output (it follows
 # shading/'s light plans and clusters).
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(PHONG_GL REQUIRED IMPORTED_TARGET egl glesv2 glfw3 stb)
+pkg_check_modules(PHONG_GL REQUIRED IMPORTED_TARGET egl glesv2 glfw3 stb spng)
 # Dear ImGui with its GLFW and OpenGL3 backends built in: the viewer's panel.
 pkg_check_modules(PHONG_IMGUI REQUIRED IMPORTED_TARGET imgui)
 file(GLOB PHONG_GPU_SOURCES CONFIGURE_DEPENDS src/gpu/*.cpp)
@@ -83,10 +83,16 @@ add_library(phong_gpu STATIC ${PHONG_GPU_SOURCES})
 target_link_libraries(phong_gpu PUBLIC phong_scene phong_shading PkgConfig::PHONG_IMGUI
   PRIVATE PkgConfig::PHONG_GL phong_warnings ${CMAKE_DL_LIBS})
 
+# FFmpeg's libraries: render --frames into MP4 (H.264), WebM (VP9) and GIF (a palette made by
+# libavfilter from the frames).
+pkg_check_modules(PHONG_AV REQUIRED IMPORTED_TARGET libavformat libavcodec libavfilter libswscale
+  libavutil)
+find_package(Threads REQUIRED)
 file(GLOB PHONG_APP_SOURCES CONFIGURE_DEPENDS src/app/*.cpp)
 add_executable(phong ${PHONG_APP_SOURCES})
 target_include_directories(phong PRIVATE src)
-target_link_libraries(phong PRIVATE phong_gpu phong_scene CLI11::CLI11 phong_warnings)
+target_link_libraries(phong PRIVATE phong_gpu phong_scene CLI11::CLI11 PkgConfig::PHONG_AV
+  Threads::Threads phong_warnings)
 
 # The engine's shaders and bundled scenes travel beside the binary in the build tree.
 add_custom_target(phong_data ALL

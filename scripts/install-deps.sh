@@ -9,6 +9,8 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libcli11-dev libglm-dev libstb-dev libtinyobjloader-dev libtinygltf-dev nlohmann-json3-dev
   libegl-dev libgles-dev libegl-mesa0 libgl1-mesa-dri libglfw3-dev libimgui-dev
+  libspng-dev                         # fast PNG frames
+  libavformat-dev libavcodec-dev libavfilter-dev libswscale-dev libavutil-dev  # MP4, WebM, GIF
   xvfb xauth xdotool                  # the viewer under a virtual display, keys sent to it
 )
 

@@ -8,7 +8,11 @@
 #include <vector>
 
 #include "app/exit_status.h"
+#include "app/frame_sink.h"
+#include "app/progress.h"
+#include "app/render_frames.h"
 #include "app/summary.h"
+#include "app/video_writer.h"
 
 namespace phong {
 
@@ -16,6 +20,8 @@ namespace {
 
 constexpr int kMaxSide = 16384;
 constexpr int kMaxFrames = 100000;
+constexpr double kMaxFps = 1000;
+constexpr int kPngThreads = 2;  // PNG frames compressed at once
 
 template <class T>
 std::optional<T> number(std::string_view s) {
@@ -30,49 +36,81 @@ int usage(const std::string& message) {
   return kUsage;
 }
 
+// Writes one frame as a PNG.
+bool writeFrame(Renderer& renderer, const Scene& scene, const RenderArgs& args, Size size) {
+  const Camera camera = cameraAt(scene, args.orbit, args.time);
+  renderer.draw(camera, args.time, size.width, size.height);
+  Pixels pixels = renderer.readPixels(size.width, size.height);
+  std::error_code ec;
+  const std::filesystem::path parent = std::filesystem::path(args.output).parent_path();
+  if (!parent.empty()) std::filesystem::create_directories(parent, ec);
+  std::string error;
+  if (!writePng(args.output, pixels, error)) {
+    std::cerr << "phong render: " << error << "\n";
+    return false;
+  }
+  bool warnEmpty = true;
+  reportFrame(renderer, scene, camera, args.time, size, pixels, args.output, args.stats, warnEmpty);
+  return true;
+}
+
 std::string formatTime(double t) {
   char text[32];
   std::snprintf(text, sizeof text, "%.2f", t);
   return text;
 }
 
-// Whether every pixel is the clear colour: no object shows anything.
-bool onlyBackground(const Pixels& pixels) {
-  const glm::vec3 c = kClearColour * 255.0f;
-  for (size_t i = 0; i + 3 < pixels.rgba.size(); i += 4)
-    for (int k = 0; k < 3; ++k)
-      if (std::abs(static_cast<float>(pixels.rgba[i + static_cast<size_t>(k)]) - c[k]) > 1.0f)
-        return false;
-  return true;
+// What -o names: a PNG, PNG frames (a %d pattern) or a video; nothing after printing why not.
+enum class OutputKind { Png, PngFrames, Video };
+std::optional<OutputKind> outputKind(const RenderArgs& args) {
+  const std::optional<VideoFormat> video = videoFormatOf(args.output);
+  const bool pattern = frameName(args.output, 0).has_value();
+  auto fail = [](const std::string& message) -> std::optional<OutputKind> {
+    usage(message);
+    return std::nullopt;
+  };
+  if (args.frames.empty()) {
+    if (video)
+      return fail("-o '" + args.output + "' is a " + videoFormatName(*video) +
+                  " video: give --frames A:B:STEP");
+    if (args.fps) return fail("--fps needs --frames");
+  }
+  OutputKind kind = OutputKind::Png;
+  if (!args.frames.empty()) {
+    if (pattern && video)
+      return fail("-o '" + args.output + "' is a pattern of PNG frames: name them .png, or " +
+                  "give a video name without %d");
+    if (!pattern && !video)
+      return fail("with --frames, -o must be a video (.mp4, .webm or .gif) or a pattern of PNG "
+                  "frames holding one frame-number conversion like %04d: '" +
+                  args.output + "'");
+    kind = video ? OutputKind::Video : OutputKind::PngFrames;
+  }
+  if (args.quality) {
+    const std::optional<QualityRange> range = video ? qualityRange(*video) : std::nullopt;
+    if (!range) return fail("--quality is for MP4 and WebM videos");
+    if (!(*args.quality >= range->lowest && *args.quality <= range->highest)) {
+      char text[160];
+      std::snprintf(text, sizeof text, "bad --quality %g: %s takes %g (best) to %g, default %g",
+                    *args.quality, videoFormatName(*video), range->lowest, range->highest,
+                    range->standard);
+      return fail(text);
+    }
+  }
+  return kind;
 }
 
-// Writes one frame; `warnEmpty` (cleared once used) says why when no object shows a pixel.
-bool writeFrame(Renderer& renderer, const Scene& scene, double t, Size size,
-                const std::string& path, bool stats, bool& warnEmpty) {
-  const Camera& camera = scene.camera;
-  renderer.draw(camera, t, size.width, size.height);
-  Pixels pixels = renderer.readPixels(size.width, size.height);
-  std::error_code ec;
-  const std::filesystem::path parent = std::filesystem::path(path).parent_path();
-  if (!parent.empty()) std::filesystem::create_directories(parent, ec);
-  std::string error;
-  if (!writePng(path, pixels, error)) {
-    std::cerr << "phong render: " << error << "\n";
-    return false;
-  }
-  const bool empty = warnEmpty && !scene.objects.empty() && onlyBackground(pixels);
-  if (!stats && !empty) return true;
-  const std::string why =
-      formatStats(scene, renderer, renderer.frameStats(camera, t, size.width, size.height),
-                  size.width, size.height);
-  if (stats) std::cout << why << std::flush;
-  if (empty) {
-    std::cerr << "phong render: warning: no object shows a single pixel at t = " << formatTime(t)
-              << " (" << path << " is the background only); per object, why:\n"
-              << why.substr(why.find('\n') + 1);
-    warnEmpty = false;
-  }
-  return true;
+// The video's frames per second as a fraction, from the step between frames.
+struct Fraction {
+  int num = 0, den = 1;
+};
+Fraction fpsOf(double step) {
+  const double fps = 1.0 / step;
+  // Whole or thousandths (29.97 = 30000/1001 is near enough at 1/1000).
+  for (int den : {1, 1000, 1001})
+    if (const double num = std::round(fps * den); std::abs(num / den - fps) < 1e-6 * fps && num >= 1)
+      return {static_cast<int>(num), den};
+  return {static_cast<int>(std::round(fps * 1000)), 1000};
 }
 
 }  // namespace
@@ -90,7 +128,7 @@ int FrameRange::count() const {
   return static_cast<int>(std::floor((to - from) / step + 1e-9)) + 1;
 }
 
-std::optional<FrameRange> parseFrames(const std::string& text) {
+std::optional<FrameRange> parseFrames(const std::string& text, std::optional<double> fps) {
   std::vector<double> parts;
   size_t pos = 0;
   while (true) {
@@ -102,8 +140,11 @@ std::optional<FrameRange> parseFrames(const std::string& text) {
     if (colon == std::string::npos) break;
     pos = colon + 1;
   }
+  if (fps && !(*fps > 0 && *fps <= kMaxFps)) return std::nullopt;
+  if (fps && parts.size() == 2) parts.push_back(1.0 / *fps);
   if (parts.size() != 3) return std::nullopt;
   FrameRange r{parts[0], parts[1], parts[2]};
+  if (fps && std::abs(r.step * *fps - 1.0) > 1e-6) return std::nullopt;
   if (!(r.step > 0) || r.to < r.from || (r.to - r.from) / r.step >= kMaxFrames) return std::nullopt;
   return r;
 }
@@ -146,10 +187,35 @@ void addRenderOptions(CLI::App* cmd, RenderArgs& a) {
   addSizeOption(cmd, a.size);
   CLI::Option* time =
       cmd->add_option("--time", a.time, "seconds into the scene (moving lights), default 0");
-  cmd->add_option("--frames", a.frames, "A:B:STEP: a frame every STEP seconds from A to B")
+  cmd->add_option("--frames", a.frames,
+                  "A:B:STEP: a frame every STEP seconds from A to B (A:B with --fps)")
       ->excludes(time);
+  cmd->add_option_function<double>(
+      "--fps", [&a](const double& v) { a.fps = v; },
+      "frames per second of --frames (STEP = 1 / fps; default 1 / STEP)");
+  cmd->add_option_function<double>(
+      "--quality", [&a](const double& v) { a.quality = v; },
+      "the video's CRF, lower is better: MP4 0-51 (default 23), WebM 0-63 (default 31)");
+  addOrbitOption(cmd, a.orbit);
   cmd->add_flag("--stats", a.stats,
                 "after each frame, print per object the pixels it shows, and why none");
+  cmd->add_flag("--quiet", a.quiet, "no progress: neither the bar nor a line per frame");
+}
+
+void addOrbitOption(CLI::App* cmd, std::optional<double>& orbit) {
+  cmd->add_option_function<double>(
+         "--orbit", [&orbit](const double& v) { orbit = v; },
+         "SECONDS: turn the camera once around its TARGET in this time, at its distance and "
+         "height")
+      ->check([](const std::string& v) -> std::string {
+        double seconds = 0;
+        try {
+          seconds = std::stod(v);
+        } catch (const std::exception&) {
+          return "expected seconds, found '" + v + "'";
+        }
+        return std::isfinite(seconds) && seconds > 0 ? "" : "expected seconds > 0, found '" + v + "'";
+      });
 }
 
 void addSizeOption(CLI::App* cmd, std::string& size) {
@@ -185,17 +251,40 @@ std::optional<Renderer> rendererOrComplain(const Scene& scene, const GlContext& 
 int runRender(const LoadOptions& options, const RenderArgs& args) {
   const std::optional<Size> size = sizeOrComplain(args.size, "render");
   if (!size) return kUsage;
+  if (!std::isfinite(args.time)) return usage("bad --time: expected a number of seconds");
+  const std::optional<OutputKind> kind = outputKind(args);
+  if (!kind) return kUsage;
   std::optional<FrameRange> frames;
   if (!args.frames.empty()) {
-    frames = parseFrames(args.frames);
+    frames = parseFrames(args.frames, args.fps);
+    if (!frames && args.fps)
+      return usage("bad --frames '" + args.frames + "' with --fps " + std::to_string(*args.fps) +
+                   ": expected A:B seconds with B >= A (or A:B:STEP with STEP = 1 / fps), and " +
+                   "fps from 0 to " + std::to_string(static_cast<int>(kMaxFps)));
     if (!frames)
       return usage("bad --frames '" + args.frames +
                    "': expected A:B:STEP seconds with STEP > 0 and B >= A, like 0:10:0.5");
-    if (!frameName(args.output, 0))
-      return usage("with --frames, -o must hold one frame-number conversion like %04d: '" +
-                   args.output + "'");
   }
-  if (!std::isfinite(args.time)) return usage("bad --time: expected a number of seconds");
+
+  // The video is opened first: a path it cannot write is told before any drawing.
+  std::unique_ptr<VideoWriter> video;
+  if (kind == OutputKind::Video) {
+    VideoSettings settings;
+    settings.format = *videoFormatOf(args.output);
+    settings.width = size->width;
+    settings.height = size->height;
+    const Fraction fps = fpsOf(frames->step);
+    if (fps.num < 1) return usage("a video needs at least 0.001 frames per second");
+    settings.fpsNum = fps.num;
+    settings.fpsDen = fps.den;
+    settings.quality = args.quality ? args.quality : qualityRange(settings.format).value_or(QualityRange{}).standard;
+    std::error_code ec;
+    const std::filesystem::path parent = std::filesystem::path(args.output).parent_path();
+    if (!parent.empty()) std::filesystem::create_directories(parent, ec);
+    std::string error;
+    video = VideoWriter::open(args.output, settings, error);
+    if (!video) return usage(error);
+  }
 
   Diagnostics diags;
   std::optional<Scene> scene = loadScene(options, diags);
@@ -210,20 +299,25 @@ int runRender(const LoadOptions& options, const RenderArgs& args) {
   std::optional<Renderer> renderer = rendererOrComplain(*scene, *context, "render");
   if (!renderer) return kGraphics;
 
-  bool warnEmpty = true;
-  if (!frames)
-    return writeFrame(*renderer, *scene, args.time, *size, args.output, args.stats, warnEmpty)
-               ? kOk
-               : kUsage;
+  if (!frames) return writeFrame(*renderer, *scene, args, *size) ? kOk : kUsage;
+
   const int count = frames->count();
-  for (int i = 0; i < count; ++i) {
-    const double t = frames->at(i);
-    const std::string path = *frameName(args.output, i);
-    if (!writeFrame(*renderer, *scene, t, *size, path, args.stats, warnEmpty)) return kUsage;
-    std::cout << "frame " << i << "/" << count << " t=" << formatTime(t) << " -> " << path << "\n"
-              << std::flush;
-  }
-  return kOk;
+  // --stats prints between the frames, so its report goes with plain lines, not a bar.
+  ProgressStyle style = progressStyleFor(stdout, args.quiet);
+  if (args.stats && style == ProgressStyle::Bar) style = ProgressStyle::Lines;
+  Progress progress(style, count, stdout, "frames", [&](int i) {
+    const std::string path = kind == OutputKind::Video ? args.output : *frameName(args.output, i);
+    return "frame " + std::to_string(i) + "/" + std::to_string(count) +
+           " t=" + formatTime(frames->at(i)) + " -> " + path;
+  });
+  auto written = [&progress](int i) { progress.done(i); };
+  std::unique_ptr<FrameSink> sink = video ? videoSink(std::move(video), written)
+                                          : pngSequence(args.output, kPngThreads, written);
+  FrameSequence sequence{*frames, *size, args.orbit, args.stats, args.output};
+  const int status = drawFrames(*renderer, *scene, sequence, *sink);
+  sink.reset();
+  progress.finish(status == kOk);
+  return status;
 }
 
 }  // namespace phong

@@ -12,16 +12,21 @@
 namespace phong {
 
 struct RenderArgs {
-  std::string output;  // -o: a PNG, or with --frames a pattern holding one %d / %04d
+  std::string output;  // -o: a PNG; with --frames a pattern holding one %d / %04d, or a video
   std::string size = "960x720";
-  double time = 0.0;   // --time, seconds
-  std::string frames;  // --frames A:B:STEP (seconds)
-  bool stats = false;  // --stats: per object, the pixels it shows and why none
+  double time = 0.0;             // --time, seconds
+  std::string frames;            // --frames A:B:STEP (seconds), or A:B with --fps
+  std::optional<double> fps;     // --fps: frames per second, STEP = 1 / fps
+  std::optional<double> quality; // --quality: the video's CRF
+  std::optional<double> orbit;   // --orbit: seconds for the camera's turn about its target
+  bool stats = false;            // --stats: per object, the pixels it shows and why none
+  bool quiet = false;            // --quiet: no progress
 };
 
 void addRenderOptions(CLI::App* cmd, RenderArgs& args);
 
-// Exit status: 0 ok, 1 usage (bad --size, --frames, -o), 2 bad scene, 3 graphics failure.
+// Exit status: 0 ok, 1 usage (bad --size, --frames, -o, or -o not writable), 2 bad scene,
+// 3 graphics failure.
 int runRender(const LoadOptions& scene, const RenderArgs& args);
 
 // Parsers of the option values, exposed for tests.
@@ -46,7 +51,10 @@ struct FrameRange {
   int count() const;  // frames at from, from + step, ... up to `to` (inclusive)
   double at(int i) const { return from + step * i; }
 };
-std::optional<FrameRange> parseFrames(const std::string& text);
+// A:B:STEP, or A:B when `fps` gives the step (with it, a STEP given must be 1 / fps).
+std::optional<FrameRange> parseFrames(const std::string& text, std::optional<double> fps = {});
+// --orbit SECONDS (> 0), shared by render and view.
+void addOrbitOption(CLI::App* cmd, std::optional<double>& orbit);
 // `pattern` with its one printf-style integer conversion (%d, %4d, %04d) replaced by `n`, and
 // "%%" by "%"; nothing when it has no conversion or more than one, or any other '%'.
 std::optional<std::string> frameName(const std::string& pattern, int n);
