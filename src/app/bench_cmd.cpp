@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "app/exit_status.h"
+#include "app/progress.h"
 #include "app/render_cmd.h"
 #include "gpu/pixels.h"
 
@@ -68,6 +69,7 @@ void addBenchOptions(CLI::App* cmd, BenchArgs& a) {
   addSizeOption(cmd, a.size);
   cmd->add_option("--frames", a.frames, "timed frames, lit and unlit each (default 60)");
   cmd->add_option("--time", a.time, "the moment of the scene drawn, seconds (default 0)");
+  cmd->add_flag("--quiet", a.quiet, "no progress bar on a terminal");
 }
 
 int runBench(const LoadOptions& options, const BenchArgs& args) {
@@ -114,10 +116,17 @@ int runBench(const LoadOptions& options, const BenchArgs& args) {
   const double firstMs = timeFrame(*lit, camera, args.time, *size);
   timeFrame(*unlit, camera, args.time, *size);
   std::vector<double> litMs, unlitMs;
+  // On a terminal a bar; elsewhere the report alone, as before.
+  ProgressStyle style = progressStyleFor(stdout, args.quiet);
+  if (style == ProgressStyle::Lines) style = ProgressStyle::Quiet;
+  Progress progress(style, 2 * args.frames, stdout, "frames");
   for (int i = 0; i < args.frames; ++i) {
     litMs.push_back(timeFrame(*lit, camera, args.time, *size));
+    progress.done(2 * i);
     unlitMs.push_back(timeFrame(*unlit, camera, args.time, *size));
+    progress.done(2 * i + 1);
   }
+  progress.finish(false);
   const Times l = summarize(litMs), u = summarize(unlitMs);
 
   std::cout << "scene " << options.sm.string() << ", " << size->width << "x" << size->height << ", "

@@ -12,6 +12,7 @@ struct BenchArgs {
   std::string size = "960x720";
   int frames = 60;    // --frames: timed frames of each variant, at least 1
   double time = 0.0;  // --time: the moment of the scene drawn, seconds
+  bool quiet = false; // --quiet: no progress bar on a terminal
 };
 
 void addBenchOptions(CLI::App* cmd, BenchArgs& args);

@@ -195,7 +195,7 @@ void addRenderOptions(CLI::App* cmd, RenderArgs& a) {
       "frames per second of --frames (STEP = 1 / fps; default 1 / STEP)");
   cmd->add_option_function<double>(
       "--quality", [&a](const double& v) { a.quality = v; },
-      "the video's CRF, lower is better: MP4 0-51 (default 23), WebM 0-63 (default 31)");
+      "the video's CRF, lower is better: MP4 0-51 (default 20), WebM 0-63 (default 31)");
   addOrbitOption(cmd, a.orbit);
   cmd->add_flag("--stats", a.stats,
                 "after each frame, print per object the pixels it shows, and why none");

@@ -58,7 +58,7 @@ const char* videoFormatName(VideoFormat format) {
 
 std::optional<QualityRange> qualityRange(VideoFormat format) {
   switch (format) {
-    case VideoFormat::Mp4: return QualityRange{0, 51, 23};
+    case VideoFormat::Mp4: return QualityRange{0, 51, 20};
     case VideoFormat::WebM: return QualityRange{0, 63, 31};
     case VideoFormat::Gif: return std::nullopt;
   }
@@ -226,8 +226,8 @@ struct VideoWriter::Impl {
     if (r < 0) return fail(error, "cannot make the encoder", r);
     if (f == VideoFormat::Gif) return openGifGraph(error);
     scaler = sws_getContext(settings.width, settings.height, AV_PIX_FMT_RGBA, settings.width,
-                            settings.height, AV_PIX_FMT_YUV420P, SWS_BILINEAR, nullptr, nullptr,
-                            nullptr);
+                            settings.height, AV_PIX_FMT_YUV420P, SWS_BICUBIC | SWS_ACCURATE_RND,
+                            nullptr, nullptr, nullptr);
     if (scaler == nullptr) return fail(error, "cannot convert RGBA to YUV", AVERROR(EINVAL));
     // Full-range RGB into BT.709 limited-range YUV, as the stream says.
     const int* bt709 = sws_getCoefficients(SWS_CS_ITU709);

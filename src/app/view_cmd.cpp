@@ -9,6 +9,7 @@
 #include "app/fly_camera.h"
 #include "app/live_scene.h"
 #include "app/panel_ui.h"
+#include "app/render_cmd.h"
 #include "app/scene_editor.h"
 #include "app/window_input.h"
 #include "gpu/markers.h"
@@ -16,6 +17,7 @@
 #include "gpu/pixels.h"
 #include "gpu/renderer.h"
 #include "gpu/window.h"
+#include "scene/orbit.h"
 
 namespace phong {
 namespace {
@@ -53,6 +55,7 @@ void addViewOptions(CLI::App* cmd, ViewArgs& args) {
                 "do not reload the scene when one of its files changes (R still does)");
   cmd->add_flag("--panel", args.panel,
                 "start with the panel that edits the lights and materials open (Tab toggles)");
+  addOrbitOption(cmd, args.orbit);
 }
 
 int runView(const LoadOptions& options, const ViewArgs& args) {
@@ -93,6 +96,7 @@ int runView(const LoadOptions& options, const ViewArgs& args) {
   };
 
   FlyCamera camera(live.loaded() ? live.scene().camera : Camera{});
+  bool orbiting = args.orbit.has_value();  // until the camera is moved by hand
   bool paused = false, showLights = args.showLights, panelOpen = args.panel && panel;
   double sceneTime = 0.0, last = window->time(), fpsStart = last, nextWatch = last;
   int frames = 0, fpsFrames = 0;
@@ -161,8 +165,16 @@ int runView(const LoadOptions& options, const ViewArgs& args) {
 
     // Ctrl+S is no step back.
     const FlyInput in = flyInput(*window, keys && !window->controlDown(), mouse);
+    if (orbiting && (in.forward != 0 || in.right != 0 || in.up != 0 || in.turn != 0 ||
+                     in.tilt != 0 || in.mouseDx != 0 || in.mouseDy != 0)) {
+      orbiting = false;
+      std::cerr << "phong view: the camera was moved: the orbit stops\n";
+    }
     camera.update(in, dt);
     if (!paused) sceneTime += dt;
+    // The turntable follows the scene's time, so P pauses it too.
+    if (orbiting && live.loaded())
+      camera = FlyCamera(orbitCamera(live.scene().camera, *args.orbit, sceneTime));
 
     int width = 0, height = 0;
     window->framebufferSize(width, height);

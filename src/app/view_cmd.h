@@ -2,6 +2,7 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <optional>
 #include <string>
 
 #include "scene/scene.h"
@@ -14,6 +15,7 @@ struct ViewArgs {
   bool showLights = false;  // --show-lights: start with the light markers on (L toggles)
   bool noWatch = false;     // --no-watch: do not reload when a file of the scene changes
   bool panel = false;       // --panel: start with the light and material panel open (Tab toggles)
+  std::optional<double> orbit;  // --orbit SECONDS: the camera turns about its target until moved
 };
 
 void addViewOptions(CLI::App* cmd, ViewArgs& args);
