@@ -1,4 +1,6 @@
 // --orbit: the camera taken once around its target, at its height and distance.
+#include "scene/orbit.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -6,7 +8,6 @@
 #include <string>
 
 #include "gpu/pixels.h"
-#include "scene/orbit.h"
 #include "support.h"
 
 namespace {

@@ -1,5 +1,7 @@
 // Progress of render --frames and bench: an updating bar on a terminal (a pseudo-terminal here),
 // a plain line per frame on a pipe, nothing with --quiet.
+#include "app/progress.h"
+
 #include <gtest/gtest.h>
 #include <pty.h>
 #include <sys/wait.h>
@@ -9,7 +11,6 @@
 #include <string>
 #include <vector>
 
-#include "app/progress.h"
 #include "support.h"
 
 namespace {
@@ -42,9 +43,12 @@ CommandResult runOnTerminal(const std::vector<std::string>& args) {
   char buf[4096];
   while (true) {
     const ssize_t n = read(master, buf, sizeof buf);
-    if (n > 0) r.output.append(buf, static_cast<size_t>(n));
-    else if (n < 0 && errno == EINTR) continue;
-    else break;  // EIO once the child has closed its side
+    if (n > 0)
+      r.output.append(buf, static_cast<size_t>(n));
+    else if (n < 0 && errno == EINTR)
+      continue;
+    else
+      break;  // EIO once the child has closed its side
   }
   close(master);
   int status = 0;
@@ -54,7 +58,8 @@ CommandResult runOnTerminal(const std::vector<std::string>& args) {
 }
 
 TEST(Progress, BarShowsDoneRateAndTimeLeft) {
-  EXPECT_EQ(phong::Progress::barText(0, 10, 0.0, "frames"), "[........................] 0/10 frames");
+  EXPECT_EQ(phong::Progress::barText(0, 10, 0.0, "frames"),
+            "[........................] 0/10 frames");
   EXPECT_EQ(phong::Progress::barText(5, 10, 2.0, "frames"),
             "[############............] 5/10 frames, 2.5 frames/s, 2 s left");
   EXPECT_EQ(phong::Progress::barText(60, 300, 30.0, "frames"),
@@ -63,8 +68,8 @@ TEST(Progress, BarShowsDoneRateAndTimeLeft) {
 
 TEST(Progress, RenderOnATerminalDrawsOneUpdatingLine) {
   TempDir dir;
-  const CommandResult r = runOnTerminal({"render", "--frames", "0:0.5:0.1", "--size", "64x48",
-                                         "-o", (dir / "f_%02d.png").string()});
+  const CommandResult r = runOnTerminal(
+      {"render", "--frames", "0:0.5:0.1", "--size", "64x48", "-o", (dir / "f_%02d.png").string()});
   ASSERT_EQ(r.exitCode, 0) << r.output;
   EXPECT_NE(r.output.find("\r["), std::string::npos) << "redrawn in place\n" << r.output;
   EXPECT_NE(r.output.find("6/6 frames, "), std::string::npos) << r.output;
@@ -78,9 +83,8 @@ TEST(Progress, RenderOnATerminalDrawsOneUpdatingLine) {
 TEST(Progress, RenderOnAPipeWritesAPlainLinePerFrameInOrder) {
   TempDir dir;
   const std::string out = (dir / "clip.mp4").string();
-  const CommandResult r = runCommand(shellQuote(PHONG_BINARY) +
-                                     " render --frames 0:0.5:0.1 --size 64x48 -o " +
-                                     shellQuote(out));
+  const CommandResult r = runCommand(
+      shellQuote(PHONG_BINARY) + " render --frames 0:0.5:0.1 --size 64x48 -o " + shellQuote(out));
   ASSERT_EQ(r.exitCode, 0) << r.output;
   EXPECT_EQ(r.output.find('\r'), std::string::npos) << r.output;
   std::string expected;
@@ -98,9 +102,9 @@ TEST(Progress, QuietPrintsNothing) {
                                          "--quiet", "-o", (dir / "clip.gif").string()});
   ASSERT_EQ(r.exitCode, 0) << r.output;
   EXPECT_EQ(r.output, "");
-  const CommandResult piped = runCommand(shellQuote(PHONG_BINARY) +
-                                         " render --frames 0:0.2:0.1 --size 64x48 --quiet -o " +
-                                         shellQuote((dir / "f%d.png").string()));
+  const CommandResult piped =
+      runCommand(shellQuote(PHONG_BINARY) + " render --frames 0:0.2:0.1 --size 64x48 --quiet -o " +
+                 shellQuote((dir / "f%d.png").string()));
   ASSERT_EQ(piped.exitCode, 0) << piped.output;
   EXPECT_EQ(piped.output, "");
 }
@@ -116,7 +120,8 @@ TEST(Progress, BenchShowsTheBarOnATerminalOnly) {
   ASSERT_EQ(piped.exitCode, 0) << piped.output;
   EXPECT_EQ(piped.output.find('\r'), std::string::npos) << piped.output;
   EXPECT_EQ(piped.output.find("frames/s"), std::string::npos) << piped.output;
-  const CommandResult quiet = runOnTerminal({"bench", "--frames", "3", "--size", "48x36", "--quiet"});
+  const CommandResult quiet =
+      runOnTerminal({"bench", "--frames", "3", "--size", "48x36", "--quiet"});
   ASSERT_EQ(quiet.exitCode, 0) << quiet.output;
   EXPECT_EQ(quiet.output.find("frames/s"), std::string::npos) << quiet.output;
   EXPECT_NE(quiet.output.find("lit / unlit"), std::string::npos) << quiet.output;

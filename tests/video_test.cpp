@@ -37,8 +37,8 @@ CommandResult runPhong(const std::string& args) {
 struct Decoded {
   std::string codec, pixelFormat, error;
   int width = 0, height = 0;
-  double frameRate = 0;            // the stream's average frame rate
-  std::vector<double> times;       // each frame's presentation time, seconds
+  double frameRate = 0;               // the stream's average frame rate
+  std::vector<double> times;          // each frame's presentation time, seconds
   std::vector<phong::Pixels> frames;  // RGBA, top row first
 };
 
@@ -73,11 +73,10 @@ Decoded decode(const fs::path& path) {
         d.pixelFormat = av_get_pix_fmt_name(static_cast<AVPixelFormat>(frame->format));
         d.times.push_back(static_cast<double>(frame->best_effort_timestamp) *
                           av_q2d(stream->time_base));
-        scaler = sws_getCachedContext(scaler, frame->width, frame->height,
-                                      static_cast<AVPixelFormat>(frame->format), frame->width,
-                                      frame->height, AV_PIX_FMT_RGBA,
-                                      SWS_BICUBIC | SWS_FULL_CHR_H_INT | SWS_ACCURATE_RND,
-                                      nullptr, nullptr, nullptr);
+        scaler = sws_getCachedContext(
+            scaler, frame->width, frame->height, static_cast<AVPixelFormat>(frame->format),
+            frame->width, frame->height, AV_PIX_FMT_RGBA,
+            SWS_BICUBIC | SWS_FULL_CHR_H_INT | SWS_ACCURATE_RND, nullptr, nullptr, nullptr);
         if (frame->colorspace == AVCOL_SPC_BT709) {
           const int* bt709 = sws_getCoefficients(SWS_CS_ITU709);
           sws_setColorspaceDetails(scaler, bt709, frame->color_range == AVCOL_RANGE_JPEG, bt709, 1,
@@ -124,8 +123,8 @@ double psnr(const phong::Pixels& a, const phong::Pixels& b) {
 
 phong::Pixels renderStill(const TempDir& dir, double t, const std::string& size = kSize) {
   const fs::path png = dir / "still.png";
-  const CommandResult r = runPhong("render --size " + size + " --time " +
-                                   std::to_string(t) + " -o " + shellQuote(png.string()));
+  const CommandResult r = runPhong("render --size " + size + " --time " + std::to_string(t) +
+                                   " -o " + shellQuote(png.string()));
   EXPECT_EQ(r.exitCode, 0) << r.output;
   std::string error;
   return phong::readPng(png, error);
@@ -213,8 +212,8 @@ std::vector<std::array<int, 3>> gifPalette(const fs::path& path) {
 TEST(VideoOutput, GifFrameIsTheStillFrameInItsPalette) {
   TempDir dir;
   const fs::path gif = dir / "lights.gif";
-  const CommandResult r = runPhong(std::string("render --frames 0:1:0.1 --size ") + kSize +
-                                   " -o " + shellQuote(gif.string()));
+  const CommandResult r = runPhong(std::string("render --frames 0:1:0.1 --size ") + kSize + " -o " +
+                                   shellQuote(gif.string()));
   ASSERT_EQ(r.exitCode, 0) << r.output;
   const Decoded d = decode(gif);
   ASSERT_TRUE(d.error.empty()) << d.error;
@@ -236,11 +235,15 @@ TEST(VideoOutput, GifFrameIsTheStillFrameInItsPalette) {
     int nearest = 1 << 30;
     for (const auto& c : palette) {
       int e = 0;
-      for (int k = 0; k < 3; ++k) e += (c[size_t(k)] - still.rgba[i + size_t(k)]) * (c[size_t(k)] - still.rgba[i + size_t(k)]);
+      for (int k = 0; k < 3; ++k)
+        e +=
+            (c[size_t(k)] - still.rgba[i + size_t(k)]) * (c[size_t(k)] - still.rgba[i + size_t(k)]);
       nearest = std::min(nearest, e);
     }
     int e = 0;
-    for (int k = 0; k < 3; ++k) e += (got.rgba[i + size_t(k)] - still.rgba[i + size_t(k)]) * (got.rgba[i + size_t(k)] - still.rgba[i + size_t(k)]);
+    for (int k = 0; k < 3; ++k)
+      e += (got.rgba[i + size_t(k)] - still.rgba[i + size_t(k)]) *
+           (got.rgba[i + size_t(k)] - still.rgba[i + size_t(k)]);
     worse += e > nearest;
     error += e;
     paletteError += nearest;
@@ -284,8 +287,8 @@ TEST(VideoOutput, BadNamesAndPathsLeaveNoFile) {
   }
   // A scene that does not load: exit 2, and the video begun is removed.
   const fs::path mp4 = dir / "none.mp4";
-  const CommandResult r = runPhong("render " + shellQuote((dir / "missing" / "SM.txt").string()) + frames +
-                                   shellQuote(mp4.string()));
+  const CommandResult r = runPhong("render " + shellQuote((dir / "missing" / "SM.txt").string()) +
+                                   frames + shellQuote(mp4.string()));
   EXPECT_EQ(r.exitCode, 2) << r.output;
   EXPECT_FALSE(fs::exists(mp4));
   EXPECT_FALSE(fs::exists(mp4.string() + ".part"));

@@ -4,8 +4,8 @@
 #include <chrono>
 #include <cstdio>
 #include <functional>
-#include <set>
 #include <mutex>
+#include <set>
 #include <string>
 
 namespace phong {

@@ -108,7 +108,8 @@ Fraction fpsOf(double step) {
   const double fps = 1.0 / step;
   // Whole or thousandths (29.97 = 30000/1001 is near enough at 1/1000).
   for (int den : {1, 1000, 1001})
-    if (const double num = std::round(fps * den); std::abs(num / den - fps) < 1e-6 * fps && num >= 1)
+    if (const double num = std::round(fps * den);
+        std::abs(num / den - fps) < 1e-6 * fps && num >= 1)
       return {static_cast<int>(num), den};
   return {static_cast<int>(std::round(fps * 1000)), 1000};
 }
@@ -214,7 +215,8 @@ void addOrbitOption(CLI::App* cmd, std::optional<double>& orbit) {
         } catch (const std::exception&) {
           return "expected seconds, found '" + v + "'";
         }
-        return std::isfinite(seconds) && seconds > 0 ? "" : "expected seconds > 0, found '" + v + "'";
+        if (std::isfinite(seconds) && seconds > 0) return "";
+        return "expected seconds > 0, found '" + v + "'";
       });
 }
 
@@ -257,10 +259,14 @@ int runRender(const LoadOptions& options, const RenderArgs& args) {
   std::optional<FrameRange> frames;
   if (!args.frames.empty()) {
     frames = parseFrames(args.frames, args.fps);
-    if (!frames && args.fps)
-      return usage("bad --frames '" + args.frames + "' with --fps " + std::to_string(*args.fps) +
-                   ": expected A:B seconds with B >= A (or A:B:STEP with STEP = 1 / fps), and " +
-                   "fps from 0 to " + std::to_string(static_cast<int>(kMaxFps)));
+    if (!frames && args.fps) {
+      char text[200];
+      std::snprintf(text, sizeof text,
+                    "with --fps %g: expected --frames A:B seconds with B >= A (or A:B:STEP with "
+                    "STEP = 1 / fps), and fps above 0, at most %g",
+                    *args.fps, kMaxFps);
+      return usage("bad --frames '" + args.frames + "' " + text);
+    }
     if (!frames)
       return usage("bad --frames '" + args.frames +
                    "': expected A:B:STEP seconds with STEP > 0 and B >= A, like 0:10:0.5");
@@ -277,7 +283,9 @@ int runRender(const LoadOptions& options, const RenderArgs& args) {
     if (fps.num < 1) return usage("a video needs at least 0.001 frames per second");
     settings.fpsNum = fps.num;
     settings.fpsDen = fps.den;
-    settings.quality = args.quality ? args.quality : qualityRange(settings.format).value_or(QualityRange{}).standard;
+    const std::optional<QualityRange> range = qualityRange(settings.format);
+    settings.quality = args.quality;
+    if (!args.quality && range) settings.quality = range->standard;
     std::error_code ec;
     const std::filesystem::path parent = std::filesystem::path(args.output).parent_path();
     if (!parent.empty()) std::filesystem::create_directories(parent, ec);

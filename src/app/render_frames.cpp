@@ -51,8 +51,7 @@ void reportFrame(Renderer& renderer, const Scene& scene, const Camera& camera, d
   }
 }
 
-int drawFrames(Renderer& renderer, const Scene& scene, const FrameSequence& seq,
-               FrameSink& sink) {
+int drawFrames(Renderer& renderer, const Scene& scene, const FrameSequence& seq, FrameSink& sink) {
   const int count = seq.frames.count();
   const Size size = seq.size;
   bool warnEmpty = true, writing = true;

@@ -49,18 +49,24 @@ std::optional<VideoFormat> videoFormatOf(const std::filesystem::path& path) {
 
 const char* videoFormatName(VideoFormat format) {
   switch (format) {
-    case VideoFormat::Mp4: return "MP4";
-    case VideoFormat::WebM: return "WebM";
-    case VideoFormat::Gif: return "GIF";
+    case VideoFormat::Mp4:
+      return "MP4";
+    case VideoFormat::WebM:
+      return "WebM";
+    case VideoFormat::Gif:
+      return "GIF";
   }
   return "";
 }
 
 std::optional<QualityRange> qualityRange(VideoFormat format) {
   switch (format) {
-    case VideoFormat::Mp4: return QualityRange{0, 51, 20};
-    case VideoFormat::WebM: return QualityRange{0, 63, 31};
-    case VideoFormat::Gif: return std::nullopt;
+    case VideoFormat::Mp4:
+      return QualityRange{0, 51, 20};
+    case VideoFormat::WebM:
+      return QualityRange{0, 63, 31};
+    case VideoFormat::Gif:
+      return std::nullopt;
   }
   return std::nullopt;
 }
@@ -74,7 +80,7 @@ struct VideoWriter::Impl {
   SwsContext* scaler = nullptr;
   AVFilterGraph* graph = nullptr;
   AVFilterContext *source = nullptr, *sink = nullptr;
-  AVFrame* frame = nullptr;  // what the encoder takes (YUV), or what the GIF graph takes (RGBA)
+  AVFrame* frame = nullptr;   // what the encoder takes (YUV), or what the GIF graph takes (RGBA)
   AVFrame* mapped = nullptr;  // the GIF graph's output
   AVPacket* packet = nullptr;
   int64_t pts = 0;
@@ -173,7 +179,9 @@ struct VideoWriter::Impl {
                                                     : avcodec_find_encoder(AV_CODEC_ID_GIF);
     if (codec == nullptr) {
       error = std::string("this FFmpeg has no ") +
-              (f == VideoFormat::Mp4 ? "H.264 (libx264)" : f == VideoFormat::WebM ? "VP9 (libvpx)" : "GIF") +
+              (f == VideoFormat::Mp4    ? "H.264 (libx264)"
+               : f == VideoFormat::WebM ? "VP9 (libvpx)"
+                                        : "GIF") +
               " encoder";
       return false;
     }
@@ -242,7 +250,8 @@ VideoWriter::~VideoWriter() = default;
 std::unique_ptr<VideoWriter> VideoWriter::open(const std::filesystem::path& path,
                                                const VideoSettings& settings, std::string& error) {
   av_log_set_level(AV_LOG_ERROR);
-  if (settings.format != VideoFormat::Gif && (settings.width % 2 != 0 || settings.height % 2 != 0)) {
+  if (settings.format != VideoFormat::Gif &&
+      (settings.width % 2 != 0 || settings.height % 2 != 0)) {
     error = std::string(videoFormatName(settings.format)) +
             " needs an even width and height (4:2:0 colour), not " +
             std::to_string(settings.width) + "x" + std::to_string(settings.height);
@@ -282,7 +291,8 @@ std::unique_ptr<VideoWriter> VideoWriter::open(const std::filesystem::path& path
 bool VideoWriter::write(const Pixels& pixels, std::string& error) {
   Impl& m = *impl_;
   if (pixels.width != m.settings.width || pixels.height != m.settings.height ||
-      pixels.rgba.size() != static_cast<size_t>(pixels.width) * static_cast<size_t>(pixels.height) * 4) {
+      pixels.rgba.size() !=
+          static_cast<size_t>(pixels.width) * static_cast<size_t>(pixels.height) * 4) {
     error = "a frame of the wrong size";
     return false;
   }

@@ -16,8 +16,8 @@ FrameReadback::FrameReadback(int width, int height, int depth) : width_(width), 
   for (int i = 0; i < depth; ++i) {
     gl::Buffer b = gl::Buffer::create();
     glBindBuffer(GL_PIXEL_PACK_BUFFER, b.get());
-    glBufferData(GL_PIXEL_PACK_BUFFER, static_cast<GLsizeiptr>(frameBytes(width, height)),
-                 nullptr, GL_STREAM_READ);
+    glBufferData(GL_PIXEL_PACK_BUFFER, static_cast<GLsizeiptr>(frameBytes(width, height)), nullptr,
+                 GL_STREAM_READ);
     buffers_.push_back(std::move(b));
   }
   glBindBuffer(GL_PIXEL_PACK_BUFFER, 0);
@@ -46,8 +46,8 @@ std::optional<Pixels> FrameReadback::next() {
   const size_t bytes = frameBytes(width_, height_), row = static_cast<size_t>(width_) * 4;
   p.rgba.resize(bytes);
   glBindBuffer(GL_PIXEL_PACK_BUFFER, buffers_[index].get());
-  const void* mapped = glMapBufferRange(GL_PIXEL_PACK_BUFFER, 0, static_cast<GLsizeiptr>(bytes),
-                                        GL_MAP_READ_BIT);
+  const void* mapped =
+      glMapBufferRange(GL_PIXEL_PACK_BUFFER, 0, static_cast<GLsizeiptr>(bytes), GL_MAP_READ_BIT);
   if (mapped == nullptr) {
     p.rgba.clear();  // a frame with no pixels, which a writer refuses
   } else {
