@@ -296,4 +296,22 @@ TEST(VideoOutput, BadNamesAndPathsLeaveNoFile) {
       << "only a_file is left";
 }
 
+// Ctrl-C half way: exit 130, and the video begun is removed.
+TEST(VideoOutput, InterruptedLeavesNoFile) {
+  TempDir dir;
+  const fs::path mp4 = dir / "long.mp4", log = dir / "log";
+  const std::string script =
+      shellQuote(PHONG_BINARY) + " render --frames 0:600:0.04 --size 160x120 -o " +
+      shellQuote(mp4.string()) + " > " + shellQuote(log.string()) +
+      " 2>&1 & pid=$!; for i in $(seq 600); do grep -q 'frame 3/' " + shellQuote(log.string()) +
+      " && break; sleep 0.1; done; kill -INT $pid; wait $pid; echo rc=$?";
+  const CommandResult r = runCommand("timeout -k 5 120 sh -c " + shellQuote(script));
+  const std::string output = phong::test::readFile(log);
+  EXPECT_NE(output.find("frame 3/"), std::string::npos) << output;
+  EXPECT_TRUE(r.has("rc=130")) << r.output << output;
+  EXPECT_NE(output.find("interrupted after"), std::string::npos) << output;
+  EXPECT_FALSE(fs::exists(mp4));
+  EXPECT_FALSE(fs::exists(mp4.string() + ".part"));
+}
+
 }  // namespace

@@ -274,6 +274,7 @@ int runRender(const LoadOptions& options, const RenderArgs& args) {
 
   // The video is opened first: a path it cannot write is told before any drawing.
   std::unique_ptr<VideoWriter> video;
+  if (frames) catchInterrupts();  // a video half made is removed, not left
   if (kind == OutputKind::Video) {
     VideoSettings settings;
     settings.format = *videoFormatOf(args.output);

@@ -1,6 +1,7 @@
 #include "app/render_frames.h"
 
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <iostream>
 
@@ -29,7 +30,16 @@ bool onlyBackground(const Pixels& pixels) {
   return true;
 }
 
+// Ctrl-C or SIGTERM stops the sequence between frames, so that no partial video is left.
+volatile std::sig_atomic_t interrupted = 0;
+void onInterrupt(int) { interrupted = 1; }
+
 }  // namespace
+
+void catchInterrupts() {
+  std::signal(SIGINT, onInterrupt);
+  std::signal(SIGTERM, onInterrupt);
+}
 
 Camera cameraAt(const Scene& scene, std::optional<double> orbit, double t) {
   return orbit ? orbitCamera(scene.camera, *orbit, t) : scene.camera;
@@ -64,10 +74,14 @@ int drawFrames(Renderer& renderer, const Scene& scene, const FrameSequence& seq,
     ++taken;
   };
   FrameReadback readback(size.width, size.height);
-  for (int i = 0; i < count && writing; ++i) {
+  for (int i = 0; i < count && writing && !interrupted; ++i) {
     const double t = seq.frames.at(i);
     renderer.draw(cameraAt(scene, seq.orbit, t), t, size.width, size.height);
     if (std::optional<Pixels> p = readback.start()) take(std::move(*p));
+  }
+  if (interrupted) {
+    std::cerr << "\nphong render: interrupted after " << taken << " of " << count << " frames\n";
+    return kInterrupted;
   }
   while (writing && readback.pending() > 0)
     if (std::optional<Pixels> p = readback.next()) take(std::move(*p));

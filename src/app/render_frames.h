@@ -26,7 +26,13 @@ struct FrameSequence {
   std::string name;  // what the frames are written to, for the empty-frame warning
 };
 
-// Draws every frame into `sink` and finishes it; kOk, or kUsage after printing why writing failed.
+// 128 + SIGINT: the sequence was stopped by Ctrl-C (or SIGTERM); the sink is left unfinished.
+constexpr int kInterrupted = 130;
+// From here on Ctrl-C and SIGTERM stop drawFrames between frames instead of ending the process.
+void catchInterrupts();
+
+// Draws every frame into `sink` and finishes it; kOk, kUsage after printing why writing failed,
+// or kInterrupted.
 int drawFrames(Renderer& renderer, const Scene& scene, const FrameSequence& sequence,
                FrameSink& sink);
 
