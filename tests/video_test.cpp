@@ -301,7 +301,7 @@ TEST(VideoOutput, InterruptedLeavesNoFile) {
   TempDir dir;
   const fs::path mp4 = dir / "long.mp4", log = dir / "log";
   const std::string script =
-      shellQuote(PHONG_BINARY) + " render --frames 0:600:0.04 --size 160x120 -o " +
+      shellQuote(PHONG_BINARY) + " render --frames 0:40:0.04 --size 160x120 -o " +
       shellQuote(mp4.string()) + " > " + shellQuote(log.string()) +
       " 2>&1 & pid=$!; for i in $(seq 600); do grep -q 'frame 3/' " + shellQuote(log.string()) +
       " && break; sleep 0.1; done; kill -INT $pid; wait $pid; echo rc=$?";
