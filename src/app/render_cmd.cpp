@@ -183,7 +183,8 @@ std::optional<std::string> frameName(const std::string& pattern, int n) {
 
 void addRenderOptions(CLI::App* cmd, RenderArgs& a) {
   cmd->add_option("-o,--output", a.output,
-                  "the PNG to write; with --frames a pattern like out/frame_%04d.png")
+                  "the PNG to write; with --frames a pattern like out/frame_%04d.png, or a video: "
+                  "out.mp4, out.webm, out.gif")
       ->required();
   addSizeOption(cmd, a.size);
   CLI::Option* time =
