@@ -75,7 +75,7 @@ endif()
 # Every GL call lives here: EGL/GLFW contexts, RAII handles, the renderer, PNG output (it follows
 # shading/'s light plans and clusters).
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(PHONG_GL REQUIRED IMPORTED_TARGET egl glesv2 glfw3 stb spng)
+pkg_check_modules(PHONG_GL REQUIRED IMPORTED_TARGET egl glesv2 glfw3 stb)
 # Dear ImGui with its GLFW and OpenGL3 backends built in: the viewer's panel.
 pkg_check_modules(PHONG_IMGUI REQUIRED IMPORTED_TARGET imgui)
 file(GLOB PHONG_GPU_SOURCES CONFIGURE_DEPENDS src/gpu/*.cpp)
@@ -84,9 +84,9 @@ target_link_libraries(phong_gpu PUBLIC phong_scene phong_shading PkgConfig::PHON
   PRIVATE PkgConfig::PHONG_GL phong_warnings ${CMAKE_DL_LIBS})
 
 # FFmpeg's libraries: render --frames into MP4 (H.264), WebM (VP9) and GIF (a palette made by
-# libavfilter from the frames).
+# libavfilter from the frames); spng: PNG frames at a fast level.
 pkg_check_modules(PHONG_AV REQUIRED IMPORTED_TARGET libavformat libavcodec libavfilter libswscale
-  libavutil)
+  libavutil spng)
 find_package(Threads REQUIRED)
 file(GLOB PHONG_APP_SOURCES CONFIGURE_DEPENDS src/app/*.cpp)
 add_executable(phong ${PHONG_APP_SOURCES})

@@ -35,9 +35,10 @@ target_include_directories(phong_web_imgui SYSTEM PUBLIC ${I})
 target_compile_definitions(phong_web_imgui PUBLIC IMGUI_IMPL_OPENGL_ES3)
 
 # The page: the renderer, the viewer's input and its panel on WebGL2 (OpenGL ES 3.0) through
-# Emscripten's GLFW. No EGL context (context.cpp).
+# Emscripten's GLFW. No EGL context (context.cpp), no pixel buffer readback (frame_readback.cpp).
 file(GLOB PHONG_WEB_GPU_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/gpu/*.cpp)
-list(REMOVE_ITEM PHONG_WEB_GPU_SOURCES ${CMAKE_SOURCE_DIR}/src/gpu/context.cpp)
+list(REMOVE_ITEM PHONG_WEB_GPU_SOURCES ${CMAKE_SOURCE_DIR}/src/gpu/context.cpp
+  ${CMAKE_SOURCE_DIR}/src/gpu/frame_readback.cpp)
 add_library(phong_web_gpu STATIC ${PHONG_WEB_GPU_SOURCES})
 target_link_libraries(phong_web_gpu PUBLIC phong_scene phong_shading phong_web_imgui PRIVATE phong_warnings)
 

@@ -1,6 +1,10 @@
 #include "app/frame_sink.h"
 
+#include <spng.h>
+
+#include <cstdio>
 #include <filesystem>
+#include <memory>
 #include <system_error>
 
 #include "app/render_cmd.h"
@@ -80,6 +84,38 @@ void FrameSink::work() {
 
 namespace {
 
+// zlib's fastest level with the Sub filter: about 5x quicker than stb's default for a file about
+// as small (docs/PERFORMANCE.md).
+bool writeFastPng(const std::filesystem::path& path, const Pixels& pixels, std::string& error) {
+  std::unique_ptr<FILE, int (*)(FILE*)> file(std::fopen(path.string().c_str(), "wb"), std::fclose);
+  if (!file) {
+    error = "cannot write '" + path.string() + "'";
+    return false;
+  }
+  std::unique_ptr<spng_ctx, void (*)(spng_ctx*)> ctx(spng_ctx_new(SPNG_CTX_ENCODER), spng_ctx_free);
+  spng_ihdr ihdr{};
+  ihdr.width = static_cast<uint32_t>(pixels.width);
+  ihdr.height = static_cast<uint32_t>(pixels.height);
+  ihdr.bit_depth = 8;
+  ihdr.color_type = SPNG_COLOR_TYPE_TRUECOLOR_ALPHA;
+  int r = ctx ? 0 : SPNG_EMEM;
+  if (r == 0) r = spng_set_png_file(ctx.get(), file.get());
+  if (r == 0) r = spng_set_option(ctx.get(), SPNG_IMG_COMPRESSION_LEVEL, 1);
+  if (r == 0) r = spng_set_option(ctx.get(), SPNG_FILTER_CHOICE, SPNG_FILTER_CHOICE_SUB);
+  if (r == 0) r = spng_set_ihdr(ctx.get(), &ihdr);
+  if (r == 0)
+    r = spng_encode_image(ctx.get(), pixels.rgba.data(), pixels.rgba.size(), SPNG_FMT_PNG,
+                          SPNG_ENCODE_FINALIZE);
+  const bool closed = std::fclose(file.release()) == 0;
+  if (r != 0 || !closed) {
+    error = "cannot write '" + path.string() + "'" +
+            (r != 0 ? std::string(": ") + spng_strerror(r) : std::string());
+    return false;
+  }
+  return true;
+}
+
+
 class PngSequence final : public FrameSink {
  public:
   PngSequence(std::string pattern, int threads, Written written)
@@ -94,7 +130,7 @@ class PngSequence final : public FrameSink {
     const std::filesystem::path path = *frameName(pattern_, index);
     std::error_code ec;
     if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path(), ec);
-    return writePng(path, frame, error, PngCompression::Fast);
+    return writeFastPng(path, frame, error);
   }
   bool close(std::string&) override { return true; }
 

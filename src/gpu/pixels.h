@@ -23,13 +23,8 @@ struct Pixels {
 // Reads the bound framebuffer's width x height pixels (bottom-left origin) into top-first rows.
 Pixels readFramebuffer(int width, int height);
 
-// Small: stb's deflate at its default level; Fast: zlib's fastest level with the Sub filter, about
-// 5x quicker for a file about as small (docs/PERFORMANCE.md), for frame sequences.
-enum class PngCompression { Small, Fast };
-
 // Writes an 8-bit RGBA PNG. On failure `error` says why.
-bool writePng(const std::filesystem::path& path, const Pixels& pixels, std::string& error,
-              PngCompression compression = PngCompression::Small);
+bool writePng(const std::filesystem::path& path, const Pixels& pixels, std::string& error);
 // Reads a PNG as RGBA8 (for golden images and tests). On failure the result is empty and `error`
 // says why.
 Pixels readPng(const std::filesystem::path& path, std::string& error);
