@@ -24,7 +24,7 @@ namespace {
 constexpr const char* kGifGraph =
     "split[a][b];[a]palettegen=stats_mode=full[p];[b][p]paletteuse=dither=none";
 // x264's preset: the one that keeps up with the frames on a 2-core machine (docs/PERFORMANCE.md).
-constexpr const char* kX264Preset = "veryfast";
+constexpr const char* kX264Preset = "superfast";
 
 std::string avError(int code) {
   char text[AV_ERROR_MAX_STRING_SIZE] = {};
