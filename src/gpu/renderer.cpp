@@ -160,7 +160,7 @@ gl::VertexArray makeVertexArray(const Mesh& mesh, const ShaderProgram& program) 
 // ---- Uniform values ------------------------------------------------------------------------
 
 // Everything one object's uniforms take, computed before any is set.
-struct ObjectValues {
+struct DrawValues {
   glm::mat4 wvp{1.0f}, world{1.0f}, view{1.0f}, projection{1.0f}, viewProjection{1.0f};
   glm::mat4 worldView{1.0f};
   glm::mat3 normal{1.0f};
@@ -244,7 +244,7 @@ void setLightValues(const UniformSlot& u, const std::vector<float>& v, int compo
             components);
 }
 
-void setUniform(const UniformSlot& u, const ObjectValues& v) {
+void setUniform(const UniformSlot& u, const DrawValues& v) {
   switch (u.role) {
     case UniformRole::WorldViewProjection:
       return setMatrix(u, v.wvp);
@@ -651,7 +651,7 @@ void Renderer::Impl::drawObject(const Item& item, const glm::mat4& view,
     glDisable(GL_BLEND);
   }
 
-  ObjectValues v;
+  DrawValues v;
   v.world = o.world();
   v.view = view;
   v.projection = projection;

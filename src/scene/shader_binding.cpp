@@ -27,41 +27,9 @@ std::string upperCase(std::string_view s) {
   return out;
 }
 
-// ---- Shapes: which GLSL types a meaning takes ----------------------------------------------
+// ---- Shapes: which GLSL types a meaning takes (scene/meanings) ---------------------------
 
-enum class Shape { Mat4, Mat3, Vector, Scalar, Sampler2D, SamplerCube };
-
-Shape shapeOf(UniformRole role) {
-  switch (role) {
-    case UniformRole::WorldViewProjection:
-    case UniformRole::World:
-    case UniformRole::View:
-    case UniformRole::Projection:
-    case UniformRole::ViewProjection:
-    case UniformRole::WorldView:
-    case UniformRole::ClusterView:
-      return Shape::Mat4;
-    case UniformRole::NormalMatrix:
-      return Shape::Mat3;
-    case UniformRole::CameraPosition:
-    case UniformRole::FogColor:
-    case UniformRole::AmbientColor:
-    case UniformRole::LightPosition:
-    case UniformRole::LightPosDir:
-    case UniformRole::LightColor:
-    case UniformRole::LightSpecularColor:
-    case UniformRole::LightSpotDirection:
-    case UniformRole::LightSpotCos:
-    case UniformRole::ClusterFrame:
-      return Shape::Vector;
-    case UniformRole::Texture:
-      return Shape::Sampler2D;
-    case UniformRole::CubeTexture:
-      return Shape::SamplerCube;
-    default:
-      return Shape::Scalar;
-  }
-}
+Shape shapeOf(UniformRole role) { return meaningOf(role).shape; }
 
 bool fits(Shape shape, InputType type) {
   switch (shape) {
@@ -77,6 +45,8 @@ bool fits(Shape shape, InputType type) {
       return type == InputType::Sampler2D;
     case Shape::SamplerCube:
       return type == InputType::SamplerCube;
+    case Shape::USampler2D:
+      return type == InputType::OtherSampler;
   }
   return false;
 }
@@ -95,6 +65,8 @@ const char* shapeName(Shape shape) {
       return "a sampler2D";
     case Shape::SamplerCube:
       return "a samplerCube";
+    case Shape::USampler2D:
+      return "a usampler2D";
   }
   return "?";
 }
@@ -104,57 +76,7 @@ bool isSampler(InputType t) {
   return t == InputType::Sampler2D || t == InputType::SamplerCube || t == InputType::OtherSampler;
 }
 
-// ---- Meanings as RM.txt names them -----------------------------------------------------------
-
-struct UniformMeaningName {
-  const char* name;
-  UniformRole role;
-};
-constexpr UniformMeaningName kUniformMeanings[] = {
-    {"WORLD_VIEW_PROJECTION", UniformRole::WorldViewProjection},
-    {"WORLD", UniformRole::World},
-    {"VIEW", UniformRole::View},
-    {"PROJECTION", UniformRole::Projection},
-    {"VIEW_PROJECTION", UniformRole::ViewProjection},
-    {"WORLD_VIEW", UniformRole::WorldView},
-    {"NORMAL_MATRIX", UniformRole::NormalMatrix},
-    {"CAMERA_POSITION", UniformRole::CameraPosition},
-    {"TIME", UniformRole::Time},
-    {"TILING", UniformRole::Tiling},
-    {"TEXTURE", UniformRole::Texture},
-    {"CUBE_TEXTURE", UniformRole::CubeTexture},
-    {"FOG_COLOR", UniformRole::FogColor},
-    {"FOG_START", UniformRole::FogStart},
-    {"FOG_RANGE", UniformRole::FogRange},
-    {"FOG_END", UniformRole::FogEnd},
-    {"AMBIENT_COLOR", UniformRole::AmbientColor},
-    {"AMBIENT_WEIGHT", UniformRole::AmbientWeight},
-    {"SPECULAR_POWER", UniformRole::SpecularPower},
-    {"REFLECTIVITY", UniformRole::Reflectivity},
-    {"REFRACTION_INDEX", UniformRole::RefractionIndex},
-    {"FIRE_DMAX", UniformRole::FireDmax},
-    {"LIGHT_COUNT", UniformRole::NumLights},
-    {"LIGHT_POSITION", UniformRole::LightPosition},
-    {"LIGHT_TYPE", UniformRole::LightType},
-    {"LIGHT_POS_DIR", UniformRole::LightPosDir},
-    {"LIGHT_COLOR", UniformRole::LightColor},
-    {"LIGHT_SPECULAR_COLOR", UniformRole::LightSpecularColor},
-    {"LIGHT_SPOT_DIRECTION", UniformRole::LightSpotDirection},
-    {"LIGHT_SPOT_COS", UniformRole::LightSpotCos},
-    {"LIGHT_RANGE", UniformRole::LightRange},
-    {"LIGHT_IS_DIRECTIONAL", UniformRole::LightIsDirectional},
-    {"NONE", UniformRole::Unknown},
-};
-// The engine's own inputs, named in messages but not in RM.txt.
-constexpr UniformMeaningName kEngineMeanings[] = {
-    {"CLUSTER_LISTS", UniformRole::ClusterLists}, {"LIGHT_MASK", UniformRole::LightMask},
-    {"CLUSTER_VIEW", UniformRole::ClusterView},   {"CLUSTER_FRAME", UniformRole::ClusterFrame},
-    {"LIGHT_MASK_ROW", UniformRole::LightMaskRow},
-};
-constexpr std::pair<const char*, UniformRole> kEngineSamplers[] = {
-    {"u_clusterLists", UniformRole::ClusterLists},
-    {"u_lightMask", UniformRole::LightMask},
-};
+// ---- Attributes as RM.txt names them (uniforms: scene/meanings) ------------------------------
 
 struct AttributeMeaningName {
   const char* name;
@@ -166,67 +88,7 @@ constexpr AttributeMeaningName kAttributeMeanings[] = {
     {"TANGENT", AttributeRole::Tangent},   {"NONE", AttributeRole::Unknown},
 };
 
-// ---- Exact names: the engine's own and the aliases that always worked ----------------------
-
-struct ExactUniform {
-  const char* name;
-  UniformRole role;
-};
-constexpr ExactUniform kExactUniforms[] = {
-    {"u_WVP", UniformRole::WorldViewProjection},
-    {"u_MVP", UniformRole::WorldViewProjection},
-    {"MVP", UniformRole::WorldViewProjection},
-    {"u_mvp", UniformRole::WorldViewProjection},
-    {"u_wvp", UniformRole::WorldViewProjection},
-    {"u_W", UniformRole::World},
-    {"u_modelMatrix", UniformRole::World},
-    {"u_model", UniformRole::World},
-    {"u_world", UniformRole::World},
-    {"u_V", UniformRole::View},
-    {"u_view", UniformRole::View},
-    {"u_P", UniformRole::Projection},
-    {"u_projection", UniformRole::Projection},
-    {"u_VP", UniformRole::ViewProjection},
-    {"u_viewProjection", UniformRole::ViewProjection},
-    {"u_normalMatrix", UniformRole::NormalMatrix},
-    {"u_posCamW", UniformRole::CameraPosition},
-    {"u_camPos", UniformRole::CameraPosition},
-    {"u_camPosition", UniformRole::CameraPosition},
-    {"u_cameraPosition", UniformRole::CameraPosition},
-    {"viewPos", UniformRole::CameraPosition},
-    {"camPos", UniformRole::CameraPosition},
-    {"u_lightPosition", UniformRole::LightPosition},
-    {"u_time", UniformRole::Time},
-    {"u_tilingFactor", UniformRole::Tiling},
-    {"u_tiling", UniformRole::Tiling},
-    {"u_cubeTexture", UniformRole::CubeTexture},
-    {"u_fogColor", UniformRole::FogColor},
-    {"fogColor", UniformRole::FogColor},
-    {"u_fogStart", UniformRole::FogStart},
-    {"u_fogRange", UniformRole::FogRange},
-    {"u_fogLength", UniformRole::FogRange},
-    {"u_ambient_color", UniformRole::AmbientColor},
-    {"u_ambientColor", UniformRole::AmbientColor},
-    {"u_ambient_weight", UniformRole::AmbientWeight},
-    {"u_ambientWeight", UniformRole::AmbientWeight},
-    {"u_specular_power", UniformRole::SpecularPower},
-    {"u_specularPower", UniformRole::SpecularPower},
-    {"u_reflectivity", UniformRole::Reflectivity},
-    {"u_refractionIndex", UniformRole::RefractionIndex},
-    {"u_dMax", UniformRole::FireDmax},
-    {"u_fireDmax", UniformRole::FireDmax},
-    {"u_numLights", UniformRole::NumLights},
-    {"u_light_type", UniformRole::LightType},
-    {"u_pos_dir", UniformRole::LightPosDir},
-    {"u_color", UniformRole::LightColor},
-    {"u_specular_color", UniformRole::LightSpecularColor},
-    {"u_spot_dir", UniformRole::LightSpotDirection},
-    {"u_spot_cos", UniformRole::LightSpotCos},
-    {"u_range", UniformRole::LightRange},
-    {"u_clusterView", UniformRole::ClusterView},
-    {"u_clusterFrame", UniformRole::ClusterFrame},
-    {"u_lightMaskRow", UniformRole::LightMaskRow},
-};
+// ---- Exact attribute names ------------------------------------------------------------------
 
 constexpr std::pair<const char*, AttributeRole> kExactAttributes[] = {
     {"a_posL", AttributeRole::Position},
@@ -524,7 +386,7 @@ bool matters(const UniformBinding& b) {
 }  // namespace
 
 bool isLightField(UniformRole r) {
-  return r >= UniformRole::LightType && r <= UniformRole::LightIsDirectional;
+  return r != UniformRole::Unknown && meaningOf(r).scope == Scope::Light;
 }
 
 std::string withoutIndices(std::string_view name) {
@@ -621,9 +483,7 @@ UniformBinding bindExplicit(UniformBinding b, const ExplicitBinding& line) {
 UniformBinding bindValue(UniformBinding b) {
   const ShaderInput& in = b.input;
   Guess g;
-  if (auto exact = std::find_if(std::begin(kExactUniforms), std::end(kExactUniforms),
-                                [&](const ExactUniform& x) { return in.name == x.name; });
-      exact != std::end(kExactUniforms)) {
+  if (const Meaning* exact = meaningByAlias(in.name)) {
     g.role = exact->role;
     b.rule = BindRule::Exact;
   } else {
@@ -685,7 +545,7 @@ void bindSamplers(std::vector<UniformBinding>& samplers, InputType kind) {
         b.unsupported = true;
         continue;
       }
-    } else if (b.input.name == "u_cubeTexture") {
+    } else if (const Meaning* m = meaningByAlias(b.input.name); m && m->role == role) {
       b.role = role;
       b.rule = BindRule::Exact;
       claimed.insert(0);
@@ -745,11 +605,11 @@ ShaderBindings bindShaderInputs(std::span<const ShaderInput> uniforms,
                      return a.input.declared < b.input.declared;
                    });
   for (UniformBinding& b : samplers)
-    for (const auto& [name, role] : kEngineSamplers)
-      if (b.rule == BindRule::Unset && b.input.name == name) {
-        b.role = role;
-        b.rule = BindRule::Exact;
-      }
+    if (const Meaning* m = meaningByAlias(b.input.name);
+        m && m->engineOnly && isSamplerShape(m->shape) && b.rule == BindRule::Unset) {
+      b.role = m->role;
+      b.rule = BindRule::Exact;
+    }
   bindSamplers(samplers, InputType::Sampler2D);
   bindSamplers(samplers, InputType::SamplerCube);
   for (UniformBinding& b : samplers) {
@@ -781,17 +641,19 @@ std::optional<ParsedMeaning> parseMeaning(std::string_view text, bool attribute)
   while (digits < t.size() && isDigit(t[t.size() - 1 - digits])) ++digits;
   std::string word = t.substr(0, t.size() - digits);
   if (!word.empty() && word.back() == '_') word.pop_back();
-  if (digits > 0 && digits <= 3 && (word == "TEXTURE" || word == "CUBE_TEXTURE")) {
-    m.uniform = word == "TEXTURE" ? UniformRole::Texture : UniformRole::CubeTexture;
-    m.index = toInt(std::string_view(t).substr(t.size() - digits));
-    return m;
-  }
-  if (digits > 0) return std::nullopt;
-  for (const UniformMeaningName& u : kUniformMeanings)
-    if (t == u.name) {
+  for (const Meaning& u : meanings()) {
+    if (u.engineOnly) continue;
+    if (digits == 0 && t == u.name) {
       m.uniform = u.role;
       return m;
     }
+    if (digits > 0 && digits <= 3 && takesIndex(u.role) && word == u.name) {
+      m.uniform = u.role;
+      m.index = toInt(std::string_view(t).substr(t.size() - digits));
+      return m;
+    }
+  }
+  if (t == "NONE") return m;
   return std::nullopt;
 }
 
@@ -802,24 +664,19 @@ std::string meaningList(bool attribute) {
       out += (out.empty() ? "" : ", ") + std::string(a.name);
     return out;
   }
-  for (const UniformMeaningName& u : kUniformMeanings) {
+  for (const Meaning& u : meanings()) {
+    if (u.engineOnly) continue;
     out += (out.empty() ? "" : ", ") + std::string(u.name);
-    if (u.role == UniformRole::Texture || u.role == UniformRole::CubeTexture) out += " k";
+    if (takesIndex(u.role)) out += " k";
   }
-  return out;
+  return out + ", NONE";
 }
 
 std::string meaningName(UniformRole role, int index) {
-  for (const UniformMeaningName& u : kUniformMeanings)
-    if (u.role == role) {
-      std::string name = role == UniformRole::Unknown ? "unset" : u.name;
-      if (role == UniformRole::Texture || role == UniformRole::CubeTexture)
-        name += " " + std::to_string(index);
-      return name;
-    }
-  for (const UniformMeaningName& u : kEngineMeanings)
-    if (u.role == role) return u.name;
-  return "?";
+  if (role == UniformRole::Unknown) return "unset";
+  std::string name = meaningOf(role).name;
+  if (takesIndex(role)) name += " " + std::to_string(index);
+  return name;
 }
 
 std::string meaningName(AttributeRole role) {

@@ -9,51 +9,9 @@
 #include <string_view>
 #include <vector>
 
-namespace phong {
+#include "scene/meanings.h"
 
-// What the engine puts in a uniform.
-enum class UniformRole {
-  WorldViewProjection,  // u_WVP, u_mvpMatrix, u_modelViewProjection
-  World,                // u_W, u_Model, u_maWorld
-  View,                 // u_View, m_lookAt
-  Projection,           // u_Projection, u_proj
-  ViewProjection,       // u_VP, u_viewProj
-  WorldView,            // u_maViewModel, u_modelView
-  NormalMatrix,         // u_normalMatrix: transpose(inverse(mat3(W)))
-  CameraPosition,       // u_posCamW, u_cameraPos, viewPos, u_eye
-  Time,                 // u_time, seconds
-  Tiling,               // u_tilingFactor, u_tiling
-  Texture,              // sampler2D: the object's texture `index`
-  CubeTexture,          // samplerCube: the object's cube `index` (its first, or the scene's first)
-  FogColor,             // u_fogColor, fogColor
-  FogStart,             // u_fogStart
-  FogRange,             // u_fogRange, u_fogLength
-  FogEnd,               // u_fogEnd: start + range
-  AmbientColor,         // u_ambient_color, u_ambientColor, light_ambient
-  AmbientWeight,        // u_ambient_weight, u_ambientWeight
-  SpecularPower,        // u_specular_power, material_shininess
-  Reflectivity,         // u_reflectivity: the object's REFLECTIVITY (default 0.5)
-  RefractionIndex,      // u_refractionIndex: its REFRACTION_INDEX (default 1.33)
-  FireDmax,             // u_dMax, u_fireDmax: its FIRE_DMAX (default 0.1)
-  NumLights,            // u_numLights
-  LightPosition,        // u_lightPosition: the first light's position (directional: its POS/DIR)
-  // Per light (an array, one member of a struct array, or a single value for the first light):
-  LightType,           // u_light_type[]: 0 directional, 1 point, 2 spot
-  LightPosDir,         // u_pos_dir[]: directional: unit direction of travel; else the position
-  LightColor,          // u_color[], u_light[i].color, light_diffuse
-  LightSpecularColor,  // u_specular_color[], light_specular
-  LightSpotDirection,  // u_spot_dir[]
-  LightSpotCos,        // u_spot_cos[]: cos(inner), cos(outer)
-  LightRange,          // u_range[]: 0 is infinite
-  LightIsDirectional,  // u_light[i].isDirection: 1 for a directional light, else 0
-  // The clustered path's own inputs (lighting.fs.glsl), by their exact names only:
-  ClusterLists,   // u_clusterLists: usampler2D, per cluster its lights' values
-  LightMask,      // u_lightMask: usampler2D, per object which of them it lists
-  ClusterView,    // u_clusterView: the view matrix the clusters are cut with
-  ClusterFrame,   // u_clusterFrame: 1/tan(half fov x), 1/tan(half fov y), first depth, slices/ln(range)
-  LightMaskRow,   // u_lightMaskRow: the object's first row in u_lightMask
-  Unknown,             // left unset (a sampler reads a blank texture)
-};
+namespace phong {
 
 // What the engine feeds an attribute from the mesh (VertexColor: nothing, a constant).
 enum class AttributeRole { Position, Uv, Normal, Binormal, Tangent, VertexColor, Unknown };

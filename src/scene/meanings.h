@@ -1,0 +1,92 @@
+// The uniform meanings: per meaning, its RM.txt name, the GLSL types it takes, how often its
+// value changes, the exact names that always mean it, and where its value is (no GL here).
+// shader_binding decides meanings from these; gpu/uniform_values sets any of them from these.
+#pragma once
+
+#include <initializer_list>
+#include <span>
+#include <string_view>
+
+namespace phong {
+
+// What the engine puts in a uniform; kMeanings in meanings.cpp says the rest, in this order.
+enum class UniformRole {
+  WorldViewProjection,
+  World,
+  View,
+  Projection,
+  ViewProjection,
+  WorldView,
+  NormalMatrix,  // transpose(inverse(mat3(W)))
+  CameraPosition,
+  Time,
+  Tiling,
+  Texture,      // the object's texture `index`
+  CubeTexture,  // the object's cube `index` (its first, or the scene's first)
+  FogColor,
+  FogStart,
+  FogRange,
+  FogEnd,  // start + range
+  AmbientColor,
+  AmbientWeight,
+  SpecularPower,
+  Reflectivity,     // the object's REFLECTIVITY (default 0.5)
+  RefractionIndex,  // its REFRACTION_INDEX (default 1.33)
+  FireDmax,         // its FIRE_DMAX (default 0.1)
+  NumLights,
+  LightPosition,  // the first light's position (directional: its POS/DIR)
+  // Per light (an array, one member of a struct array, or a single value for the first light):
+  LightType,           // 0 directional, 1 point, 2 spot
+  LightPosDir,         // directional: unit direction of travel; else the position
+  LightColor,
+  LightSpecularColor,
+  LightSpotDirection,
+  LightSpotCos,        // cos(inner), cos(outer)
+  LightRange,          // 0 is infinite
+  LightIsDirectional,  // 1 for a directional light, else 0
+  // The clustered path's own inputs (lighting.fs.glsl):
+  ClusterLists,  // per cluster its lights' values
+  LightMask,     // per object which of them it lists
+  ClusterView,   // the view matrix the clusters are cut with
+  ClusterFrame,  // 1/tan(half fov x), 1/tan(half fov y), first depth, slices/ln(range)
+  LightMaskRow,  // the object's first row in u_lightMask
+  Unknown,       // left unset (a sampler reads a blank texture)
+};
+
+// Which GLSL types a meaning takes.
+enum class Shape { Mat4, Mat3, Vector, Scalar, Sampler2D, SamplerCube, USampler2D };
+
+// How often a meaning's value changes: once a frame, per pass (its view), per object drawn, or
+// per light (an array, a struct array's member, or a single value for the first light).
+enum class Scope { Frame, Pass, Object, Light };
+
+// What the meanings take (scene/uniforms.h).
+struct UniformValues;
+struct LightUniforms;
+struct UniformValue;
+
+// ---- Meanings ------------------------------------------------------------------------------
+
+struct Meaning {
+  UniformRole role;
+  const char* name;  // as RM.txt writes it, and messages; TEXTURE and CUBE_TEXTURE take a k
+  Shape shape;
+  Scope scope;
+  std::initializer_list<const char*> aliases;  // exact names that mean it
+  bool engineOnly = false;  // the engine's own input: bound by its exact name only, not in RM.txt
+  // Its value: for light scope, one light's (value is null); samplers have neither, their
+  // textures are bound by the renderer.
+  UniformValue (*value)(const UniformValues&) = nullptr;
+  UniformValue (*lightValue)(const LightUniforms&) = nullptr;
+};
+
+// Every meaning, in UniformRole's order (Unknown has none).
+std::span<const Meaning> meanings();
+const Meaning& meaningOf(UniformRole role);  // role must not be Unknown
+// The meaning `name` is an exact alias of, or nullptr.
+const Meaning* meaningByAlias(std::string_view name);
+bool isSamplerShape(Shape shape);
+// TEXTURE k, CUBE_TEXTURE k: the object's k-th texture or cube.
+bool takesIndex(UniformRole role);
+
+}  // namespace phong
