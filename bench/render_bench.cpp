@@ -45,12 +45,12 @@ void drawFrames(benchmark::State& state, const phong::Scene& scene) {
   double t = 0;
   // The first draws compile the shaders.
   for (int i = 0; i < 2; ++i) {
-    r->draw(scene.camera, t, kWidth, kHeight);
+    r->draw(phong::View::of(scene.camera, t, kWidth, kHeight));
     (void)phong::readFramebuffer(1, 1);
   }
   const double cpuBefore = processCpuSeconds();
   for (auto _ : state) {
-    r->draw(scene.camera, t, kWidth, kHeight);
+    r->draw(phong::View::of(scene.camera, t, kWidth, kHeight));
     // Reading a pixel waits for the frame to finish.
     benchmark::DoNotOptimize(phong::readFramebuffer(1, 1));
     t += 1.0 / 60.0;

@@ -42,7 +42,7 @@ int main(int argc, char** argv) {
   }
   double t = 0;
   auto frame = [&] {
-    r->draw(scene.camera, t, phong_bench::kWidth, phong_bench::kHeight);
+    r->draw(phong::View::of(scene.camera, t, phong_bench::kWidth, phong_bench::kHeight));
     (void)phong::readFramebuffer(1, 1);  // waits for the frame to finish
     t += 1.0 / 60.0;
   };

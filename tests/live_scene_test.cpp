@@ -66,7 +66,7 @@ TEST_F(Reload, AChangedFileIsShown) {
   std::ostringstream out;
   EXPECT_TRUE(live_->reload(out)) << out.str();
   EXPECT_EQ(spotColour(), glm::vec3(0.2f, 0.4f, 0.6f));
-  live_->renderer().draw(live_->scene().camera, 0.0, 16, 16);  // the new renderer draws
+  live_->renderer().draw(phong::View::of(live_->scene().camera, 0.0, 16, 16));  // the new renderer draws
 }
 
 TEST_F(Reload, ABrokenSceneKeepsTheOldOne) {
@@ -87,7 +87,7 @@ TEST_F(Reload, AShaderThatDoesNotCompileKeepsTheOldOne) {
   EXPECT_FALSE(live_->reload(out));
   EXPECT_NE(out.str().find("phong.fs:"), std::string::npos) << out.str();
   EXPECT_EQ(spotColour(), glm::vec3(1.0f, 0.9f, 0.72f));
-  live_->renderer().draw(live_->scene().camera, 0.0, 16, 16);  // the old renderer still draws
+  live_->renderer().draw(phong::View::of(live_->scene().camera, 0.0, 16, 16));  // the old renderer still draws
 }
 
 // The panel's edits: values the renderer takes as they are, a changed light type (a new
@@ -103,7 +103,7 @@ TEST_F(Reload, EditsAreAppliedOrRefused) {
   edited.lights.at(0).type = LightType::Point;
   EXPECT_TRUE(live_->apply(edited, out)) << out.str();
   EXPECT_EQ(live_->scene().lights.at(0).type, LightType::Point);
-  live_->renderer().draw(live_->scene().camera, 0.0, 16, 16);
+  live_->renderer().draw(phong::View::of(live_->scene().camera, 0.0, 16, 16));
 
   Scene broken = live_->scene();
   broken.shaders.at(0).fsSource = "#version 300 es\nvoid main() { +; }\n";
@@ -176,7 +176,7 @@ TEST_F(Reload, AStartWithErrorsWaitsForAFix) {
   EXPECT_TRUE(live.loaded());
   EXPECT_FALSE(live.failure().hasErrors());
   EXPECT_EQ(live.scene().lights.at(0).color, glm::vec3(1.0f, 0.9f, 0.72f));
-  live.renderer().draw(live.scene().camera, 0.0, 16, 16);
+  live.renderer().draw(phong::View::of(live.scene().camera, 0.0, 16, 16));
 }
 
 // A shader that does not compile at start: its file is watched, as are the files its load read.

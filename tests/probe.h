@@ -215,7 +215,7 @@ class HeadlessScene : public ::testing::Test {
   std::string expectedWarning_;
 
   Pixels render(const Camera& c, double t = 0.0) {
-    renderer_->draw(c, t, size_, size_);
+    renderer_->draw(phong::View::of(c, t, size_, size_));
     return renderer_->readPixels(size_, size_);
   }
   Pixels render(double t = 0.0) { return render(scene_->camera, t); }

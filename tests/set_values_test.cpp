@@ -40,7 +40,7 @@ class SetValues : public test::HeadlessScene {
     std::optional<Renderer> fresh = Renderer::create(scene, d);
     EXPECT_TRUE(fresh) << format(d);
     if (!fresh) return {};
-    fresh->draw(scene.camera, kTime, kSize, kSize);
+    fresh->draw(phong::View::of(scene.camera, kTime, kSize, kSize));
     return fresh->readPixels(kSize, kSize);
   }
 };

@@ -97,10 +97,10 @@ class Stats : public HeadlessScene {
     renderer_ = phong::Renderer::create(*scene_, d);
     EXPECT_TRUE(renderer_) << phong::format(d);
     if (!renderer_) return {};
-    renderer_->draw(scene_->camera, 0.0, kSize, kSize);
+    renderer_->draw(phong::View::of(scene_->camera, 0.0, kSize, kSize));
     before_ = renderer_->readPixels(kSize, kSize);
     std::vector<phong::ObjectStats> stats =
-        renderer_->frameStats(scene_->camera, 0.0, kSize, kSize);
+        renderer_->frameStats(phong::View::of(scene_->camera, 0.0, kSize, kSize));
     EXPECT_EQ(stats.size(), objects.size());
     return stats;
   }
@@ -163,7 +163,7 @@ TEST_F(Stats, LeavesTheFrameAndItsFramebufferAlone) {
   const phong::Pixels after = renderer_->readPixels(kSize, kSize);
   EXPECT_EQ(after.rgba, before_.rgba);
   // And the next frame draws as before (no stencil or depth state left behind).
-  renderer_->draw(scene_->camera, 0.0, kSize, kSize);
+  renderer_->draw(phong::View::of(scene_->camera, 0.0, kSize, kSize));
   EXPECT_EQ(renderer_->readPixels(kSize, kSize).rgba, before_.rgba);
 }
 
@@ -175,8 +175,8 @@ TEST_F(Stats, RepeatedCallsCountTheSame) {
   ASSERT_GT(first[0].pixels, 0);
   for (int call = 0; call < 2; ++call) {
     SCOPED_TRACE("call " + std::to_string(call + 2));
-    renderer_->draw(scene_->camera, 0.0, kSize, kSize);
-    const auto again = renderer_->frameStats(scene_->camera, 0.0, kSize, kSize);
+    renderer_->draw(phong::View::of(scene_->camera, 0.0, kSize, kSize));
+    const auto again = renderer_->frameStats(phong::View::of(scene_->camera, 0.0, kSize, kSize));
     ASSERT_EQ(again.size(), first.size());
     for (size_t i = 0; i < first.size(); ++i) {
       EXPECT_EQ(again[i].pixels, first[i].pixels) << i;

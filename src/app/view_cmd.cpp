@@ -186,7 +186,8 @@ int runView(const LoadOptions& options, const ViewArgs& args) {
     if (live.loaded()) {
       const Camera cam = camera.camera();
       const glm::mat4 view = camera.view(), projection = projectionMatrix(cam, width, height);
-      live.renderer().draw(view, projection, camera.position(), sceneTime, width, height);
+      live.renderer().draw(View{view, projection, camera.position(), sceneTime, width, height,
+                                 cam.nearPlane, cam.farPlane});
       if (showLights) {
         markers->draw(projection * view, lightMarkers(live.scene(), sceneTime, camera.position()));
       }

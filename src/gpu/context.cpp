@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "gpu/gl.h"
+#include "gpu/render_target.h"
 
 namespace phong {
 
@@ -51,12 +52,6 @@ const char* eglErrorName(EGLint e) {
 }
 
 std::string lastEglError() { return eglErrorName(eglGetError()); }
-
-std::string hex(unsigned value) {
-  char text[16];
-  std::snprintf(text, sizeof text, "0x%04X", value);
-  return text;
-}
 
 bool hasExtension(const char* list, const char* name) {
   if (list == nullptr) return false;
@@ -119,17 +114,13 @@ std::vector<DisplayCandidate> candidateDisplays(std::string& tried) {
 struct GlContext::State {
   EGLDisplay display = EGL_NO_DISPLAY;
   EGLContext context = EGL_NO_CONTEXT;
-  int width = 0, height = 0;
-  gl::Framebuffer framebuffer;
-  gl::Renderbuffer colour, depth;
+  std::optional<RenderTarget> target;
 
   ~State() {
     if (context != EGL_NO_CONTEXT) {
       // The GL objects go first, while their context is still current.
       eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, context);
-      framebuffer.reset();
-      colour.reset();
-      depth.reset();
+      target.reset();
       eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
       eglDestroyContext(display, context);
     }
@@ -171,24 +162,10 @@ struct GlContext::State {
   }
 
   std::string makeFramebuffer(int w, int h) {
-    width = w;
-    height = h;
-    framebuffer = gl::Framebuffer::create();
-    colour = gl::Renderbuffer::create();
-    depth = gl::Renderbuffer::create();
-    glBindRenderbuffer(GL_RENDERBUFFER, colour.get());
-    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, w, h);
-    glBindRenderbuffer(GL_RENDERBUFFER, depth.get());
-    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, w, h);
-    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer.get());
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour.get());
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth.get());
-    const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
-    if (status != GL_FRAMEBUFFER_COMPLETE)
-      return "the " + std::to_string(w) + "x" + std::to_string(h) +
-             " RGBA8 + DEPTH24 framebuffer is incomplete (status " + hex(status) + ")";
-    glViewport(0, 0, w, h);
-    return {};
+    std::string error;
+    target = RenderTarget::create({w, h, ColourAttachment::Rgba8, DepthAttachment::Depth24}, error);
+    if (target) target->bind();
+    return error;
   }
 };
 
@@ -218,13 +195,14 @@ std::optional<GlContext> GlContext::createHeadless(int width, int height, std::s
   return std::nullopt;
 }
 
-int GlContext::width() const { return state_->width; }
-int GlContext::height() const { return state_->height; }
+int GlContext::width() const { return state_->target->width(); }
+int GlContext::height() const { return state_->target->height(); }
+const RenderTarget& GlContext::target() const { return *state_->target; }
 
 bool GlContext::makeCurrent() {
   if (!eglMakeCurrent(state_->display, EGL_NO_SURFACE, EGL_NO_SURFACE, state_->context))
     return false;
-  glBindFramebuffer(GL_FRAMEBUFFER, state_->framebuffer.get());
+  glBindFramebuffer(GL_FRAMEBUFFER, state_->target->framebuffer());
   return true;
 }
 

@@ -8,6 +8,8 @@
 
 namespace phong {
 
+class RenderTarget;
+
 class GlContext {
  public:
   // Makes a context and an RGBA8 + DEPTH24 framebuffer of width x height (no multisampling, so
@@ -23,6 +25,8 @@ class GlContext {
 
   int width() const;
   int height() const;
+  // Its framebuffer, which passes draw into when they name no target of their own.
+  const RenderTarget& target() const;
   // "OpenGL ES 3.2 Mesa 24.0.5 (llvmpipe (LLVM 17.0.6, 256 bits))"
   std::string description() const;
   // Makes the context current on this thread and binds its framebuffer.

@@ -8,6 +8,7 @@
 #include "gpu/gl.h"
 #include "gpu/pixels.h"
 #include "gpu/program.h"
+#include "gpu/render_target.h"
 #include "gpu/renderer.h"
 #include "gpu/renderer_impl.h"
 
@@ -91,12 +92,11 @@ Hidden whereOutside(glm::vec3 lo, glm::vec3 hi, const glm::mat4& worldView,
 
 }  // namespace
 
-std::vector<ObjectStats> Renderer::frameStats(const Camera& camera, double seconds, int width,
-                                              int height) {
+std::vector<ObjectStats> Renderer::frameStats(const View& view) {
   Impl& r = *impl_;
-  const glm::mat4 view = viewMatrix(camera);
-  const glm::mat4 projection = projectionMatrix(camera, width, height);
-  r.prepareFrame(view, projection, seconds);
+  const int width = view.width, height = view.height;
+  r.prepareFrame(view);
+  const FrameValues frame = r.frameValues(view);
   std::vector<ObjectStats> stats(r.objects.size());
   for (size_t i = 0; i < stats.size(); ++i) {
     stats[i].object = i;
@@ -105,36 +105,29 @@ std::vector<ObjectStats> Renderer::frameStats(const Camera& camera, double secon
 
   GLint previousFramebuffer = 0;
   glGetIntegerv(GL_FRAMEBUFFER_BINDING, &previousFramebuffer);
-  gl::Framebuffer framebuffer = gl::Framebuffer::create();
-  gl::Renderbuffer colour = gl::Renderbuffer::create(), depthStencil = gl::Renderbuffer::create();
-  glBindRenderbuffer(GL_RENDERBUFFER, colour.get());
-  glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
-  glBindRenderbuffer(GL_RENDERBUFFER, depthStencil.get());
-  glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, width, height);
-  glBindRenderbuffer(GL_RENDERBUFFER, 0);
-  glBindFramebuffer(GL_FRAMEBUFFER, framebuffer.get());
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour.get());
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER,
-                            depthStencil.get());
+  std::string error;
+  const std::optional<RenderTarget> target = RenderTarget::create(
+      {width, height, ColourAttachment::Rgba8, DepthAttachment::Depth24Stencil8}, error);
+  if (!target) return stats;
+  Pass pass{view, PassMode::Stats, &*target};
 
-  if (!r.idPass) {
+  const ShaderProgram* idProgram = r.programCache.get({"stats", ""}, [] {
     Diagnostics ignored;
     Shader idShader;
     idShader.vsPath = "stats.vs";
     idShader.fsPath = "stats.fs";
     idShader.vsSource = kIdVs;
     idShader.fsSource = kIdFs;
-    Impl::IdPass pass{ShaderProgram::build(idShader, ignored), -1, gl::VertexArray::create()};
-    if (pass.program) pass.idLocation = glGetUniformLocation(pass.program->id(), "u_id");
-    r.idPass = std::move(pass);
-  }
-  const Impl::IdPass& idPass = *r.idPass;
+    return ShaderProgram::build(idShader, ignored);
+  });
+  const GLint idLocation = idProgram ? glGetUniformLocation(idProgram->id(), "u_id") : -1;
+  const gl::VertexArray idVao = gl::VertexArray::create();  // empty: vertices from gl_VertexID
   const size_t pixelCount = static_cast<size_t>(width) * static_cast<size_t>(height);
 
   // Red of each pixel after one full-screen pass per stencil value 1..count: the value there.
   auto readStencil = [&](int count) {
     std::vector<uint8_t> values(pixelCount, 0);
-    if (!idPass.program) return values;
+    if (!idProgram) return values;
     glDisable(GL_DEPTH_TEST);
     glDisable(GL_CULL_FACE);
     glDisable(GL_BLEND);
@@ -144,32 +137,24 @@ std::vector<ObjectStats> Renderer::frameStats(const Camera& camera, double secon
     glClear(GL_COLOR_BUFFER_BIT);
     glEnable(GL_STENCIL_TEST);
     glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
-    glUseProgram(idPass.program->id());
-    glBindVertexArray(idPass.vao.get());
+    glUseProgram(idProgram->id());
+    glBindVertexArray(idVao.get());
     for (int k = 1; k <= count; ++k) {
       glStencilFunc(GL_EQUAL, k, 0xFF);
-      glUniform1f(idPass.idLocation, static_cast<float>(k));
+      glUniform1f(idLocation, static_cast<float>(k));
       glDrawArrays(GL_TRIANGLES, 0, 3);
     }
     const Pixels p = readFramebuffer(width, height);
     for (size_t i = 0; i < pixelCount; ++i) values[i] = p.rgba[i * 4];
     return values;
   };
-  auto clearAll = [&] {
-    glViewport(0, 0, width, height);
-    glDepthMask(GL_TRUE);
-    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-    glStencilMask(0xFF);
-    glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
-    glClearDepthf(1.0f);
-    glClearStencil(0);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
-  };
+  auto clearAll = [&] { beginPass(pass); };
+
   // Whether any sample of `item` passes, drawn with its states as overridden.
   auto anySample = [&](const Impl::Item& item) {
     Query query = Query::create();
     glBeginQuery(GL_ANY_SAMPLES_PASSED, query.get());
-    r.drawObject(item, view, projection, camera.position, seconds);
+    r.drawObject(item, pass, frame);
     glEndQuery(GL_ANY_SAMPLES_PASSED);
     GLuint passed = 0;
     glGetQueryObjectuiv(query.get(), GL_QUERY_RESULT, &passed);
@@ -180,7 +165,6 @@ std::vector<ObjectStats> Renderer::frameStats(const Camera& camera, double secon
   // every other object still draws (stencil 0) so that it hides what is behind it.
   std::vector<int> front(pixelCount, -1);
   std::vector<uint8_t> alpha(pixelCount, 0);
-  r.drawOverride = {true, true, true};
   const size_t itemCount = r.items.size();
   for (size_t base = 0; base == 0 || base < itemCount; base += 255) {
     clearAll();
@@ -194,7 +178,7 @@ std::vector<ObjectStats> Renderer::frameStats(const Camera& camera, double secon
       if (base == 0)
         stats[item.sceneIndex].anySamplePassed = anySample(item);
       else
-        r.drawObject(item, view, projection, camera.position, seconds);
+        r.drawObject(item, pass, frame);
     }
     const Pixels drawn = readFramebuffer(width, height);
     const int batch =
@@ -229,8 +213,8 @@ std::vector<ObjectStats> Renderer::frameStats(const Camera& camera, double secon
     }
     const RenderStates& states = r.states[static_cast<size_t>(item.object.shader)];
     if (!s.anySamplePassed) {
-      s.hidden = whereOutside(item.boundsMin, item.boundsMax, view * item.object.world(),
-                              projection, camera.nearPlane, camera.farPlane);
+      s.hidden = whereOutside(item.boundsMin, item.boundsMax, view.view * item.object.world(),
+                              view.projection, view.nearPlane, view.farPlane);
       if (s.hidden != Hidden::No) continue;
     }
     // Drawn alone, without the depth test: does it give samples, and where?
@@ -238,7 +222,7 @@ std::vector<ObjectStats> Renderer::frameStats(const Camera& camera, double secon
     glEnable(GL_STENCIL_TEST);
     glStencilFunc(GL_ALWAYS, 1, 0xFF);
     glStencilOp(GL_REPLACE, GL_REPLACE, GL_REPLACE);
-    r.drawOverride = {true, false, true};
+    pass.depthTest = false;
     if (anySample(item)) {
       s.hidden = Hidden::Covered;
       const std::vector<uint8_t> mask = readStencil(1);
@@ -249,13 +233,12 @@ std::vector<ObjectStats> Renderer::frameStats(const Camera& camera, double secon
       std::stable_sort(s.coveredBy.begin(), s.coveredBy.end(),
                        [](const auto& a, const auto& b) { return a.second > b.second; });
     } else {
-      r.drawOverride = {true, false, false};
+      pass.culling = false;
       s.hidden = states.culling && anySample(item) ? Hidden::Culled : Hidden::Discarded;
     }
-    r.drawOverride = {true, true, true};
+    pass.depthTest = pass.culling = true;
   }
 
-  r.drawOverride = {};
   glDepthMask(GL_TRUE);
   glDisable(GL_STENCIL_TEST);
   glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "formats/diagnostics.h"
+#include "gpu/pass.h"
 #include "gpu/pixels.h"
 #include "scene/scene.h"
 #include "shading/light_plan.h"
@@ -68,17 +69,18 @@ class Renderer {
   Renderer& operator=(const Renderer&) = delete;
   ~Renderer();
 
-  // Clears and draws every visible object, lit as at `seconds`, into the bound framebuffer.
-  void draw(const Camera& camera, double seconds, int width, int height);
-  void draw(const glm::mat4& view, const glm::mat4& projection, const glm::vec3& eye,
-            double seconds, int width, int height);
+  // Draws `pass`: binds its target (if it names one), sets the viewport, clears (if it says so)
+  // and draws every visible object as its mode says, lit as at the view's time.
+  void draw(const Pass& pass);
+  // A lit pass of `view` into the bound framebuffer, cleared first.
+  void draw(const View& view);
 
-  // Draws the frame of draw() again into a framebuffer of its own and tells, per scene object,
+  // Draws the frame of draw(view) again into a framebuffer of its own and tells, per scene object,
   // how many pixels it owns (the front-most surface drawn there) and, for one with none, why.
   // Counts come from the stencil buffer (each object writes its number where its samples pass
   // the depth test), read back through one full-screen pass per object; the bound framebuffer
   // is left as it was.
-  std::vector<ObjectStats> frameStats(const Camera& camera, double seconds, int width, int height);
+  std::vector<ObjectStats> frameStats(const View& view);
 
   // Takes `scene`'s per-frame values (ambient, fog, the lights' colours, positions, motion, spots
   // and ranges, the objects' materials, transforms and tiling) when it has the same resources,
@@ -108,8 +110,9 @@ class Renderer {
   // The bound framebuffer's pixels, top row first.
   Pixels readPixels(int width, int height) const { return readFramebuffer(width, height); }
 
+  struct Impl;  // renderer_impl.h: shared by the renderer's own files only
+
  private:
-  struct Impl;
   explicit Renderer(std::unique_ptr<Impl> impl);
   std::unique_ptr<Impl> impl_;
 };

@@ -1,11 +1,9 @@
-// The renderer's state, shared by renderer.cpp (uploads, drawing) and frame_stats.cpp.
+// The renderer's state, shared by renderer_setup.cpp (create, setValues), renderer.cpp (the
+// scene pass) and frame_stats.cpp.
 #pragma once
 
 #include <cstddef>
-#include <deque>
-#include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
-#include <map>
 #include <optional>
 #include <string>
 #include <utility>
@@ -13,8 +11,12 @@
 
 #include "gpu/clustered_lights.h"
 #include "gpu/gl.h"
+#include "gpu/pass.h"
 #include "gpu/program.h"
+#include "gpu/program_cache.h"
 #include "gpu/renderer.h"
+#include "gpu/uniform_values.h"
+#include "gpu/uploads.h"
 #include "scene/scene.h"
 #include "shading/light_plan.h"
 
@@ -24,15 +26,10 @@ namespace phong {
 // may declare; lighting.vs.glsl adds four (v_surroundings, v_fog) and lights take the rest.
 constexpr int kLightPassingStageVaryings = 5;
 
-struct Mesh {
-  gl::Buffer vertices, indices;
-  GLsizei indexCount = 0;
-};
-
 struct Renderer::Impl {
   struct Item {
     Object object;
-    const ShaderProgram* program = nullptr;  // programs[object.shader] or one of its variants
+    const ShaderProgram* program = nullptr;  // its shader's program or one of its variants
     gl::VertexArray vao;
     size_t sceneIndex = 0;                       // in Scene::objects
     glm::vec3 boundsMin{0.0f}, boundsMax{0.0f};  // its mesh's, in model space
@@ -40,30 +37,10 @@ struct Renderer::Impl {
     LightPlan plan;            // which lights its uniforms hold and which the clusters give
     int maskRow = -1;          // its rows in the clusters' light mask; -1: it takes them all
   };
-  // What frameStats changes in drawObject's states: no blending (so a pixel's alpha is its
-  // front fragment's), and depth test or culling off to find why an object has no pixel.
-  struct DrawOverride {
-    bool stats = false, depthTest = true, culling = true;
-  };
-  DrawOverride drawOverride;
-  // frameStats's full-screen pass writing an object's number, built at its first call (no
-  // program where that build fails).
-  struct IdPass {
-    std::optional<ShaderProgram> program;
-    GLint idLocation = -1;  // u_id
-    gl::VertexArray vao;    // empty: the vertices come from gl_VertexID
-  };
-  std::optional<IdPass> idPass;
-  std::vector<Mesh> meshes;
-  std::vector<gl::Texture> textures, cubes;
-  std::vector<std::optional<ShaderProgram>> programs;
-  // Programs specialised per light signature, by shader index and PHONG_LIGHTS definition;
-  // nullopt where that build failed and the object falls back to programs[shader]. A deque, so
-  // that the items' pointers stay valid as it grows.
-  std::deque<std::optional<ShaderProgram>> variants;
-  std::map<std::pair<int, std::string>, std::optional<ShaderProgram>*> variantOf;
+  SceneResources resources;
+  ProgramCache programCache;
+  std::vector<const ShaderProgram*> programs;  // per scene shader, as written; nullptr: failed
   std::vector<RenderStates> states;
-  gl::Texture blank2D, blankCube;  // for samplers an object has no texture for
   std::vector<Item> items;
   std::vector<Light> lights;
   // The lights of the objects drawn on the clustered path; nullopt when there are none.
@@ -77,10 +54,16 @@ struct Renderer::Impl {
   std::optional<Fog> fog;
   float farPlane = 500.0f;
 
-  // Before drawing a frame: the clustered lights at `seconds` in this view.
-  void prepareFrame(const glm::mat4& view, const glm::mat4& projection, double seconds);
-  void drawObject(const Item& item, const glm::mat4& view, const glm::mat4& projection,
-                  const glm::vec3& eye, double seconds);
+  // The scene's per-frame values: objects, lights, ambient, fog, the camera's far plane.
+  void takeValues(const Scene& scene);
+  // What every object of a pass of `view` shares.
+  FrameValues frameValues(const View& view) const;
+  // The scene pass: every visible item drawn as `pass` says, into what is bound (the pass's
+  // owner has bound its target, set the viewport and cleared).
+  void drawItems(const Pass& pass);
+  // Before drawing a frame: the clustered lights at the view's time.
+  void prepareFrame(const View& view);
+  void drawObject(const Item& item, const Pass& pass, const FrameValues& frame);
 };
 
 }  // namespace phong

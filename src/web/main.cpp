@@ -238,8 +238,8 @@ struct Page {
       const Camera cam = camera.camera();
       const glm::mat4 view = camera.view();
       const glm::mat4 projection = projectionMatrix(cam, options.width, options.height);
-      live->renderer().draw(view, projection, camera.position(), sceneTime, options.width,
-                            options.height);
+      live->renderer().draw(View{view, projection, camera.position(), sceneTime, options.width,
+                                 options.height, cam.nearPlane, cam.farPlane});
       if (showLights)
         markers.draw(projection * view, lightMarkers(live->scene(), sceneTime, camera.position()));
     } else {
