@@ -109,15 +109,12 @@ void Renderer::draw(const Pass& pass) {
 }
 
 FrameValues Renderer::Impl::frameValues(const View& view) const {
-  FrameValues frame;
-  frame.view = view;
-  frame.ambientColor = ambientColor;
-  frame.ambientWeight = ambientWeight;
-  frame.fog = fog;
-  frame.farPlane = farPlane;
-  frame.lights = &lights;
-  frame.clustered = clustered ? &*clustered : nullptr;
-  return frame;
+  std::vector<int> uniformLights;  // the lights the objects' uniforms hold
+  for (const Item& item : items)
+    uniformLights.insert(uniformLights.end(), item.plan.uniformLights.begin(),
+                         item.plan.uniformLights.end());
+  return phong::frameValues(view, lights, uniformLights, ambientColor, ambientWeight, fog,
+                            farPlane, clustered ? &*clustered : nullptr);
 }
 
 void Renderer::Impl::drawItems(const Pass& pass) {
@@ -165,11 +162,11 @@ void Renderer::Impl::drawObject(const Item& item, const Pass& pass, const FrameV
   if (s.blend) glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
   if (pass.mode == PassMode::Depth) glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
 
-  const ObjectValues v = objectValues(o, item.plan.uniformLights, item.maskRow, frame);
+  const ObjectUniforms v = objectValues(o, item.plan.uniformLights, item.maskRow, frame);
   glUseProgram(program.id());
   for (const UniformSlot& u : program.uniforms()) {
     if (u.unit < 0) {
-      setUniform(u, v);
+      setUniform(u, frame, v);
       continue;
     }
     glActiveTexture(GL_TEXTURE0 + static_cast<GLenum>(u.unit));

@@ -1,8 +1,8 @@
 #include "gpu/uniform_values.h"
 
+#include <algorithm>
 #include <glm/gtc/matrix_inverse.hpp>
 #include <glm/gtc/type_ptr.hpp>
-#include <span>
 
 #include "gpu/clustered_lights.h"
 #include "gpu/gl.h"
@@ -12,8 +12,6 @@
 namespace phong {
 
 namespace {
-
-void pack(std::vector<float>& to, glm::vec3 v) { to.insert(to.end(), {v.x, v.y, v.z}); }
 
 // Sets a float/int/vector uniform (or array) from values of `components` floats each, adapting
 // to how the shader declared it: a vec4 gets w = 1, an int is rounded. An array's elements past
@@ -60,154 +58,119 @@ void setValues(const UniformSlot& u, std::span<const float> data, int components
   }
 }
 
-void setValue(const UniformSlot& u, float v) { setValues(u, std::span<const float>(&v, 1), 1); }
-void setValue(const UniformSlot& u, glm::vec3 v) {
-  setValues(u, std::span<const float>(&v.x, 3), 3);
+// A light field: the object's lights' values as an array, or the one light a struct array's
+// member holds.
+void setLightField(const UniformSlot& u, const Meaning& m, std::span<const LightUniforms> all,
+                   std::span<const int> lights) {
+  const int components = m.lightValue(LightUniforms{}).components;
+  auto valueOf = [&](size_t k) { return m.lightValue(all[static_cast<size_t>(lights[k])]); };
+  if (u.element >= 0) {
+    if (static_cast<size_t>(u.element) >= lights.size()) return setValues(u, {}, components);
+    const UniformValue v = valueOf(static_cast<size_t>(u.element));
+    return setValues(u, {v.data, static_cast<size_t>(v.components)}, components);
+  }
+  std::vector<float> packed;
+  const size_t count = std::min(lights.size(), static_cast<size_t>(std::max(u.size, 0)));
+  packed.reserve(count * static_cast<size_t>(components));
+  for (size_t k = 0; k < count; ++k) {
+    const UniformValue v = valueOf(k);
+    packed.insert(packed.end(), v.data, v.data + v.components);
+  }
+  setValues(u, packed, components);
 }
 
-void setMatrix(const UniformSlot& u, const glm::mat4& m) {
-  if (u.type == GL_FLOAT_MAT4) glUniformMatrix4fv(u.location, 1, GL_FALSE, glm::value_ptr(m));
-}
-
-// A light field: the whole array, or the one light a struct array's member holds.
-void setLightValues(const UniformSlot& u, const std::vector<float>& v, int components) {
-  if (u.element < 0) return setValues(u, std::span<const float>(v), components);
-  const auto from = static_cast<size_t>(u.element * components);
-  const std::span<const float> all(v);
-  setValues(u, from < v.size() ? all.subspan(from, static_cast<size_t>(components)) : all.first(0),
-            components);
+LightUniforms lightUniforms(const Light& light, double seconds) {
+  const LightState l = lightAt(light, seconds);
+  const bool directional = l.type == LightType::Directional;
+  LightUniforms v;
+  v.type = lightTypeCode(l.type);
+  v.posDir = directional ? l.direction : l.position;
+  v.color = l.color;
+  v.specularColor = l.specularColor;
+  v.spotDirection = l.spotDirection;
+  v.spotCos = {l.cosInner, l.cosOuter};
+  v.range = l.range;
+  v.directional = directional ? 1.0f : 0.0f;
+  v.position = directional ? light.posDir : l.position;
+  return v;
 }
 
 }  // namespace
 
-void setUniform(const UniformSlot& u, const ObjectValues& v) {
-  switch (u.role) {
-    case UniformRole::WorldViewProjection:
-      return setMatrix(u, v.wvp);
-    case UniformRole::World:
-      return setMatrix(u, v.world);
-    case UniformRole::View:
-      return setMatrix(u, v.view);
-    case UniformRole::Projection:
-      return setMatrix(u, v.projection);
-    case UniformRole::ViewProjection:
-      return setMatrix(u, v.viewProjection);
-    case UniformRole::WorldView:
-      return setMatrix(u, v.worldView);
-    case UniformRole::NormalMatrix:
-      if (u.type == GL_FLOAT_MAT3)
-        glUniformMatrix3fv(u.location, 1, GL_FALSE, glm::value_ptr(v.normal));
-      else
-        setMatrix(u, glm::mat4(v.normal));
-      return;
-    case UniformRole::CameraPosition:
-      return setValue(u, v.eye);
-    case UniformRole::Time:
-      return setValue(u, v.time);
-    case UniformRole::Tiling:
-      return setValue(u, v.tiling);
-    case UniformRole::FogColor:
-      return setValue(u, v.fog.color);
-    case UniformRole::FogStart:
-      return setValue(u, v.fog.start);
-    case UniformRole::FogRange:
-      return setValue(u, v.fog.range);
-    case UniformRole::FogEnd:
-      return setValue(u, v.fog.start + v.fog.range);
-    case UniformRole::AmbientColor:
-      return setValue(u, v.ambientColor);
-    case UniformRole::AmbientWeight:
-      return setValue(u, v.ambientWeight);
-    case UniformRole::SpecularPower:
-      return setValue(u, v.specularPower);
-    case UniformRole::Reflectivity:
-      return setValue(u, v.reflectivity);
-    case UniformRole::RefractionIndex:
-      return setValue(u, v.refractionIndex);
-    case UniformRole::FireDmax:
-      return setValue(u, v.fireDmax);
-    case UniformRole::NumLights:
-      return setValue(u, static_cast<float>(v.lightCount));
-    case UniformRole::LightPosition:
-      return setValue(u, v.lightPosition);
-    case UniformRole::LightType:
-      return setLightValues(u, v.type, 1);
-    case UniformRole::LightPosDir:
-      return setLightValues(u, v.posDir, 3);
-    case UniformRole::LightColor:
-      return setLightValues(u, v.color, 3);
-    case UniformRole::LightSpecularColor:
-      return setLightValues(u, v.specularColor, 3);
-    case UniformRole::LightSpotDirection:
-      return setLightValues(u, v.spotDirection, 3);
-    case UniformRole::LightSpotCos:
-      return setLightValues(u, v.spotCos, 2);
-    case UniformRole::LightRange:
-      return setLightValues(u, v.range, 1);
-    case UniformRole::LightIsDirectional:
-      return setLightValues(u, v.directional, 1);
-    case UniformRole::ClusterView:
-      return setMatrix(u, v.clusterView);
-    case UniformRole::ClusterFrame:
-      if (u.type == GL_FLOAT_VEC4) glUniform4fv(u.location, 1, glm::value_ptr(v.clusterFrame));
-      return;
-    case UniformRole::LightMaskRow:
-      return setValue(u, static_cast<float>(v.maskRow));
-    case UniformRole::ClusterLists:
-    case UniformRole::LightMask:
-    case UniformRole::Texture:
-    case UniformRole::CubeTexture:
-    case UniformRole::Unknown:
-      return;  // samplers: their units are fixed at link time
+FrameValues frameValues(const View& view, const std::vector<Light>& lights,
+                        std::span<const int> uniformLights, glm::vec3 ambientColor,
+                        float ambientWeight, const std::optional<Fog>& fog, float farPlane,
+                        const ClusteredLights* clustered) {
+  FrameValues v;
+  v.frame.time = static_cast<float>(view.seconds);
+  v.frame.ambientColor = ambientColor;
+  v.frame.lights.resize(lights.size());
+  std::vector<bool> done(lights.size(), false);
+  for (int index : uniformLights) {
+    const auto k = static_cast<size_t>(index);
+    if (done[k]) continue;
+    v.frame.lights[k] = lightUniforms(lights[k], view.seconds);
+    done[k] = true;
   }
+  v.pass.view = view.view;
+  v.pass.projection = view.projection;
+  v.pass.viewProjection = view.projection * view.view;
+  v.pass.eye = view.eye;
+  if (clustered) {
+    v.pass.clusterView = clustered->view();
+    v.pass.clusterFrame = clustered->frame();
+  }
+  v.clustered = clustered != nullptr;
+  v.ambientWeight = ambientWeight;
+  v.fog = fog ? *fog : Fog{kClearColour, farPlane * 1000.0f, 1.0f};
+  return v;
 }
 
-ObjectValues objectValues(const Object& o, const std::vector<int>& uniformLights, int maskRow,
-                          const FrameValues& frame) {
-  const View& view = frame.view;
-  ObjectValues v;
+ObjectUniforms objectValues(const Object& o, const std::vector<int>& uniformLights, int maskRow,
+                            const FrameValues& frame) {
+  ObjectUniforms v;
   v.world = o.world();
-  v.view = view.view;
-  v.projection = view.projection;
-  v.viewProjection = view.projection * view.view;
-  v.wvp = v.viewProjection * v.world;
-  v.worldView = view.view * v.world;
+  v.wvp = frame.pass.viewProjection * v.world;
+  v.worldView = frame.pass.view * v.world;
   v.normal = glm::inverseTranspose(glm::mat3(v.world));
-  v.eye = view.eye;
-  v.time = static_cast<float>(view.seconds);
   v.tiling = o.tiling;
-  v.ambientColor = frame.ambientColor;
   v.ambientWeight = o.ambientWeight.value_or(frame.ambientWeight);
   v.specularPower = o.specularPower;
   v.reflectivity = o.reflectivity;
   v.refractionIndex = o.refractionIndex;
   v.fireDmax = o.fireDmax;
-  // No fog: it starts far beyond anything drawn.
-  v.fog = o.fog         ? *o.fog
-          : frame.fog   ? *frame.fog
-                        : Fog{kClearColour, frame.farPlane * 1000.0f, 1.0f};
-  if (frame.clustered) {
-    v.clusterView = frame.clustered->view();
-    v.clusterFrame = frame.clustered->frame();
-    v.maskRow = maskRow;
-  }
-  const std::vector<Light>& lights = *frame.lights;
-  for (int index : uniformLights) {
-    const LightState l = lightAt(lights[static_cast<size_t>(index)], view.seconds);
-    if (v.lightCount == 0)
-      v.lightPosition =
-          l.type == LightType::Directional ? lights[static_cast<size_t>(index)].posDir : l.position;
-    v.type.push_back(lightTypeCode(l.type));
-    pack(v.posDir, l.type == LightType::Directional ? l.direction : l.position);
-    pack(v.color, l.color);
-    pack(v.specularColor, l.specularColor);
-    pack(v.spotDirection, l.spotDirection);
-    v.spotCos.insert(v.spotCos.end(), {l.cosInner, l.cosOuter});
-    v.range.push_back(l.range);
-    v.directional.push_back(l.type == LightType::Directional ? 1.0f : 0.0f);
-    ++v.lightCount;
-  }
+  const Fog& fog = o.fog ? *o.fog : frame.fog;
+  v.fogColor = fog.color;
+  v.fogStart = fog.start;
+  v.fogRange = fog.range;
+  v.fogEnd = fog.start + fog.range;
+  v.lights = uniformLights;
+  v.lightCount = static_cast<float>(uniformLights.size());
+  if (frame.clustered) v.maskRow = static_cast<float>(maskRow);
   return v;
+}
+
+void setUniform(const UniformSlot& u, const FrameValues& frame, const ObjectUniforms& object) {
+  if (u.role == UniformRole::Unknown) return;
+  const Meaning& m = meaningOf(u.role);
+  if (m.lightValue) return setLightField(u, m, frame.frame.lights, object.lights);
+  if (!m.value) return;  // a sampler: its unit is fixed at link time, its texture bound apart
+  const UniformValue v = m.value({frame.frame, frame.pass, object});
+  switch (v.kind) {
+    case UniformValue::Kind::Mat4:
+      if (u.type == GL_FLOAT_MAT4) glUniformMatrix4fv(u.location, 1, GL_FALSE, v.data);
+      return;
+    case UniformValue::Kind::Mat3:
+      if (u.type == GL_FLOAT_MAT3) {
+        glUniformMatrix3fv(u.location, 1, GL_FALSE, v.data);
+      } else if (u.type == GL_FLOAT_MAT4) {
+        const glm::mat4 m4(glm::make_mat3(v.data));
+        glUniformMatrix4fv(u.location, 1, GL_FALSE, glm::value_ptr(m4));
+      }
+      return;
+    case UniformValue::Kind::Floats:
+      return setValues(u, {v.data, static_cast<size_t>(v.components)}, v.components);
+  }
 }
 
 }  // namespace phong

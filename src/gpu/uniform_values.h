@@ -1,59 +1,45 @@
-// The values of a program's uniforms: computed per object from the pass's view and the scene's
-// per-frame values, then set by meaning (UniformRole).
+// The values of a program's uniforms, grouped by how often they change (scene/meanings): the
+// frame's (every light at this time, each computed once), the pass's view, and each object's;
+// set by meaning from the table of meanings.
 #pragma once
 
-#include <glm/mat3x3.hpp>
-#include <glm/mat4x4.hpp>
-#include <glm/vec3.hpp>
-#include <glm/vec4.hpp>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "gpu/pass.h"
 #include "gpu/program.h"
+#include "scene/meanings.h"
+#include "scene/uniforms.h"
 #include "scene/scene.h"
 
 namespace phong {
 
 class ClusteredLights;
 
-// What every object of a pass shares.
+// What every object of a pass shares: its frame's and its view's uniforms, and the scene's
+// ambient weight and fog, for objects without their own.
 struct FrameValues {
-  View view;
-  glm::vec3 ambientColor{0.0f};
+  FrameUniforms frame;
+  PassUniforms pass;
   float ambientWeight = 0.0f;
-  std::optional<Fog> fog;
-  float farPlane = 500.0f;
-  const std::vector<Light>* lights = nullptr;
-  const ClusteredLights* clustered = nullptr;  // the clustered path's, when any object takes it
+  Fog fog;                 // the scene's; without one, a fog that starts beyond anything drawn
+  bool clustered = false;  // whether the clustered path's light mask is bound
 };
 
-// Everything one object's uniforms take, computed before any is set.
-struct ObjectValues {
-  glm::mat4 wvp{1.0f}, world{1.0f}, view{1.0f}, projection{1.0f}, viewProjection{1.0f};
-  glm::mat4 worldView{1.0f};
-  glm::mat3 normal{1.0f};
-  glm::vec3 eye{0.0f};
-  float time = 0.0f, tiling = 1.0f;
-  glm::vec3 ambientColor{0.0f};
-  float ambientWeight = 0.0f, specularPower = 10.0f;
-  float reflectivity = 0.0f, refractionIndex = 0.0f, fireDmax = 0.0f;  // the Object's
-  Fog fog;
-  glm::vec3 lightPosition{0.0f};  // the first light's
-  int lightCount = 0;
-  glm::mat4 clusterView{1.0f};  // the clustered path's
-  glm::vec4 clusterFrame{1.0f};
-  int maskRow = -1;
-  // Per light, packed: 1, 3 or 2 floats each.
-  std::vector<float> type, posDir, color, specularColor, spotDirection, spotCos, range, directional;
-};
+// `view`'s values: the scene's `lights` that `uniformLights` names (the objects' uniform
+// lights, indices into `lights`) at view.seconds; the clusters' view when there are clusters.
+FrameValues frameValues(const View& view, const std::vector<Light>& lights,
+                        std::span<const int> uniformLights, glm::vec3 ambientColor,
+                        float ambientWeight, const std::optional<Fog>& fog, float farPlane,
+                        const ClusteredLights* clustered);
 
-// `o`'s values in `frame`, lit by the scene lights `uniformLights` (indices into frame.lights);
+// `o`'s values in `frame`, lit by the scene lights `uniformLights` (which must outlive them);
 // `maskRow`: its rows in the clusters' light mask (-1: it takes them all).
-ObjectValues objectValues(const Object& o, const std::vector<int>& uniformLights, int maskRow,
-                          const FrameValues& frame);
+ObjectUniforms objectValues(const Object& o, const std::vector<int>& uniformLights, int maskRow,
+                            const FrameValues& frame);
 
-// Sets a non-sampler uniform from `v` by its meaning.
-void setUniform(const UniformSlot& u, const ObjectValues& v);
+// Sets a non-sampler uniform to the value its meaning takes.
+void setUniform(const UniformSlot& u, const FrameValues& frame, const ObjectUniforms& object);
 
 }  // namespace phong
