@@ -111,9 +111,9 @@ TEST(Meanings, ValuesHaveTheirShapeAndComeFromTheirScope) {
         break;
       case Scope::Object:
         // LIGHT_POSITION: the object's first light's.
-        EXPECT_TRUE(inside(v.data, v.components, object) ||
-                    (m.role == UniformRole::LightPosition &&
-                     inside(v.data, v.components, frame.lights[2])))
+        EXPECT_TRUE(
+            inside(v.data, v.components, object) ||
+            (m.role == UniformRole::LightPosition && inside(v.data, v.components, frame.lights[2])))
             << m.name;
         break;
       case Scope::Light:
@@ -155,9 +155,9 @@ TEST(Meanings, EveryRmNameParsesBackAndEngineNamesDoNot) {
   for (const Meaning& m : meanings()) {
     EXPECT_TRUE(names.insert(m.name).second) << m.name << " named twice";
     const auto parsed = parseMeaning(m.name, false);
-    const bool listed = (", " + list + ",").find(", " + std::string(m.name) +
-                                                 (takesIndex(m.role) ? " k," : ",")) !=
-                        std::string::npos;
+    const bool listed =
+        (", " + list + ",").find(", " + std::string(m.name) + (takesIndex(m.role) ? " k," : ",")) !=
+        std::string::npos;
     if (m.engineOnly) {
       EXPECT_FALSE(parsed) << m.name;
       EXPECT_FALSE(listed) << m.name;
@@ -187,9 +187,8 @@ TEST(Meanings, EveryRmNameParsesBackAndEngineNamesDoNot) {
 
 TEST(Meanings, LightScopeIsExactlyTheLightFields) {
   const std::set<UniformRole> lightFields{
-      UniformRole::LightType,          UniformRole::LightPosDir,
-      UniformRole::LightColor,         UniformRole::LightSpecularColor,
-      UniformRole::LightSpotDirection, UniformRole::LightSpotCos,
+      UniformRole::LightType,          UniformRole::LightPosDir,        UniformRole::LightColor,
+      UniformRole::LightSpecularColor, UniformRole::LightSpotDirection, UniformRole::LightSpotCos,
       UniformRole::LightRange,         UniformRole::LightIsDirectional};
   std::set<UniformRole> lightScope;
   for (const Meaning& m : meanings()) {

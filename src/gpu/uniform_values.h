@@ -10,8 +10,8 @@
 #include "gpu/pass.h"
 #include "gpu/program.h"
 #include "scene/meanings.h"
-#include "scene/uniforms.h"
 #include "scene/scene.h"
+#include "scene/uniforms.h"
 
 namespace phong {
 

@@ -4,14 +4,13 @@
 #pragma once
 
 #include <cstddef>
-#include <span>
-#include <vector>
-
 #include <glm/mat3x3.hpp>
 #include <glm/mat4x4.hpp>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
+#include <span>
+#include <vector>
 
 namespace phong {
 
