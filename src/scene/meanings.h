@@ -36,8 +36,8 @@ enum class UniformRole {
   NumLights,
   LightPosition,  // the first light's position (directional: its POS/DIR)
   // Per light (an array, one member of a struct array, or a single value for the first light):
-  LightType,           // 0 directional, 1 point, 2 spot
-  LightPosDir,         // directional: unit direction of travel; else the position
+  LightType,    // 0 directional, 1 point, 2 spot
+  LightPosDir,  // directional: unit direction of travel; else the position
   LightColor,
   LightSpecularColor,
   LightSpotDirection,
