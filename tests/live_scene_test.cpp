@@ -66,7 +66,7 @@ TEST_F(Reload, AChangedFileIsShown) {
   std::ostringstream out;
   EXPECT_TRUE(live_->reload(out)) << out.str();
   EXPECT_EQ(spotColour(), glm::vec3(0.2f, 0.4f, 0.6f));
-  live_->renderer().draw(phong::View::of(live_->scene().camera, 0.0, 16, 16));  // the new renderer draws
+  live_->renderer().draw(View::of(live_->scene().camera, 0.0, 16, 16));  // the new one draws
 }
 
 TEST_F(Reload, ABrokenSceneKeepsTheOldOne) {
@@ -87,7 +87,7 @@ TEST_F(Reload, AShaderThatDoesNotCompileKeepsTheOldOne) {
   EXPECT_FALSE(live_->reload(out));
   EXPECT_NE(out.str().find("phong.fs:"), std::string::npos) << out.str();
   EXPECT_EQ(spotColour(), glm::vec3(1.0f, 0.9f, 0.72f));
-  live_->renderer().draw(phong::View::of(live_->scene().camera, 0.0, 16, 16));  // the old renderer still draws
+  live_->renderer().draw(View::of(live_->scene().camera, 0.0, 16, 16));  // the old one still draws
 }
 
 // The panel's edits: values the renderer takes as they are, a changed light type (a new

@@ -1,12 +1,13 @@
 // Render targets (gpu/render_target.h) and passes (gpu/pass.h): sizes, attachments, errors, and
 // a pass drawn into a target of its own giving the frame drawn into the context's framebuffer.
+#include "gpu/render_target.h"
+
 #include <gtest/gtest.h>
 
 #include <string>
 
 #include "gpu/gl.h"
 #include "gpu/pass.h"
-#include "gpu/render_target.h"
 #include "probe.h"
 
 namespace phong {
@@ -38,15 +39,25 @@ TEST_F(Targets, HaveTheSizeAndAttachmentsAskedFor) {
     GLint colour, depth, stencil;
   };
   const Case cases[] = {
-      {{31, 17, ColourAttachment::Rgba8, DepthAttachment::Depth24, false}, GL_RENDERBUFFER,
-       GL_RENDERBUFFER, GL_NONE},
-      {{31, 17, ColourAttachment::Rgba8, DepthAttachment::Depth24, true}, GL_TEXTURE, GL_TEXTURE,
+      {{31, 17, ColourAttachment::Rgba8, DepthAttachment::Depth24, false},
+       GL_RENDERBUFFER,
+       GL_RENDERBUFFER,
        GL_NONE},
-      {{8, 64, ColourAttachment::Rgba8, DepthAttachment::Depth24Stencil8, false}, GL_RENDERBUFFER,
-       GL_RENDERBUFFER, GL_RENDERBUFFER},
-      {{8, 64, ColourAttachment::Rgba8, DepthAttachment::Depth24Stencil8, true}, GL_TEXTURE,
-       GL_TEXTURE, GL_TEXTURE},
-      {{64, 64, ColourAttachment::None, DepthAttachment::Depth24, true}, GL_NONE, GL_TEXTURE,
+      {{31, 17, ColourAttachment::Rgba8, DepthAttachment::Depth24, true},
+       GL_TEXTURE,
+       GL_TEXTURE,
+       GL_NONE},
+      {{8, 64, ColourAttachment::Rgba8, DepthAttachment::Depth24Stencil8, false},
+       GL_RENDERBUFFER,
+       GL_RENDERBUFFER,
+       GL_RENDERBUFFER},
+      {{8, 64, ColourAttachment::Rgba8, DepthAttachment::Depth24Stencil8, true},
+       GL_TEXTURE,
+       GL_TEXTURE,
+       GL_TEXTURE},
+      {{64, 64, ColourAttachment::None, DepthAttachment::Depth24, true},
+       GL_NONE,
+       GL_TEXTURE,
        GL_NONE},
       {{5, 3, ColourAttachment::Rgba8, DepthAttachment::None, true}, GL_TEXTURE, GL_NONE, GL_NONE},
   };
@@ -70,7 +81,8 @@ TEST_F(Targets, HaveTheSizeAndAttachmentsAskedFor) {
     EXPECT_EQ(attachmentType(GL_COLOR_ATTACHMENT0), c.colour) << what;
     EXPECT_EQ(attachmentType(GL_DEPTH_ATTACHMENT), c.depth) << what;
     EXPECT_EQ(attachmentType(GL_STENCIL_ATTACHMENT), c.stencil) << what;
-    EXPECT_EQ(glCheckFramebufferStatus(GL_FRAMEBUFFER), static_cast<GLenum>(GL_FRAMEBUFFER_COMPLETE));
+    EXPECT_EQ(glCheckFramebufferStatus(GL_FRAMEBUFFER),
+              static_cast<GLenum>(GL_FRAMEBUFFER_COMPLETE));
     const Pixels p = t->readPixels();
     EXPECT_EQ(p.width, c.colour == GL_NONE ? 0 : c.spec.width) << what;
     EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR)) << what;
@@ -108,9 +120,8 @@ TEST_F(Targets, ALitPassIntoATargetIsTheFrameOfTheWindow) {
   const Pixels direct = renderer_->readPixels(size_, size_);
 
   std::string error;
-  std::optional<RenderTarget> target =
-      RenderTarget::create({size_, size_, ColourAttachment::Rgba8, DepthAttachment::Depth24, true},
-                           error);
+  std::optional<RenderTarget> target = RenderTarget::create(
+      {size_, size_, ColourAttachment::Rgba8, DepthAttachment::Depth24, true}, error);
   ASSERT_TRUE(target) << error;
   renderer_->draw(Pass{view, PassMode::Lit, &*target});
   EXPECT_EQ(target->readPixels().rgba, direct.rgba);

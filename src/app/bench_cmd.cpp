@@ -47,7 +47,7 @@ std::string ratio(double v) {
 // One frame, waited for: reading a pixel back finishes it.
 double timeFrame(Renderer& renderer, const Camera& camera, double t, Size size) {
   const Clock::time_point start = Clock::now();
-  renderer.draw(phong::View::of(camera, t, size.width, size.height));
+  renderer.draw(View::of(camera, t, size.width, size.height));
   (void)readFramebuffer(1, 1);
   return msSince(start);
 }

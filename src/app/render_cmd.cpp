@@ -39,7 +39,7 @@ int usage(const std::string& message) {
 // Writes one frame as a PNG.
 bool writeFrame(Renderer& renderer, const Scene& scene, const RenderArgs& args, Size size) {
   const Camera camera = cameraAt(scene, args.orbit, args.time);
-  renderer.draw(phong::View::of(camera, args.time, size.width, size.height));
+  renderer.draw(View::of(camera, args.time, size.width, size.height));
   Pixels pixels = renderer.readPixels(size.width, size.height);
   std::error_code ec;
   const std::filesystem::path parent = std::filesystem::path(args.output).parent_path();

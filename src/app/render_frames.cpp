@@ -49,9 +49,9 @@ void reportFrame(Renderer& renderer, const Scene& scene, const Camera& camera, d
                  const Pixels& pixels, const std::string& name, bool stats, bool& warnEmpty) {
   const bool empty = warnEmpty && !scene.objects.empty() && onlyBackground(pixels);
   if (!stats && !empty) return;
+  const View view = View::of(camera, t, size.width, size.height);
   const std::string why =
-      formatStats(scene, renderer, renderer.frameStats(phong::View::of(camera, t, size.width, size.height)),
-                  size.width, size.height);
+      formatStats(scene, renderer, renderer.frameStats(view), size.width, size.height);
   if (stats) std::cout << why << std::flush;
   if (empty) {
     std::cerr << "phong render: warning: no object shows a single pixel at t = " << formatTime(t)
@@ -76,7 +76,7 @@ int drawFrames(Renderer& renderer, const Scene& scene, const FrameSequence& seq,
   FrameReadback readback(size.width, size.height);
   for (int i = 0; i < count && writing && !interrupted; ++i) {
     const double t = seq.frames.at(i);
-    renderer.draw(phong::View::of(cameraAt(scene, seq.orbit, t), t, size.width, size.height));
+    renderer.draw(View::of(cameraAt(scene, seq.orbit, t), t, size.width, size.height));
     if (std::optional<Pixels> p = readback.start()) take(std::move(*p));
   }
   if (interrupted) {

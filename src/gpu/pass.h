@@ -14,7 +14,7 @@ class RenderTarget;
 struct View {
   glm::mat4 view{1.0f}, projection{1.0f};
   glm::vec3 eye{0.0f};
-  double seconds = 0.0;   // scene time: where the moving lights are
+  double seconds = 0.0;  // scene time: where the moving lights are
   int width = 0, height = 0;
   float nearPlane = 0.1f, farPlane = 500.0f;  // the projection's
 
@@ -32,7 +32,7 @@ struct Pass {
   View view;
   PassMode mode = PassMode::Lit;
   const RenderTarget* target = nullptr;  // nullptr: the framebuffer bound now (a window's, say)
-  bool clear = true;               // colour to kClearColour (Lit) or 0 (Stats), depth to 1
+  bool clear = true;                     // colour to kClearColour (Lit) or 0 (Stats), depth to 1
   // Stats only: whether the objects' own depth test and culling stay on.
   bool depthTest = true, culling = true;
 };

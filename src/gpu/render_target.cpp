@@ -79,8 +79,8 @@ std::optional<RenderTarget> RenderTarget::create(const TargetSpec& spec, std::st
   glBindFramebuffer(GL_FRAMEBUFFER, t.framebuffer_.get());
   if (spec.colour == ColourAttachment::Rgba8) {
     if (spec.sampled) {
-      t.colourTexture_ = makeTexture(GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, GL_LINEAR, spec.width,
-                                     spec.height);
+      t.colourTexture_ =
+          makeTexture(GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, GL_LINEAR, spec.width, spec.height);
       glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D,
                              t.colourTexture_.get(), 0);
     } else {
@@ -97,10 +97,9 @@ std::optional<RenderTarget> RenderTarget::create(const TargetSpec& spec, std::st
     const GLenum point = depthAttachmentPoint(spec.depth);
     if (spec.sampled) {
       const bool stencil = spec.depth == DepthAttachment::Depth24Stencil8;
-      t.depthTexture_ =
-          makeTexture(depthFormat(spec.depth), stencil ? GL_DEPTH_STENCIL : GL_DEPTH_COMPONENT,
-                      stencil ? GL_UNSIGNED_INT_24_8 : GL_UNSIGNED_INT, GL_NEAREST, spec.width,
-                      spec.height);
+      t.depthTexture_ = makeTexture(
+          depthFormat(spec.depth), stencil ? GL_DEPTH_STENCIL : GL_DEPTH_COMPONENT,
+          stencil ? GL_UNSIGNED_INT_24_8 : GL_UNSIGNED_INT, GL_NEAREST, spec.width, spec.height);
       glFramebufferTexture2D(GL_FRAMEBUFFER, point, GL_TEXTURE_2D, t.depthTexture_.get(), 0);
     } else {
       t.depthBuffer_ = makeRenderbuffer(depthFormat(spec.depth), spec.width, spec.height);

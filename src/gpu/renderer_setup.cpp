@@ -44,7 +44,8 @@ const ShaderProgram* programFor(Renderer::Impl& r, const Scene& scene, const Obj
   if (defines.empty()) return own;
   const ShaderProgram* variant = r.programCache.get(sceneProgramKey(o.shader, defines), [&] {
     Diagnostics messages;
-    std::optional<ShaderProgram> built = ShaderProgram::build(withDefines(shader, defines), messages);
+    std::optional<ShaderProgram> built =
+        ShaderProgram::build(withDefines(shader, defines), messages);
     // With flat inputs where the vertex shader may be one that writes them (phong.vs or a copy),
     // else (or when that does not link) with every value read from the uniforms.
     if (!built && passesLights(shader))
@@ -136,8 +137,7 @@ std::optional<Renderer> Renderer::create(const Scene& scene, Diagnostics& out) {
                   " lights, but its shader (" + program.name() +
                   (program.glsl100() ? ", GLSL ES 1.00" : "") + ") takes at most " +
                   std::to_string(program.maxLights()) + ": it is lit by the first " +
-                  std::to_string(program.maxLights()) +
-                  " (phong.vs/phong.fs take any number)";
+                  std::to_string(program.maxLights()) + " (phong.vs/phong.fs take any number)";
       out.add(std::move(d));
       plan.uniformLights.resize(static_cast<size_t>(std::max(0, program.maxLights())));
     }
@@ -157,16 +157,15 @@ std::optional<Renderer> Renderer::create(const Scene& scene, Diagnostics& out) {
     std::string clusterDefines;
     if (plan.path == LightPath::Clustered) {
       maskRow = r->clustered->addMask(plan.clusteredLights);
-      clusterDefines =
-          ClusteredLights::defines(maskRow >= 0, scene.lights, plan.clusteredLights);
+      clusterDefines = ClusteredLights::defines(maskRow >= 0, scene.lights, plan.clusteredLights);
     }
     std::string defines;
     const ShaderProgram* program = programFor(*r, scene, o, plan, clusterDefines, defines, out);
     const auto [lo, hi] = bounds(scene.models[static_cast<size_t>(o.model)].mesh.vertices);
-    r->items.push_back({o, program,
-                        makeVertexArray(r->resources.meshes[static_cast<size_t>(o.model)], *program),
-                        static_cast<size_t>(&o - scene.objects.data()), lo, hi,
-                        std::move(defines), std::move(plan), maskRow});
+    r->items.push_back(
+        {o, program, makeVertexArray(r->resources.meshes[static_cast<size_t>(o.model)], *program),
+         static_cast<size_t>(&o - scene.objects.data()), lo, hi, std::move(defines),
+         std::move(plan), maskRow});
   }
   if (r->clustered) r->clustered->upload();
   r->modelCount = scene.models.size();
@@ -209,11 +208,10 @@ bool Renderer::setValues(const Scene& scene) {
          plan.clusteredLights != item.plan.clusteredLights))
       return false;
     const ShaderProgram& own = *r.programs[static_cast<size_t>(o.shader)];
-    const std::string clusterDefines = item.plan.path == LightPath::Clustered
-                                           ? ClusteredLights::defines(item.maskRow >= 0,
-                                                                      scene.lights,
-                                                                      item.plan.clusteredLights)
-                                           : std::string();
+    const std::string clusterDefines =
+        item.plan.path == LightPath::Clustered
+            ? ClusteredLights::defines(item.maskRow >= 0, scene.lights, item.plan.clusteredLights)
+            : std::string();
     if (signatureOf(o, item.plan, scene, own, r.lightComponents, clusterDefines) !=
         item.lightDefines)
       return false;
@@ -252,6 +250,5 @@ const ShaderBindings* Renderer::bindings(size_t shader) const {
   if (shader >= impl_->programs.size() || !impl_->programs[shader]) return nullptr;
   return &impl_->programs[shader]->bindings();
 }
-
 
 }  // namespace phong

@@ -183,9 +183,9 @@ ObjectValues objectValues(const Object& o, const std::vector<int>& uniformLights
   v.refractionIndex = o.refractionIndex;
   v.fireDmax = o.fireDmax;
   // No fog: it starts far beyond anything drawn.
-  v.fog = o.fog         ? *o.fog
-          : frame.fog   ? *frame.fog
-                        : Fog{kClearColour, frame.farPlane * 1000.0f, 1.0f};
+  v.fog = o.fog       ? *o.fog
+          : frame.fog ? *frame.fog
+                      : Fog{kClearColour, frame.farPlane * 1000.0f, 1.0f};
   if (frame.clustered) {
     v.clusterView = frame.clustered->view();
     v.clusterFrame = frame.clustered->frame();

@@ -16,9 +16,9 @@ struct Mesh {
 
 // Everything of a scene an object's draw reads but its program.
 struct SceneResources {
-  std::vector<Mesh> meshes;                 // per Scene::models
+  std::vector<Mesh> meshes;                  // per Scene::models
   std::vector<gl::Texture> textures, cubes;  // per Scene::textures, Scene::cubeTextures
-  gl::Texture blank2D, blankCube;           // white: for samplers an object has no texture for
+  gl::Texture blank2D, blankCube;            // white: for samplers an object has no texture for
 
   static SceneResources upload(const Scene& scene);
 };
