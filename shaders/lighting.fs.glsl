@@ -1,4 +1,4 @@
-// The lighting model of DESIGN.md for the fragment stage of the engine's lit shaders (phong.fs,
+// docs/DESIGN.md's lighting model for the fragment stage of the engine's lit shaders (phong.fs,
 // paint.fs, normalmap.fs include it): the object's lights and the scene's ambient and linear
 // fog (fog.fs.glsl). src/shading/ evaluates the same formulas on the CPU (shade, fogged); keep
 // them in step.

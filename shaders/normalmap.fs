@@ -1,5 +1,5 @@
 #version 300 es
-// Normal-mapped Phong, fragment stage: the lighting model of DESIGN.md, in world space, as
+// Normal-mapped Phong, fragment stage: the lighting model of docs/DESIGN.md, in world space, as
 // phong.fs computes it, with the normal read from a tangent-space normal map (u_texture1,
 // rgb * 2 - 1) and turned into world space by the tangent frame; then the scene's linear fog.
 // src/shading/ evaluates the same formulas (normalMapNormal in effects.h, shade, fogged); keep

@@ -1,5 +1,5 @@
 #version 300 es
-// Car paint, fragment stage: ambient and diffuse of the lighting model of DESIGN.md, with the
+// Car paint, fragment stage: ambient and diffuse of the lighting model of docs/DESIGN.md, with the
 // specular term replaced by the sky's reflection, mixed in by the object's REFLECTIVITY; then
 // the scene's linear fog. src/shading/ evaluates the same formulas on the CPU (paint, fogged);
 // keep the two in step.

@@ -1,5 +1,5 @@
 #version 300 es
-// Phong lighting, fragment stage: the lighting model of DESIGN.md, in world space, then the
+// Phong lighting, fragment stage: the lighting model of docs/DESIGN.md, in world space, then the
 // scene's linear fog (lighting.fs.glsl, which also says what the marker line below asks for).
 //
 // phong:specialise-lights

@@ -1,6 +1,6 @@
 // Cube textures, from each layout an RM.txt may give them in, drawn by the engine's sky shader.
 // The faces are generated from a function of direction, folded into the layout by OpenGL's cube
-// map rule (shading::cubeDirection) and FORMATS.md's cross cells; every pixel of a view along
+// map rule (shading::cubeDirection) and docs/FORMATS.md's cross cells; every pixel of a view along
 // each axis must show that function of its view ray. So each face sits where its name says, is
 // neither flipped nor turned, and the sky has no seams (docs/MATERIALS.md, "Cube faces").
 #include <gtest/gtest.h>
@@ -75,7 +75,7 @@ std::array<phong::Image, 6> makeFaces(const SkyFunction& sky) {
   return faces;
 }
 
-// FORMATS.md's cross: 4 x 3 cells, (column, row) with rows counted in storage order (bottom-up
+// docs/FORMATS.md's cross: 4 x 3 cells, (column, row), rows counted in storage order (bottom-up
 // in the TGA file): +X (2, 1), -X (0, 1), +Y (1, 0), -Y (1, 2), +Z (1, 1), -Z (3, 1). The
 // unused cells are magenta.
 phong::Image makeCross(const std::array<phong::Image, 6>& faces) {

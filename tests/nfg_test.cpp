@@ -18,7 +18,7 @@
 namespace phong {
 namespace {
 
-// The example of FORMATS.md: a quad. Line 1 NrVertices, 2..5 vertices, 6 NrIndices, 7..8 triangles.
+// docs/FORMATS.md's NFG quad: line 1 NrVertices, 2..5 vertices, 6 NrIndices, 7..8 triangles.
 const std::string kQuad =
     "NrVertices: 4\n"
     "   0. pos:[-1.0, 0.0, 1.0]; norm:[0.0, 1.0, 0.0]; binorm:[1.0, 0.0, 0.0]; tgt:[0.0, 0.0, "

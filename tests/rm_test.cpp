@@ -1,4 +1,4 @@
-// RM.txt parser: one test per dialect feature of FORMATS.md, parsed in memory.
+// RM.txt parser: one test per dialect feature of docs/FORMATS.md, parsed in memory.
 #include "formats/rm.h"
 
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// SM.txt parser: the lesson's example and every dialect feature of FORMATS.md, parsed in memory.
+// SM.txt parser: the lesson's example and every dialect feature of docs/FORMATS.md, in memory.
 #include "formats/sm.h"
 
 #include <gtest/gtest.h>
@@ -44,7 +44,7 @@ std::string light(const std::string& extra) {
   return "#LIGHTS\nID 0\nPOS/DIR 1, 2, 3\nTYPE POINT\nCOLOR 1, 1, 1\n" + extra;
 }
 
-// ---- The lesson's example (LESSON.md), without its "." ellipsis lines and markdown bold ----
+// ---- The lighting lesson's SM.txt example, without its "." ellipsis lines and markdown bold ----
 
 const char* kLesson = R"(#Objects: 2
 ID 0

@@ -108,7 +108,7 @@ std::array<Image, 6> skyFaces() {
   return faces;
 }
 
-// The six faces in one 4 x 3 cross, cells as FORMATS.md places them ((column, row), rows counted
+// The six faces in one 4 x 3 cross, cells as in docs/FORMATS.md ((column, row), rows counted
 // from the bottom as loaded): +X (2,1), -X (0,1), +Y (1,0), -Y (1,2), +Z (1,1), -Z (3,1); the six
 // unused cells black.
 Image skyCross(const std::array<Image, 6>& faces) {

@@ -1,4 +1,4 @@
-// The exit statuses of every phong command (DESIGN.md).
+// The exit statuses of every phong command (docs/DESIGN.md, "Exit statuses").
 #pragma once
 
 namespace phong {

@@ -1,7 +1,7 @@
 // Height maps: a flat grid mesh displaced by a height map, with its normals, tangents and
 // binormals recomputed from the displaced surface.
 //
-// Conventions (docs in FORMATS.md terms):
+// Conventions (in the terms of docs/FORMATS.md, "Height maps" and "TGA images"):
 // - Sampling: bilinear at each vertex's uv, clamped to [0, 1]; the height map's sample (col, row)
 //   sits at uv (col / (n - 1), row / (n - 1)), so its corners are the grid's corners. Row 0 is
 //   v = 0, the bottom row as the TGA loader gives the rows (bottom-up, as OpenGL reads a texture):

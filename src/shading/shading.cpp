@@ -14,7 +14,7 @@ struct LightSums {
   glm::vec3 diffuse{0.0f}, specular{0.0f};
 };
 
-// sum(D_i) and sum(S_i) of DESIGN.md's lighting model, for unit normal n and view vector v.
+// sum(D_i) and sum(S_i) of docs/DESIGN.md's lighting model, for unit normal n and view vector v.
 LightSums sumLights(const Fragment& f, glm::vec3 n, glm::vec3 v, float specularPower,
                     std::span<const LightState> lights) {
   glm::vec3 diffuse(0.0f), specular(0.0f);

@@ -1,4 +1,4 @@
-// The lighting model of DESIGN.md in plain C++: the reference the GPU's pixels are checked against.
+// docs/DESIGN.md's lighting model in plain C++: the reference the GPU's pixels are checked against.
 #pragma once
 
 #include <array>
