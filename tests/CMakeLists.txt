@@ -7,7 +7,10 @@ target_include_directories(phong_tests PRIVATE ${CMAKE_SOURCE_DIR}/src)
 target_sources(phong_tests PRIVATE ${CMAKE_SOURCE_DIR}/src/app/error_overlay.cpp
                                    ${CMAKE_SOURCE_DIR}/src/app/fly_camera.cpp
                                    ${CMAKE_SOURCE_DIR}/src/app/live_scene.cpp
-                                   ${CMAKE_SOURCE_DIR}/src/app/progress.cpp)
+                                   ${CMAKE_SOURCE_DIR}/src/app/panel_ui.cpp
+                                   ${CMAKE_SOURCE_DIR}/src/app/progress.cpp
+                                   ${CMAKE_SOURCE_DIR}/src/app/scene_editor.cpp
+                                   ${CMAKE_SOURCE_DIR}/src/app/viewer.cpp)
 # libavformat decodes the videos render writes; forkpty (libutil) gives render a terminal.
 target_link_libraries(phong_tests PRIVATE phong_gpu phong_shading phong_scene GTest::gtest
   GTest::gtest_main PkgConfig::PHONG_AV util phong_warnings)

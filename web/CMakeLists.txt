@@ -43,7 +43,7 @@ add_library(phong_web_gpu STATIC ${PHONG_WEB_GPU_SOURCES})
 target_link_libraries(phong_web_gpu PUBLIC phong_scene phong_shading phong_web_imgui PRIVATE phong_warnings)
 
 set(A ${CMAKE_SOURCE_DIR}/src/app)
-add_executable(phong_web ${CMAKE_SOURCE_DIR}/src/web/main.cpp ${A}/fly_camera.cpp ${A}/panel_ui.cpp
+add_executable(phong_web ${CMAKE_SOURCE_DIR}/src/web/main.cpp ${A}/viewer.cpp ${A}/fly_camera.cpp ${A}/panel_ui.cpp
                ${A}/live_scene.cpp ${A}/scene_editor.cpp ${A}/error_overlay.cpp)
 target_include_directories(phong_web PRIVATE ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(phong_web PRIVATE phong_web_gpu phong_warnings)

@@ -39,6 +39,7 @@ int glfwKey(Key k) {
     case Key::Y: return GLFW_KEY_Y;
     case Key::F12: return GLFW_KEY_F12;
     case Key::Escape: return GLFW_KEY_ESCAPE;
+    case Key::Tab: return GLFW_KEY_TAB;
     case Key::Count: break;
   }
   return GLFW_KEY_UNKNOWN;

@@ -7,7 +7,7 @@
 
 namespace phong {
 
-enum class Key { W, A, S, D, Q, E, Up, Down, Left, Right, P, L, R, Z, Y, F12, Escape, Count };
+enum class Key { W, A, S, D, Q, E, Up, Down, Left, Right, P, L, R, Z, Y, F12, Escape, Tab, Count };
 
 // A key pressed since it was last asked about, and the modifiers held as it went down.
 struct KeyPress {

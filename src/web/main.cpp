@@ -13,16 +13,13 @@
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <string_view>
 #include <vector>
 
-#include "app/error_overlay.h"
-#include "app/fly_camera.h"
 #include "app/live_scene.h"
-#include "app/panel_ui.h"
-#include "app/scene_editor.h"
-#include "app/window_input.h"
+#include "app/viewer.h"
 #include "gpu/markers.h"
 #include "gpu/panel.h"
 #include "gpu/renderer.h"
@@ -134,31 +131,34 @@ std::string counts(const Diagnostics& d) {
   return plural(d.errorCount(), "error") + ", " + plural(d.warningCount(), "warning");
 }
 
+constexpr const char* kPrefix = "phong: ";
+
+ViewerHooks pageHooks(Window& window) {
+  ViewerHooks hooks;
+  hooks.bindFramebuffer = [&window] { window.bindFramebuffer(); };
+  hooks.clear = [&window](float r, float g, float b) { window.clear(r, g, b); };
+  hooks.saved = offerDownload;  // Ctrl+S or Save: a download
+  return hooks;
+}
+
 // The window, its panel and the scene shown; lives as long as the page.
 struct Page {
-  Page(const PageOptions& o, Window w, MarkerPainter m)
-      : options(o),
-        window(std::move(w)),
-        markers(std::move(m)),
-        last(window.time()),
-        paused(o.paused) {
+  Page(const PageOptions& o, Window w, MarkerPainter m) : options(o), window(std::move(w)) {
     std::string error;
     panel = Panel::create(window, error);
     if (!panel) std::cerr << "phong: no panel: " << error << "\n";
-    panelOpen = o.panel && panel;
+    viewer.emplace(ViewerSettings{.prefix = kPrefix,
+                                  .fixHint = "open the folder again once it is fixed",
+                                  .paused = o.paused,
+                                  .panelOpen = o.panel,
+                                  .clockStart = window.time()},
+                   pageHooks(window), panel ? &*panel : nullptr, std::move(m), std::cerr);
   }
 
   PageOptions options;
   Window window;
-  MarkerPainter markers;
   std::optional<Panel> panel;
-  std::optional<LiveScene> live;  // the scene shown, with its renderer
-  Diagnostics failure;            // why the last one opened is not shown
-  std::optional<SceneEditor> editor;
-  Scene edited;  // what the panel changes; shown each frame it changes
-  FlyCamera camera{Camera{}};
-  double sceneTime = 0, last = 0;
-  bool paused = false, showLights = false, panelOpen = false;
+  std::optional<Viewer> viewer;
   bool announce = false;  // "phong: ready" once the next frame is drawn
 
   // Loads `load` (its paths relative to the current folder) and shows it from `time`; false,
@@ -170,85 +170,27 @@ struct Page {
     if (scene) renderer = Renderer::create(*scene, diags);
     // As `phong check` prints them: the files' messages, then the shaders'.
     std::cerr << format(diags);
-    live.reset();
-    editor.reset();
     if (!renderer) {
       std::cerr << "phong: " << load.sm.string() << " is not valid (" << counts(diags) << ")\n";
-      failure = std::move(diags);
+      std::ostringstream none;  // printed above
+      viewer->show(load, LiveScene::start(load, std::nullopt, std::move(diags), none), time);
       announce = false;
       setTitle("phong: error");
       return false;
     }
-    failure = Diagnostics();
-    live.emplace(load, *scene, std::move(*renderer));
-    edited = std::move(*scene);
-    editor.emplace(load);
-    editor->loaded(edited);
-    camera = FlyCamera(edited.camera);
-    sceneTime = time;
+    std::cout << "phong: " << load.sm.string() << ": " << scene->objects.size() << " objects, "
+              << scene->lights.size() << " lights (" << counts(diags) << ")\n";
+    viewer->show(load, LiveScene(load, std::move(*scene), std::move(*renderer)), time);
     announce = true;
-    std::cout << "phong: " << load.sm.string() << ": " << edited.objects.size() << " objects, "
-              << edited.lights.size() << " lights (" << counts(diags) << ")\n";
     return true;
-  }
-
-  void show() {
-    if (!live->apply(edited, std::cerr))
-      std::cerr << "phong: the edited scene does not build; still showing it as it was\n";
   }
 
   void frame() {
     window.pollEvents();
-    if (panel) panel->newFrame();
-    const double now = window.time();
-    const float dt = static_cast<float>(now - last);
-    last = now;
-    const bool loaded = live && live->loaded();
-    // While the panel takes the keyboard or the mouse, the viewer's controls do not see them.
-    const bool keys = !(panelOpen && panel->wantsKeyboard());
-    const bool mouse = !(panelOpen && panel->wantsMouse());
-    if (panel && panelTogglePressed()) panelOpen = !panelOpen;
-    if (window.wasPressed(Key::P) && keys) paused = !paused;
-    if (window.wasPressed(Key::L) && keys) showLights = !showLights;
-    PanelActions actions;
-    if (panelOpen && loaded &&
-        scenePanel(edited, live->renderer(), sceneTime, editor->unsaved(), actions)) {
-      editor->changed(edited, panelHolding());
-      show();
-    }
-    // Ctrl+S saves (a download), Ctrl+Z undoes, Ctrl+Shift+Z or Ctrl+Y redoes.
-    const KeyPress s = window.takePress(Key::S), z = window.takePress(Key::Z),
-                   y = window.takePress(Key::Y);
-    if (loaded && keys) {
-      actions.undo |= z.control && !z.shift;
-      actions.redo |= (z.control && z.shift) || y.control;
-      actions.save |= s.control;
-    }
-    if (loaded) {
-      if (actions.undo && editor->undo(edited)) show();
-      if (actions.redo && editor->redo(edited)) show();
-      if (actions.save && editor->save(std::cerr)) offerDownload(edited.smPath);
-    }
-    const FlyInput in = flyInput(window, keys && !window.controlDown(), mouse);
-    camera.update(in, dt);
-    if (!paused) sceneTime += dt;
-
-    window.bindFramebuffer();
-    if (loaded) {
-      const Camera cam = camera.camera();
-      const glm::mat4 view = camera.view();
-      const glm::mat4 projection = projectionMatrix(cam, options.width, options.height);
-      live->renderer().draw(view, projection, camera.position(), sceneTime, options.width,
-                            options.height);
-      if (showLights)
-        markers.draw(projection * view, lightMarkers(live->scene(), sceneTime, camera.position()));
-    } else {
-      window.clear(kClearColour.r, kClearColour.g, kClearColour.b);
-    }
-    const Diagnostics& errors = failure.hasErrors() || !editor ? failure : editor->failure();
-    if (panel && errors.hasErrors())
-      errorOverlay(errors, loaded, "open the folder again once it is fixed");
-    if (panel) panel->render();
+    ViewerInput in = readInput(window);
+    in.width = options.width;
+    in.height = options.height;
+    viewer->frame(in);
     if (announce) {
       announce = false;
       setTitle("phong: ready");
@@ -279,8 +221,7 @@ int run() {
     return 1;
   }
   page = std::make_unique<Page>(*options, std::move(*window), std::move(*markers));
-  std::cerr << "phong: W/S A/D Q/E move, arrows or mouse drag look, P pause, L lights, Tab panel, "
-               "Ctrl+S save, Ctrl+Z undo\n";
+  std::cerr << page->viewer->keyList();
   // A name, not a path: only the bundled scenes.
   if (std::find(names.begin(), names.end(), options->scene) == names.end()) {
     std::cerr << "phong: no bundled scene '" << options->scene << "'\n";
