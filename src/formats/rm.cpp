@@ -3,6 +3,7 @@
 #include <array>
 #include <map>
 
+#include "formats/sections.h"
 #include "formats/text.h"
 
 namespace phong {
@@ -182,96 +183,50 @@ struct Pending {
   std::vector<BindingLine> bindings;
 };
 
-class RmParser {
+class RmParser : public SectionReader {
  public:
   RmParser(std::string_view text, std::string_view file, Diagnostics& out)
-      : text_(text), report_(out, std::string(file), text) {}
+      : SectionReader(text, file, out, "#Models: 1") {}
 
   RmFile run() {
-    readLines(text_, report_, [this](const Line& line) { onLine(line); });
-    endSection();
+    read();
     return std::move(rm_);
   }
 
  private:
-  void onLine(const Line& line) {
-    const bool afterABreak = line.number > lastLine_ + 1;  // blank or comment lines before it
-    lastLine_ = line.number;
-    if (isHeader(line)) {
-      endSection();
-      auto opened = openSection(line, report_, std::span<const SectionInfo>(kSections), "RM.txt",
-                                "#Models, #2D Textures, #Cube Textures, #Shaders or #Height Map "
-                                "(or a per-purpose list: #Terrain, #Terrain2DTextures, "
-                                "#TerrainShaders, #Skybox, #CubeMap, #CubeMapShaders, #Fire, "
-                                "#FireTextures, #FireShaders)");
-      if (!opened) {
-        skipping_ = true;
-        return;
-      }
-      section_ = opened->second;
-      header_ = std::move(opened->first);
-      headerLine_ = line.number;
-      records_ = 0;
-      skipping_ = false;
-      return;
-    }
-    if (skipping_ || freeText_) return;
-    if (!section_) {
-      if (!reportedNoSection_)
-        report_.error(line.number, line.tokens[0].col, line.tokens[0].width(),
-                      "expected a section header such as '#Models: 1' before '" +
-                          std::string(line.tokens[0].text) + "'");
-      reportedNoSection_ = true;
-      return;
-    }
+  void startSection(const Line& line) override {
+    section_ = open(line, std::span<const SectionInfo>(kSections), "RM.txt",
+                    "#Models, #2D Textures, #Cube Textures, #Shaders or #Height Map "
+                    "(or a per-purpose list: #Terrain, #Terrain2DTextures, "
+                    "#TerrainShaders, #Skybox, #CubeMap, #CubeMapShaders, #Fire, "
+                    "#FireTextures, #FireShaders)");
+  }
+
+  void sectionLine(const Line& line) override {
+    const Kind kind = section_->kind;
     size_t first = 0;
     if (iequals(line.tokens[0].text, "ID")) {
       endRecord();
       Args args(line, 0, report_);
-      ++records_;  // a record, even when its ID is malformed: the count check stays quiet
-      std::optional<IdRef> id = args.id();
-      if (!id) {
-        skipRecord_ = true;
-        return;
-      }
-      skipRecord_ = false;
+      std::optional<RecordHead> head = startRecord(line, args, section_->purpose);
+      if (!head) return;
       current_.emplace();
-      current_->head.id = id->id;
-      current_->head.place = {line.number, line.tokens[0].col, line.endCol() - line.tokens[0].col};
-      current_->head.purpose = section_->purpose;
+      current_->head = std::move(*head);
       first = args.position();
-      if (first < line.tokens.size() && !isKeyword(section_->kind, line.tokens[first].text)) {
-        current_->head.label = std::string(line.span(first, line.tokens.size() - 1));
-        return;
-      }
-      if (first >= line.tokens.size()) {
-        current_->head.label = std::string(line.comment);
+      if (first >= line.tokens.size() || !isKeyword(kind, line.tokens[first].text)) {
+        current_->head.label = labelOf(line, first);
         return;
       }
     } else if (!current_) {
-      if (!skipRecord_)
-        report_.error(line.number, line.tokens[0].col, line.tokens[0].width(),
-                      "expected 'ID n' to start a " + std::string(kindName(section_->kind)) +
-                          " record in " + header_.spelled + ", found '" +
-                          std::string(line.tokens[0].text) + "'");
-      skipRecord_ = true;
+      needRecord(line, "a " + std::string(kindName(kind)) + " record");
       return;
     }
-    if (first == 0 && afterABreak && !current_->expectBarePath && header_.count &&
-        records_ == *header_.count && !isKeyword(section_->kind, line.tokens[0].text)) {
-      // The original readers stopped after the count: what follows a break is the author's notes.
-      freeText_ = true;
-      report_.warning(line.number, line.tokens[0].col, line.endCol() - line.tokens[0].col,
-                      "text after the last of the " + std::to_string(*header_.count) +
-                          " records of " + header_.spelled +
-                          ", past a blank line (not a record line): ignored up to the next "
-                          "section header, as the original reader stopped after its count");
+    if (first == 0 && !current_->expectBarePath && !isKeyword(kind, line.tokens[0].text) &&
+        notes({line.number, line.tokens[0].col, line.endCol() - line.tokens[0].col}))
       return;
-    }
     if (current_->expectBarePath) {
       current_->expectBarePath = false;
-      if (!isKeyword(section_->kind, line.tokens[0].text)) {
-        Args args(line, 0, report_);
+      if (!isKeyword(kind, line.tokens[0].text)) {
         std::string path = line.tokens[0].quoted ? std::string(line.tokens[0].text)
                                                  : std::string(line.span(0, line.tokens.size() - 1));
         current_->heightMap = PathRef{path, {line.number, line.tokens[0].col,
@@ -559,16 +514,9 @@ class RmParser {
 
   template <class Desc>
   bool checkUnique(std::vector<Desc>& list, const RecordHead& head) {
-    for (const Desc& d : list)
-      if (d.head.id == head.id && d.head.purpose == head.purpose) {
-        report_.error(head.place.line, head.place.col, 2,
-                      "duplicate " + std::string(kindName(section_->kind)) + " ID " +
-                          std::to_string(head.id) + " in " + header_.spelled);
-        report_.note(d.head.place.line, d.head.place.col, 2,
-                     "ID " + std::to_string(head.id) + " was first defined here");
-        return false;
-      }
-    return true;
+    return newId(list, head,
+                 "duplicate " + std::string(kindName(section_->kind)) + " ID " +
+                     std::to_string(head.id) + " in " + header().spelled);
   }
 
   void needFile(const Pending& r, const char* what) {
@@ -678,30 +626,13 @@ class RmParser {
     }
   }
 
-  void endSection() {
+  void endSection() override {
     endRecord();
-    if (section_ && header_.count && *header_.count != records_) {
-      report_.error(headerLine_, header_.countCol, static_cast<int>(std::to_string(*header_.count).size()),
-                    header_.spelled + ": " + std::to_string(*header_.count) + " but " +
-                        std::to_string(records_) + " record(s) follow");
-    }
-    section_ = nullptr;
-    skipRecord_ = false;
-    freeText_ = false;
+    checkCount(records(), ": ");
   }
 
-  std::string_view text_;
-  SourceReporter report_;
   RmFile rm_;
   const SectionInfo* section_ = nullptr;
-  SectionHeader header_;
-  int headerLine_ = 0;
-  long long records_ = 0;
-  bool skipping_ = false;
-  bool skipRecord_ = false;
-  bool reportedNoSection_ = false;
-  bool freeText_ = false;  // past the counted records, in the author's notes
-  int lastLine_ = 0;       // the number of the last line that held something
   std::optional<Pending> current_;
 };
 

@@ -33,15 +33,6 @@ struct Record {
   std::optional<size_t> lastParameter;
 };
 
-// The other keywords an object record holds (counts and lists), which keep it going.
-bool isObjectListKeyword(const std::string& k) {
-  for (const char* w : {"NUM_TEXTURES", "TEXTURES", "TEXTURE", "NUM_CUBE_TEXTURES", "CUBETEXTURES",
-                        "NUM_CUBETEXTURES", "CUBETEX", "CUBE_TEXTURE", "CUBETEXTURE", "NUM_LIGHTS",
-                        "LIGHTS", "LIGHT"})
-    if (k == w) return true;
-  return false;
-}
-
 // The file's records, read as the reader reads them (sm.cpp): sections by their headers,
 // records from their ID lines, and the fields each takes.
 class Index {
@@ -68,13 +59,11 @@ class Index {
           current = open(SmRecord::Fog, 0, spelled, i);
         continue;
       }
-      std::string kw = keywordOf(line.tokens[0]);
-      size_t value = 1;
-      if (section == SmSection::Camera && line.tokens.size() > 1 &&
-          (kw == "MOVING" || kw == "ROTATING") && iequals(line.tokens[1].text, "SPEED")) {
-        kw = kw == "MOVING" ? "SPEED" : "SPEED_ROT";
-        value = 2;
-      }
+      size_t last = 0;
+      const std::string kw = section == SmSection::Camera
+                                 ? smKeywordOf(SmRecord::Camera, line, last)
+                                 : keywordOf(line.tokens[0]);
+      const size_t value = last + 1;
       if (kw == "ID" && section != SmSection::Fog && section != SmSection::None) {
         current = -1;
         long long id = 0;
@@ -102,7 +91,7 @@ class Index {
       }
       if ((section == SmSection::Lights || section == SmSection::Camera) &&
           kw.starts_with("FOG_")) {
-        if (const SmField* f = findSmField(SmRecord::Fog, kw, false)) {
+        if (const SmField* f = findHeaderlessFog(kw)) {
           const Record* fog = find(SmRecord::Fog);
           add(fog ? static_cast<int>(fog - records.data()) : open(SmRecord::Fog, 0, spelled, i), f,
               i, value);
@@ -111,14 +100,15 @@ class Index {
       }
       if (current < 0) continue;
       Record& r = records[static_cast<size_t>(current)];
-      if (r.kind == SmRecord::Object &&
-          (kw == "NUM_SPECIFIC_PARAMETER" || kw == "NUM_SPECIFIC_PARAMETERS")) {
+      const SmField* f = findSmKeyword(r.kind, kw);
+      if (!f) continue;
+      if (f->key == SmKey::ParameterCount) {
         if (!r.parameterCount) r.parameterCount = Site{i, 1};
         r.last = i;
-      } else if (const SmField* f = findSmField(r.kind, kw, false)) {
+      } else if (f->edited()) {
         add(current, f, i, value);
-      } else if (r.kind == SmRecord::Object && isObjectListKeyword(kw)) {
-        r.last = i;
+      } else if (r.kind == SmRecord::Object) {
+        r.last = i;  // its counts and lists, which keep it going
       }
     }
   }
@@ -407,7 +397,7 @@ class Editor {
   // spelt in the same case and with the same colon.
   std::string newLine(const SmField& f, const std::vector<std::string>& values,
                       const Line& like) const {
-    std::string keyword = f.keywords[0];
+    std::string keyword = f.writtenKeyword();
     const std::string_view kw = like.tokens[0].text;
     if (!isHeader(like) && keywordOf(like.tokens[0]) != "ID") {
       const bool hasUpper =
@@ -476,7 +466,7 @@ class Editor {
   // A camera, ambient light or fog the file does not have: a section of its own at the end (or
   // the ambient lines after the #LIGHTS header).
   void addSection(SmRecord kind, const SmField& f, const std::vector<std::string>& values) {
-    const std::string line = fieldText(f.keywords[0], values);
+    const std::string line = fieldText(f.writtenKeyword(), values);
     if (kind == SmRecord::Ambient && index_.lightsHeader) {
       insertAfter(*index_.lightsHeader, line);
       return;

@@ -11,7 +11,7 @@
 #include <string_view>
 
 #include "formats/diagnostics.h"
-#include "formats/sm_fields.h"
+#include "formats/sm_keywords.h"
 
 namespace phong {
 

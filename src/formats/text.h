@@ -65,25 +65,6 @@ void readLines(std::string_view text, SourceReporter& report, OnLine onLine) {
   }
 }
 
-// The header of a header line and the entry of `sections` (records with an upper-case `name`)
-// it names; nothing when the header is malformed or names no section, both reported: "unknown
-// <fileName> section '#X': expected <expected>".
-template <class Info>
-std::optional<std::pair<SectionHeader, const Info*>> openSection(const Line& line,
-                                                                 SourceReporter& report,
-                                                                 std::span<const Info> sections,
-                                                                 std::string_view fileName,
-                                                                 std::string_view expected) {
-  std::optional<SectionHeader> h = parseHeader(line, report);
-  if (!h) return std::nullopt;
-  for (const Info& s : sections)
-    if (h->name == s.name) return std::pair{std::move(*h), &s};
-  report.error(line.number, line.tokens[0].col, line.endCol() - line.tokens[0].col,
-               "unknown " + std::string(fileName) + " section '" + h->spelled + "': expected " +
-                   std::string(expected));
-  return std::nullopt;
-}
-
 // Joins "a, b" for notes such as "light IDs defined: 0, 1, 2".
 std::string joinIds(const std::vector<int>& ids);
 

@@ -1,0 +1,115 @@
+// SM.txt's keywords: every spelling of every record's keywords, in one table that the reader
+// (sm.cpp) looks lines up in and the writer (sm_edit.h: `phong set`, `--set`, the panel's Save)
+// edits fields by.
+#pragma once
+
+#include <initializer_list>
+#include <span>
+#include <string>
+#include <string_view>
+
+#include "formats/rm.h"
+#include "formats/text.h"
+
+namespace phong {
+
+enum class SmSection { None, Objects, Lights, Camera, Fog };
+
+// The sections a header may name (its upper-case name without blanks, "LIGHTS"), and for an
+// object section what its objects are for (#Skybox).
+struct SmSectionInfo {
+  const char* name;
+  SmSection section;
+  Purpose purpose;
+};
+std::span<const SmSectionInfo> smSections();
+// The section `headerName` names, or None.
+SmSection smSectionOf(std::string_view headerName, Purpose* purpose = nullptr);
+
+// What a line is about: an object or light record (by ID), the camera, the scene's ambient light
+// (AMBIENTCOLOR / AMBIENTWEIGHT lines of #LIGHTS, outside its lights) or the scene's fog.
+enum class SmRecord { Object, Light, Camera, Ambient, Fog };
+// As keys name it: "object", "light", "camera", "ambient", "fog".
+const char* smRecordName(SmRecord record);
+
+// What a keyword's line gives: the reader stores each in its own place. In groups:
+// clang-format off
+enum class SmKey {
+  // Objects
+  Model, Shader, HeightMap, Position, Rotation, Scale, Tiling, Visible, AmbientWeight, Label,
+  SpecularPower, Reflectivity, RefractionIndex, FireDmax, HeightScale, TextureCount, Texture,
+  CubeCount, Cube, LightCount, Light, ParameterCount,
+  // Objects and the scene's fog
+  FogColor, FogStart, FogRange,
+  // Lights (and Position, Speed for the camera, AmbientWeight for the ambient light)
+  PosDir, LightType, Color, SpecularColor, Motion, Radius, Speed, SpotDirection, SpotAngle, Range,
+  Object, LightsCount,
+  // The camera
+  Target, Up, Near, Far, Fov, Aspect, TurnSpeed,
+  // The ambient light
+  AmbientColor,
+};
+// clang-format on
+
+// How the reader takes a keyword's lines, and whether the writer edits them.
+enum class SmUse {
+  Field,      // a value the writer edits; a later line replaces an earlier one
+  FieldOnce,  // a value the writer edits, given once: a second line in a record is an error
+  CountOnce,  // how many lines of a list follow (NUM_TEXTURES 2), given once
+  Count,      // how many records the section holds (LIGHTSCOUNT 2), in place of the header's
+  List,       // one line of a list (TEXTURE 0)
+};
+
+enum class SmValue {
+  Numbers,    // minCount..maxCount numbers
+  Integer,    // an ID, or 0 / 1 for VISIBLE
+  LightType,  // DIRECTIONAL, DIRECTION, POINT, SPOT or 0, 1, 2
+  Motion,     // NONE, CIRCLE or 0, 1
+  Text,       // the rest of the line (an object's TYPE label)
+};
+
+// One keyword of a record. Only the tables of sm_keywords.cpp make these: `keywords` lives as
+// long as they do.
+struct SmField {
+  SmKey key;
+  // As keys name a field (light.1.COLOR) and as messages name the keyword: upper case.
+  const char* name;
+  // Its spellings in a file, upper case; the first is the one written when a record lacks the
+  // field. Keys may use these too. A spelling of two words ("MOVING SPEED") is the first two
+  // words of a line (smKeywordOf), never a key.
+  std::initializer_list<const char*> keywords;
+  SmUse use = SmUse::Field;
+  // The rest describes a field's values, for the writer.
+  SmValue value = SmValue::Numbers;
+  int minCount = 1, maxCount = 1;
+  const char* what = "a number";    // for messages
+  bool parameter = false;           // an object's specific parameter (NUM_SPECIFIC_PARAMETER)
+  const char* mixedCase = nullptr;  // written in a file whose keywords are such: AmbientColor
+
+  constexpr bool edited() const { return use == SmUse::Field || use == SmUse::FieldOnce; }
+  constexpr bool once() const { return use == SmUse::FieldOnce || use == SmUse::CountOnce; }
+  constexpr const char* writtenKeyword() const { return *keywords.begin(); }
+};
+
+// Every keyword of `record`: its fields (what the writer edits) first, then its counts and lists.
+std::span<const SmField> smKeywords(SmRecord record);
+// The fields of `record`.
+std::span<const SmField> smFields(SmRecord record);
+// The keyword of `record` that `keyword` (one word, any case) spells, or nullptr.
+const SmField* findSmKeyword(SmRecord record, std::string_view keyword);
+// The field of `record` that `keyword` (any case) names in a file, or with `asKey` in a key
+// (light.1.COLOR), which may also use the field's name.
+const SmField* findSmField(SmRecord record, std::string_view keyword, bool asKey);
+// The fog field a line outside #FOG gives (FOG_START 10 in #CAMERA or #LIGHTS), or nullptr.
+const SmField* findHeaderlessFog(std::string_view keyword);
+
+// The keyword a line in a section of `record`s starts with: its first word as keywordOf reads it,
+// or the name of the keyword its first two words spell ("MOVING SPEED 10": SPEED). `last` is set
+// to the index of the keyword's last token.
+std::string smKeywordOf(SmRecord record, const Line& line, size_t& last);
+
+// The keywords an unknown keyword's message suggests for an object, light, camera or fog line:
+// "POS/DIR, TYPE, ... or OBJECT".
+const char* smKeywordHint(SmRecord record);
+
+}  // namespace phong
