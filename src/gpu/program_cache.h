@@ -2,11 +2,11 @@
 // shaders, their per-light-signature variants, and the engine's own passes share it.
 #pragma once
 
-#include <compare>
 #include <functional>
 #include <map>
 #include <optional>
 #include <string>
+#include <tuple>
 
 #include "gpu/program.h"
 
@@ -15,7 +15,10 @@ namespace phong {
 struct ProgramKey {
   std::string shader;   // who names the sources: "scene 3" for Scene::shaders[3], "stats"...
   std::string defines;  // inserted after the #version line of both stages; empty: as written
-  auto operator<=>(const ProgramKey&) const = default;
+  // Not <=>: the web build's libc++ has no three-way comparison of strings.
+  bool operator<(const ProgramKey& o) const {
+    return std::tie(shader, defines) < std::tie(o.shader, o.defines);
+  }
 };
 
 class ProgramCache {
@@ -24,8 +27,6 @@ class ProgramCache {
   // The program of `key`: built by `build` the first time it is asked for, nullptr when that
   // build failed (it is not tried again). Pointers stay valid while the cache lives.
   const ShaderProgram* get(const ProgramKey& key, const Build& build);
-  // Whether `key` has been asked for, built or not.
-  bool has(const ProgramKey& key) const { return programs_.count(key) != 0; }
   // How many keys with defines were asked for.
   size_t variantCount() const;
 
