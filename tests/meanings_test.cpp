@@ -22,6 +22,8 @@ bool inside(const float* p, int n, const T& o) {
   return at >= begin && at + n * sizeof(float) <= begin + sizeof(T);
 }
 
+ShaderKind shaderKind(bool effect) { return effect ? ShaderKind::Effect : ShaderKind::Scene; }
+
 // A GLSL type the shape takes, for binding an alias.
 InputType typeFor(Shape shape) {
   switch (shape) {
@@ -77,7 +79,9 @@ TEST(Meanings, ValuesHaveTheirShapeAndComeFromTheirScope) {
   ObjectUniforms object;
   const std::vector<int> lights{2, 0};
   object.lights = lights;
-  const UniformValues values{frame, pass, object};
+  EffectUniforms effect;
+  effect.data = {5.0f, 0.1f, 500.0f, 15.0f, 5.0f};
+  const UniformValues values{frame, pass, object, effect};
   std::set<const float*> seen;
   for (const Meaning& m : meanings()) {
     if (isSamplerShape(m.shape)) continue;
@@ -100,7 +104,8 @@ TEST(Meanings, ValuesHaveTheirShapeAndComeFromTheirScope) {
         break;
       default:
         EXPECT_EQ(v.kind, UniformValue::Kind::Floats) << m.name;
-        EXPECT_EQ(v.components, 1) << m.name;
+        // EFFECT_DATA k: every number, the slot's index picks.
+        EXPECT_EQ(v.components, takesIndex(m.role) ? 5 : 1) << m.name;
     }
     switch (m.scope) {
       case Scope::Frame:
@@ -119,6 +124,10 @@ TEST(Meanings, ValuesHaveTheirShapeAndComeFromTheirScope) {
       case Scope::Light:
         EXPECT_TRUE(inside(v.data, v.components, frame.lights[1])) << m.name;
         break;
+      case Scope::Effect:
+        EXPECT_TRUE(inside(v.data, v.components, effect) || v.data == effect.data.data())
+            << m.name;
+        break;
     }
   }
 }
@@ -127,7 +136,9 @@ TEST(Meanings, LightPositionWithoutLightsIsZero) {
   FrameUniforms frame;
   PassUniforms pass;
   ObjectUniforms object;
-  const UniformValue v = meaningOf(UniformRole::LightPosition).value({frame, pass, object});
+  EffectUniforms effect;
+  const UniformValue v =
+      meaningOf(UniformRole::LightPosition).value({frame, pass, object, effect});
   ASSERT_EQ(v.components, 3);
   EXPECT_EQ(v.data[0], 0.0f);
   EXPECT_EQ(v.data[1], 0.0f);
@@ -141,10 +152,16 @@ TEST(Meanings, NoAliasIsListedTwiceAndEachBindsExactly) {
       EXPECT_TRUE(aliases.insert(a).second) << a << " listed twice";
       EXPECT_EQ(meaningByAlias(a), &m) << a;
       const std::vector<ShaderInput> uniforms{{a, typeFor(m.shape), 1, 0}};
-      const ShaderBindings b = bindShaderInputs(uniforms, {}, {});
+      const bool effect = m.scope == Scope::Effect;
+      const ShaderBindings b = bindShaderInputs(uniforms, {}, {}, shaderKind(effect));
       ASSERT_EQ(b.uniforms.size(), 1u);
       EXPECT_EQ(b.uniforms[0].role, m.role) << a << ": " << b.uniforms[0].why;
       EXPECT_EQ(b.uniforms[0].rule, BindRule::Exact) << a;
+      // An effect's meaning is never a scene shader's, nor an object's an effect shader's.
+      if (effect || m.scope == Scope::Object || m.scope == Scope::Light) {
+        const ShaderBindings other = bindShaderInputs(uniforms, {}, {}, shaderKind(!effect));
+        EXPECT_NE(other.uniforms[0].role, m.role) << a;
+      }
     }
   EXPECT_EQ(meaningByAlias("u_notAMeaning"), nullptr);
 }

@@ -8,6 +8,7 @@
 #include <regex>
 #include <set>
 
+#include "formats/em.h"
 #include "scene/paths.h"
 
 namespace phong {
@@ -362,10 +363,12 @@ std::optional<ShaderProgram> ShaderProgram::build(const Shader& shader, Diagnost
     glTypes[name] = type;
     uniforms.push_back({std::move(name), inputType(type), size, declared});
   }
-  p.bindings_ = bindShaderInputs(uniforms, attributes, shader.bindings);
+  p.bindings_ = bindShaderInputs(uniforms, attributes, shader.bindings, shader.kind);
+  const bool effect = shader.kind == ShaderKind::Effect;
 
   const std::string fix = " (if it is one the engine has, say which in shader " +
-                          std::to_string(shader.head.id) + "'s record of RM.txt: ";
+                          std::to_string(shader.head.id) + "'s record of " +
+                          (effect ? "EM.txt" : "RM.txt") + ": ";
   for (const AttributeBinding& a : p.bindings_.attributes) {
     if (a.rule == BindRule::Unset)
       warnAt(shader, "(?:attribute|in)", a.input.name,
@@ -433,8 +436,8 @@ std::optional<ShaderProgram> ShaderProgram::build(const Shader& shader, Diagnost
 
   // Texture units: u_texture<k> reads unit k, the cube the unit after the last of those, and
   // samplers the engine does not know the units after that (each its own: two sampler types on
-  // one unit is an error at draw time).
-  int next = 0;
+  // one unit is an error at draw time). An effect's inputs take units 0..2.
+  int next = effect ? static_cast<int>(kPassInputs) : 0;
   for (const UniformSlot& s : samplers)
     if (s.role == UniformRole::Texture) next = std::max(next, s.index + 1);
   for (UniformSlot& s : samplers) {
@@ -444,7 +447,14 @@ std::optional<ShaderProgram> ShaderProgram::build(const Shader& shader, Diagnost
       s.unit = next++;
   }
   for (UniformSlot& s : samplers)
-    if (s.unit < 0) s.unit = next++;
+    if (s.unit < 0 && !isEffectMeaning(s.role)) s.unit = next++;
+  // An effect's samplers read the pass's inputs, on units 0..2, chosen per pass.
+  if (effect) {
+    for (UniformSlot& s : samplers)
+      if (isEffectMeaning(s.role)) p.uniforms_.push_back(std::move(s));
+    std::erase_if(samplers, [](const UniformSlot& s) { return isEffectMeaning(s.role); });
+    p.unitCount_ = static_cast<int>(kPassInputs);
+  }
   GLint maxUnits = 0;
   glGetIntegerv(GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS, &maxUnits);
   glUseProgram(p.id());

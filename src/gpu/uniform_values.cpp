@@ -154,8 +154,21 @@ void setUniform(const UniformSlot& u, const FrameValues& frame, const ObjectUnif
   if (u.role == UniformRole::Unknown) return;
   const Meaning& m = meaningOf(u.role);
   if (m.lightValue) return setLightField(u, m, frame.frame.lights, object.lights);
+  static const EffectUniforms kNoEffect;
+  setUniform(u, {frame.frame, frame.pass, object, kNoEffect});
+}
+
+void setUniform(const UniformSlot& u, const UniformValues& values) {
+  if (u.role == UniformRole::Unknown) return;
+  const Meaning& m = meaningOf(u.role);
   if (!m.value) return;  // a sampler: its unit is fixed at link time, its texture bound apart
-  const UniformValue v = m.value({frame.frame, frame.pass, object});
+  UniformValue v = m.value(values);
+  if (takesIndex(u.role)) {  // one number of several, from the slot's index on
+    const int skip = std::clamp(u.index, 0, v.components);
+    v.data += skip;
+    v.components -= skip;
+    return setValues(u, {v.data, static_cast<size_t>(v.components)}, 1);
+  }
   switch (v.kind) {
     case UniformValue::Kind::Mat4:
       if (u.type == GL_FLOAT_MAT4) glUniformMatrix4fv(u.location, 1, GL_FALSE, v.data);

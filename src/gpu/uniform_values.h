@@ -41,5 +41,7 @@ ObjectUniforms objectValues(const Object& o, const std::vector<int>& uniformLigh
 
 // Sets a non-sampler uniform to the value its meaning takes.
 void setUniform(const UniformSlot& u, const FrameValues& frame, const ObjectUniforms& object);
+// Sets a non-sampler, non-light uniform from `values` (a post effect pass's).
+void setUniform(const UniformSlot& u, const UniformValues& values);
 
 }  // namespace phong

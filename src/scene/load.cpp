@@ -11,6 +11,7 @@
 #include "scene/cube.h"
 #include "scene/neighbours.h"
 #include "scene/paths.h"
+#include "scene/resource_files.h"
 #include "scene/scene.h"
 #include "scene/terrain.h"
 
@@ -48,18 +49,6 @@ std::vector<int> idsOf(const std::vector<T>& list, Purpose purpose) {
   for (const T& t : list)
     if (t.head.purpose == purpose) ids.push_back(t.head.id);
   return ids;
-}
-
-// "a, b, c", each place once.
-std::string joinPaths(const std::vector<fs::path>& paths) {
-  std::vector<fs::path> seen;
-  std::string out;
-  for (const fs::path& p : paths) {
-    if (std::find(seen.begin(), seen.end(), p) != seen.end()) continue;
-    seen.push_back(p);
-    out += (out.empty() ? "" : ", ") + p.string();
-  }
-  return out;
 }
 
 // The names a folder of faces may give them, +X, -X, +Y, -Y, +Z, -Z, each with ".tga" after
@@ -162,35 +151,13 @@ class Loader {
     return text;
   }
 
-  // Finds a file named in RM.txt, or reports where it looked.
   std::optional<fs::path> find(const PathRef& ref, const char* what, SourceReporter& report,
-                               bool shader = false, bool folderOk = false,
-                               const std::vector<fs::path>* within = nullptr) {
-    std::vector<fs::path> tried;
-    const std::vector<fs::path>& roots = within ? *within : shader ? shaderRoots_ : roots_;
-    std::optional<Resolved> r = resolvePath(ref.path, roots, folderOk, tried);
-    if (!r) {
-      report.error(ref.place.line, ref.place.col, ref.place.length,
-                   std::string("cannot find the ") + what + " " + quoted(ref.path));
-      report.note(ref.place.line, 0, 0,
-                  "looked for " + joinPaths(tried) + " (and the same ignoring letter case)");
-      return std::nullopt;
-    }
-    if (r->caseMismatch)
-      report.warning(ref.place.line, ref.place.col, ref.place.length,
-                     quoted(ref.path) + " was found only by ignoring letter case, as " +
-                         quoted(r->path.string()) + ": rename it for case-sensitive systems");
-    return r->path;
+                               bool folderOk = false) {
+    return findFile(ref, what, roots_, report, folderOk);
   }
-
   std::optional<std::string> read(const fs::path& p, const PathRef& ref, size_t limit,
                                   SourceReporter& report) {
-    std::string why;
-    std::optional<std::string> data = readFile(p, limit, why);
-    if (!data)
-      report.error(ref.place.line, ref.place.col, ref.place.length,
-                   "cannot read " + quoted(p.string()) + ": " + why);
-    return data;
+    return readResource(p, ref, limit, report);
   }
 
   std::optional<Image> loadImage(const PathRef& ref, const char* what, SourceReporter& report,
@@ -342,59 +309,11 @@ class Loader {
       if (img) scene_.textures.push_back({t.head, p->string(), std::move(*img), t.sampler});
     }
     for (const CubeTextureDesc& c : rm.cubeTextures) loadCube(c, report);
-    for (const ShaderDesc& s : rm.shaders) {
-      std::optional<fs::path> vs = find(s.vs, "vertex shader", report, true);
-      std::optional<fs::path> fs = find(s.fs, "fragment shader", report, true);
-      if (!vs || !fs) continue;
-      std::optional<std::string> vsText = read(*vs, s.vs, kMaxTextFile, report);
-      std::optional<std::string> fsText = read(*fs, s.fs, kMaxTextFile, report);
-      if (!vsText || !fsText) continue;
-      bool ok = true;
-      for (auto [text, ref] : {std::pair{&*vsText, &s.vs}, std::pair{&*fsText, &s.fs}}) {
-        if (text->find('\0') != std::string::npos || text->find_first_not_of(" \t\r\n") == std::string::npos) {
-          report.error(ref->place.line, ref->place.col, ref->place.length,
-                       "shader file " + quoted(ref->path) +
-                           (text->find('\0') != std::string::npos ? " holds binary data"
-                                                                  : " is empty") +
-                           ": expected GLSL source text");
-          ok = false;
-        }
-      }
-      if (!ok) continue;
-      Shader shader{s.head, vs->string(), fs->string(), {}, {}, {}, {}, s.states, {}, {}, {}};
-      for (const BindingLine& b : s.bindings) {
-        if (!parseMeaning(b.meaning, b.attribute)) {
-          report.error(b.meaningPlace.line, b.meaningPlace.col, b.meaningPlace.length,
-                       "unknown " + std::string(b.attribute ? "attribute" : "uniform") +
-                           " meaning '" + b.meaning + "' for '" + b.name + "': expected " +
-                           meaningList(b.attribute));
-          ok = false;
-          continue;
-        }
-        shader.bindings.push_back({b.attribute, b.name, b.meaning, b.namePlace.line,
-                                   b.namePlace.col, b.namePlace.length});
-      }
-      if (!ok) continue;
-      if (!shader.bindings.empty()) {
-        shader.rmPath = report.file();
-        shader.rmText = std::string(rmText_);
-      }
-      auto expand = [&](const fs::path& file, const std::string& text, const PathRef& ref,
-                        const char* stage, SourceMap& map) {
-        std::optional<std::string> code = expandIncludes(file, text, opt_.engineShaders, map, out_);
-        if (!code)
-          report.note(ref.place.line, ref.place.col, ref.place.length,
-                      "shader " + std::to_string(s.head.id) + "'s " + stage +
-                          " shader is read from here");
-        return code;
-      };
-      std::optional<std::string> vsCode = expand(*vs, *vsText, s.vs, "vertex", shader.vsMap);
-      std::optional<std::string> fsCode = expand(*fs, *fsText, s.fs, "fragment", shader.fsMap);
-      if (!vsCode || !fsCode) continue;
-      shader.vsSource = std::move(*vsCode);
-      shader.fsSource = std::move(*fsCode);
-      scene_.shaders.push_back(std::move(shader));
-    }
+    for (const ShaderDesc& s : rm.shaders)
+      if (std::optional<Shader> shader =
+              readShader({s.head, s.vs, s.fs, s.bindings, s.states}, shaderRoots_,
+                         opt_.engineShaders, report, rmText_, out_))
+        scene_.shaders.push_back(std::move(*shader));
     depthTestOnceAtStart(rm, report);
     for (const HeightMapDesc& h : rm.heightMaps)
       if (auto hm = loadRaw(h.file, report)) {

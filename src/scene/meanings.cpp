@@ -102,6 +102,26 @@ const Meaning kMeanings[] = {
    [](V v) { return of(v.pass.clusterFrame); }},
   {R::LightMaskRow, "LIGHT_MASK_ROW", S::Scalar, C::Object, {"u_lightMaskRow"}, true,
    [](V v) { return of(v.object.maskRow); }},
+  {R::EffectInput, "INPUT", S::Sampler2D, C::Effect, {}},
+  {R::EffectColor, "INPUT_COLOR", S::Sampler2D, C::Effect, {}},
+  {R::EffectDepth, "INPUT_DEPTH", S::Sampler2D, C::Effect, {}},
+  {R::EffectBlur, "INPUT_BLUR", S::Sampler2D, C::Effect, {}},
+  {R::EffectStep, "EFFECT_STEP", S::Vector, C::Effect, {"u_step"}, false,
+   [](V v) { return of(v.effect.step); }},
+  {R::EffectData, "EFFECT_DATA", S::Scalar, C::Effect, {"u_limit", "u_mix", "u_threshold"}, false,
+   [](V v) { return UniformValue{Kind::Floats, v.effect.data.data(),
+                                 static_cast<int>(v.effect.data.size())}; }},
+  {R::EffectNear, "EFFECT_NEAR", S::Scalar, C::Effect, {"u_near"}, false,
+   [](V v) { return of(v.effect.nearPlane); }},
+  {R::EffectFar, "EFFECT_FAR", S::Scalar, C::Effect, {"u_far"}, false,
+   [](V v) { return of(v.effect.farPlane); }},
+  {R::EffectFade, "EFFECT_FADE", S::Scalar, C::Effect, {"u_fade"}, false,
+   [](V v) { return of(v.effect.fade); }},
+  {R::EffectClarity, "EFFECT_CLARITY", S::Scalar, C::Effect, {"u_clarity"}, false,
+   [](V v) { return of(v.effect.clarity); }},
+  {R::EffectResolution, "EFFECT_RESOLUTION", S::Vector, C::Effect,
+   {"u_resolution", "u_screenSize"}, false,
+   [](V v) { return of(v.effect.resolution); }},
 };
 // clang-format on
 
@@ -128,7 +148,8 @@ bool isSamplerShape(Shape shape) {
 }
 
 bool takesIndex(UniformRole role) {
-  return role == UniformRole::Texture || role == UniformRole::CubeTexture;
+  return role == UniformRole::Texture || role == UniformRole::CubeTexture ||
+         role == UniformRole::EffectInput || role == UniformRole::EffectData;
 }
 
 }  // namespace phong

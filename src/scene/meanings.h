@@ -50,6 +50,18 @@ enum class UniformRole {
   ClusterView,   // the view matrix the clusters are cut with
   ClusterFrame,  // 1/tan(half fov x), 1/tan(half fov y), first depth, slices/ln(range)
   LightMaskRow,  // the object's first row in u_lightMask
+  // An effect pass's (post effects' shaders only):
+  EffectInput,       // INPUT k: the pass's input k
+  EffectColor,       // its first colour input (the picture)
+  EffectDepth,       // its first depth input
+  EffectBlur,        // its last colour input (a blurred picture, beside the picture)
+  EffectStep,        // OtherData[0] * (1/w, 1/h, sqrt(2)/2/w, sqrt(2)/2/h)
+  EffectData,        // OtherData[k]
+  EffectNear,        // depth of field: the depth texture's near plane
+  EffectFar,         // and far plane
+  EffectFade,        // the distance over which sharp turns to blurred
+  EffectClarity,     // the distance in focus
+  EffectResolution,  // the target's (w, h, 1/w, 1/h)
   Unknown,       // left unset (a sampler reads a blank texture)
 };
 
@@ -57,8 +69,9 @@ enum class UniformRole {
 enum class Shape { Mat4, Mat3, Vector, Scalar, Sampler2D, SamplerCube, USampler2D };
 
 // How often a meaning's value changes: once a frame, per pass (its view), per object drawn, or
-// per light (an array, a struct array's member, or a single value for the first light).
-enum class Scope { Frame, Pass, Object, Light };
+// per light (an array, a struct array's member, or a single value for the first light), or per
+// post effect pass (its inputs, size and OtherData).
+enum class Scope { Frame, Pass, Object, Light, Effect };
 
 // What the meanings take (scene/uniforms.h).
 struct UniformValues;
@@ -86,7 +99,8 @@ const Meaning& meaningOf(UniformRole role);  // role must not be Unknown
 // The meaning `name` is an exact alias of, or nullptr.
 const Meaning* meaningByAlias(std::string_view name);
 bool isSamplerShape(Shape shape);
-// TEXTURE k, CUBE_TEXTURE k: the object's k-th texture or cube.
+// TEXTURE k, CUBE_TEXTURE k: the object's k-th texture or cube; INPUT k, EFFECT_DATA k: the
+// pass's k-th input or number.
 bool takesIndex(UniformRole role);
 
 }  // namespace phong

@@ -73,6 +73,7 @@ struct Shader {
   RenderStates states;
   std::vector<ExplicitBinding> bindings;  // UNIFORM / ATTRIBUTE lines of its record
   std::string rmPath, rmText;             // where those lines are (set only when there are some)
+  ShaderKind kind = ShaderKind::Scene;    // an RM.txt shader, or an EM.txt effect shader
 };
 
 struct Light {

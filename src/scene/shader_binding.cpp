@@ -349,6 +349,28 @@ Guess valueByWords(const Words& w, InputType type, bool perLight) {
   return {};
 }
 
+// An effect pass's values: its step, size, OtherData and depth of field's four numbers.
+Guess effectValueByWords(const Words& w, InputType type) {
+  if (!isScalar(type)) {
+    if (w.has({"resolution", "res", "viewport", "dimensions", "dimension"}) ||
+        (w.has({"screen", "frame", "target", "texture", "tex"}) && w.has({"size"})))
+      return {UniformRole::EffectResolution, {}};
+    if (w.has({"step", "steps", "offset", "offsets", "delta", "texel", "pixel", "blur"}))
+      return {UniformRole::EffectStep, {}};
+    return {};
+  }
+  if (w.has({"near", "znear"})) return {UniformRole::EffectNear, {}};
+  if (w.has({"far", "zfar"})) return {UniformRole::EffectFar, {}};
+  if (w.has({"fade", "falloff", "transition"})) return {UniformRole::EffectFade, {}};
+  if (w.has({"clarity", "focus", "focal", "sharp", "sharpness"}))
+    return {UniformRole::EffectClarity, {}};
+  if (w.has({"limit", "threshold", "cutoff", "mix", "offset", "step", "amount", "strength",
+             "intensity", "factor", "data", "param", "params", "weight", "power", "exposure",
+             "level", "scale", "radius", "k", "value"}))
+    return {UniformRole::EffectData, {}};
+  return {};
+}
+
 AttributeRole attributeByWords(const Words& w, std::string& why) {
   std::set<AttributeRole> found;
   for (const std::string& word : w.all()) {
@@ -462,15 +484,27 @@ AttributeBinding bindAttribute(const ShaderInput& in, const ExplicitBinding* lin
 }
 
 // A uniform an RM.txt line names: its meaning, if its type takes it.
-UniformBinding bindExplicit(UniformBinding b, const ExplicitBinding& line) {
+const char* notTakenWhy(ShaderKind kind) {
+  return kind == ShaderKind::Effect ? "an effect pass draws no object and has no lights"
+                                    : "a post effect pass's meaning: only EM.txt shaders take it";
+}
+
+UniformBinding bindExplicit(UniformBinding b, const ExplicitBinding& line, ShaderKind kind) {
   const ParsedMeaning m = parseMeaning(line.meaning, false).value_or(ParsedMeaning{});
   b.role = m.uniform;
   b.index = m.index;
   b.rule = BindRule::Explicit;
+  const char* file = kind == ShaderKind::Effect ? "EM.txt" : "RM.txt";
   if (b.role == UniformRole::Unknown) {
-    b.why = "RM.txt says NONE";
+    b.why = std::string(file) + " says NONE";
+  } else if (!takesMeaning(kind, b.role)) {
+    b.why = std::string(file) + " binds it to " + meaningName(b.role, b.index) + ": " +
+            notTakenWhy(kind);
+    b.role = UniformRole::Unknown;
+    b.rule = BindRule::Unset;
+    b.matters = true;
   } else if (!fits(shapeOf(b.role), b.input.type)) {
-    b.why = "RM.txt binds it to " + meaningName(b.role, b.index) + ", which takes " +
+    b.why = std::string(file) + " binds it to " + meaningName(b.role, b.index) + ", which takes " +
             shapeName(shapeOf(b.role)) + ", but it is a " + typeName(b.input.type);
     b.role = UniformRole::Unknown;
     b.rule = BindRule::Unset;
@@ -480,27 +514,32 @@ UniformBinding bindExplicit(UniformBinding b, const ExplicitBinding& line) {
 }
 
 // A uniform that is not a sampler: by its exact name, else by its words and type.
-UniformBinding bindValue(UniformBinding b) {
+UniformBinding bindValue(UniformBinding b, ShaderKind kind) {
   const ShaderInput& in = b.input;
   Guess g;
-  if (const Meaning* exact = meaningByAlias(in.name)) {
+  if (const Meaning* exact = meaningByAlias(in.name); exact && takesMeaning(kind, exact->role)) {
     g.role = exact->role;
     b.rule = BindRule::Exact;
   } else {
     const NameParts parts = splitMember(in.name);
     const Words w = meaningfulWords(b.element >= 0 ? parts.base + "_" + parts.member : in.name);
-    g = isMatrix(in.type) ? matrixByWords(w)
-                          : valueByWords(w, in.type, b.element >= 0 || in.size > 1);
+    if (kind == ShaderKind::Effect && !isMatrix(in.type)) g = effectValueByWords(w, in.type);
+    if (g.role == UniformRole::Unknown)
+      g = isMatrix(in.type) ? matrixByWords(w)
+                            : valueByWords(w, in.type, b.element >= 0 || in.size > 1);
     // Matrix words on a vector: say what it reads as, for the message below.
     if (!isMatrix(in.type) && g.role == UniformRole::Unknown && g.why.empty()) g = matrixByWords(w);
     b.rule = BindRule::Words;
   }
+  if (g.role != UniformRole::Unknown && !takesMeaning(kind, g.role))
+    g = {UniformRole::Unknown, "read as " + meaningName(g.role) + ": " + notTakenWhy(kind)};
   if (g.role == UniformRole::Unknown) {
     b.why = g.why.empty() ? "its words name nothing the engine sets" : g.why;
     b.unsupported = g.unsupported;
     b.rule = BindRule::Unset;
   } else if (!fits(shapeOf(g.role), in.type) ||
-             (in.size > 1 && !isLightField(g.role) && g.role != UniformRole::LightPosition)) {
+             (in.size > 1 && !isLightField(g.role) && g.role != UniformRole::LightPosition &&
+              g.role != UniformRole::EffectData)) {
     b.why = "read as " + meaningName(g.role) + ", which takes " + shapeName(shapeOf(g.role)) +
             (isLightField(g.role) ? " (or an array of them)" : "") + ", but it is a " +
             typeName(in.type) + (in.size > 1 ? " array" : "");
@@ -579,11 +618,82 @@ void bindSamplers(std::vector<UniformBinding>& samplers, InputType kind) {
   }
 }
 
+// An effect shader's samplers in declaration order, not settled by EM.txt: numbered names are
+// the pass's input k (from 1 where the numbers of one stem run 1..n and no input 0 is named), a
+// sampler array the inputs from the first free one, names that say depth, blur or colour the
+// pass's first input of that kind, the rest the inputs left, in order.
+void bindEffectSamplers(std::vector<UniformBinding>& samplers) {
+  std::map<std::string, std::set<int>> numbersByStem;
+  std::set<int> claimed;
+  auto undecided = [](const UniformBinding& b) {
+    return b.input.type == InputType::Sampler2D && b.rule == BindRule::Unset && b.why.empty();
+  };
+  for (UniformBinding& b : samplers) {
+    if (b.rule == BindRule::Explicit && b.role == UniformRole::EffectInput)
+      claimed.insert(b.index);
+    if (!undecided(b)) continue;
+    if (auto k = exactTextureIndex(b.input.name)) {
+      b.role = UniformRole::EffectInput;
+      b.index = *k;
+      b.rule = BindRule::Exact;
+      claimed.insert(*k);
+    } else if (auto n = trailingNumber(b.input.name)) {
+      numbersByStem[stemOf(b.input.name)].insert(*n);
+    }
+  }
+  for (UniformBinding& b : samplers) {
+    const auto k = trailingNumber(b.input.name);
+    if (!undecided(b) || !k) continue;
+    const std::set<int>& numbers = numbersByStem[stemOf(b.input.name)];
+    const bool oneBased = !claimed.count(0) && *numbers.begin() == 1 &&
+                          *numbers.rbegin() == static_cast<int>(numbers.size());
+    b.role = UniformRole::EffectInput;
+    b.index = oneBased ? *k - 1 : *k;
+    b.rule = BindRule::Words;
+    if (oneBased) b.why = "numbered from 1";
+    claimed.insert(b.index);
+  }
+  for (UniformBinding& b : samplers) {
+    if (!undecided(b)) continue;
+    const Words w = meaningfulWords(b.input.name);
+    if (w.has({"depth", "z", "zbuffer", "zbuf", "depthmap"}))
+      b.role = UniformRole::EffectDepth;
+    else if (w.has({"blur", "blurred", "bloom", "glow", "bright", "highlights", "blurry"}))
+      b.role = UniformRole::EffectBlur;
+    else if (w.has({"color", "colour", "col", "scene", "original", "orig", "source", "src",
+                    "image", "screen", "frame", "base", "main", "diffuse"}))
+      b.role = UniformRole::EffectColor;
+    if (b.role != UniformRole::Unknown) b.rule = BindRule::Words;
+  }
+  int next = 0;
+  for (UniformBinding& b : samplers) {
+    if (!undecided(b)) continue;
+    while (claimed.count(next)) ++next;
+    b.role = UniformRole::EffectInput;
+    b.index = next;
+    b.rule = BindRule::Order;
+    for (int i = 0; i < std::max(b.input.size, 1); ++i) claimed.insert(next + i);
+  }
+}
+
 }  // namespace
+
+bool isEffectMeaning(UniformRole role) {
+  return role != UniformRole::Unknown && meaningOf(role).scope == Scope::Effect;
+}
+
+bool takesMeaning(ShaderKind kind, UniformRole role) {
+  if (role == UniformRole::Unknown) return true;
+  const Meaning& m = meaningOf(role);
+  if (kind == ShaderKind::Scene) return m.scope != Scope::Effect;
+  return !m.engineOnly &&
+         (m.scope == Scope::Frame || m.scope == Scope::Pass || m.scope == Scope::Effect);
+}
 
 ShaderBindings bindShaderInputs(std::span<const ShaderInput> uniforms,
                                 std::span<const ShaderInput> attributes,
-                                std::span<const ExplicitBinding> explicitBindings) {
+                                std::span<const ExplicitBinding> explicitBindings,
+                                ShaderKind kind) {
   ShaderBindings out;
   for (const ShaderInput& in : attributes)
     out.attributes.push_back(bindAttribute(in, explicitFor(explicitBindings, in, true)));
@@ -595,26 +705,32 @@ ShaderBindings bindShaderInputs(std::span<const ShaderInput> uniforms,
     b.input = in;
     b.element = splitMember(in.name).element;
     if (const ExplicitBinding* line = explicitFor(explicitBindings, in, false))
-      b = bindExplicit(std::move(b), *line);
+      b = bindExplicit(std::move(b), *line, kind);
     else if (!isSampler(in.type))
-      b = bindValue(std::move(b));
+      b = bindValue(std::move(b), kind);
     (isSampler(in.type) ? samplers : out.uniforms).push_back(std::move(b));
   }
   std::stable_sort(samplers.begin(), samplers.end(),
                    [](const UniformBinding& a, const UniformBinding& b) {
                      return a.input.declared < b.input.declared;
                    });
-  for (UniformBinding& b : samplers)
-    if (const Meaning* m = meaningByAlias(b.input.name);
-        m && m->engineOnly && isSamplerShape(m->shape) && b.rule == BindRule::Unset) {
-      b.role = m->role;
-      b.rule = BindRule::Exact;
-    }
-  bindSamplers(samplers, InputType::Sampler2D);
-  bindSamplers(samplers, InputType::SamplerCube);
+  if (kind == ShaderKind::Effect) {
+    bindEffectSamplers(samplers);
+  } else {
+    for (UniformBinding& b : samplers)
+      if (const Meaning* m = meaningByAlias(b.input.name);
+          m && m->engineOnly && isSamplerShape(m->shape) && b.rule == BindRule::Unset) {
+        b.role = m->role;
+        b.rule = BindRule::Exact;
+      }
+    bindSamplers(samplers, InputType::Sampler2D);
+    bindSamplers(samplers, InputType::SamplerCube);
+  }
   for (UniformBinding& b : samplers) {
     if (b.rule == BindRule::Unset && b.why.empty()) {
-      b.why = "the engine has no texture of this kind: it reads a blank texture";
+      b.why = kind == ShaderKind::Effect
+                  ? "an effect pass reads framebuffer textures (2D) only: it reads a blank texture"
+                  : "the engine has no texture of this kind: it reads a blank texture";
       b.unsupported = true;
     }
     out.uniforms.push_back(std::move(b));

@@ -33,6 +33,9 @@ enum class InputType {
   Other
 };
 
+// A scene shader draws objects; an effect shader (EM.txt) draws a post effect pass's quad.
+enum class ShaderKind { Scene, Effect };
+
 // How a binding was decided.
 enum class BindRule { Exact, Words, Order, Explicit, Unset };
 
@@ -75,10 +78,18 @@ struct ShaderBindings {
   std::vector<AttributeBinding> attributes;
 };
 
-// Decides every input's meaning. `explicitBindings` must have passed parseMeaning.
+// Decides every input's meaning. `explicitBindings` must have passed parseMeaning. An effect
+// shader's samplers are the pass's inputs (INPUT k, or the input its words name, resolved per
+// pass by effectInputPosition); scene shaders take no effect meaning, effect shaders no
+// object's or light's.
 ShaderBindings bindShaderInputs(std::span<const ShaderInput> uniforms,
                                 std::span<const ShaderInput> attributes,
-                                std::span<const ExplicitBinding> explicitBindings);
+                                std::span<const ExplicitBinding> explicitBindings,
+                                ShaderKind kind = ShaderKind::Scene);
+
+// Whether `role` is a meaning of an effect pass, and whether a shader of `kind` takes it.
+bool isEffectMeaning(UniformRole role);
+bool takesMeaning(ShaderKind kind, UniformRole role);
 
 // A meaning as written in RM.txt ("WORLD_VIEW_PROJECTION", "TEXTURE 1", "TEXTURE1", "NONE"), or
 // nothing when it names none. For attributes, only the attribute meanings.

@@ -1,5 +1,5 @@
 // The values the uniform meanings take (scene/meanings), grouped by how often they change: once
-// a frame, per pass (its view), per object and per light. No GL here: gpu/uniform_values fills
+// a frame, per pass (its view), per object, per light and per post effect pass. No GL here: gpu/uniform_values fills
 // them and sets each uniform from the one value its meaning reads.
 #pragma once
 
@@ -49,10 +49,19 @@ struct ObjectUniforms {
   float maskRow = -1.0f;
 };
 
+// One post effect pass's: its target's size, its OtherData, what depth of field reads from them.
+struct EffectUniforms {
+  glm::vec4 step{0.0f};
+  std::vector<float> data;  // OtherData as written
+  float nearPlane = 0.1f, farPlane = 500.0f, fade = 1.0f, clarity = 0.0f;
+  glm::vec4 resolution{1.0f};
+};
+
 struct UniformValues {
   const FrameUniforms& frame;
   const PassUniforms& pass;
   const ObjectUniforms& object;
+  const EffectUniforms& effect;
 };
 
 // A value as the uniform setter takes it: `components` floats (a mat3 or mat4 column by column).
