@@ -28,6 +28,8 @@ struct SceneArgs {
   std::vector<std::string> bases;
   std::string angles = "auto";  // auto, deg or rad
   std::vector<std::string> sets;  // --set KEY=VALUE
+  std::string em;                 // --em FILE
+  std::string effect;             // --effect NAME|ID (not check)
 };
 
 std::string lowercase(std::string s) {
@@ -35,7 +37,13 @@ std::string lowercase(std::string s) {
   return s;
 }
 
-void addSceneOptions(CLI::App* cmd, SceneArgs& a) {
+void addSceneOptions(CLI::App* cmd, SceneArgs& a, bool effect = true) {
+  cmd->add_option("--em", a.em,
+                  "the post effects file (default: EM.txt beside the RM.txt, when there is one)");
+  if (effect)
+    cmd->add_option("--effect", a.effect,
+                    "draw the frame through a post effect: an EM.txt effect's name or ID, or "
+                    "the engine's bw, blur, bloom or dof");
   cmd->add_option("scene", a.sm, "the scene's SM.txt (default: the bundled scenes/tarea10)");
   cmd->add_option("--rm", a.rm, "the resource file (default: RM.txt beside the SM.txt)");
   cmd->add_option("--base", a.bases, "an extra folder to look for asset paths in (repeatable)");
@@ -63,6 +71,9 @@ phong::LoadOptions loadOptions(const SceneArgs& a) {
              : unit == "rad" ? phong::AngleUnit::Radians
                              : phong::AngleUnit::Auto;
   o.engineShaders = phong::engineShaderDir();
+  o.em = a.em;
+  o.effect = a.effect;
+  o.effectsNeeded = !a.effect.empty();
   for (const std::string& s : a.sets) {
     std::string error;
     o.edits.push_back(*phong::parseSmEdit(s, error));  // checked by the option's validator
@@ -113,7 +124,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   SceneArgs checkArgs;
   CLI::App* checkCmd = app.add_subcommand("check", "load and validate a scene, print a summary");
-  addSceneOptions(checkCmd, checkArgs);
+  addSceneOptions(checkCmd, checkArgs, false);
   bool noCompile = false;
   checkCmd->add_flag("--no-compile", noCompile,
                      "check the files only: do not compile the shaders (needs no OpenGL)");

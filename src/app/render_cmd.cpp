@@ -7,6 +7,7 @@
 #include <system_error>
 #include <vector>
 
+#include "app/effect_choice.h"
 #include "app/exit_status.h"
 #include "app/frame_sink.h"
 #include "app/progress.h"
@@ -37,21 +38,25 @@ int usage(const std::string& message) {
 }
 
 // Writes one frame as a PNG.
-bool writeFrame(Renderer& renderer, const Scene& scene, const RenderArgs& args, Size size) {
+int writeFrame(Renderer& renderer, const EffectChoice& effect, const Scene& scene,
+               const RenderArgs& args, Size size) {
   const Camera camera = cameraAt(scene, args.orbit, args.time);
-  renderer.draw(View::of(camera, args.time, size.width, size.height));
+  std::string error;
+  if (!drawFrame(renderer, effect, View::of(camera, args.time, size.width, size.height), error)) {
+    std::cerr << "phong render: " << error << "\n";
+    return kGraphics;
+  }
   Pixels pixels = renderer.readPixels(size.width, size.height);
   std::error_code ec;
   const std::filesystem::path parent = std::filesystem::path(args.output).parent_path();
   if (!parent.empty()) std::filesystem::create_directories(parent, ec);
-  std::string error;
   if (!writePng(args.output, pixels, error)) {
     std::cerr << "phong render: " << error << "\n";
-    return false;
+    return kUsage;
   }
   bool warnEmpty = true;
   reportFrame(renderer, scene, camera, args.time, size, pixels, args.output, args.stats, warnEmpty);
-  return true;
+  return kOk;
 }
 
 std::string formatTime(double t) {
@@ -309,7 +314,11 @@ int runRender(const LoadOptions& options, const RenderArgs& args) {
   std::optional<Renderer> renderer = rendererOrComplain(*scene, *context, "render");
   if (!renderer) return kGraphics;
 
-  if (!frames) return writeFrame(*renderer, *scene, args, *size) ? kOk : kUsage;
+  std::optional<Effects> effects = effectsOrComplain(*scene, options.effect, "render");
+  if (!effects) return options.effect.empty() || findEffect(scene->effects, options.effect)
+                           ? kGraphics
+                           : kUsage;
+  if (!frames) return writeFrame(*renderer, effects->choice(), *scene, args, *size);
 
   const int count = frames->count();
   // --stats prints between the frames, so its report goes with plain lines, not a bar.
@@ -323,7 +332,7 @@ int runRender(const LoadOptions& options, const RenderArgs& args) {
   auto written = [&progress](int i) { progress.done(i); };
   std::unique_ptr<FrameSink> sink = video ? videoSink(std::move(video), written)
                                           : pngSequence(args.output, kPngThreads, written);
-  FrameSequence sequence{*frames, *size, args.orbit, args.stats, args.output};
+  FrameSequence sequence{*frames, *size, args.orbit, args.stats, args.output, effects->choice()};
   const int status = drawFrames(*renderer, *scene, sequence, *sink);
   sink.reset();
   progress.finish(status == kOk);

@@ -76,7 +76,12 @@ int drawFrames(Renderer& renderer, const Scene& scene, const FrameSequence& seq,
   FrameReadback readback(size.width, size.height);
   for (int i = 0; i < count && writing && !interrupted; ++i) {
     const double t = seq.frames.at(i);
-    renderer.draw(View::of(cameraAt(scene, seq.orbit, t), t, size.width, size.height));
+    std::string error;
+    if (!drawFrame(renderer, seq.effect,
+                   View::of(cameraAt(scene, seq.orbit, t), t, size.width, size.height), error)) {
+      std::cerr << "phong render: " << error << "\n";
+      return kGraphics;
+    }
     if (std::optional<Pixels> p = readback.start()) take(std::move(*p));
   }
   if (interrupted) {

@@ -7,6 +7,7 @@
 
 #include "app/frame_sink.h"
 #include "app/render_cmd.h"
+#include "gpu/post_effects.h"
 
 namespace phong {
 
@@ -24,6 +25,7 @@ struct FrameSequence {
   std::optional<double> orbit;  // seconds per turn
   bool stats = false;
   std::string name;  // what the frames are written to, for the empty-frame warning
+  EffectChoice effect;
 };
 
 // 128 + SIGINT: the sequence was stopped by Ctrl-C (or SIGTERM); the sink is left unfinished.

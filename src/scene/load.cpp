@@ -9,6 +9,7 @@
 #include "formats/model_file.h"
 #include "formats/text.h"
 #include "scene/cube.h"
+#include "scene/effects_load.h"
 #include "scene/neighbours.h"
 #include "scene/paths.h"
 #include "scene/resource_files.h"
@@ -133,6 +134,7 @@ class Loader {
     if (!out_.hasErrors()) warnUnusedLights(sm, smReport);
     resolveCamera(sm, smReport);
     if (sm.fog) scene_.fog = Fog{glm::vec3(sm.fog->color), sm.fog->start, sm.fog->range};
+    if (!out_.hasErrors()) loadEffects(scene_, opt_, out_);
 
     if (out_.hasErrors()) return std::nullopt;
     return std::move(scene_);

@@ -18,6 +18,7 @@
 #include "formats/sm.h"
 #include "formats/sm_edit.h"
 #include "formats/tga.h"
+#include "scene/post_effects.h"
 #include "scene/shader_binding.h"
 #include "scene/shader_source.h"
 
@@ -32,6 +33,10 @@ struct LoadOptions {
   AngleUnit angles = AngleUnit::Auto;
   std::filesystem::path engineShaders;       // the engine's shaders/ folder; searched last
   std::vector<SmEdit> edits;                 // --set: made to the SM.txt's text as it is read
+  std::filesystem::path em;                  // --em; empty: an EM.txt beside the RM.txt, if any
+  std::string effect;                        // --effect: what the frame is drawn through
+  // The effects will be drawn (--em, --effect, phong check): their problems are errors.
+  bool effectsNeeded = false;
 };
 
 struct HeightMap {
@@ -164,6 +169,10 @@ struct Scene {
   Camera camera;
   std::optional<Fog> fog;
   bool anglesInDegrees = false;
+  std::filesystem::path emPath;       // the EM.txt read; empty: none
+  std::vector<Shader> effectShaders;  // the EM.txt's, then the engine's
+  std::vector<PostEffect> effects;    // the EM.txt's in file order, then the engine's
+  bool effectsNeeded = false;         // LoadOptions::effectsNeeded or an --em
 };
 
 // Loads and validates everything. Returns nothing when there are errors (all in `out`).

@@ -1,0 +1,22 @@
+#version 300 es
+// dof: the sharp picture where the depth is the focus distance, the blurred one away from it.
+precision highp float;
+
+uniform sampler2D u_texture0;  // the picture
+uniform sampler2D u_texture1;  // its depth
+uniform sampler2D u_texture2;  // the picture blurred
+uniform float u_near;
+uniform float u_far;
+uniform float u_fade;
+uniform float u_clarity;
+in vec2 v_uv;
+out vec4 fragColor;
+
+void main() {
+  float depth = texture(u_texture1, v_uv).r;
+  float z = u_far * u_near / (u_far - depth * (u_far - u_near));
+  float k = clamp(abs(z - u_clarity) / u_fade, 0.0, 1.0);
+  vec3 sharp = texture(u_texture0, v_uv).rgb;
+  vec3 blurred = texture(u_texture2, v_uv).rgb;
+  fragColor = vec4(mix(sharp, blurred, k), 1.0);
+}

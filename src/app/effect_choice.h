@@ -1,0 +1,22 @@
+// --effect: the post effect a command draws the scene through, chosen by name or ID.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "gpu/post_effects.h"
+#include "scene/scene.h"
+
+namespace phong {
+
+// The effects' programs and the one `name` chooses (empty: none), or nothing after printing
+// why (an unknown name, with the effects there are; a shader that did not build).
+struct Effects {
+  PostEffects effects;
+  std::optional<size_t> chosen;
+  EffectChoice choice() { return {&effects, chosen}; }
+};
+std::optional<Effects> effectsOrComplain(const Scene& scene, const std::string& name,
+                                         const char* verb);
+
+}  // namespace phong

@@ -1,0 +1,197 @@
+#include "gpu/post_effects.h"
+
+#include <glm/geometric.hpp>
+
+#include "gpu/renderer.h"
+#include "gpu/uniform_values.h"
+
+namespace phong {
+
+namespace {
+
+// x, y, z, u, v: the whole target, as a triangle strip.
+constexpr float kQuad[] = {-1, -1, 0, 0, 0, 1, -1, 0, 1, 0, -1, 1, 0, 0, 1, 1, 1, 0, 1, 1};
+
+}  // namespace
+
+GLuint boundFramebuffer() {
+  GLint bound = 0;
+  glGetIntegerv(GL_FRAMEBUFFER_BINDING, &bound);
+  return static_cast<GLuint>(bound);
+}
+
+PostEffects PostEffects::create(const Scene& scene, Diagnostics& out) {
+  PostEffects fx;
+  fx.effects_ = scene.effects;
+  fx.focus_ = glm::length(scene.camera.target - scene.camera.position);
+  fx.quad_ = gl::Buffer::create();
+  glBindBuffer(GL_ARRAY_BUFFER, fx.quad_.get());
+  glBufferData(GL_ARRAY_BUFFER, sizeof(kQuad), kQuad, GL_STATIC_DRAW);
+  for (const Shader& shader : scene.effectShaders) {
+    Diagnostics messages;
+    fx.programs_.push_back(ShaderProgram::build(shader, messages));
+    for (Diagnostic d : messages.items()) {
+      if (!scene.effectsNeeded && d.severity == Severity::Error) d.severity = Severity::Warning;
+      out.add(std::move(d));
+    }
+    gl::VertexArray vao = gl::VertexArray::create();
+    if (const std::optional<ShaderProgram>& p = fx.programs_.back()) {
+      glBindVertexArray(vao.get());
+      glBindBuffer(GL_ARRAY_BUFFER, fx.quad_.get());
+      const GLsizei stride = 5 * sizeof(float);
+      if (GLint at = p->attribute(AttributeRole::Position); at >= 0) {
+        glEnableVertexAttribArray(static_cast<GLuint>(at));
+        glVertexAttribPointer(static_cast<GLuint>(at), 3, GL_FLOAT, GL_FALSE, stride, nullptr);
+      }
+      if (GLint at = p->attribute(AttributeRole::Uv); at >= 0) {
+        glEnableVertexAttribArray(static_cast<GLuint>(at));
+        glVertexAttribPointer(static_cast<GLuint>(at), 2, GL_FLOAT, GL_FALSE, stride,
+                              reinterpret_cast<const void*>(3 * sizeof(float)));
+      }
+      glBindVertexArray(0);
+    }
+    fx.quads_.push_back(std::move(vao));
+  }
+  glBindBuffer(GL_ARRAY_BUFFER, 0);
+  for (const PostEffect& e : fx.effects_) {
+    bool ok = !e.passes.empty();
+    for (const EffectPass& p : e.passes)
+      ok = ok && static_cast<size_t>(p.shader) < fx.programs_.size() &&
+           fx.programs_[static_cast<size_t>(p.shader)].has_value();
+    fx.drawable_.push_back(ok);
+  }
+  return fx;
+}
+
+bool PostEffects::drawable(size_t index) const {
+  return index < drawable_.size() && drawable_[index];
+}
+
+const ShaderProgram* PostEffects::program(size_t index) const {
+  return index < programs_.size() && programs_[index] ? &*programs_[index] : nullptr;
+}
+
+const RenderTarget* PostEffects::target(int number, int divisor, int width, int height,
+                                        std::string& error) {
+  if (width != width_ || height != height_) {
+    targets_.clear();
+    width_ = width;
+    height_ = height;
+  }
+  const int w = std::max(width / std::max(divisor, 1), 1);
+  const int h = std::max(height / std::max(divisor, 1), 1);
+  const auto key = std::make_tuple(number, w, h);
+  if (auto it = targets_.find(key); it != targets_.end()) return &it->second;
+  TargetSpec spec{w, h, ColourAttachment::Rgba8, DepthAttachment::Depth24, true};
+  std::optional<RenderTarget> made = RenderTarget::create(spec, error);
+  if (!made) {
+    error = "effect target " + std::to_string(number) + ": " + error;
+    return nullptr;
+  }
+  ++made_;
+  return &targets_.emplace(key, std::move(*made)).first->second;
+}
+
+bool PostEffects::draw(Renderer& renderer, size_t index, const View& view, GLuint screen,
+                       std::string& error) {
+  if (!drawable(index)) {
+    error = "the effect cannot be drawn: its shaders did not build";
+    return false;
+  }
+  const PostEffect& effect = effects_[index];
+  used_.clear();
+  for (size_t n = 0; n < effect.divisors.size(); ++n) {
+    const RenderTarget* t =
+        target(static_cast<int>(n + 1), effect.divisors[n], view.width, view.height, error);
+    if (!t) return false;
+    used_.push_back(t);
+  }
+  if (used_.empty()) {
+    error = "the effect has no target to draw the scene into";
+    return false;
+  }
+  Pass scene{view};
+  scene.target = used_[0];
+  renderer.draw(scene);
+  glDisable(GL_DEPTH_TEST);
+  glDisable(GL_BLEND);
+  glDisable(GL_CULL_FACE);
+  glDepthMask(GL_FALSE);
+  for (const EffectPass& pass : effect.passes) {
+    const RenderTarget* into =
+        pass.target > 0 ? used_[static_cast<size_t>(pass.target - 1)] : nullptr;
+    drawPass(pass, view, into, screen);
+  }
+  glDepthMask(GL_TRUE);
+  glEnable(GL_DEPTH_TEST);
+  for (GLuint unit = 0; unit < kPassInputs; ++unit) {
+    glActiveTexture(GL_TEXTURE0 + unit);
+    glBindTexture(GL_TEXTURE_2D, 0);
+  }
+  glActiveTexture(GL_TEXTURE0);
+  glBindFramebuffer(GL_FRAMEBUFFER, screen);
+  glViewport(0, 0, view.width, view.height);
+  return true;
+}
+
+void PostEffects::drawPass(const EffectPass& pass, const View& view, const RenderTarget* into,
+                           GLuint screen) {
+  const ShaderProgram& program = *programs_[static_cast<size_t>(pass.shader)];
+  EffectFrame frame{view.width, view.height, view.nearPlane, view.farPlane, focus_};
+  if (into) {
+    into->bind();
+    frame.width = into->width();
+    frame.height = into->height();
+  } else {
+    glBindFramebuffer(GL_FRAMEBUFFER, screen);
+    glViewport(0, 0, view.width, view.height);
+  }
+  glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
+  for (size_t i = 0; i < kPassInputs; ++i) {
+    const PassInput& in = pass.inputs[i];
+    GLuint texture = 0;
+    if (in.kind != InputKind::None && in.fbo >= 1 && static_cast<size_t>(in.fbo) <= used_.size()) {
+      const RenderTarget& t = *used_[static_cast<size_t>(in.fbo - 1)];
+      texture = in.kind == InputKind::Colour ? t.colourTexture() : t.depthTexture();
+    }
+    glActiveTexture(GL_TEXTURE0 + static_cast<GLenum>(i));
+    glBindTexture(GL_TEXTURE_2D, texture);
+  }
+  glUseProgram(program.id());
+  FrameUniforms frameUniforms;
+  frameUniforms.time = static_cast<float>(view.seconds);
+  PassUniforms passUniforms;
+  passUniforms.view = view.view;
+  passUniforms.projection = view.projection;
+  passUniforms.viewProjection = view.projection * view.view;
+  passUniforms.eye = view.eye;
+  const ObjectUniforms object;
+  const EffectUniforms values = effectUniforms(pass, frame);
+  for (const UniformSlot& u : program.uniforms()) {
+    if (isEffectMeaning(u.role) && isSamplerShape(meaningOf(u.role).shape)) {
+      // A sampler reads the pass input its meaning names; an array, the inputs from there on.
+      const std::optional<size_t> at = effectInputPosition(u.role, u.index, pass.inputs);
+      std::vector<GLint> units;
+      for (GLint k = 0; k < std::max(u.size, 1); ++k)
+        units.push_back(at ? static_cast<GLint>(*at) + k : static_cast<GLint>(kPassInputs));
+      glUniform1iv(u.location, static_cast<GLsizei>(units.size()), units.data());
+      continue;
+    }
+    setUniform(u, {frameUniforms, passUniforms, object, values});
+  }
+  glBindVertexArray(quads_[static_cast<size_t>(pass.shader)].get());
+  glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+  glBindVertexArray(0);
+}
+
+bool drawFrame(Renderer& renderer, const EffectChoice& choice, const View& view,
+               std::string& error) {
+  if (!choice.effects || !choice.effect) {
+    renderer.draw(view);
+    return true;
+  }
+  return choice.effects->draw(renderer, *choice.effect, view, boundFramebuffer(), error);
+}
+
+}  // namespace phong

@@ -1,0 +1,76 @@
+// Post effects on the GPU: each effect shader's program, the targets its passes draw into (made
+// once per frame size, remade when it changes), and one quad drawn per pass. The scene is
+// drawn into target 1 by the Renderer, which knows nothing of effects.
+#pragma once
+
+#include <map>
+#include <optional>
+#include <string>
+#include <tuple>
+#include <vector>
+
+#include "formats/diagnostics.h"
+#include "gpu/gl.h"
+#include "gpu/pass.h"
+#include "gpu/program.h"
+#include "gpu/render_target.h"
+#include "scene/scene.h"
+
+namespace phong {
+
+class Renderer;
+
+class PostEffects {
+ public:
+  // Builds the programs of scene.effectShaders in the current context. Their compiler messages
+  // go to `out`: errors when the scene needs its effects (Scene::effectsNeeded), else warnings,
+  // and an effect that uses a broken shader is not drawn.
+  static PostEffects create(const Scene& scene, Diagnostics& out);
+
+  // Whether effect `index` (into Scene::effects) can be drawn.
+  bool drawable(size_t index) const;
+  // The program of effect shader `index`, or nullptr when it did not build.
+  const ShaderProgram* program(size_t index) const;
+
+  // Draws `view` of the scene through effect `index` into the framebuffer `screen` (a GL name;
+  // its viewport the view's size): the scene into target 1, then each pass into its target.
+  // False, with `error`, when a target cannot be made.
+  bool draw(Renderer& renderer, size_t index, const View& view, GLuint screen,
+            std::string& error);
+
+  // How many targets have been made (for tests: once per size, not per frame).
+  size_t targetsMade() const { return made_; }
+
+ private:
+  const RenderTarget* target(int number, int divisor, int width, int height, std::string& error);
+  void drawPass(const EffectPass& pass, const View& view, const RenderTarget* into,
+                GLuint screen);
+  std::vector<const RenderTarget*> used_;  // the current effect's targets, by number - 1
+
+  std::vector<PostEffect> effects_;
+  float focus_ = 10.0f;  // the camera's distance to its target
+  std::vector<std::optional<ShaderProgram>> programs_;
+  std::vector<gl::VertexArray> quads_;  // per program: the quad's attributes
+  std::vector<bool> drawable_;
+  gl::Buffer quad_;
+  // Targets by (number, width, height); those of another frame size are dropped.
+  std::map<std::tuple<int, int, int>, RenderTarget> targets_;
+  int width_ = 0, height_ = 0;
+  size_t made_ = 0;
+};
+
+// The framebuffer bound now (GL_FRAMEBUFFER_BINDING).
+GLuint boundFramebuffer();
+
+// What a frame is drawn through: no effect, or one of Scene::effects.
+struct EffectChoice {
+  PostEffects* effects = nullptr;
+  std::optional<size_t> effect;
+};
+
+// `view` of the scene into the bound framebuffer, straight or through the chosen effect. False,
+// with `error`, when the effect cannot be drawn.
+bool drawFrame(Renderer& renderer, const EffectChoice& choice, const View& view,
+               std::string& error);
+
+}  // namespace phong
