@@ -350,24 +350,7 @@ class RmParser : public SectionReader {
         (kw == "VS" ? r.vs : r.fs) = *p;
         return true;
       }
-      if (kw == "UNIFORM" || kw == "ATTRIBUTE") {
-        const Token* name = args.peek();
-        if (!args.word(kw == "UNIFORM" ? "a uniform name" : "an attribute name")) return false;
-        const Token* first = args.peek();
-        if (!first) {
-          args.missing("a meaning (see docs/SHADERS.md)");
-          return false;
-        }
-        const Line& line = args.line();
-        const Token& last = line.tokens.back();
-        BindingLine b{kw == "ATTRIBUTE", std::string(name->text),
-                      std::string(line.span(args.position(), line.tokens.size() - 1)),
-                      args.placeOf(*name),
-                      {line.number, first->col, last.col + last.width() - first->col}};
-        r.bindings.push_back(std::move(b));
-        args.skipToEnd();
-        return true;
-      }
+      if (kw == "UNIFORM" || kw == "ATTRIBUTE") return readBinding(args, r.bindings);
       const Token* next = args.peek();
       const bool countFollows = next && !next->text.empty() &&
                                 std::isdigit(static_cast<unsigned char>(next->text[0]));
@@ -637,6 +620,25 @@ class RmParser : public SectionReader {
 };
 
 }  // namespace
+
+bool readBinding(Args& args, std::vector<BindingLine>& into) {
+  const bool attribute = keywordOf(args.keyword()) == "ATTRIBUTE";
+  const Token* name = args.peek();
+  if (!args.word(attribute ? "an attribute name" : "a uniform name")) return false;
+  const Token* first = args.peek();
+  if (!first) {
+    args.missing("a meaning (see docs/SHADERS.md)");
+    return false;
+  }
+  const Line& line = args.line();
+  const Token& last = line.tokens.back();
+  into.push_back({attribute, std::string(name->text),
+                  std::string(line.span(args.position(), line.tokens.size() - 1)),
+                  args.placeOf(*name),
+                  {line.number, first->col, last.col + last.width() - first->col}});
+  args.skipToEnd();
+  return true;
+}
 
 RmFile parseRm(std::string_view text, std::string_view file, Diagnostics& out) {
   return RmParser(text, file, out).run();

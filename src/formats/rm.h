@@ -95,6 +95,10 @@ struct BindingLine {
   Place namePlace, meaningPlace;
 };
 
+// Reads "UNIFORM name MEANING" or "ATTRIBUTE name MEANING", `args` at its keyword, into `into`;
+// false after an error.
+bool readBinding(Args& args, std::vector<BindingLine>& into);
+
 struct ShaderDesc {
   RecordHead head;
   PathRef vs;
