@@ -8,6 +8,7 @@ SectionReader::SectionReader(std::string_view text, std::string_view file, Diagn
 
 void SectionReader::read() {
   readLines(text_, report_, [this](const Line& line) {
+    if (ignored(line)) return;
     afterABreak_ = line.number > lastLine_ + 1;
     lastLine_ = line.number;
     if (isHeader(line)) {

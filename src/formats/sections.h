@@ -33,6 +33,8 @@ class SectionReader {
   virtual void startSection(const Line& header) = 0;
   virtual void sectionLine(const Line& line) = 0;
   virtual void endSection() = 0;
+  // Lines the format skips wherever they stand, as if blank (EM.txt's "----" separators).
+  virtual bool ignored(const Line&) const { return false; }
 
   // The entry of `sections` (records with an upper-case `name`) that a header line names, its
   // section now open; nothing when the header is malformed or names no section, both reported
