@@ -30,6 +30,8 @@ struct PassInput {
   Place place;  // line 0: not written
 };
 inline constexpr size_t kPassInputs = 3;
+// The most FBOs a file may ask for (NoFBO); the course's files use 3.
+inline constexpr int kMaxFbos = 16;
 
 struct EmPass {
   int id = 0;
@@ -60,7 +62,8 @@ struct EmFile {
 
 // Reads an EM.txt. What cannot be run (a pass naming a missing shader, an FBO past the count, a
 // pass reading the FBO it writes) is an error; the effect stays in the result so that messages
-// about it can point at it, but callers run only a file without errors.
+// about it can point at it (an FBO number past the count reads as none, or as the screen for a
+// target), but callers run only a file without errors.
 EmFile parseEm(std::string_view text, std::string_view file, Diagnostics& out);
 
 // The EM shader with `id`, or nullptr.
