@@ -10,8 +10,8 @@ if(PHONG_TESTS)
 
   # The parser tests that need no GL and run no program, run under node.
   set(T ${CMAKE_SOURCE_DIR}/tests)
-  add_executable(phong_web_tests ${T}/sm_test.cpp ${T}/rm_test.cpp ${T}/nfg_test.cpp ${T}/tga_test.cpp
-                                 ${T}/sm_edit_test.cpp ${T}/numbers_test.cpp)
+  add_executable(phong_web_tests ${T}/sm_test.cpp ${T}/rm_test.cpp ${T}/em_test.cpp ${T}/nfg_test.cpp
+                                 ${T}/tga_test.cpp ${T}/sm_edit_test.cpp ${T}/numbers_test.cpp)
   target_include_directories(phong_web_tests PRIVATE ${CMAKE_SOURCE_DIR}/src ${T})
   target_link_libraries(phong_web_tests PRIVATE phong_formats gtest gtest_main)
   target_compile_definitions(phong_web_tests PRIVATE
