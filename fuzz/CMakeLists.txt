@@ -5,7 +5,7 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "PHONG_FUZZ needs clang (configure with -DCMAKE_CXX_COMPILER=clang++)")
 endif()
 
-foreach(name rm sm nfg tga obj gltf)
+foreach(name rm sm em nfg tga obj gltf)
   add_executable(fuzz_${name} fuzz_${name}.cpp fuzz_common.h)
   target_link_libraries(fuzz_${name} PRIVATE phong_formats phong_warnings)
   target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
-# Fuzzes the pure parsers (RM.txt, SM.txt, NFG, TGA, OBJ, glTF) with libFuzzer, one target after
-# another.
+# Fuzzes the pure parsers (RM.txt, SM.txt, EM.txt, NFG, TGA, OBJ, glTF) with libFuzzer, one
+# target after another.
 #
-# Usage: scripts/fuzz.sh [SECONDS_PER_TARGET=60] [TARGET...]   (targets: rm sm nfg tga obj gltf)
+# Usage: scripts/fuzz.sh [SECONDS_PER_TARGET=60] [TARGET...]   (targets: rm sm em nfg tga obj gltf)
 #
 # Builds the fuzz_<target> executables in build-fuzz (clang, -DPHONG_FUZZ=ON), seeds each from the shared corpus, scenes/ and tests/bad/, and runs it for SECONDS_PER_TARGET seconds.
 # Crashes, leaks and timeouts land in fuzz-artifacts/<target>-*. Exits non-zero if any target failed.
@@ -12,7 +12,7 @@ SECONDS_PER_TARGET="${1:-60}"
 # Optional: the targets to run (default all), e.g. scripts/fuzz.sh 60 obj gltf
 shift || true
 TARGETS=("$@")
-[ "${#TARGETS[@]}" -gt 0 ] || TARGETS=(rm sm nfg tga obj gltf)
+[ "${#TARGETS[@]}" -gt 0 ] || TARGETS=(rm sm em nfg tga obj gltf)
 if ! [[ "$SECONDS_PER_TARGET" =~ ^[0-9]+$ ]] || [ "$SECONDS_PER_TARGET" -lt 1 ]; then
   echo "usage: $0 [SECONDS_PER_TARGET=60] [TARGET...]" >&2
   exit 2
@@ -74,6 +74,7 @@ copy_seeds() {
 echo "== building seed corpora in $WORK"
 copy_seeds rm -name RM.txt
 copy_seeds sm -name SM.txt
+copy_seeds em -name EM.txt
 copy_seeds nfg -iname '*.nfg'
 copy_seeds tga -iname '*.tga'
 copy_seeds obj -iname '*.obj'
@@ -144,6 +145,39 @@ FAR 500.0
 FOV 1.0
 SPEED 10.0
 SM
+cat >"$WORK/seeds-em/handmade-EM.txt" <<'EM'
+#Shaders: 2
+ID 0
+VSFile: "..\Shaders\VSEffect.vs"
+FSFile: FSBlur.fs
+UNIFORM u_step BLUR_STEP
+ID 1
+VS VSEffect.vs
+FS FSDOF.fs
+
+#FBO: 3
+
+#Effects: 1
+ID 0
+Name DOF
+NoPasses: 2
+PassID 0 blur
+   ShaderID 0
+   Textures: 1c, 0, 00
+   Target: 2
+   OtherData: 3
+   5.0
+   0.1
+   500.0
+PassID 0
+   ShaderID 1
+   ColorTextures: 1, 2, 0
+   DepthTextures: 0, 0, 1
+   Target: 0
+   OtherData: 1.0, 0.1, 500.0, 15.0, 5.0 //Step - Near - Far - Fade - Clarity
+
+Notes: a depth of field in two passes.
+EM
 # A 2x2 true-colour TGA and the same picture RLE-packed.
 printf '\0\0\2\0\0\0\0\0\0\0\0\0\2\0\2\0\30\0\377\0\0\0\377\0\0\0\377\377\377\377' \
   >"$WORK/seeds-tga/handmade-2x2.tga"
@@ -177,8 +211,8 @@ cat >"$WORK/seeds-gltf/handmade-triangle.gltf" <<'GLTF'
  "buffers": [{"byteLength": 42, "uri": "data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAAAAABAAIA"}]}
 GLTF
 
-declare -A MAX_LEN=([rm]=65536 [sm]=65536 [nfg]=65536 [tga]=1048576 [obj]=65536 [gltf]=65536)
-declare -A DICT=([rm]=fuzz/rm.dict [sm]=fuzz/sm.dict [nfg]=fuzz/nfg.dict [tga]= [obj]=fuzz/obj.dict
+declare -A MAX_LEN=([rm]=65536 [sm]=65536 [em]=65536 [nfg]=65536 [tga]=1048576 [obj]=65536 [gltf]=65536)
+declare -A DICT=([rm]=fuzz/rm.dict [sm]=fuzz/sm.dict [em]=fuzz/em.dict [nfg]=fuzz/nfg.dict [tga]= [obj]=fuzz/obj.dict
   [gltf]=fuzz/gltf.dict)
 declare -A RESULT SUMMARY
 failed=0
