@@ -46,8 +46,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       // A file without errors runs: each pass's shader exists and no pass reads its own target.
       PHONG_FUZZ_CHECK(phong::findEmShader(em, p.shader) != nullptr);
       for (const phong::PassInput& in : p.inputs)
-        PHONG_FUZZ_CHECK(in.kind == phong::InputKind::None || p.target == 0 ||
-                         in.fbo != p.target);
+        PHONG_FUZZ_CHECK(in.kind == phong::InputKind::None || p.target == 0 || in.fbo != p.target);
     }
     if (!diags.hasErrors()) PHONG_FUZZ_CHECK(!e.passes.empty());
   }

@@ -58,8 +58,7 @@ Diagnostic firstError(const Parsed& p) {
 }
 
 // Lines 1-8: one shader (ID 0) and two FBOs.
-const std::string kHead =
-    "#Shaders: 1\nID 0\nVSFile: a.vs\nFSFile: b.fs\n\n#FBO\nNoFBO 2\n\n";
+const std::string kHead = "#Shaders: 1\nID 0\nVSFile: a.vs\nFSFile: b.fs\n\n#FBO\nNoFBO 2\n\n";
 
 // kHead and effect 0 with one pass, whose lines (from line 14 on) are `pass`.
 std::string onePass(const std::string& pass) {
@@ -143,8 +142,8 @@ TEST(EmCorpus, Omyto) {
   Parsed p = parse(corpusFile("omyto__tbod"));
   expectClean(p);
   ASSERT_EQ(p.em.shaders.size(), 7u);
-  const char* fs[] = {"FSBW.glsl",    "FSBlur.glsl", "FSPreBloom.glsl",     "FSPostBloom.glsl",
-                      "FSDOFBlur.glsl", "FSDOF.glsl", "FSEdgeDetection.glsl"};
+  const char* fs[] = {"FSBW.glsl",      "FSBlur.glsl", "FSPreBloom.glsl",     "FSPostBloom.glsl",
+                      "FSDOFBlur.glsl", "FSDOF.glsl",  "FSEdgeDetection.glsl"};
   for (int i = 0; i < 7; ++i) {
     EXPECT_EQ(p.em.shaders[i].vs.path, "VSEffect.glsl");
     EXPECT_EQ(p.em.shaders[i].fs.path, fs[i]);
@@ -248,8 +247,8 @@ TEST(EmDialect, UniformLinesAreKept) {
 }
 
 TEST(EmDialect, FboCountInTheHeader) {
-  for (const std::string fbo : {"#FBO: 3\n", "#FBO 3\n", "#FBO: 3\nNoFBO 3\n", "#FBO\nNoFBO: 3\n",
-                                "#FBOs\nNOFBOS 3\n"}) {
+  for (const std::string fbo :
+       {"#FBO: 3\n", "#FBO 3\n", "#FBO: 3\nNoFBO 3\n", "#FBO\nNoFBO: 3\n", "#FBOs\nNOFBOS 3\n"}) {
     SCOPED_TRACE(fbo);
     Parsed p = parse(fbo + "#Shaders: 0\n");
     expectClean(p);
@@ -275,6 +274,13 @@ TEST(EmDialect, CommentAndSeparatorLinesAnywhere) {
   EXPECT_EQ(data(pass), (std::vector<float>{5.0f, 0.1f, 500.0f, 15.0f, 5.0f}));
 }
 
+TEST(EmDialect, NamesRunToTheEndOfTheLine) {
+  Parsed p =
+      parse(onePass("PassName Depth Texture View\nShaderID 0\nTextures: 1c 0 0\nTarget: 0\n"));
+  expectClean(p);
+  EXPECT_EQ(onlyPass(p).name, "Depth Texture View");
+}
+
 TEST(EmDialect, APassWithoutPassName) {
   Parsed p = parse(onePass("ShaderID 0\nTextures: 1c, 0, 0\nTarget: 0\n"));
   expectClean(p);
@@ -284,8 +290,7 @@ TEST(EmDialect, APassWithoutPassName) {
 }
 
 TEST(EmDialect, APassIdWithALabel) {
-  Parsed p = parse(kHead +
-                   "#Effects: 1\nID 0\nName E\nNoPasses: 2\nPassID 0 Pre bloom\n" + kPass +
+  Parsed p = parse(kHead + "#Effects: 1\nID 0\nName E\nNoPasses: 2\nPassID 0 Pre bloom\n" + kPass +
                    "PassID 1 // the blur\n" + kPass);
   expectClean(p);
   ASSERT_EQ(p.em.effects.size(), 1u);
@@ -322,8 +327,9 @@ TEST(EmDialect, ColourAndDepthOnTwoLines) {
 
 TEST(EmDialect, AUnitWithColourAndDepthMovesTheDepthToTheFirstFreeUnit) {
   Parsed p = parse(onePass("ShaderID 0\nTextures: 1, 2, 0\nDepthTextures: 1, 0, 0\nTarget: 0\n"));
-  expectOneWarning(p, 16, {"unit 0", "1c on the Textures line (line 15)", "1d on the "
-                           "DepthTextures line", "1d is read at unit 2, the first free one"});
+  expectOneWarning(p, 16,
+                   {"unit 0", "1c on the Textures line (line 15)", "1d on the DepthTextures line",
+                    "1d is read at unit 2, the first free one"});
   EXPECT_EQ(inputs(onlyPass(p)), "1c, 2c, 1d");
   EXPECT_EQ(p.diags.items()[0].col, 16);
 }
@@ -335,8 +341,9 @@ TEST(EmDialect, AUnitWithColourAndDepthDropsTheDepthWhenNoUnitIsFree) {
 }
 
 TEST(EmDialect, OtherDataAsACountAndOneNumberALine) {
-  Parsed p = parse(onePass("ShaderID 0\nTextures: 1c 0 0\nTarget: 0\nOtherData: 3\n0.5\n1.0\n"
-                           "  2e1\n"));
+  Parsed p =
+      parse(onePass("ShaderID 0\nTextures: 1c 0 0\nTarget: 0\nOtherData: 3\n0.5\n1.0\n"
+                    "  2e1\n"));
   expectClean(p);
   EXPECT_EQ(data(onlyPass(p)), (std::vector<float>{0.5f, 1.0f, 20.0f}));
   EXPECT_EQ(onlyPass(p).data[2].place.line, 20);
@@ -396,9 +403,11 @@ std::string withPass(const std::string& from, const std::string& to) {
 }
 
 TEST(EmErrors, AShaderIdNoShaderHas) {
-  expectBad({withPass("ShaderID 0", "ShaderID 7"), 15, 10,
-             {"ShaderID 7", "pass 0 (P) of effect 0 (E)", "names no shader",
-              "shader IDs defined: 0"}});
+  expectBad(
+      {withPass("ShaderID 0", "ShaderID 7"),
+       15,
+       10,
+       {"ShaderID 7", "pass 0 (P) of effect 0 (E)", "names no shader", "shader IDs defined: 0"}});
 }
 
 TEST(EmErrors, AnFboPastNoFbo) {
@@ -407,17 +416,23 @@ TEST(EmErrors, AnFboPastNoFbo) {
   Parsed p = parse(withPass("1c, 0, 0", "1c, 0, 3d"));
   EXPECT_EQ(inputs(onlyPass(p)), "1c, 0, 0");  // what was reported is none
   // No #FBO at all.
-  expectBad({"#Shaders: 1\nID 0\nVS a.vs\nFS b.fs\n#Effects: 1\nID 0\nNoPasses: 1\nPassID 0\n"
-             "ShaderID 0\nTextures: 1c 0 0\nTarget: 0\n",
-             10, 11, {"FBO 1 does not exist", "no FBO count", "NoFBO n"}});
+  expectBad(
+      {"#Shaders: 1\nID 0\nVS a.vs\nFS b.fs\n#Effects: 1\nID 0\nNoPasses: 1\nPassID 0\n"
+       "ShaderID 0\nTextures: 1c 0 0\nTarget: 0\n",
+       10,
+       11,
+       {"FBO 1 does not exist", "no FBO count", "NoFBO n"}});
   expectBad({withPass("1c, 0, 0", "1c, 0, 17c"), 16, 18, {"FBO 17 is out of range", "16"}});
   expectBad({withPass("1c, 0, 0", "99999999999999999999999c, 0, 0"), 16, 11, {"out of range"}});
 }
 
 TEST(EmErrors, APassThatReadsTheFboItWrites) {
-  const std::string text = withPass("Textures: 1c, 0, 0\nTarget: 0", "Textures: 2c, 1d, 0\nTarget: 1");
-  expectBad({text, 16, 15, {"pass 0 (P) of effect 0 (E) reads FBO 1 (1d)", "which it writes",
-                            "Target: 1"}});
+  const std::string text =
+      withPass("Textures: 1c, 0, 0\nTarget: 0", "Textures: 2c, 1d, 0\nTarget: 1");
+  expectBad({text,
+             16,
+             15,
+             {"pass 0 (P) of effect 0 (E) reads FBO 1 (1d)", "which it writes", "Target: 1"}});
   Parsed p = parse(text);
   ASSERT_EQ(p.diags.items().size(), 2u) << format(p.diags);
   EXPECT_EQ(p.diags.items()[1].severity, Severity::Note);
@@ -425,16 +440,26 @@ TEST(EmErrors, APassThatReadsTheFboItWrites) {
 }
 
 TEST(EmErrors, AWordWhereANumberBelongs) {
-  expectBad({withPass("ShaderID 0", "ShaderID bw"), 15, 10,
+  expectBad({withPass("ShaderID 0", "ShaderID bw"),
+             15,
+             10,
              {"expected a shader ID", "after SHADERID", "found 'bw'"}});
-  expectBad({withPass("Target: 0", "Target: screen"), 17, 9,
+  expectBad({withPass("Target: 0", "Target: screen"),
+             17,
+             9,
              {"expected a target (0 for the screen", "after TARGET", "found 'screen'"}});
-  expectBad({withPass("OtherData: 1.0", "OtherData: 1.0, step"), 18, 17,
+  expectBad({withPass("OtherData: 1.0", "OtherData: 1.0, step"),
+             18,
+             17,
              {"expected an effect parameter (a number)", "found 'step'"}});
   expectBad({withPass("OtherData: 1.0", "OtherData: nan"), 18, 12, {"a finite number"}});
-  expectBad({test::replacedOnce(onePass(kPass), "NoPasses: 1", "NoPasses: one"), 12, 11,
+  expectBad({test::replacedOnce(onePass(kPass), "NoPasses: 1", "NoPasses: one"),
+             12,
+             11,
              {"expected the number of passes", "found 'one'"}});
-  expectBad({test::replacedOnce(onePass(kPass), "NoFBO 2", "NoFBO two"), 7, 7,
+  expectBad({test::replacedOnce(onePass(kPass), "NoFBO 2", "NoFBO two"),
+             7,
+             7,
              {"expected the number of FBOs", "after NOFBO", "found 'two'"}});
   Parsed badId = parse(kHead + "#Effects: 1\nID 0\nNoPasses: 1\nPassID x\n" + kPass);
   expectError(badId, 12, {"expected a pass ID", "found 'x'"});
@@ -442,7 +467,9 @@ TEST(EmErrors, AWordWhereANumberBelongs) {
 }
 
 TEST(EmErrors, AMalformedInputToken) {
-  expectBad({withPass("1c, 0, 0", "1c, 0x, 0"), 16, 15,
+  expectBad({withPass("1c, 0, 0", "1c, 0x, 0"),
+             16,
+             15,
              {"expected Nc, Nd or 0", "after TEXTURES", "found '0x'"}});
   expectBad({withPass("1c, 0, 0", "1c, 0, c"), 16, 18, {"expected Nc, Nd or 0", "found 'c'"}});
   expectBad({withPass("1c, 0, 0", "0c, 0, 0"), 16, 11, {"found '0c'", "FBO 0 is the screen"}});
@@ -452,10 +479,14 @@ TEST(EmErrors, AMalformedInputToken) {
 }
 
 TEST(EmErrors, AMissingShaderFile) {
-  expectBad({"#Shaders: 1\nID 0\nVSFile: a.vs\n", 2, 1,
+  expectBad({"#Shaders: 1\nID 0\nVSFile: a.vs\n",
+             2,
+             1,
              {"shader 0 has no FSFile line", "expected FSFile path"}});
   expectBad({"#Shaders: 1\nID 4\nFSFile: a.fs\n", 2, 1, {"shader 4 has no VSFile line"}});
-  expectBad({"#Shaders: 1\nID 0\nVSFile:\nFSFile: b.fs\n", 3, 8,
+  expectBad({"#Shaders: 1\nID 0\nVSFile:\nFSFile: b.fs\n",
+             3,
+             8,
              {"expected a vertex shader path", "found end of line"}});
   // A pass naming that shader is not reported again.
   Parsed p = parse(test::replacedOnce(onePass(kPass), "FSFile: b.fs\n", ""));
@@ -463,7 +494,9 @@ TEST(EmErrors, AMissingShaderFile) {
 }
 
 TEST(EmErrors, DuplicateIds) {
-  expectBad({"#Shaders: 2\nID 0\nVS a.vs\nFS b.fs\nID 0\nVS c.vs\nFS d.fs\n", 5, 1,
+  expectBad({"#Shaders: 2\nID 0\nVS a.vs\nFS b.fs\nID 0\nVS c.vs\nFS d.fs\n",
+             5,
+             1,
              {"duplicate shader ID 0 in #Shaders"}});
   Parsed p = parse(kHead + "#Effects: 2\nID 0\nNoPasses: 1\nPassID 0\n" + kPass +
                    "ID 0\nNoPasses: 1\nPassID 0\n" + kPass);
@@ -472,51 +505,77 @@ TEST(EmErrors, DuplicateIds) {
 }
 
 TEST(EmErrors, EveryCountIsChecked) {
-  expectBad({"#Shaders: 2\nID 0\nVS a.vs\nFS b.fs\n", 1, 11, {"#Shaders: 2 but 1 record(s) follow"}});
-  expectBad({test::replacedOnce(onePass(kPass), "#Effects: 1", "#Effects: 3"), 9, 11,
+  expectBad(
+      {"#Shaders: 2\nID 0\nVS a.vs\nFS b.fs\n", 1, 11, {"#Shaders: 2 but 1 record(s) follow"}});
+  expectBad({test::replacedOnce(onePass(kPass), "#Effects: 1", "#Effects: 3"),
+             9,
+             11,
              {"#Effects: 3 but 1 record(s) follow"}});
-  expectBad({test::replacedOnce(onePass(kPass), "NoPasses: 1", "NoPasses: 2"), 12, 11,
+  expectBad({test::replacedOnce(onePass(kPass), "NoPasses: 1", "NoPasses: 2"),
+             12,
+             11,
              {"NoPasses: 2 but 1 pass(es) follow in effect 0 (E)"}});
-  expectBad({withPass("OtherData: 1.0", "OtherData: 3\n1.0\n2.0"), 18, 12,
+  expectBad({withPass("OtherData: 1.0", "OtherData: 3\n1.0\n2.0"),
+             18,
+             12,
              {"OtherData: 3 but 2 number(s) follow in pass 0 (P)"}});
-  expectBad({withPass("OtherData: 1.0", "OtherData: 1\n1.0\n2.0"), 18, 12,
+  expectBad({withPass("OtherData: 1.0", "OtherData: 1\n1.0\n2.0"),
+             18,
+             12,
              {"OtherData: 1 but 2 number(s) follow"}});
   expectBad({"#FBO: 2\nNoFBO 3\n", 2, 7, {"NoFBO 3: a second FBO count", "the first says 2"}});
 }
 
 TEST(EmErrors, AHugeCount) {
-  expectBad({test::replacedOnce(onePass(kPass), "#Effects: 1", "#Effects: 99999999999"), 9, 11,
+  expectBad({test::replacedOnce(onePass(kPass), "#Effects: 1", "#Effects: 99999999999"),
+             9,
+             11,
              {"#Effects: 99999999999 but 1 record(s) follow"}});
   expectBad({test::replacedOnce(onePass(kPass), "NoPasses: 1", "NoPasses: 9223372036854775807"),
-             12, 11, {"NoPasses: 9223372036854775807 but 1 pass(es) follow"}});
+             12,
+             11,
+             {"NoPasses: 9223372036854775807 but 1 pass(es) follow"}});
   expectBad({test::replacedOnce(onePass(kPass), "NoPasses: 1", "NoPasses: 99999999999999999999"),
-             12, 11, {"expected the number of passes"}});
+             12,
+             11,
+             {"expected the number of passes"}});
   expectBad({"#FBO\nNoFBO 4000000000\n", 2, 7, {"NoFBO 4000000000 is out of range", "0 to 16"}});
   expectBad({"#Shaders: 99999999999999999999\n", 1, 11, {"expected a non-negative record count"}});
-  expectBad({withPass("OtherData: 1.0", "OtherData: 99999999999\n1.0"), 18, 12,
+  expectBad({withPass("OtherData: 1.0", "OtherData: 99999999999\n1.0"),
+             18,
+             12,
              {"OtherData: 99999999999 but 1 number(s) follow"}});
 }
 
 TEST(EmErrors, MissingPassLines) {
-  expectBad({withPass("ShaderID 0\n", ""), 13, 1,
-             {"pass 0 (P) of effect 0 (E) has no ShaderID line"}});
+  expectBad(
+      {withPass("ShaderID 0\n", ""), 13, 1, {"pass 0 (P) of effect 0 (E) has no ShaderID line"}});
   expectBad({withPass("Target: 0\n", ""), 13, 1, {"has no Target line", "Target: 0 (the screen)"}});
-  expectBad({kHead + "#Effects: 1\nID 0\nName E\nShaderID 0\n", 12, 1,
+  expectBad({kHead + "#Effects: 1\nID 0\nName E\nShaderID 0\n",
+             12,
+             1,
              {"expected 'PassID n' to start a pass of effect 0 (E)", "found 'ShaderID'"}});
-  expectBad({kHead + "#Effects: 1\nID 0\nName E\nNoPasses: 0\n", 10, 1,
-             {"effect 0 (E) has no passes"}});
-  expectBad({withPass("Target: 0", "Target: 0\nTarget: 1"), 18, 1,
+  expectBad(
+      {kHead + "#Effects: 1\nID 0\nName E\nNoPasses: 0\n", 10, 1, {"effect 0 (E) has no passes"}});
+  expectBad({withPass("Target: 0", "Target: 0\nTarget: 1"),
+             18,
+             1,
              {"a second TARGET line in pass 0 (P) of effect 0 (E)"}});
 }
 
 TEST(EmErrors, UnknownKeysAndSections) {
-  expectBad({withPass("Target: 0", "Taget: 0"), 17, 1,
+  expectBad({withPass("Target: 0", "Taget: 0"),
+             17,
+             1,
              {"unknown key 'Taget:' in an effect record", "Target"}});
-  expectBad({"#Shaders: 1\nID 0\nVSFile: a.vs\nFSFile: b.fs\nSTATES 1\n", 5, 1,
+  expectBad({"#Shaders: 1\nID 0\nVSFile: a.vs\nFSFile: b.fs\nSTATES 1\n",
+             5,
+             1,
              {"unknown key 'STATES' in an EM shader record", "VSFile"}});
   expectBad({"#FBO\nFBOs 3\n", 2, 1, {"unknown key 'FBOs' in #FBO: expected NoFBO n"}});
   expectBad({"#FBO\n\n#Effects: 0\n", 1, 1, {"#FBO gives no FBO count", "NoFBO n"}});
-  expectBad({"#Passes: 1\n", 1, 1, {"unknown EM.txt section '#Passes'", "#Shaders, #FBO or #Effects"}});
+  expectBad(
+      {"#Passes: 1\n", 1, 1, {"unknown EM.txt section '#Passes'", "#Shaders, #FBO or #Effects"}});
   expectBad({"NoFBO 3\n", 1, 1, {"expected a section header such as '#Shaders: 1'"}});
 }
 

@@ -19,7 +19,7 @@ struct SectionInfo {
 };
 
 constexpr SectionInfo kSections[] = {
-    {"SHADERS", Section::Shaders}, {"SHADER", Section::Shaders}, {"FBO", Section::Fbo},
+    {"SHADERS", Section::Shaders}, {"SHADER", Section::Shaders},  {"FBO", Section::Fbo},
     {"FBOS", Section::Fbo},        {"EFFECTS", Section::Effects}, {"EFFECT", Section::Effects},
 };
 
@@ -83,14 +83,14 @@ Key keyOf(Section section, std::string_view word) {
   return Key::None;
 }
 
-Key keyOf(Section section, const Token& t) {
-  return t.quoted ? Key::None : keyOf(section, t.text);
-}
+Key keyOf(Section section, const Token& t) { return t.quoted ? Key::None : keyOf(section, t.text); }
 
 const char* expectedKeys(Section section) {
   switch (section) {
-    case Section::Shaders: return "VSFile, FSFile (or VS, FS), UNIFORM or ATTRIBUTE";
-    case Section::Fbo: return "NoFBO n";
+    case Section::Shaders:
+      return "VSFile, FSFile (or VS, FS), UNIFORM or ATTRIBUTE";
+    case Section::Fbo:
+      return "NoFBO n";
     case Section::Effects:
       return "Name, NoPasses, PassID, PassName, ShaderID, Textures, DepthTextures, Target or "
              "OtherData";
@@ -128,7 +128,7 @@ std::string inputText(const PassInput& in) {
 // An "OtherData: n" line that may be the count of the number lines that follow.
 struct DataCount {
   long long count = 0;
-  Place at;  // the count
+  Place at;               // the count
   bool counting = false;  // number lines followed
   long long numbers = 0;
 };
@@ -154,8 +154,8 @@ struct PendingEffect {
   Place noPassesAt;
   long long passLines = 0;  // PassID lines, malformed ones too
   std::optional<PendingPass> pass;
-  bool skipPass = false;          // the lines of a pass whose ID was malformed
-  bool reportedNoPass = false;    // a pass line before any PassID was reported
+  bool skipPass = false;        // the lines of a pass whose ID was malformed
+  bool reportedNoPass = false;  // a pass line before any PassID was reported
 };
 
 class EmParser : public SectionReader {
@@ -173,8 +173,8 @@ class EmParser : public SectionReader {
   bool ignored(const Line& line) const override { return isSeparator(line); }
 
   void startSection(const Line& line) override {
-    section_ = open(line, std::span<const SectionInfo>(kSections), "EM.txt",
-                    "#Shaders, #FBO or #Effects");
+    section_ =
+        open(line, std::span<const SectionInfo>(kSections), "EM.txt", "#Shaders, #FBO or #Effects");
     if (!section_ || section_->kind != Section::Fbo) return;
     fboHeader_ = Place{line.number, line.tokens[0].col, line.endCol() - line.tokens[0].col};
     if (header().count) {
@@ -186,9 +186,12 @@ class EmParser : public SectionReader {
 
   void sectionLine(const Line& line) override {
     switch (section_->kind) {
-      case Section::Shaders: return shaderLine(line);
-      case Section::Fbo: return fboLine(line);
-      case Section::Effects: return effectLine(line);
+      case Section::Shaders:
+        return shaderLine(line);
+      case Section::Fbo:
+        return fboLine(line);
+      case Section::Effects:
+        return effectLine(line);
     }
   }
 
@@ -250,6 +253,14 @@ class EmParser : public SectionReader {
     return false;
   }
 
+  // The rest of the line as written: a name may hold key words ("Depth Texture View").
+  static std::optional<PathRef> readName(Args& args, const char* what) {
+    const Token* t = args.peek();
+    std::optional<std::string> name = args.path(what, [](std::string_view) { return false; });
+    if (!name) return std::nullopt;
+    return PathRef{*name, args.placeOf(*t)};
+  }
+
   std::optional<PathRef> readPath(Args& args, const char* what) {
     const Section section = section_->kind;
     const Token* t = args.peek();
@@ -263,9 +274,9 @@ class EmParser : public SectionReader {
   bool once(std::optional<Place>& seen, const Args& args, const std::string& record) {
     const Place at = args.keywordPlace();
     if (seen) {
-      report_.error(at.line, at.col, at.length,
-                    "a second " + keywordOf(args.keyword()) + " line in " + record +
-                        ": expected one");
+      report_.error(
+          at.line, at.col, at.length,
+          "a second " + keywordOf(args.keyword()) + " line in " + record + ": expected one");
       report_.note(seen->line, seen->col, seen->length, "the first is here");
       return false;
     }
@@ -312,8 +323,10 @@ class EmParser : public SectionReader {
         into = readPath(args, vs ? "a vertex shader path" : "a fragment shader path");
         return into.has_value();
       }
-      case Key::Binding: return readBinding(args, s.bindings);
-      default: return unknownKey(args, "an EM shader record");
+      case Key::Binding:
+        return readBinding(args, s.bindings);
+      default:
+        return unknownKey(args, "an EM shader record");
     }
   }
 
@@ -322,9 +335,10 @@ class EmParser : public SectionReader {
     PendingShader s = std::move(*shader_);
     shader_.reset();
     if (!s.vs || !s.fs) {
-      report_.error(s.head.place.line, s.head.place.col, 2,
-                    "shader " + std::to_string(s.head.id) + " has no " +
-                        (!s.vs ? "VSFile line: expected VSFile path" : "FSFile line: expected FSFile path"));
+      report_.error(
+          s.head.place.line, s.head.place.col, 2,
+          "shader " + std::to_string(s.head.id) + " has no " +
+              (!s.vs ? "VSFile line: expected VSFile path" : "FSFile line: expected FSFile path"));
       return;
     }
     EmShaderDesc d{s.head, *s.vs, *s.fs, std::move(s.bindings)};
@@ -338,10 +352,11 @@ class EmParser : public SectionReader {
   void setFboCount(long long n, const Place& at, const std::string& spelled) {
     if (fboGiven_) {
       if (n == em_.fboCount && em_.fboPlace.line == fboHeader_.line) return;  // #FBO: 3, NoFBO 3
-      report_.error(at.line, at.col, at.length,
-                    spelled + std::to_string(n) + ": a second FBO count, expected one" +
-                        (n != em_.fboCount ? " (the first says " + std::to_string(em_.fboCount) + ")"
-                                           : std::string()));
+      report_.error(
+          at.line, at.col, at.length,
+          spelled + std::to_string(n) + ": a second FBO count, expected one" +
+              (n != em_.fboCount ? " (the first says " + std::to_string(em_.fboCount) + ")"
+                                 : std::string()));
       report_.note(em_.fboPlace.line, em_.fboPlace.col, em_.fboPlace.length, "the first is here");
       return;
     }
@@ -417,7 +432,7 @@ class EmParser : public SectionReader {
     switch (key) {
       case Key::Name: {
         if (!once(e.nameLine, args, effectName(e.effect))) return false;
-        std::optional<PathRef> name = readPath(args, "an effect name");
+        std::optional<PathRef> name = readName(args, "an effect name");
         if (!name) return false;
         e.effect.name = name->path;
         e.effect.namePlace = name->place;
@@ -445,7 +460,8 @@ class EmParser : public SectionReader {
         e.noPassesAt = at;
         return args.end();
       }
-      case Key::PassId: return startPass(args);
+      case Key::PassId:
+        return startPass(args);
       case Key::PassName:
       case Key::ShaderId:
       case Key::Colours:
@@ -463,7 +479,8 @@ class EmParser : public SectionReader {
           return false;
         }
         return passStatement(args, key);
-      default: return unknownKey(args, "an effect record");
+      default:
+        return unknownKey(args, "an effect record");
     }
   }
 
@@ -501,7 +518,7 @@ class EmParser : public SectionReader {
     switch (key) {
       case Key::PassName: {
         if (!once(pp.nameLine, args, passName(p))) return false;
-        std::optional<PathRef> name = readPath(args, "a pass name");
+        std::optional<PathRef> name = readName(args, "a pass name");
         if (!name) return false;
         p.name = name->path;
         return true;
@@ -515,15 +532,16 @@ class EmParser : public SectionReader {
         return args.end();
       }
       case Key::Colours:
-      case Key::Depths: return readInputs(args, key == Key::Depths);
+      case Key::Depths:
+        return readInputs(args, key == Key::Depths);
       case Key::Target: {
         if (!once(pp.targetLine, args, passName(p))) return false;
         const Token* t = args.peek();
         long long n = -1;
         if (!t || t->quoted || !parseInteger(t->text, n) || n < 0 || n > kMaxFbos) {
-          args.missing(("a target (0 for the screen, or an FBO from 1 to " +
-                        std::to_string(kMaxFbos) + ")")
-                           .c_str());
+          args.missing(
+              ("a target (0 for the screen, or an FBO from 1 to " + std::to_string(kMaxFbos) + ")")
+                  .c_str());
           return false;
         }
         args.word("");
@@ -549,7 +567,8 @@ class EmParser : public SectionReader {
           pp.dataCount = DataCount{count, args.placeOf(*first)};
         return true;
       }
-      default: return false;
+      default:
+        return false;
     }
   }
 
@@ -654,8 +673,10 @@ class EmParser : public SectionReader {
     for (size_t i = 0; i < kPassInputs; ++i) {
       const PassInput& d = pp.depths[i];
       if (d.kind == InputKind::None) continue;
-      if (in[i].kind == InputKind::None) in[i] = d;
-      else if (in[i].kind != d.kind || in[i].fbo != d.fbo) clashes.push_back(i);
+      if (in[i].kind == InputKind::None)
+        in[i] = d;
+      else if (in[i].kind != d.kind || in[i].fbo != d.fbo)
+        clashes.push_back(i);
     }
     for (size_t i : clashes) {
       const PassInput& d = pp.depths[i];
@@ -665,11 +686,11 @@ class EmParser : public SectionReader {
                             ? "read at unit " + std::to_string(free) + ", the first free one"
                             : "dropped: all three units are taken";
       report_.warning(d.place.line, d.place.col, d.place.length,
-                      "unit " + std::to_string(i) + " of " + passName(pp.pass) + " has two inputs, " +
-                          inputText(in[i]) + " on the " + pp.coloursKey + " line (line " +
-                          std::to_string(in[i].place.line) + ") and " + inputText(d) + " on the " +
-                          pp.depthsKey + " line: one per texture unit, so " + inputText(d) +
-                          " is " + how);
+                      "unit " + std::to_string(i) + " of " + passName(pp.pass) +
+                          " has two inputs, " + inputText(in[i]) + " on the " + pp.coloursKey +
+                          " line (line " + std::to_string(in[i].place.line) + ") and " +
+                          inputText(d) + " on the " + pp.depthsKey +
+                          " line: one per texture unit, so " + inputText(d) + " is " + how);
       if (free < kPassInputs) in[free] = d;
     }
   }
@@ -685,9 +706,9 @@ class EmParser : public SectionReader {
       report_.error(at.line, at.col, at.length,
                     passName(pp.pass) + " has no ShaderID line: expected ShaderID n");
     if (!pp.targetLine)
-      report_.error(at.line, at.col, at.length,
-                    passName(pp.pass) +
-                        " has no Target line: expected Target: 0 (the screen) or N (FBO N)");
+      report_.error(
+          at.line, at.col, at.length,
+          passName(pp.pass) + " has no Target line: expected Target: 0 (the screen) or N (FBO N)");
     mergeInputs(pp);
     e.effect.passes.push_back(std::move(pp.pass));
   }
@@ -730,7 +751,8 @@ class EmParser : public SectionReader {
     for (EmEffect& e : em_.effects)
       for (EmPass& p : e.passes) {
         const std::string pass = passName(p, e);
-        if (p.shaderPlace.line > 0 && !findEmShader(em_, p.shader) && !definedShaders_.count(p.shader))
+        if (p.shaderPlace.line > 0 && !findEmShader(em_, p.shader) &&
+            !definedShaders_.count(p.shader))
           report_.error(p.shaderPlace.line, p.shaderPlace.col, p.shaderPlace.length,
                         "ShaderID " + std::to_string(p.shader) + " in " + pass +
                             " names no shader of #Shaders (shader IDs defined: " + joinIds(ids) +
