@@ -80,6 +80,20 @@ std::string corpusFile(const std::string& entry) {
   return test::readFile(std::filesystem::path(PHONG_CORPUS_DIR) / entry / "Resources" / "EM.txt");
 }
 
+struct Bad {
+  std::string text;
+  int line, col;
+  std::vector<std::string> words;
+};
+
+void expectBad(const Bad& b) {
+  SCOPED_TRACE(b.text);
+  Parsed p = parse(b.text);
+  expectError(p, b.line, b.words);
+  EXPECT_EQ(firstError(p).col, b.col) << format(p.diags);
+  EXPECT_EQ(firstError(p).file, "EM.txt");
+}
+
 // ---- The corpus ----
 
 TEST(EmCorpus, Nhan1989) {
@@ -281,6 +295,20 @@ TEST(EmDialect, NamesRunToTheEndOfTheLine) {
   EXPECT_EQ(onlyPass(p).name, "Depth Texture View");
 }
 
+TEST(EmDialect, RecordsOnOneLine) {
+  Parsed p = parse(kHead +
+                   "#Effects: 1\nID 0 Name E\nNoPasses: 1\n"
+                   "PassID 0 ShaderID 0 Textures: 1c, 2d, 0 Target: 0 OtherData: 1, 2\n");
+  expectClean(p);
+  EXPECT_EQ(p.em.effects[0].name, "E");
+  EXPECT_EQ(inputs(onlyPass(p)), "1c, 2d, 0");
+  EXPECT_EQ(data(onlyPass(p)), (std::vector<float>{1.0f, 2.0f}));
+  expectBad({kHead + "#Effects: 1\nID 0\nPassID 0 ShaderID 0 Textures: 1c, 2x, 0 Target: 0\n",
+             11,
+             35,
+             {"after TEXTURES", "found '2x'"}});
+}
+
 TEST(EmDialect, APassWithoutPassName) {
   Parsed p = parse(onePass("ShaderID 0\nTextures: 1c, 0, 0\nTarget: 0\n"));
   expectClean(p);
@@ -383,20 +411,6 @@ TEST(EmDialect, SectionsInAnyOrder) {
 }
 
 // ---- Malformed forms, each at its line and column ----
-
-struct Bad {
-  std::string text;
-  int line, col;
-  std::vector<std::string> words;
-};
-
-void expectBad(const Bad& b) {
-  SCOPED_TRACE(b.text);
-  Parsed p = parse(b.text);
-  expectError(p, b.line, b.words);
-  EXPECT_EQ(firstError(p).col, b.col) << format(p.diags);
-  EXPECT_EQ(firstError(p).file, "EM.txt");
-}
 
 std::string withPass(const std::string& from, const std::string& to) {
   return onePass(test::replacedOnce(kPass, from, to));

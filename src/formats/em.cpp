@@ -245,6 +245,11 @@ class EmParser : public SectionReader {
     }
   }
 
+  // The end of the line, or the next statement's key on it; else reported.
+  bool endOrKey(Args& args) const {
+    return (args.peek() && keyOf(section_->kind, *args.peek()) != Key::None) || args.end();
+  }
+
   bool unknownKey(Args& args, std::string_view record) {
     const Place at = args.keywordPlace();
     report_.error(at.line, at.col, at.length,
@@ -458,7 +463,7 @@ class EmParser : public SectionReader {
         }
         e.noPasses = *n;
         e.noPassesAt = at;
-        return args.end();
+        return endOrKey(args);
       }
       case Key::PassId:
         return startPass(args);
@@ -529,7 +534,7 @@ class EmParser : public SectionReader {
         if (!id) return false;
         p.shader = id->id;
         p.shaderPlace = id->place;
-        return args.end();
+        return endOrKey(args);
       }
       case Key::Colours:
       case Key::Depths:
@@ -547,7 +552,7 @@ class EmParser : public SectionReader {
         args.word("");
         p.target = static_cast<int>(n);
         p.targetPlace = args.placeOf(*t);
-        return args.end();
+        return endOrKey(args);
       }
       case Key::OtherData: {
         if (!once(pp.dataLine, args, passName(p))) return false;
@@ -602,7 +607,8 @@ class EmParser : public SectionReader {
   }
 
   // "Nc", "Nd", a bare FBO number (colour on a colour line, depth on a depth line), "0" or "00".
-  std::optional<PassInput> readInput(const Token& t, const Line& line, bool depthLine) {
+  std::optional<PassInput> readInput(const Token& t, const Args& args, bool depthLine) {
+    const Line& line = args.line();
     const Place at{line.number, t.col, t.width()};
     std::string_view s = t.text;
     if (!t.quoted && !s.empty() && s.find_first_not_of('0') == std::string_view::npos)
@@ -617,7 +623,7 @@ class EmParser : public SectionReader {
     if (t.quoted || !digits || (s.size() < 10 && parseInteger(s, n) && n == 0)) {
       report_.error(at.line, at.col, at.length,
                     "expected Nc, Nd or 0 (FBO N's colour, its depth, or none) after " +
-                        keywordOf(line.tokens[0]) + ", found '" + std::string(t.text) + "'" +
+                        keywordOf(args.keyword()) + ", found '" + std::string(t.text) + "'" +
                         (digits ? ": FBO 0 is the screen, which no pass reads" : ""));
       return std::nullopt;
     }
@@ -650,7 +656,7 @@ class EmParser : public SectionReader {
                           " (Nc, Nd or 0, one per texture unit), found " + std::to_string(more));
         return false;
       }
-      std::optional<PassInput> in = readInput(t, line, depthLine);
+      std::optional<PassInput> in = readInput(t, args, depthLine);
       if (!in) return false;
       into[n++] = *in;
       args.word("");
