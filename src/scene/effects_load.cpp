@@ -180,8 +180,8 @@ class EmLoader {
   }
 
  private:
-  // `ref` as found: under the roots as written, else by its name below the EM.txt's folder
-  // (warned, with the --base that says so).
+  // `ref` as found: under the roots as written, else by its name below the EM.txt's folder,
+  // whose folder then joins the roots (warned once, with the --base that says so).
   PathRef located(const PathRef& ref, const fs::path& dir, SourceReporter& report) {
     std::vector<fs::path> tried;
     if (resolvePath(ref.path, roots_, false, tried)) return ref;
@@ -192,9 +192,10 @@ class EmLoader {
         const fs::path base = found->parent_path();
         report.warning(ref.place.line, ref.place.col, ref.place.length,
                        "'" + ref.path + "' is not where EM.txt's folder, its parent or --base " +
-                           "lead: found it as '" + found->string() + "' (say so with --base " +
-                           base.string() + ")");
-        return {found->string(), ref.place};
+                           "lead: found it as '" + found->string() + "', and look there for " +
+                           "the others (say so with --base " + base.string() + ")");
+        roots_.insert(roots_.begin() + static_cast<long>(opt_.bases.size()), base);
+        return ref;
       }
     return ref;  // readShader reports where it looked
   }
