@@ -6,6 +6,7 @@
 
 #include "app/bench_cmd.h"
 #include "app/convert_cmd.h"
+#include "app/effect_summary.h"
 #include "app/engine_paths.h"
 #include "app/exit_status.h"
 #include "app/render_cmd.h"
@@ -13,6 +14,7 @@
 #include "app/summary.h"
 #include "app/view_cmd.h"
 #include "gpu/context.h"
+#include "gpu/post_effects.h"
 #include "gpu/renderer.h"
 #include "scene/scene.h"
 
@@ -98,14 +100,19 @@ std::string compileShaders(const phong::Scene& scene, phong::Diagnostics& diags,
   if (!context) return "not compiled: no OpenGL ES context (" + error + ")";
   if (std::optional<phong::Renderer> r = phong::Renderer::create(scene, diags))
     bindings = phong::formatBindings(scene, *r);
+  const phong::PostEffects effects = phong::PostEffects::create(scene, diags);
+  bindings += phong::summarizeEffects(scene, &effects, diags);
   return "compiled and linked with " + context->description();
 }
 
 int check(const SceneArgs& args, bool compile) {
   phong::Diagnostics diags;
-  std::optional<phong::Scene> scene = phong::loadScene(loadOptions(args), diags);
+  phong::LoadOptions options = loadOptions(args);
+  options.effectsNeeded = true;
+  std::optional<phong::Scene> scene = phong::loadScene(options, diags);
   std::string shaders = "not compiled (--no-compile)", bindings;
   if (scene && compile) shaders = compileShaders(*scene, diags, bindings);
+  if (scene && !compile) bindings = phong::summarizeEffects(*scene, nullptr, diags);
   std::cerr << phong::format(diags);
   if (!scene || diags.hasErrors()) {
     std::cerr << "phong check: the scene is not valid (" << counts(diags) << ")\n";

@@ -168,56 +168,62 @@ std::string formatBindings(const Scene& scene, const Renderer& renderer) {
     const ShaderBindings* b = renderer.bindings(i);
     if (!b) continue;
     const Shader& sh = scene.shaders[i];
-    const std::string title =
-        "shader " + label(sh.head) + " (" + fileName(sh.vsPath) + " + " + fileName(sh.fsPath) + ")";
-    const bool allExact =
-        std::all_of(b->attributes.begin(), b->attributes.end(),
-                    [](const AttributeBinding& a) { return a.rule == BindRule::Exact; }) &&
-        std::all_of(b->uniforms.begin(), b->uniforms.end(),
-                    [](const UniformBinding& u) { return u.rule == BindRule::Exact; });
-    if (allExact) {
-      out += title + ": all " + std::to_string(b->attributes.size() + b->uniforms.size()) +
-             " inputs by their exact names\n";
-      continue;
-    }
-    out += title + " binds:\n";
-    struct Row {
-      std::string kind, name, type, meaning, rule;
-    };
-    std::vector<Row> rows;
-    for (const AttributeBinding& a : b->attributes)
-      rows.push_back({"attribute", a.input.name, typeName(a.input.type), meaningName(a.role),
-                      ruleName(a.rule)});
-    std::set<std::string> members;  // a struct array's member: one row for all its lights
-    for (const UniformBinding& u : b->uniforms) {
-      std::string name = u.input.name;
-      std::string meaning = meaningName(u.role, u.index);
-      if (u.element >= 0) {
-        const std::string plain = withoutIndices(name);
-        if (!members.insert(plain).second) continue;
-        name = plain.substr(0, plain.find('.')) + "[i]" + plain.substr(plain.find('.'));
-        meaning += " of light i";
-      } else if (u.input.size > 1) {
-        name += "[" + std::to_string(u.input.size) + "]";
-      }
-      std::string rule = ruleName(u.rule);
-      if (u.rule != BindRule::Unset && !u.why.empty()) rule += " (" + u.why + ")";
-      rows.push_back({"uniform", name, typeName(u.input.type), meaning, rule});
-    }
-    size_t width[4] = {0, 0, 0, 0};
-    for (const Row& r : rows) {
-      width[0] = std::max(width[0], r.kind.size());
-      width[1] = std::max(width[1], r.name.size());
-      width[2] = std::max(width[2], r.type.size());
-      width[3] = std::max(width[3], r.meaning.size());
-    }
-    auto pad = [](const std::string& t, size_t w) {
-      return t + std::string(w - t.size() + 2, ' ');
-    };
-    for (const Row& r : rows)
-      out += "  " + pad(r.kind, width[0]) + pad(r.name, width[1]) + pad(r.type, width[2]) +
-             pad(r.meaning, width[3]) + r.rule + "\n";
+    out += bindingTable("shader " + label(sh.head) + " (" + fileName(sh.vsPath) + " + " +
+                            fileName(sh.fsPath) + ")",
+                        *b);
   }
+  return out;
+}
+
+std::string bindingTable(const std::string& title, const ShaderBindings& b) {
+  std::string out;
+  const bool allExact =
+      std::all_of(b.attributes.begin(), b.attributes.end(),
+                  [](const AttributeBinding& a) { return a.rule == BindRule::Exact; }) &&
+      std::all_of(b.uniforms.begin(), b.uniforms.end(),
+                  [](const UniformBinding& u) { return u.rule == BindRule::Exact; });
+  if (allExact) {
+    out += title + ": all " + std::to_string(b.attributes.size() + b.uniforms.size()) +
+           " inputs by their exact names\n";
+    return out;
+  }
+  out += title + " binds:\n";
+  struct Row {
+    std::string kind, name, type, meaning, rule;
+  };
+  std::vector<Row> rows;
+  for (const AttributeBinding& a : b.attributes)
+    rows.push_back({"attribute", a.input.name, typeName(a.input.type), meaningName(a.role),
+                    ruleName(a.rule)});
+  std::set<std::string> members;  // a struct array's member: one row for all its lights
+  for (const UniformBinding& u : b.uniforms) {
+    std::string name = u.input.name;
+    std::string meaning = meaningName(u.role, u.index);
+    if (u.element >= 0) {
+      const std::string plain = withoutIndices(name);
+      if (!members.insert(plain).second) continue;
+      name = plain.substr(0, plain.find('.')) + "[i]" + plain.substr(plain.find('.'));
+      meaning += " of light i";
+    } else if (u.input.size > 1) {
+      name += "[" + std::to_string(u.input.size) + "]";
+    }
+    std::string rule = ruleName(u.rule);
+    if (u.rule != BindRule::Unset && !u.why.empty()) rule += " (" + u.why + ")";
+    rows.push_back({"uniform", name, typeName(u.input.type), meaning, rule});
+  }
+  size_t width[4] = {0, 0, 0, 0};
+  for (const Row& r : rows) {
+    width[0] = std::max(width[0], r.kind.size());
+    width[1] = std::max(width[1], r.name.size());
+    width[2] = std::max(width[2], r.type.size());
+    width[3] = std::max(width[3], r.meaning.size());
+  }
+  auto pad = [](const std::string& t, size_t w) {
+    return t + std::string(w - t.size() + 2, ' ');
+  };
+  for (const Row& r : rows)
+    out += "  " + pad(r.kind, width[0]) + pad(r.name, width[1]) + pad(r.type, width[2]) +
+           pad(r.meaning, width[3]) + r.rule + "\n";
   return out;
 }
 

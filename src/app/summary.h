@@ -12,6 +12,8 @@ std::string summarize(const Scene& scene);
 
 // Per shader, how each active uniform and attribute was bound: name, type, meaning, rule.
 std::string formatBindings(const Scene& scene, const Renderer& renderer);
+// One shader's table of formatBindings, under `title` (one line when every input is exact).
+std::string bindingTable(const std::string& title, const ShaderBindings& bindings);
 
 // What `phong render --stats` prints: a line per object with its pixels in the frame (width x
 // height), and for one with none, why (with the inputs its shader leaves unset that matter).

@@ -1,0 +1,125 @@
+#include "app/effect_summary.h"
+
+#include <set>
+
+#include "app/summary.h"
+#include "scene/paths.h"
+
+namespace phong {
+
+namespace {
+
+std::string inputName(const PassInput& in) {
+  if (in.kind == InputKind::None) return "-";
+  return std::to_string(in.fbo) + (in.kind == InputKind::Colour ? "c" : "d");
+}
+
+std::string numbers(const std::vector<float>& data) {
+  std::string out;
+  for (float v : data) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%g", static_cast<double>(v));
+    out += (out.empty() ? "" : ", ") + std::string(text);
+  }
+  return out.empty() ? "none" : out;
+}
+
+std::string shaderName(const Shader& s) {
+  return fileName(s.vsPath) + " + " + fileName(s.fsPath);
+}
+
+// Warnings about one EM.txt effect: what its passes make that nothing shows.
+void warnUnseen(const Scene& scene, const PostEffect& e, const PostEffects* effects,
+                SourceReporter& report) {
+  std::set<int> read;
+  for (const EffectPass& p : e.passes)
+    for (const PassInput& in : p.inputs)
+      if (in.kind != InputKind::None) read.insert(in.fbo);
+  for (const EffectPass& p : e.passes)
+    if (p.target > 0 && !read.count(p.target))
+      report.warning(p.line, 0, 0,
+                     "effect " + std::to_string(e.id) + " (" + e.name + ") draws into FBO " +
+                         std::to_string(p.target) +
+                         ", which no pass reads: this pass does not show");
+  if (!effects) return;
+  for (const EffectPass& p : e.passes) {
+    const ShaderProgram* program = effects->program(static_cast<size_t>(p.shader));
+    if (!program) continue;
+    std::set<size_t> sampled;
+    for (const UniformBinding& u : program->bindings().uniforms) {
+      if (!isEffectMeaning(u.role) || !isSamplerShape(meaningOf(u.role).shape)) continue;
+      const std::optional<size_t> at = effectInputPosition(u.role, u.index, p.inputs);
+      if (!at) {
+        report.warning(p.line, 0, 0,
+                       "sampler '" + u.input.name + "' of " +
+                           shaderName(scene.effectShaders[static_cast<size_t>(p.shader)]) +
+                           " reads " + meaningName(u.role, u.index) +
+                           ", which this pass does not give: it reads black");
+        continue;
+      }
+      for (int k = 0; k < std::max(u.input.size, 1); ++k) sampled.insert(*at + static_cast<size_t>(k));
+    }
+    for (size_t i = 0; i < kPassInputs; ++i)
+      if (p.inputs[i].kind != InputKind::None && !sampled.count(i))
+        report.warning(p.line, 0, 0,
+                       "input " + std::to_string(i) + " (" + inputName(p.inputs[i]) +
+                           ") of this pass is read by no sampler of its shader");
+  }
+}
+
+}  // namespace
+
+std::string summarizeEffects(const Scene& scene, const PostEffects* effects, Diagnostics& out) {
+  std::string text;
+  const std::string em = scene.emPath.empty() ? std::string() : scene.emPath.string();
+  SourceReporter report(out, em, {});
+  std::string engine;
+  for (const PostEffect& e : scene.effects) {
+    if (e.engine) {
+      engine += (engine.empty() ? "" : ", ") + e.name + " (" + std::to_string(e.passes.size()) +
+                " passes)";
+      continue;
+    }
+    text += "  effect " + std::to_string(e.id) + " " + (e.name.empty() ? "(no name)" : e.name) +
+            ": " + std::to_string(e.passes.size()) + " pass" + (e.passes.size() == 1 ? "" : "es") +
+            (effects && !effects->drawable(static_cast<size_t>(&e - scene.effects.data()))
+                 ? " (not drawable: a shader did not build)"
+                 : "") +
+            "\n";
+    for (const EffectPass& p : e.passes) {
+      text += "    " + (p.name.empty() ? std::string("(no name)") : p.name) + ": shader " +
+              std::to_string(scene.effectShaders[static_cast<size_t>(p.shader)].head.id) + " (" +
+              shaderName(scene.effectShaders[static_cast<size_t>(p.shader)]) + "), inputs " +
+              inputName(p.inputs[0]) + " " + inputName(p.inputs[1]) + " " +
+              inputName(p.inputs[2]) + " -> " +
+              (p.target == 0 ? std::string("screen") : "FBO " + std::to_string(p.target)) +
+              ", data " + numbers(p.data) + "\n";
+    }
+    warnUnseen(scene, e, effects, report);
+  }
+  std::string head = em.empty() ? "effects: no EM.txt" : "effects of " + em;
+  if (!em.empty()) {
+    size_t fbos = 0;
+    for (const PostEffect& e : scene.effects)
+      if (!e.engine) fbos = std::max(fbos, e.divisors.size());
+    head += " (" + std::to_string(fbos) + " FBOs)";
+  }
+  text = head + ":\n" + text;
+  text += "  the engine's: " + (engine.empty() ? std::string("none") : engine) + "\n";
+  if (effects)
+    for (size_t i = 0; i < scene.effectShaders.size(); ++i) {
+      const Shader& s = scene.effectShaders[i];
+      const ShaderProgram* program = effects->program(i);
+      if (!program) continue;
+      bool engineShader = true;
+      for (const PostEffect& e : scene.effects)
+        for (const EffectPass& p : e.passes)
+          if (!e.engine && p.shader == static_cast<int>(i)) engineShader = false;
+      if (engineShader) continue;
+      text += bindingTable("effect shader " + std::to_string(s.head.id) + " (" + shaderName(s) + ")",
+                           program->bindings());
+    }
+  return text;
+}
+
+}  // namespace phong
