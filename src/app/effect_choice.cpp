@@ -6,9 +6,10 @@ namespace phong {
 
 std::optional<Effects> effectsOrComplain(const Scene& scene, const std::string& name,
                                          const char* verb) {
-  std::optional<size_t> chosen;
+  const PostEffect* chosen = nullptr;
   if (!name.empty()) {
-    chosen = findEffect(scene.effects, name);
+    const std::optional<size_t> found = findEffect(scene.effects, name);
+    if (found) chosen = &scene.effects[*found];
     if (!chosen) {
       std::cerr << "phong " << verb << ": unknown --effect '" << name
                 << "': expected one of " << effectList(scene.effects) << "\n";

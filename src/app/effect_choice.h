@@ -13,7 +13,7 @@ namespace phong {
 // why (an unknown name, with the effects there are; a shader that did not build).
 struct Effects {
   PostEffects effects;
-  std::optional<size_t> chosen;
+  const PostEffect* chosen = nullptr;  // one of the scene's
   EffectChoice choice() { return {&effects, chosen}; }
 };
 std::optional<Effects> effectsOrComplain(const Scene& scene, const std::string& name,

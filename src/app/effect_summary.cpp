@@ -31,10 +31,19 @@ std::string shaderName(const Shader& s) {
 // Warnings about one EM.txt effect: what its passes make that nothing shows.
 void warnUnseen(const Scene& scene, const PostEffect& e, const PostEffects* effects,
                 SourceReporter& report) {
-  std::set<int> read;
-  for (const EffectPass& p : e.passes)
-    for (const PassInput& in : p.inputs)
-      if (in.kind != InputKind::None) read.insert(in.fbo);
+  std::set<int> read, written{1};  // the scene is drawn into FBO 1
+  for (const EffectPass& p : e.passes) {
+    for (const PassInput& in : p.inputs) {
+      if (in.kind == InputKind::None) continue;
+      read.insert(in.fbo);
+      if (!written.count(in.fbo))
+        report.warning(p.line, 0, 0,
+                       "effect " + std::to_string(e.id) + " (" + e.name + ") reads FBO " +
+                           std::to_string(in.fbo) +
+                           ", which no earlier pass draws into: it reads black");
+    }
+    if (p.target > 0) written.insert(p.target);
+  }
   for (const EffectPass& p : e.passes)
     if (p.target > 0 && !read.count(p.target))
       report.warning(p.line, 0, 0,
@@ -77,12 +86,12 @@ std::string summarizeEffects(const Scene& scene, const PostEffects* effects, Dia
   for (const PostEffect& e : scene.effects) {
     if (e.engine) {
       engine += (engine.empty() ? "" : ", ") + e.name + " (" + std::to_string(e.passes.size()) +
-                " passes)";
+                (e.passes.size() == 1 ? " pass)" : " passes)");
       continue;
     }
     text += "  effect " + std::to_string(e.id) + " " + (e.name.empty() ? "(no name)" : e.name) +
             ": " + std::to_string(e.passes.size()) + " pass" + (e.passes.size() == 1 ? "" : "es") +
-            (effects && !effects->drawable(static_cast<size_t>(&e - scene.effects.data()))
+            (effects && !effects->drawable(e)
                  ? " (not drawable: a shader did not build)"
                  : "") +
             "\n";

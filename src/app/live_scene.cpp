@@ -17,7 +17,9 @@ std::vector<fs::path> filesOf(const Scene& s) {
   for (const CubeTexture& c : s.cubeTextures)
     files.insert(files.end(), c.paths.begin(), c.paths.end());
   for (const HeightMap& h : s.heightMaps) files.emplace_back(h.path);
-  for (const Shader& sh : s.shaders) {
+  if (!s.emPath.empty()) files.push_back(s.emPath);
+  for (const std::vector<Shader>* list : {&s.shaders, &s.effectShaders})
+  for (const Shader& sh : *list) {
     files.emplace_back(sh.vsPath);
     files.emplace_back(sh.fsPath);
     for (const SourceMap* map : {&sh.vsMap, &sh.fsMap})
@@ -36,6 +38,8 @@ fs::file_time_type timeOf(const fs::path& p) {
 
 LiveScene::LiveScene(LoadOptions options, Scene scene, Renderer renderer)
     : options_(std::move(options)), scene_(std::move(scene)), renderer_(std::move(renderer)) {
+  Diagnostics ignored;  // a test's scene
+  effects_ = PostEffects::create(*scene_, ignored);
   noteFileTimes(nullptr);
 }
 
@@ -44,10 +48,12 @@ LiveScene LiveScene::start(LoadOptions options, std::optional<Scene> scene, Diag
   LiveScene live(std::move(options));
   Diagnostics gpuDiags;
   std::optional<Renderer> renderer;
+  std::optional<PostEffects> effects;
   if (scene) renderer = Renderer::create(*scene, gpuDiags);
+  if (renderer) effects = PostEffects::create(*scene, gpuDiags);
   out << format(gpuDiags);
   for (const Diagnostic& d : gpuDiags.items()) diags.add(d);
-  live.take(std::move(scene), std::move(renderer), std::move(diags));
+  live.take(std::move(scene), std::move(renderer), std::move(effects), std::move(diags));
   return live;
 }
 
@@ -55,17 +61,20 @@ bool LiveScene::reload(std::ostream& out) {
   Diagnostics diags;
   std::optional<Scene> scene = loadScene(options_, diags);
   std::optional<Renderer> renderer;
+  std::optional<PostEffects> effects;
   if (scene) renderer = Renderer::create(*scene, diags);
+  if (renderer) effects = PostEffects::create(*scene, diags);
   out << format(diags);
-  return take(std::move(scene), std::move(renderer), std::move(diags));
+  return take(std::move(scene), std::move(renderer), std::move(effects), std::move(diags));
 }
 
 bool LiveScene::take(std::optional<Scene> scene, std::optional<Renderer> renderer,
-                     Diagnostics diags) {
-  const bool ok = scene && renderer;
+                     std::optional<PostEffects> effects, Diagnostics diags) {
+  const bool ok = scene && renderer && effects && !diags.hasErrors();
   if (ok) {
     scene_ = std::move(scene);
     renderer_ = std::move(renderer);
+    effects_ = std::move(effects);
     failure_ = Diagnostics();
   } else {
     failure_ = std::move(diags);

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "formats/diagnostics.h"
+#include "gpu/post_effects.h"
 #include "gpu/renderer.h"
 #include "scene/scene.h"
 
@@ -47,16 +48,20 @@ class LiveScene {
 
   const Scene& scene() const { return *scene_; }
   Renderer& renderer() { return *renderer_; }
+  // The programs and targets of the scene's post effects.
+  PostEffects& effects() { return *effects_; }
 
  private:
   explicit LiveScene(LoadOptions options) : options_(std::move(options)) {}
   // Takes `scene` and `renderer` when both are there, else keeps `diags` as the failure.
-  bool take(std::optional<Scene> scene, std::optional<Renderer> renderer, Diagnostics diags);
+  bool take(std::optional<Scene> scene, std::optional<Renderer> renderer,
+            std::optional<PostEffects> effects, Diagnostics diags);
   void noteFileTimes(const Scene* attempted);
 
   LoadOptions options_;
   std::optional<Scene> scene_;
   std::optional<Renderer> renderer_;  // there exactly when scene_ is
+  std::optional<PostEffects> effects_;
   Diagnostics failure_;
   std::vector<std::pair<std::filesystem::path, std::filesystem::file_time_type>> files_;
 };

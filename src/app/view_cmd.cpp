@@ -59,6 +59,11 @@ int runView(const LoadOptions& options, const ViewArgs& args) {
   Diagnostics diags;
   std::optional<Scene> scene = loadScene(options, diags);
   std::cerr << format(diags);
+  if (scene && !options.effect.empty() && !findEffect(scene->effects, options.effect)) {
+    std::cerr << kPrefix << "unknown --effect '" << options.effect << "': expected one of "
+              << effectList(scene->effects) << "\n";
+    return kUsage;
+  }
 
   std::string error;
   std::optional<Window> window = Window::open(kWidth, kHeight, "phong", error);
@@ -104,7 +109,8 @@ int runView(const LoadOptions& options, const ViewArgs& args) {
                           .showLights = args.showLights,
                           .panelOpen = args.panel,
                           .orbit = args.orbit,
-                          .clockStart = window->time()};
+                          .clockStart = window->time(),
+                          .effect = options.effect};
   Viewer viewer(std::move(settings), std::move(hooks), panel ? &*panel : nullptr,
                 std::move(*markers), std::cerr);
   viewer.show(options, std::move(live), 0.0);

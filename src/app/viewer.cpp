@@ -4,6 +4,7 @@
 
 #include "app/error_overlay.h"
 #include "app/panel_ui.h"
+#include "gpu/post_effects.h"
 #include "gpu/renderer.h"
 #include "scene/orbit.h"
 
@@ -14,6 +15,7 @@ using A = ViewerAction;
 constexpr const char* kMove = "W/S A/D Q/E move";
 constexpr const char* kLook = "arrows or mouse drag look";
 constexpr const char* kRedo = "Ctrl+Shift+Z or Ctrl+Y redo";
+constexpr const char* kEffects = "F1 no effect, F2.. effects";
 
 // A new key is a row here (a new action also needs its few lines in Viewer::frame).
 constexpr ViewerKey kKeys[] = {
@@ -37,6 +39,17 @@ constexpr ViewerKey kKeys[] = {
     {Key::Y, Mods::Ctrl, A::Redo, kRedo, false},
     {Key::F12, Mods::Plain, A::Screenshot, "F12 screenshot", true},
     {Key::Escape, Mods::Plain, A::Quit, "Esc quit", true},
+    {Key::F1, Mods::Plain, A::Effect, kEffects, true, -1},
+    {Key::F2, Mods::Plain, A::Effect, kEffects, true, 0},
+    {Key::F3, Mods::Plain, A::Effect, kEffects, true, 1},
+    {Key::F4, Mods::Plain, A::Effect, kEffects, true, 2},
+    {Key::F5, Mods::Plain, A::Effect, kEffects, true, 3},
+    {Key::F6, Mods::Plain, A::Effect, kEffects, true, 4},
+    {Key::F7, Mods::Plain, A::Effect, kEffects, true, 5},
+    {Key::F8, Mods::Plain, A::Effect, kEffects, true, 6},
+    {Key::F9, Mods::Plain, A::Effect, kEffects, true, 7},
+    {Key::F10, Mods::Plain, A::Effect, kEffects, true, 8},
+    {Key::F11, Mods::Plain, A::Effect, kEffects, true, 9},
 };
 
 bool held(A a) { return a < A::Pause; }
@@ -66,7 +79,9 @@ std::span<const ViewerKey> viewerKeys() { return kKeys; }
 std::string keyName(const ViewerKey& k) {
   static constexpr const char* kNames[] = {"W",      "A",      "S",      "D",      "Q",   "E",
                                            "arrows", "arrows", "arrows", "arrows", "P",   "L",
-                                           "R",      "Z",      "Y",      "F12",    "Esc", "Tab"};
+                                           "R",      "Z",      "Y",      "F12",    "Esc", "Tab",
+                                           "F1",     "F2",     "F3",     "F4",     "F5",  "F6",
+                                           "F7",     "F8",     "F9",     "F10",    "F11"};
   static_assert(std::size(kNames) == static_cast<size_t>(Key::Count));
   const char* mods = k.mods == Mods::Ctrl        ? "Ctrl+"
                      : k.mods == Mods::CtrlShift ? "Ctrl+Shift+"
@@ -110,6 +125,26 @@ void Viewer::show(const LoadOptions& load, LiveScene live, double time) {
   editor_->loaded(edited_);
   camera_ = FlyCamera(edited_.camera);
   sceneTime_ = time;
+  if (!settings_.effect.empty())
+    if (std::optional<size_t> e = findEffect(edited_.effects, settings_.effect))
+      effect_ = static_cast<int>(*e);
+}
+
+void Viewer::chooseEffect(int index) {
+  const std::vector<PostEffect>& effects = live_->scene().effects;
+  if (index >= static_cast<int>(effects.size())) {
+    out_ << settings_.prefix << "no effect on F" << index + 2 << ": the scene has "
+         << effects.size() << " (" << effectList(effects) << ")\n";
+    return;
+  }
+  effect_ = index;
+  if (index < 0) {
+    out_ << settings_.prefix << "no effect\n";
+    return;
+  }
+  const PostEffect& e = effects[static_cast<size_t>(index)];
+  out_ << settings_.prefix << "effect " << e.name << (e.engine ? " (the engine's)" : "")
+       << ", " << e.passes.size() << (e.passes.size() == 1 ? " pass" : " passes") << "\n";
 }
 
 bool Viewer::bound(ViewerAction a) const {
@@ -171,6 +206,7 @@ bool Viewer::frame(const ViewerInput& in) {
 
   // Each key pressed acts through its most particular row that its modifiers hold.
   std::array<bool, static_cast<size_t>(A::Count)> pressed{};
+  int effectKey = -1;
   FlyInput fly;
   for (size_t k = 0; k < in.presses.size(); ++k) {
     // Tab is the panel's (ImGui's), which leaves it to a field being typed in.
@@ -188,8 +224,10 @@ bool Viewer::frame(const ViewerInput& in) {
         pick = &row;
       }
     }
-    if (pick && (keys || whileTyping(pick->action)))
+    if (pick && (keys || whileTyping(pick->action))) {
       pressed[static_cast<size_t>(pick->action)] = true;
+      if (pick->action == A::Effect) effectKey = pick->effect;
+    }
   }
   auto act = [&](A a) { return pressed[static_cast<size_t>(a)]; };
   if (in.dragging && mouse) {
@@ -201,6 +239,7 @@ bool Viewer::frame(const ViewerInput& in) {
   if (act(A::Quit)) hooks_.quit();
   if (act(A::Pause)) paused_ = !paused_;
   if (act(A::Lights)) showLights_ = !showLights_;
+  if (act(A::Effect) && live_ && live_->loaded()) chooseEffect(effectKey);
   if (live_ && hooks_.filesChanged && (hooks_.filesChanged(*live_, in.now) || act(A::Reload)))
     reload();
 
@@ -246,7 +285,16 @@ bool Viewer::frame(const ViewerInput& in) {
                     in.height,
                     camera.nearPlane,
                     camera.farPlane};
-    live_->renderer().draw(view);
+    const bool withEffect = effect_ >= 0 && static_cast<size_t>(effect_) < edited_.effects.size();
+    std::string error;
+    if (!drawFrame(live_->renderer(),
+                   {&live_->effects(),
+                    withEffect ? &edited_.effects[static_cast<size_t>(effect_)] : nullptr},
+                   view, error)) {
+      out_ << settings_.prefix << error << "; showing the scene without it\n";
+      effect_ = -1;
+      live_->renderer().draw(view);
+    }
     if (showLights_)
       markers_.draw(view.projection * view.view,
                     lightMarkers(live_->scene(), sceneTime_, camera_.position()));

@@ -27,7 +27,7 @@ namespace phong {
 // clang-format off
 enum class ViewerAction {
   Forward, Back, Left, Right, Down, Up, TurnLeft, TurnRight, TiltUp, TiltDown,
-  Pause, Lights, Reload, Panel, Save, Undo, Redo, Screenshot, Quit,
+  Pause, Lights, Reload, Panel, Save, Undo, Redo, Screenshot, Quit, Effect,
   Count
 };
 // clang-format on
@@ -43,6 +43,7 @@ struct ViewerKey {
   ViewerAction action;
   const char* help;  // its words in the key list; rows that share them share one entry
   bool listed;       // in the key list printed at start (redo is left to the README)
+  int effect = -1;   // Effect: F1 none (-1), F2 the first of Scene::effects, F3 the second...
 };
 
 // Every key of the viewer; one row binds one key.
@@ -72,6 +73,7 @@ struct ViewerSettings {
   bool paused = false, showLights = false, panelOpen = false;
   std::optional<double> orbit;  // a turntable of this many seconds until the camera is moved
   double clockStart = 0;        // ViewerInput::now when the viewer starts
+  std::string effect;           // --effect: the post effect shown at start (a name or ID)
 };
 
 // One frame's input, read from the platform's window (readInput) or made by a test.
@@ -114,6 +116,8 @@ class Viewer {
   bool unsaved() const { return editor_ && editor_->unsaved(); }
   bool hasErrors() const { return live_ && live_->failure().hasErrors(); }
   const FlyCamera& camera() const { return camera_; }
+  // The post effect shown: an index into the scene's effects, or -1 for none.
+  int effect() const { return effect_; }
 
  private:
   bool bound(ViewerAction a) const;
@@ -134,6 +138,8 @@ class Viewer {
   double last_;
   bool paused_, showLights_, panelOpen_, orbiting_;
   int frames_ = 0;
+  int effect_ = -1;
+  void chooseEffect(int index);
 };
 
 }  // namespace phong

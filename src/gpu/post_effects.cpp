@@ -22,7 +22,6 @@ GLuint boundFramebuffer() {
 
 PostEffects PostEffects::create(const Scene& scene, Diagnostics& out) {
   PostEffects fx;
-  fx.effects_ = scene.effects;
   fx.focus_ = glm::length(scene.camera.target - scene.camera.position);
   fx.quad_ = gl::Buffer::create();
   glBindBuffer(GL_ARRAY_BUFFER, fx.quad_.get());
@@ -53,18 +52,14 @@ PostEffects PostEffects::create(const Scene& scene, Diagnostics& out) {
     fx.quads_.push_back(std::move(vao));
   }
   glBindBuffer(GL_ARRAY_BUFFER, 0);
-  for (const PostEffect& e : fx.effects_) {
-    bool ok = !e.passes.empty();
-    for (const EffectPass& p : e.passes)
-      ok = ok && static_cast<size_t>(p.shader) < fx.programs_.size() &&
-           fx.programs_[static_cast<size_t>(p.shader)].has_value();
-    fx.drawable_.push_back(ok);
-  }
   return fx;
 }
 
-bool PostEffects::drawable(size_t index) const {
-  return index < drawable_.size() && drawable_[index];
+bool PostEffects::drawable(const PostEffect& effect) const {
+  if (effect.passes.empty() || effect.divisors.empty()) return false;
+  for (const EffectPass& p : effect.passes)
+    if (!program(static_cast<size_t>(p.shader))) return false;
+  return true;
 }
 
 const ShaderProgram* PostEffects::program(size_t index) const {
@@ -92,23 +87,18 @@ const RenderTarget* PostEffects::target(int number, int divisor, int width, int 
   return &targets_.emplace(key, std::move(*made)).first->second;
 }
 
-bool PostEffects::draw(Renderer& renderer, size_t index, const View& view, GLuint screen,
-                       std::string& error) {
-  if (!drawable(index)) {
-    error = "the effect cannot be drawn: its shaders did not build";
+bool PostEffects::draw(Renderer& renderer, const PostEffect& effect, const View& view,
+                       GLuint screen, std::string& error) {
+  if (!drawable(effect)) {
+    error = "the effect " + effect.name + " cannot be drawn: its shaders did not build";
     return false;
   }
-  const PostEffect& effect = effects_[index];
   used_.clear();
   for (size_t n = 0; n < effect.divisors.size(); ++n) {
     const RenderTarget* t =
         target(static_cast<int>(n + 1), effect.divisors[n], view.width, view.height, error);
     if (!t) return false;
     used_.push_back(t);
-  }
-  if (used_.empty()) {
-    error = "the effect has no target to draw the scene into";
-    return false;
   }
   Pass scene{view};
   scene.target = used_[0];

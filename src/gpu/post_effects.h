@@ -27,15 +27,15 @@ class PostEffects {
   // and an effect that uses a broken shader is not drawn.
   static PostEffects create(const Scene& scene, Diagnostics& out);
 
-  // Whether effect `index` (into Scene::effects) can be drawn.
-  bool drawable(size_t index) const;
+  // Whether every pass of `effect` (one of the scene's, its data perhaps edited) has a program.
+  bool drawable(const PostEffect& effect) const;
   // The program of effect shader `index`, or nullptr when it did not build.
   const ShaderProgram* program(size_t index) const;
 
-  // Draws `view` of the scene through effect `index` into the framebuffer `screen` (a GL name;
-  // its viewport the view's size): the scene into target 1, then each pass into its target.
-  // False, with `error`, when a target cannot be made.
-  bool draw(Renderer& renderer, size_t index, const View& view, GLuint screen,
+  // Draws `view` of the scene through `effect` into the framebuffer `screen` (a GL name; its
+  // viewport the view's size): the scene into target 1, then each pass into its target. False,
+  // with `error`, when it is not drawable or a target cannot be made.
+  bool draw(Renderer& renderer, const PostEffect& effect, const View& view, GLuint screen,
             std::string& error);
 
   // How many targets have been made (for tests: once per size, not per frame).
@@ -47,11 +47,9 @@ class PostEffects {
                 GLuint screen);
   std::vector<const RenderTarget*> used_;  // the current effect's targets, by number - 1
 
-  std::vector<PostEffect> effects_;
   float focus_ = 10.0f;  // the camera's distance to its target
   std::vector<std::optional<ShaderProgram>> programs_;
   std::vector<gl::VertexArray> quads_;  // per program: the quad's attributes
-  std::vector<bool> drawable_;
   gl::Buffer quad_;
   // Targets by (number, width, height); those of another frame size are dropped.
   std::map<std::tuple<int, int, int>, RenderTarget> targets_;
@@ -65,7 +63,7 @@ GLuint boundFramebuffer();
 // What a frame is drawn through: no effect, or one of Scene::effects.
 struct EffectChoice {
   PostEffects* effects = nullptr;
-  std::optional<size_t> effect;
+  const PostEffect* effect = nullptr;
 };
 
 // `view` of the scene into the bound framebuffer, straight or through the chosen effect. False,

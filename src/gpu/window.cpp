@@ -40,6 +40,9 @@ int glfwKey(Key k) {
     case Key::F12: return GLFW_KEY_F12;
     case Key::Escape: return GLFW_KEY_ESCAPE;
     case Key::Tab: return GLFW_KEY_TAB;
+    case Key::F1: case Key::F2: case Key::F3: case Key::F4: case Key::F5: case Key::F6:
+    case Key::F7: case Key::F8: case Key::F9: case Key::F10: case Key::F11:
+      return GLFW_KEY_F1 + (static_cast<int>(k) - static_cast<int>(Key::F1));
     case Key::Count: break;
   }
   return GLFW_KEY_UNKNOWN;

@@ -7,7 +7,13 @@
 
 namespace phong {
 
-enum class Key { W, A, S, D, Q, E, Up, Down, Left, Right, P, L, R, Z, Y, F12, Escape, Tab, Count };
+// clang-format off
+enum class Key {
+  W, A, S, D, Q, E, Up, Down, Left, Right, P, L, R, Z, Y, F12, Escape, Tab,
+  F1, F2, F3, F4, F5, F6, F7, F8, F9, F10, F11,
+  Count
+};
+// clang-format on
 
 // A key pressed since it was last asked about, and the modifiers held as it went down.
 struct KeyPress {
