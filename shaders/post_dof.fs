@@ -4,7 +4,7 @@ precision highp float;
 
 uniform sampler2D u_texture0;  // the picture
 uniform sampler2D u_texture1;  // its depth
-uniform sampler2D u_texture2;  // the picture blurred
+uniform sampler2D u_texture2;  // the picture blurred (smaller, filtered up)
 uniform float u_near;
 uniform float u_far;
 uniform float u_fade;
@@ -13,10 +13,11 @@ in vec2 v_uv;
 out vec4 fragColor;
 
 void main() {
-  float depth = texture(u_texture1, v_uv).r;
+  ivec2 texel = ivec2(gl_FragCoord.xy);
+  float depth = texelFetch(u_texture1, texel, 0).r;
   float z = u_far * u_near / (u_far - depth * (u_far - u_near));
   float k = clamp(abs(z - u_clarity) / u_fade, 0.0, 1.0);
-  vec3 sharp = texture(u_texture0, v_uv).rgb;
+  vec3 sharp = texelFetch(u_texture0, texel, 0).rgb;
   vec3 blurred = texture(u_texture2, v_uv).rgb;
   fragColor = vec4(mix(sharp, blurred, k), 1.0);
 }

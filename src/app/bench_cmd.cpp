@@ -8,6 +8,7 @@
 #include <optional>
 #include <vector>
 
+#include "app/effect_choice.h"
 #include "app/exit_status.h"
 #include "app/progress.h"
 #include "app/render_cmd.h"
@@ -45,9 +46,11 @@ std::string ratio(double v) {
 }
 
 // One frame, waited for: reading a pixel back finishes it.
-double timeFrame(Renderer& renderer, const Camera& camera, double t, Size size) {
+double timeFrame(Renderer& renderer, const Camera& camera, double t, Size size,
+                 const EffectChoice& effect = {}) {
   const Clock::time_point start = Clock::now();
-  renderer.draw(View::of(camera, t, size.width, size.height));
+  std::string error;
+  drawFrame(renderer, effect, View::of(camera, t, size.width, size.height), error);
   (void)readFramebuffer(1, 1);
   return msSince(start);
 }
@@ -109,22 +112,30 @@ int runBench(const LoadOptions& options, const BenchArgs& args) {
   }
   std::optional<Renderer> unlit = rendererOrComplain(unlitScene, *context, "bench");
   if (!unlit) return kGraphics;
+  std::optional<Effects> effects = effectsOrComplain(*scene, options.effect, "bench");
+  if (!effects) return findEffect(scene->effects, options.effect) ? kGraphics : kUsage;
+  const EffectChoice effect = effects->choice();
 
   // The first frame of each is not counted: the driver compiles its own code at a shader's first
   // draw. Then the two alternate, so that both see the same load on the machine.
   const Camera& camera = scene->camera;
   const double firstMs = timeFrame(*lit, camera, args.time, *size);
   timeFrame(*unlit, camera, args.time, *size);
-  std::vector<double> litMs, unlitMs;
+  if (effect.effect) timeFrame(*lit, camera, args.time, *size, effect);
+  std::vector<double> litMs, unlitMs, effectMs;
   // On a terminal a bar; elsewhere the report alone, as before.
   ProgressStyle style = progressStyleFor(stdout, args.quiet);
   if (style == ProgressStyle::Lines) style = ProgressStyle::Quiet;
-  Progress progress(style, 2 * args.frames, stdout, "frames");
+  const int variants = effect.effect ? 3 : 2;
+  Progress progress(style, variants * args.frames, stdout, "frames");
   for (int i = 0; i < args.frames; ++i) {
     litMs.push_back(timeFrame(*lit, camera, args.time, *size));
-    progress.done(2 * i);
+    progress.done(variants * i);
     unlitMs.push_back(timeFrame(*unlit, camera, args.time, *size));
-    progress.done(2 * i + 1);
+    progress.done(variants * i + 1);
+    if (!effect.effect) continue;
+    effectMs.push_back(timeFrame(*lit, camera, args.time, *size, effect));
+    progress.done(variants * i + 2);
   }
   progress.finish(false);
   const Times l = summarize(litMs), u = summarize(unlitMs);
@@ -139,6 +150,11 @@ int runBench(const LoadOptions& options, const BenchArgs& args) {
             << " fps), fastest " << ms(l.fastest) << " ms\n"
             << "unlit baseline: median " << ms(u.median) << " ms; lit / unlit "
             << ratio(l.median / u.median) << "x\n";
+  if (effect.effect) {
+    const Times e = summarize(effectMs);
+    std::cout << "effect " << effect.effect->name << ": median " << ms(e.median)
+              << " ms; with / without " << ratio(e.median / l.median) << "x\n";
+  }
   return kOk;
 }
 

@@ -63,6 +63,44 @@ bool objectWidgets(Object& o, const Renderer::ReadValues& reads) {
   return changed;
 }
 
+// Which post effect is shown (F1, F2...), and the OtherData of each pass of the one shown.
+void effectWidgets(std::vector<PostEffect>& effects, PanelActions& actions) {
+  if (effects.empty() || !ImGui::CollapsingHeader("Post effects")) return;
+  if (ImGui::RadioButton("none (F1)", actions.effect < 0)) {
+    actions.effect = -1;
+    actions.effectChosen = true;
+  }
+  for (size_t i = 0; i < effects.size(); ++i) {
+    const PostEffect& e = effects[i];
+    const std::string label = (e.engine ? e.name + " (the engine's)" : e.name) +
+                              (i < 10 ? " (F" + std::to_string(i + 2) + ")" : "");
+    ImGui::PushID(static_cast<int>(i));
+    if (ImGui::RadioButton(label.c_str(), actions.effect == static_cast<int>(i))) {
+      actions.effect = static_cast<int>(i);
+      actions.effectChosen = true;
+    }
+    ImGui::PopID();
+  }
+  if (actions.effect < 0 || static_cast<size_t>(actions.effect) >= effects.size()) return;
+  PostEffect& shown = effects[static_cast<size_t>(actions.effect)];
+  for (size_t p = 0; p < shown.passes.size(); ++p) {
+    EffectPass& pass = shown.passes[p];
+    if (pass.data.empty()) continue;
+    ImGui::PushID(static_cast<int>(p));
+    const std::string label = std::to_string(p) + " " + pass.name;
+    if (pass.data.size() <= 4)
+      ImGui::DragScalarN(label.c_str(), ImGuiDataType_Float, pass.data.data(),
+                         static_cast<int>(pass.data.size()), 0.01f);
+    else
+      for (size_t k = 0; k < pass.data.size(); ++k) {
+        ImGui::PushID(static_cast<int>(k));
+        ImGui::DragFloat((label + " [" + std::to_string(k) + "]").c_str(), &pass.data[k], 0.01f);
+        ImGui::PopID();
+      }
+    ImGui::PopID();
+  }
+}
+
 }  // namespace
 
 bool scenePanel(Scene& scene, const Renderer& renderer, double& sceneTime, bool unsaved,
@@ -98,6 +136,7 @@ bool scenePanel(Scene& scene, const Renderer& renderer, double& sceneTime, bool 
     if (ImGui::CollapsingHeader(name.c_str())) changed |= objectWidgets(o, renderer.readValues(i));
     ImGui::PopID();
   }
+  effectWidgets(scene.effects, actions);
   ImGui::End();
   return changed;
 }

@@ -245,11 +245,13 @@ bool Viewer::frame(const ViewerInput& in) {
 
   const bool shown = live_ && live_->loaded();
   PanelActions actions;
+  actions.effect = effect_;
   if (panelOpen_ && shown &&
       scenePanel(edited_, live_->renderer(), sceneTime_, editor_->unsaved(), actions)) {
     editor_->changed(edited_, panelHolding());
     apply();
   }
+  if (actions.effectChosen) chooseEffect(actions.effect);
   if (shown) {
     actions.undo |= act(A::Undo);
     actions.redo |= act(A::Redo);
