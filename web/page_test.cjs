@@ -416,6 +416,37 @@ test('every fly camera key and a mouse drag move the camera; P and L act', async
   await page.close();
 });
 
+test('F keys and the picker show the post effects as phong render --effect draws them', async () => {
+  const { page, title, diagnostics } = await open('?scene=tarea10&time=2.5&size=480x360&panel=0&paused=1', 480, 360);
+  assert.equal(title, 'phong: ready', diagnostics);
+  await page.click('#canvas');
+  await page.waitForFunction(() => document.getElementById('effect').options.length === 5, { timeout: 10000 });
+  const names = await page.$$eval('#effect option', (o) => o.map((e) => e.textContent));
+  assert.deepEqual(names, ['none (F1)', "bw (the engine's) (F2)", "blur (the engine's) (F3)",
+                           "bloom (the engine's) (F4)", "dof (the engine's) (F5)"]);
+  await frames(page);
+  await keepPicture(page);
+  for (const [key, effect] of [['F4', 'bloom'], ['F2', 'bw'], ['F5', 'dof']]) {
+    await page.keyboard.press(key);
+    await frames(page);
+    const png = join(work, `effect_${effect}.png`);
+    nativeRender(['scenes/tarea10/SM.txt', '--time', '2.5', '--size', '480x360', '--effect', effect], png);
+    await expectMatch(page, png, `page-effect-${effect}`);
+  }
+  // The picker follows the keys, and choosing in it is F3.
+  assert.equal(await page.$eval('#effect', (e) => e.value), '3');
+  await page.select('#effect', '1');
+  await frames(page);
+  const blurPng = join(work, 'effect_blur.png');
+  nativeRender(['scenes/tarea10/SM.txt', '--time', '2.5', '--size', '480x360', '--effect', 'blur'], blurPng);
+  await expectMatch(page, blurPng, 'page-effect-blur');
+  await page.click('#canvas');
+  await page.keyboard.press('F1');
+  await frames(page);
+  assert.equal(await changedShare(page), 0, 'F1 did not bring back the picture without an effect');
+  await page.close();
+});
+
 test('the panel edits a light; undo, redo and Save (a download of the SM.txt) work', async () => {
   const { page, title, diagnostics } = await open('?scene=tarea10&time=2.5&size=960x720&paused=1', 960, 720);
   assert.equal(title, 'phong: ready', diagnostics);

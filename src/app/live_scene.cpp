@@ -19,12 +19,12 @@ std::vector<fs::path> filesOf(const Scene& s) {
   for (const HeightMap& h : s.heightMaps) files.emplace_back(h.path);
   if (!s.emPath.empty()) files.push_back(s.emPath);
   for (const std::vector<Shader>* list : {&s.shaders, &s.effectShaders})
-  for (const Shader& sh : *list) {
-    files.emplace_back(sh.vsPath);
-    files.emplace_back(sh.fsPath);
-    for (const SourceMap* map : {&sh.vsMap, &sh.fsMap})
-      for (const SourceMap::File& f : map->files) files.emplace_back(f.path);
-  }
+    for (const Shader& sh : *list) {
+      files.emplace_back(sh.vsPath);
+      files.emplace_back(sh.fsPath);
+      for (const SourceMap* map : {&sh.vsMap, &sh.fsMap})
+        for (const SourceMap::File& f : map->files) files.emplace_back(f.path);
+    }
   return files;
 }
 
@@ -36,10 +36,14 @@ fs::file_time_type timeOf(const fs::path& p) {
 
 }  // namespace
 
-LiveScene::LiveScene(LoadOptions options, Scene scene, Renderer renderer)
-    : options_(std::move(options)), scene_(std::move(scene)), renderer_(std::move(renderer)) {
-  Diagnostics ignored;  // a test's scene
-  effects_ = PostEffects::create(*scene_, ignored);
+LiveScene::LiveScene(LoadOptions options, Scene scene, Renderer renderer,
+                     std::optional<PostEffects> effects)
+    : options_(std::move(options)),
+      scene_(std::move(scene)),
+      renderer_(std::move(renderer)),
+      effects_(std::move(effects)) {
+  Diagnostics ignored;
+  if (!effects_) effects_ = PostEffects::create(*scene_, ignored);
   noteFileTimes(nullptr);
 }
 

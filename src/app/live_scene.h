@@ -17,8 +17,10 @@ namespace phong {
 
 class LiveScene {
  public:
-  // `scene` as loaded with `options`, and its renderer on the current context.
-  LiveScene(LoadOptions options, Scene scene, Renderer renderer);
+  // `scene` as loaded with `options`, its renderer and effects on the current context (made here
+  // when not given, their messages dropped).
+  LiveScene(LoadOptions options, Scene scene, Renderer renderer,
+            std::optional<PostEffects> effects = std::nullopt);
 
   // The first load with `options`: `scene` (none when it failed), with `diags` its messages,
   // gets a renderer on the current context (its messages go to `out`). When there is no scene

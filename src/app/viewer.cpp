@@ -131,6 +131,7 @@ void Viewer::show(const LoadOptions& load, LiveScene live, double time) {
 }
 
 void Viewer::chooseEffect(int index) {
+  if (!live_ || !live_->loaded()) return;
   const std::vector<PostEffect>& effects = live_->scene().effects;
   if (index >= static_cast<int>(effects.size())) {
     out_ << settings_.prefix << "no effect on F" << index + 2 << ": the scene has "

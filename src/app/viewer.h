@@ -116,8 +116,12 @@ class Viewer {
   bool unsaved() const { return editor_ && editor_->unsaved(); }
   bool hasErrors() const { return live_ && live_->failure().hasErrors(); }
   const FlyCamera& camera() const { return camera_; }
+  // The scene shown, with the panel's edits; nullptr while none is.
+  const Scene* scene() const { return live_ && live_->loaded() ? &edited_ : nullptr; }
   // The post effect shown: an index into the scene's effects, or -1 for none.
   int effect() const { return effect_; }
+  // Shows effect `index` of the scene's (-1: none), as F1, F2... do; says which.
+  void chooseEffect(int index);
 
  private:
   bool bound(ViewerAction a) const;
@@ -139,7 +143,6 @@ class Viewer {
   bool paused_, showLights_, panelOpen_, orbiting_;
   int frames_ = 0;
   int effect_ = -1;
-  void chooseEffect(int index);
 };
 
 }  // namespace phong

@@ -22,6 +22,7 @@
 #include "app/viewer.h"
 #include "gpu/markers.h"
 #include "gpu/panel.h"
+#include "gpu/post_effects.h"
 #include "gpu/renderer.h"
 #include "gpu/window.h"
 #include "scene/scene.h"
@@ -167,7 +168,9 @@ struct Page {
     Diagnostics diags;
     std::optional<Scene> scene = loadScene(load, diags);
     std::optional<Renderer> renderer;
+    std::optional<PostEffects> effects;
     if (scene) renderer = Renderer::create(*scene, diags);
+    if (renderer) effects = PostEffects::create(*scene, diags);
     // As `phong check` prints them: the files' messages, then the shaders'.
     std::cerr << format(diags);
     if (!renderer) {
@@ -180,7 +183,8 @@ struct Page {
     }
     std::cout << "phong: " << load.sm.string() << ": " << scene->objects.size() << " objects, "
               << scene->lights.size() << " lights (" << counts(diags) << ")\n";
-    viewer->show(load, LiveScene(load, std::move(*scene), std::move(*renderer)), time);
+    viewer->show(load, LiveScene(load, std::move(*scene), std::move(*renderer), std::move(effects)),
+                 time);
     announce = true;
     return true;
   }
@@ -250,10 +254,11 @@ std::vector<std::filesystem::path> linesOf(std::string_view text) {
 }  // namespace phong
 
 // Called by index.html once it has written an opened folder under `root`: loads `sm` with `rm`
-// (empty: RM.txt beside it) and the --base folders `bases` (one a line), all relative to `root`,
-// which becomes the current folder (as `phong check` run there). 1 when the scene is shown.
+// (empty: RM.txt beside it), `em` (empty: EM.txt beside the RM.txt, if any) and the --base
+// folders `bases` (one a line), all relative to `root`, which becomes the current folder (as
+// `phong check` run there). 1 when the scene is shown.
 extern "C" EMSCRIPTEN_KEEPALIVE int phong_open(const char* root, const char* sm, const char* rm,
-                                               const char* bases) {
+                                               const char* em, const char* bases) {
   if (!phong::page) {
     std::cerr << "phong: there is no canvas to draw on (see above)\n";
     phong::setTitle("phong: error");
@@ -269,9 +274,28 @@ extern "C" EMSCRIPTEN_KEEPALIVE int phong_open(const char* root, const char* sm,
   phong::LoadOptions load;
   load.sm = sm;
   load.rm = rm;
+  load.em = em;
   load.bases = phong::linesOf(bases);
   load.engineShaders = phong::kShaders;
   return phong::page->open(load, 0) ? 1 : 0;
+}
+
+// The shown scene's post effects, one name a line, and which is shown (-1: none), for the page's
+// picker; phong_effect shows one, as F1, F2... do.
+extern "C" EMSCRIPTEN_KEEPALIVE const char* phong_effects() {
+  static std::string names;
+  names.clear();
+  if (phong::page && phong::page->viewer)
+    if (const phong::Scene* scene = phong::page->viewer->scene())
+      for (const phong::PostEffect& e : scene->effects)
+        names += (e.engine ? e.name + " (the engine's)" : e.name) + "\n";
+  return names.c_str();
+}
+extern "C" EMSCRIPTEN_KEEPALIVE int phong_shown_effect() {
+  return phong::page && phong::page->viewer ? phong::page->viewer->effect() : -1;
+}
+extern "C" EMSCRIPTEN_KEEPALIVE void phong_effect(int index) {
+  if (phong::page && phong::page->viewer) phong::page->viewer->chooseEffect(index);
 }
 
 int main() {
