@@ -172,8 +172,10 @@ TEST(Meanings, EveryRmNameParsesBackAndEngineNamesDoNot) {
   for (const Meaning& m : meanings()) {
     EXPECT_TRUE(names.insert(m.name).second) << m.name << " named twice";
     const auto parsed = parseMeaning(m.name, false);
+    // Each record lists the meanings its kind of shader takes.
+    const std::string kindList = meaningList(false, shaderKind(m.scope == Scope::Effect));
     const bool listed =
-        (", " + list + ",").find(", " + std::string(m.name) + (takesIndex(m.role) ? " k," : ",")) !=
+        (", " + kindList + ",").find(", " + std::string(m.name) + (takesIndex(m.role) ? " k," : ",")) !=
         std::string::npos;
     if (m.engineOnly) {
       EXPECT_FALSE(parsed) << m.name;
@@ -181,7 +183,7 @@ TEST(Meanings, EveryRmNameParsesBackAndEngineNamesDoNot) {
       EXPECT_EQ(meaningName(m.role), m.name);
       continue;
     }
-    EXPECT_TRUE(listed) << m.name << " missing from " << list;
+    EXPECT_TRUE(listed) << m.name << " missing from " << kindList;
     ASSERT_TRUE(parsed) << m.name;
     EXPECT_EQ(parsed->uniform, m.role) << m.name;
     EXPECT_EQ(parsed->index, 0) << m.name;

@@ -129,7 +129,8 @@ TEST_F(ViewerFrame, TheKeyListIsThePlatformsKeys) {
   start(true);
   EXPECT_EQ(viewer_->keyList(),
             "phong view: W/S A/D Q/E move, arrows or mouse drag look, P pause, L lights, R reload "
-            "the files, Tab panel, Ctrl+S save, Ctrl+Z undo, F12 screenshot, Esc quit\n");
+            "the files, Tab panel, Ctrl+S save, Ctrl+Z undo, F1 no effect, F2.. the effects, F12 "
+            "screenshot, Esc quit\n");
   for (const ViewerKey& k : viewerKeys()) {
     if (!k.listed) continue;
     EXPECT_NE(viewer_->keyList().find(k.help), std::string::npos) << k.help;
@@ -137,7 +138,7 @@ TEST_F(ViewerFrame, TheKeyListIsThePlatformsKeys) {
   start(false);  // no files to read again, no screenshot, no quit: the page
   EXPECT_EQ(viewer_->keyList(),
             "phong view: W/S A/D Q/E move, arrows or mouse drag look, P pause, L lights, "
-            "Tab panel, Ctrl+S save, Ctrl+Z undo\n");
+            "Tab panel, Ctrl+S save, Ctrl+Z undo, F1 no effect, F2.. the effects\n");
 }
 
 TEST_F(ViewerFrame, DrawsTheSceneIntoTheHooksFramebuffer) {
@@ -222,6 +223,39 @@ TEST_F(ViewerFrame, AChangedFileIsReadAgain) {
   EXPECT_NE(out_.str().find("still showing the scene as it was"), std::string::npos) << out_.str();
   EXPECT_TRUE(viewer_->hasErrors());
   EXPECT_EQ(clears_, 0);  // the scene as it was is drawn
+}
+
+TEST_F(ViewerFrame, FKeysChooseTheEffectsInOrderAndF1NoEffect) {
+  start(true);
+  show();
+  ASSERT_TRUE(frame(0.1, press(Key::P))) << out_.str();  // paused: the same frame each time
+  const Pixels plain = readFramebuffer(kW, kH);
+  EXPECT_EQ(viewer_->effect(), -1);
+  frame(0.1, press(Key::F2));  // the first effect: the engine's bw (the scene has no EM.txt)
+  EXPECT_EQ(viewer_->effect(), 0);
+  EXPECT_NE(out_.str().find("phong view: effect bw (the engine's), 1 pass\n"), std::string::npos)
+      << out_.str();
+  const Pixels grey = readFramebuffer(kW, kH);
+  bool changed = false;
+  for (int y = 0; y < kH; ++y)
+    for (int x = 0; x < kW; ++x) {
+      const uint8_t* p = grey.at(x, y);
+      EXPECT_LE(std::abs(p[0] - p[1]) + std::abs(p[1] - p[2]), 2) << x << "," << y;
+      if (std::abs(p[0] - p[1]) + std::abs(p[1] - p[2]) > 2) return;
+      changed |= std::vector<uint8_t>(p, p + 3) != std::vector<uint8_t>(plain.at(x, y),
+                                                                        plain.at(x, y) + 3);
+    }
+  EXPECT_TRUE(changed);
+  frame(0.1, press(Key::F4));
+  EXPECT_EQ(viewer_->effect(), 2);
+  frame(0.1, press(Key::F11));  // no tenth effect: the effect stays
+  EXPECT_EQ(viewer_->effect(), 2);
+  EXPECT_NE(out_.str().find("phong view: no effect on F11: the scene has 4"), std::string::npos)
+      << out_.str();
+  frame(0.1, press(Key::F1));
+  EXPECT_EQ(viewer_->effect(), -1);
+  const Pixels again = readFramebuffer(kW, kH);
+  EXPECT_EQ(again.rgba, plain.rgba);
 }
 
 TEST_F(ViewerFrame, ThePageHasNoReloadScreenshotOrQuit) {

@@ -15,7 +15,7 @@ using A = ViewerAction;
 constexpr const char* kMove = "W/S A/D Q/E move";
 constexpr const char* kLook = "arrows or mouse drag look";
 constexpr const char* kRedo = "Ctrl+Shift+Z or Ctrl+Y redo";
-constexpr const char* kEffects = "F1 no effect, F2.. effects";
+constexpr const char* kEffects = "F1 no effect, F2.. the effects";
 
 // A new key is a row here (a new action also needs its few lines in Viewer::frame).
 constexpr ViewerKey kKeys[] = {
@@ -37,19 +37,19 @@ constexpr ViewerKey kKeys[] = {
     {Key::Z, Mods::Ctrl, A::Undo, "Ctrl+Z undo", true},
     {Key::Z, Mods::CtrlShift, A::Redo, kRedo, false},
     {Key::Y, Mods::Ctrl, A::Redo, kRedo, false},
-    {Key::F12, Mods::Plain, A::Screenshot, "F12 screenshot", true},
-    {Key::Escape, Mods::Plain, A::Quit, "Esc quit", true},
     {Key::F1, Mods::Plain, A::Effect, kEffects, true, -1},
     {Key::F2, Mods::Plain, A::Effect, kEffects, true, 0},
-    {Key::F3, Mods::Plain, A::Effect, kEffects, true, 1},
-    {Key::F4, Mods::Plain, A::Effect, kEffects, true, 2},
-    {Key::F5, Mods::Plain, A::Effect, kEffects, true, 3},
-    {Key::F6, Mods::Plain, A::Effect, kEffects, true, 4},
-    {Key::F7, Mods::Plain, A::Effect, kEffects, true, 5},
-    {Key::F8, Mods::Plain, A::Effect, kEffects, true, 6},
-    {Key::F9, Mods::Plain, A::Effect, kEffects, true, 7},
-    {Key::F10, Mods::Plain, A::Effect, kEffects, true, 8},
-    {Key::F11, Mods::Plain, A::Effect, kEffects, true, 9},
+    {Key::F3, Mods::Plain, A::Effect, "F3 the second effect", false, 1},
+    {Key::F4, Mods::Plain, A::Effect, "F4 the third effect", false, 2},
+    {Key::F5, Mods::Plain, A::Effect, "F5 the fourth effect", false, 3},
+    {Key::F6, Mods::Plain, A::Effect, "F6 the fifth effect", false, 4},
+    {Key::F7, Mods::Plain, A::Effect, "F7 the sixth effect", false, 5},
+    {Key::F8, Mods::Plain, A::Effect, "F8 the seventh effect", false, 6},
+    {Key::F9, Mods::Plain, A::Effect, "F9 the eighth effect", false, 7},
+    {Key::F10, Mods::Plain, A::Effect, "F10 the ninth effect", false, 8},
+    {Key::F11, Mods::Plain, A::Effect, "F11 the tenth effect", false, 9},
+    {Key::F12, Mods::Plain, A::Screenshot, "F12 screenshot", true},
+    {Key::Escape, Mods::Plain, A::Quit, "Esc quit", true},
 };
 
 bool held(A a) { return a < A::Pause; }

@@ -114,7 +114,7 @@ bool PostEffects::draw(Renderer& renderer, const PostEffect& effect, const View&
   }
   glDepthMask(GL_TRUE);
   glEnable(GL_DEPTH_TEST);
-  for (GLuint unit = 0; unit < kPassInputs; ++unit) {
+  for (GLuint unit = 0; unit <= kPassInputs; ++unit) {
     glActiveTexture(GL_TEXTURE0 + unit);
     glBindTexture(GL_TEXTURE_2D, 0);
   }
@@ -148,6 +148,9 @@ void PostEffects::drawPass(const EffectPass& pass, const View& view, const Rende
     glActiveTexture(GL_TEXTURE0 + static_cast<GLenum>(i));
     glBindTexture(GL_TEXTURE_2D, texture);
   }
+  // A sampler given no input reads the unit after them: nothing there, so black.
+  glActiveTexture(GL_TEXTURE0 + static_cast<GLenum>(kPassInputs));
+  glBindTexture(GL_TEXTURE_2D, 0);
   glUseProgram(program.id());
   FrameUniforms frameUniforms;
   frameUniforms.time = static_cast<float>(view.seconds);

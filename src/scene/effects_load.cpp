@@ -85,9 +85,8 @@ void addEngineEffects(Scene& scene, const fs::path& shaders, int firstId, Diagno
       if (fresh) {
         const PathRef fsRef{p.fs, {}};
         RecordHead head{static_cast<int>(scene.effectShaders.size()), p.fs, {}, Purpose::General};
-        if (std::optional<Shader> s = readShader({head, vs, fsRef, {}, {}}, roots, shaders, report,
-                                                 {}, out)) {
-          s->kind = ShaderKind::Effect;
+        if (std::optional<Shader> s = readShader({head, vs, fsRef, {}, {}, ShaderKind::Effect},
+                                                 roots, shaders, report, {}, out)) {
           at->second = static_cast<int>(scene.effectShaders.size());
           scene.effectShaders.push_back(std::move(*s));
         }
@@ -154,11 +153,11 @@ class EmLoader {
     if (!opt_.engineShaders.empty()) roots_.push_back(opt_.engineShaders);
     std::map<int, int> shaderIndex;  // EM shader ID -> index into effectShaders
     for (const EmShaderDesc& s : file.shaders) {
-      std::vector<BindingLine> bindings = s.bindings;
-      PathRef vs = located(s.vs, dir, report), fs = located(s.fs, dir, report);
-      if (std::optional<Shader> shader = readShader({s.head, vs, fs, bindings, {}}, roots_,
-                                                    opt_.engineShaders, report, text_, out_)) {
-        shader->kind = ShaderKind::Effect;
+      searchFor(s.vs, dir, report);
+      searchFor(s.fs, dir, report);
+      if (std::optional<Shader> shader =
+              readShader({s.head, s.vs, s.fs, s.bindings, {}, ShaderKind::Effect}, roots_,
+                         opt_.engineShaders, report, text_, out_)) {
         shaderIndex[s.head.id] = static_cast<int>(scene_.effectShaders.size());
         scene_.effectShaders.push_back(std::move(*shader));
       }
@@ -179,11 +178,11 @@ class EmLoader {
   }
 
  private:
-  // `ref` as found: under the roots as written, else by its name below the EM.txt's folder,
-  // whose folder then joins the roots (warned once, with the --base that says so).
-  PathRef located(const PathRef& ref, const fs::path& dir, SourceReporter& report) {
+  // When `ref` is not under the roots as written, the folder below EM.txt's (or its parent) that
+  // holds a file of its name joins the roots (warned, with the --base that says so).
+  void searchFor(const PathRef& ref, const fs::path& dir, SourceReporter& report) {
     std::vector<fs::path> tried;
-    if (resolvePath(ref.path, roots_, false, tried)) return ref;
+    if (resolvePath(ref.path, roots_, false, tried)) return;
     std::string written = ref.path;
     std::replace(written.begin(), written.end(), '\\', '/');
     for (const fs::path& folder : {dir, dir / ".."})
@@ -194,9 +193,8 @@ class EmLoader {
                            "lead: found it as '" + found->string() + "', and look there for " +
                            "the others (say so with --base " + base.string() + ")");
         roots_.insert(roots_.begin() + static_cast<long>(opt_.bases.size()), base);
-        return ref;
+        return;
       }
-    return ref;  // readShader reports where it looked
   }
 
   Scene& scene_;

@@ -78,12 +78,17 @@ std::optional<Shader> readShader(const ShaderRecord& s, const std::vector<fs::pa
   if (!isShaderText(*fsText, s.fs, report) || !vsOk) return std::nullopt;
   Shader shader{s.head, vs->string(), fs->string(), {}, {}, {}, {}, s.states, {}, {}, {}};
   bool ok = true;
+  shader.kind = s.kind;
   for (const BindingLine& b : s.bindings) {
-    if (!parseMeaning(b.meaning, b.attribute)) {
+    const std::optional<ParsedMeaning> m = parseMeaning(b.meaning, b.attribute);
+    if (!m || !takesMeaning(s.kind, m->uniform)) {
       report.error(b.meaningPlace.line, b.meaningPlace.col, b.meaningPlace.length,
-                   "unknown " + std::string(b.attribute ? "attribute" : "uniform") +
-                       " meaning '" + b.meaning + "' for '" + b.name + "': expected " +
-                       meaningList(b.attribute));
+                   std::string(m ? "" : "unknown ") + (b.attribute ? "attribute" : "uniform") +
+                       " meaning '" + b.meaning + "' for '" + b.name + "'" +
+                       (m ? (s.kind == ShaderKind::Effect ? ": an effect pass has no object"
+                                                          : ": an effect pass's, not an object's")
+                          : std::string()) +
+                       ": expected " + meaningList(b.attribute, s.kind));
       ok = false;
       continue;
     }

@@ -34,6 +34,7 @@ struct ShaderRecord {
   const PathRef& fs;
   std::span<const BindingLine> bindings;
   RenderStates states;
+  ShaderKind kind = ShaderKind::Scene;
 };
 
 // The record's shader: both stages found under `roots`, read, checked to be text and their

@@ -773,7 +773,7 @@ std::optional<ParsedMeaning> parseMeaning(std::string_view text, bool attribute)
   return std::nullopt;
 }
 
-std::string meaningList(bool attribute) {
+std::string meaningList(bool attribute, ShaderKind kind) {
   std::string out;
   if (attribute) {
     for (const AttributeMeaningName& a : kAttributeMeanings)
@@ -781,7 +781,7 @@ std::string meaningList(bool attribute) {
     return out;
   }
   for (const Meaning& u : meanings()) {
-    if (u.engineOnly) continue;
+    if (u.engineOnly || !takesMeaning(kind, u.role)) continue;
     out += (out.empty() ? "" : ", ") + std::string(u.name);
     if (takesIndex(u.role)) out += " k";
   }

@@ -99,8 +99,9 @@ struct ParsedMeaning {
   int index = 0;
 };
 std::optional<ParsedMeaning> parseMeaning(std::string_view text, bool attribute);
-// The meanings RM.txt may name, for messages: "WORLD, VIEW, ...".
-std::string meaningList(bool attribute);
+// The meanings a shader record of `kind` (RM.txt's, EM.txt's) may name, for messages: "WORLD,
+// VIEW, ...".
+std::string meaningList(bool attribute, ShaderKind kind = ShaderKind::Scene);
 // The RM.txt spelling of a meaning ("WORLD_VIEW_PROJECTION", "TEXTURE 2").
 std::string meaningName(UniformRole role, int index = 0);
 std::string meaningName(AttributeRole role);
