@@ -28,3 +28,10 @@ if(PHONG_HAVE_CALLGRIND_H)
   target_compile_definitions(phong_bench_render_count PRIVATE
     PHONG_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 endif()
+
+# Post effects: frames with each effect against the frame without, and each effect's passes alone.
+add_executable(phong_bench_effects effects_bench.cpp)
+target_include_directories(phong_bench_effects PRIVATE ${CMAKE_SOURCE_DIR}/src)
+target_link_libraries(phong_bench_effects PRIVATE phong_gpu phong_scene benchmark::benchmark
+  phong_warnings)
+target_compile_definitions(phong_bench_effects PRIVATE PHONG_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

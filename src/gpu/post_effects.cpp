@@ -89,6 +89,22 @@ const RenderTarget* PostEffects::target(int number, int divisor, int width, int 
 
 bool PostEffects::draw(Renderer& renderer, const PostEffect& effect, const View& view,
                        GLuint screen, std::string& error) {
+  if (!makeTargets(effect, view, error)) return false;
+  Pass scene{view};
+  scene.target = used_[0];
+  renderer.draw(scene);
+  runPasses(effect, view, screen);
+  return true;
+}
+
+bool PostEffects::drawPasses(const PostEffect& effect, const View& view, GLuint screen,
+                             std::string& error) {
+  if (!makeTargets(effect, view, error)) return false;
+  runPasses(effect, view, screen);
+  return true;
+}
+
+bool PostEffects::makeTargets(const PostEffect& effect, const View& view, std::string& error) {
   if (!drawable(effect)) {
     error = "the effect " + effect.name + " cannot be drawn: its shaders did not build";
     return false;
@@ -100,9 +116,10 @@ bool PostEffects::draw(Renderer& renderer, const PostEffect& effect, const View&
     if (!t) return false;
     used_.push_back(t);
   }
-  Pass scene{view};
-  scene.target = used_[0];
-  renderer.draw(scene);
+  return true;
+}
+
+void PostEffects::runPasses(const PostEffect& effect, const View& view, GLuint screen) {
   glDisable(GL_DEPTH_TEST);
   glDisable(GL_BLEND);
   glDisable(GL_CULL_FACE);
@@ -121,7 +138,6 @@ bool PostEffects::draw(Renderer& renderer, const PostEffect& effect, const View&
   glActiveTexture(GL_TEXTURE0);
   glBindFramebuffer(GL_FRAMEBUFFER, screen);
   glViewport(0, 0, view.width, view.height);
-  return true;
 }
 
 void PostEffects::drawPass(const EffectPass& pass, const View& view, const RenderTarget* into,

@@ -38,11 +38,16 @@ class PostEffects {
   bool draw(Renderer& renderer, const PostEffect& effect, const View& view, GLuint screen,
             std::string& error);
 
+  // The passes alone, over whatever target 1 holds: what an effect costs beside its scene.
+  bool drawPasses(const PostEffect& effect, const View& view, GLuint screen, std::string& error);
+
   // How many targets have been made (for tests: once per size, not per frame).
   size_t targetsMade() const { return made_; }
 
  private:
   const RenderTarget* target(int number, int divisor, int width, int height, std::string& error);
+  bool makeTargets(const PostEffect& effect, const View& view, std::string& error);
+  void runPasses(const PostEffect& effect, const View& view, GLuint screen);
   void drawPass(const EffectPass& pass, const View& view, const RenderTarget* into,
                 GLuint screen);
   std::vector<const RenderTarget*> used_;  // the current effect's targets, by number - 1

@@ -26,11 +26,14 @@ std::optional<int> wholeNumber(std::string_view s) {
 }  // namespace
 
 std::optional<size_t> findEffect(std::span<const PostEffect> effects, std::string_view nameOrId) {
+  const bool engineOnly = nameOrId.size() > kEnginePrefix.size() &&
+                          sameWord(nameOrId.substr(0, kEnginePrefix.size()), kEnginePrefix);
+  if (engineOnly) nameOrId.remove_prefix(kEnginePrefix.size());
   const std::optional<int> id = wholeNumber(nameOrId);
   for (bool engine : {false, true})
     for (size_t i = 0; i < effects.size(); ++i) {
       const PostEffect& e = effects[i];
-      if (e.engine != engine) continue;
+      if (e.engine != engine || (engineOnly && !engine)) continue;
       if ((id && !engine && e.id == *id) || sameWord(e.name, nameOrId)) return i;
     }
   return std::nullopt;
@@ -40,7 +43,15 @@ std::string effectList(std::span<const PostEffect> effects) {
   std::string out;
   for (const PostEffect& e : effects) {
     out += out.empty() ? "" : ", ";
-    out += e.engine ? e.name : (e.name.empty() ? "?" : e.name) + " (ID " + std::to_string(e.id) + ")";
+    if (!e.engine) {
+      out += (e.name.empty() ? "?" : e.name) + " (ID " + std::to_string(e.id) + ")";
+      continue;
+    }
+    // An EM.txt effect of the same name hides it from the plain name.
+    const bool hidden = std::any_of(effects.begin(), effects.end(), [&](const PostEffect& o) {
+      return !o.engine && sameWord(o.name, e.name);
+    });
+    out += (hidden ? std::string(kEnginePrefix) : std::string()) + e.name;
   }
   return out.empty() ? "none" : out;
 }

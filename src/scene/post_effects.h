@@ -38,8 +38,11 @@ struct PostEffect {
 // The engine's effects, by name.
 inline constexpr std::array<std::string_view, 4> kEngineEffects = {"bw", "blur", "bloom", "dof"};
 
+// "engine:bloom" names the engine's bloom even where an EM.txt effect is called Bloom.
+inline constexpr std::string_view kEnginePrefix = "engine:";
+
 // The effect `nameOrId` names: an EM.txt effect by ID or by name in any case, else an engine
-// effect by name; nullopt when none does.
+// effect by name (or kEnginePrefix and its name); nullopt when none does.
 std::optional<size_t> findEffect(std::span<const PostEffect> effects, std::string_view nameOrId);
 // "BW (ID 0), Blur (ID 1), ..., bw, blur, bloom, dof": for messages.
 std::string effectList(std::span<const PostEffect> effects);
