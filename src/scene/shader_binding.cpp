@@ -641,11 +641,12 @@ void bindEffectSamplers(std::vector<UniformBinding>& samplers) {
       numbersByStem[stemOf(b.input.name)].insert(*n);
     }
   }
+  const bool zeroTaken = claimed.count(0) > 0;
   for (UniformBinding& b : samplers) {
     const auto k = trailingNumber(b.input.name);
     if (!undecided(b) || !k) continue;
     const std::set<int>& numbers = numbersByStem[stemOf(b.input.name)];
-    const bool oneBased = !claimed.count(0) && *numbers.begin() == 1 &&
+    const bool oneBased = !zeroTaken && *numbers.begin() == 1 &&
                           *numbers.rbegin() == static_cast<int>(numbers.size());
     b.role = UniformRole::EffectInput;
     b.index = oneBased ? *k - 1 : *k;
