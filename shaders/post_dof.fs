@@ -3,7 +3,7 @@
 precision highp float;
 
 uniform sampler2D u_texture0;  // the picture
-uniform sampler2D u_texture1;  // its depth
+uniform highp sampler2D u_texture1;  // its depth: highp, or a GL may read it at 16 bits
 uniform sampler2D u_texture2;  // the picture blurred (smaller, filtered up)
 uniform float u_near;
 uniform float u_far;
