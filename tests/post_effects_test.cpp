@@ -1,10 +1,12 @@
 // Post effects (scene/post_effects, gpu/post_effects): where a pass's samplers read, a pass's
 // values, choosing an effect, effect shaders bound by meaning; then every effect of both corpus
 // EM.txt files and the engine's, drawn over a 64x48 frame of scenes/tarea10, against a CPU model
-// of each pass's maths over that frame: bilinear CLAMP_TO_EDGE sampling (depth NEAREST), each
-// fragment at its centre, a byte per channel kept between passes. Every pixel within 2/255 per
-// channel, none left out. Then passes that ping-pong between FBOs in any order, targets made once
-// per size, and an effect drawn into a run of frames.
+// of each pass's maths over that frame: bilinear CLAMP_TO_EDGE sampling (depth NEAREST, read
+// back through a pass), each fragment at its centre, a byte per channel kept between passes.
+// Every pixel within 2/255 per channel; the two longest chains (the engine's 12-pass bloom,
+// omyto's 4-pass DOF) every pixel within 3/255 and 99% within 2/255; Nhan's five sub-texel blurs
+// pass by pass. Then passes that ping-pong between FBOs in any order, targets made once per size,
+// and an effect drawn into a run of frames.
 #include "gpu/post_effects.h"
 
 #include <gtest/gtest.h>
