@@ -3,10 +3,10 @@
 // EM.txt files and the engine's, drawn over a 64x48 frame of scenes/tarea10, against a CPU model
 // of each pass's maths over that frame: bilinear CLAMP_TO_EDGE sampling (depth NEAREST, read
 // back through a pass), each fragment at its centre, a byte per channel kept between passes.
-// Every pixel within 2/255 per channel; the two longest chains (the engine's 12-pass bloom,
-// omyto's 4-pass DOF) every pixel within 3/255 and 99% within 2/255; Nhan's five sub-texel blurs
-// pass by pass. Then passes that ping-pong between FBOs in any order, targets made once per size,
-// and an effect drawn into a run of frames.
+// Every pixel within 2/255 per channel, but for omyto's DOF (four passes, each dividing by a
+// depth-weighted total): every pixel within 3/255 and 99% within 2/255; Nhan's five sub-texel
+// blurs are checked pass by pass. Then passes that ping-pong between FBOs in any order, targets
+// made once per size, and an effect drawn into a run of frames.
 #include "gpu/post_effects.h"
 
 #include <gtest/gtest.h>
@@ -19,7 +19,9 @@
 #include <glm/vec2.hpp>
 #include <glm/vec4.hpp>
 #include <optional>
+#include <set>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "gpu/context.h"
@@ -491,15 +493,18 @@ Frame engineBw(const Frame& in) {
   return drawQuad(in.w, in.h, [&](glm::vec2 uv) { return grey(luminance(linear(in, uv))); });
 }
 
-Frame engineCopy(const Frame& in, int w, int h) {
-  return drawQuad(w, h, [&](glm::vec2 uv) { return glm::vec4(glm::vec3(linear(in, uv)), 1.0f); });
-}
-
-Frame engineBright(const Frame& in, int w, int h, float threshold) {
+// post_down.fs: a smaller copy, 4 bilinear fetches a quarter of a target texel from its centre
+// averaged; of that, only what is brighter than the threshold (0: all).
+Frame engineDown(const Frame& in, int w, int h, float threshold) {
+  const glm::vec2 d = 0.25f / glm::vec2(static_cast<float>(w), static_cast<float>(h));
   return drawQuad(w, h, [&](glm::vec2 uv) {
-    const glm::vec3 c = linear(in, uv);
+    const glm::vec3 c = 0.25f * (glm::vec3(linear(in, uv + glm::vec2(-d.x, -d.y))) +
+                                 glm::vec3(linear(in, uv + glm::vec2(d.x, -d.y))) +
+                                 glm::vec3(linear(in, uv + glm::vec2(-d.x, d.y))) +
+                                 glm::vec3(linear(in, uv + glm::vec2(d.x, d.y))));
     const float l = luminance(c);
-    return glm::vec4(c * (std::max(l - threshold, 0.0f) / std::max(l, 1e-4f)), 1.0f);
+    const float keep = threshold > 0.0f ? std::max(l - threshold, 0.0f) / std::max(l, 1e-4f) : 1.0f;
+    return glm::vec4(c * keep, 1.0f);
   });
 }
 
@@ -624,17 +629,21 @@ class PostEffectsGpu : public ::testing::Test {
   }
   Pixels straight() { return straight(view_); }
 
-  // The frame through effect `index` (into Scene::effects), `times` times over.
-  Pixels through(PostEffects& fx, size_t index, const View& view, int times = 1) {
+  // The frame through `effect`, `times` times over.
+  Pixels through(PostEffects& fx, const PostEffect& effect, const View& view, int times = 1) {
     context_->makeCurrent();
     std::string error;
     for (int i = 0; i < times; ++i)
-      EXPECT_TRUE(fx.draw(*renderer_, index, view, context_->target().framebuffer(), error))
+      EXPECT_TRUE(fx.draw(*renderer_, effect, view, context_->target().framebuffer(), error))
           << error;
     EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
     return renderer_->readPixels(view.width, view.height);
   }
-  Pixels through(size_t index) { return through(*fx_, index, view_); }
+  // ... through Scene::effects[index].
+  Pixels through(size_t index, const View& view, int times = 1) {
+    return through(*fx_, scene_->effects.at(index), view, times);
+  }
+  Pixels through(size_t index) { return through(index, view_); }
 
   // Effect `index`'s first `count` passes, the last drawn onto the screen instead of its
   // target: what that target holds after them (a course effect's targets are the frame's size).
@@ -642,17 +651,10 @@ class PostEffectsGpu : public ::testing::Test {
     const PostEffect& e = scene_->effects.at(index);
     EXPECT_EQ(std::count(e.divisors.begin(), e.divisors.end(), 1),
               static_cast<long>(e.divisors.size()));
-    Scene s;
-    s.camera = scene_->camera;
-    s.effectsNeeded = true;
-    s.effectShaders = scene_->effectShaders;
-    std::vector<EffectPass> passes(e.passes.begin(), e.passes.begin() + static_cast<long>(count));
-    passes.back().target = 0;
-    s.effects.push_back(PostEffect{e.id, e.name, e.engine, e.divisors, passes});
-    Diagnostics d;
-    PostEffects alone = PostEffects::create(s, d);
-    EXPECT_FALSE(d.hasErrors()) << format(d);
-    return through(alone, 0, view_);
+    PostEffect first = e;
+    first.passes.resize(count);
+    first.passes.back().target = 0;
+    return through(*fx_, first, view_);
   }
 
   // The course's bloom's first pass: where the frame's brightness is within mediump's reach of
@@ -683,13 +685,12 @@ class PostEffectsGpu : public ::testing::Test {
       shader.fsSource = test::replacedOnce(kDepthShader, "PRECISION", highp ? "highp" : "");
       shader.kind = ShaderKind::Effect;
       s.effectShaders.push_back(shader);
-      EffectPass pass{"depth", 0, {depth(1), kNone, kNone}, 0, {}, 0};
-      s.effects.push_back(PostEffect{0, "depth", false, {1}, {pass}});
       Diagnostics d;
       fx = PostEffects::create(s, d);
       EXPECT_FALSE(d.hasErrors()) << format(d);
     }
-    const Pixels p = through(*fx, 0, view_);
+    const EffectPass pass{"depth", 0, {depth(1), kNone, kNone}, 0, {}, 0};
+    const Pixels p = through(*fx, PostEffect{0, "depth", false, {1}, {pass}}, view_);
     Frame f = fromPixels(p);
     for (size_t i = 0; i < f.px.size(); ++i) {
       const glm::vec4 c = glm::round(f.px[i] * 255.0f);
@@ -716,7 +717,7 @@ TEST_F(PostEffectsGpu, EveryCorpusEffectDrawsThroughItsOwnShaders) {
     size_t fromFile = 0;
     for (size_t i = 0; i < scene_->effects.size(); ++i) {
       const PostEffect& e = scene_->effects[i];
-      EXPECT_TRUE(fx_->drawable(i)) << e.name;
+      EXPECT_TRUE(fx_->drawable(e)) << e.name;
       if (e.engine) continue;
       ++fromFile;
       for (const EffectPass& p : e.passes)
@@ -846,22 +847,20 @@ TEST_F(PostEffectsGpu, EnginesBwBlurBloomAndDof) {
   EXPECT_TRUE(matches(through(effect("blur")), engineBlur(across, 2.0f, kDown)))
       << "the engine's blur";
 
-  // Half size, then 1/4 and 1/8, each blurred, summed back up and added.
-  Frame t2 = engineBright(in, kW / 2, kH / 2, 0.7f);
-  Frame t4 = engineCopy(t2, kW / 4, kH / 4);
-  Frame t6 = engineCopy(t4, kW / 8, kH / 8);
-  t6 = engineBlur(engineBlur(t6, 1.0f, kAcross), 1.0f, kDown);
-  t4 = engineBlur(engineBlur(t4, 1.0f, kAcross), 1.0f, kDown);
-  t2 = engineBlur(engineBlur(t2, 1.0f, kAcross), 1.0f, kDown);
-  const Frame t5 = engineAdd(t4, t6, kW / 4, kH / 4, 1.0f);
-  const Frame t3 = engineAdd(t2, t5, kW / 2, kH / 2, 1.0f);
-  EXPECT_TRUE(chainMatches(through(effect("bloom")), engineAdd(in, t3, kW, kH, 0.8f)))
+  // Bright parts at a quarter of the size, blurred at 1/8 and 1/16, summed, added.
+  const Frame quarter = engineDown(in, kW / 4, kH / 4, 0.7f);
+  Frame eighth = engineDown(quarter, kW / 8, kH / 8, 0.0f);
+  eighth = engineBlur(engineBlur(eighth, 1.0f, kAcross), 1.0f, kDown);
+  Frame sixteenth = engineDown(eighth, kW / 16, kH / 16, 0.0f);
+  sixteenth = engineBlur(engineBlur(sixteenth, 1.0f, kAcross), 1.0f, kDown);
+  const Frame glow = engineAdd(eighth, sixteenth, kW / 8, kH / 8, 1.0f);
+  EXPECT_TRUE(matches(through(effect("bloom")), engineAdd(in, glow, kW, kH, 0.8f)))
       << "the engine's bloom";
 
-  // A blurred half-size copy, mixed in by the distance from the focus.
+  // A blurred copy a quarter of the size, mixed in by the distance from the focus.
   const Frame z = sceneDepth();
-  const Frame half = engineCopy(in, kW / 2, kH / 2);
-  const Frame soft = engineBlur(engineBlur(half, 1.5f, kAcross), 1.5f, kDown);
+  const Frame soft =
+      engineBlur(engineBlur(engineDown(in, kW / 4, kH / 4, 0.0f), 1.0f, kAcross), 1.0f, kDown);
   const float n = view_.nearPlane, f = view_.farPlane;
   const float focus = glm::length(scene_->camera.target - scene_->camera.position);
   const float fade = std::max(focus * 0.5f, n);
@@ -899,7 +898,8 @@ uniform sampler2D u_texture0;
 uniform sampler2D u_texture1;
 varying vec2 v_uv;
 void main() {
-  gl_FragColor = vec4(texture2D(u_texture0, v_uv).rgb * 0.6 + texture2D(u_texture1, v_uv).brg * 0.4, 1.0);
+  gl_FragColor = vec4(texture2D(u_texture0, v_uv).rgb * 0.6 +
+                      texture2D(u_texture1, v_uv).brg * 0.4, 1.0);
 }
 )";
 const char* const kThreeFs = R"(precision mediump float;
@@ -999,34 +999,50 @@ TEST_F(PostEffectsGpu, TargetsAreMadeOncePerSizeAndRemadeOnResize) {
   REQUIRE_CORPUS(kOmyto);
   ASSERT_TRUE(load(corpusEm(kOmyto)));
   const size_t bloom = effect("BLOOM"), blur = effect("BLUR");
-  const size_t courseTargets = scene_->effects[bloom].divisors.size();
-  ASSERT_EQ(courseTargets, 3u) << "NoFBO 3";
+  ASSERT_EQ(scene_->effects[bloom].divisors.size(), 3u) << "NoFBO 3";
   EXPECT_EQ(fx_->targetsMade(), 0u) << "none before a frame";
-  const Pixels first = through(*fx_, bloom, view_);
-  EXPECT_EQ(fx_->targetsMade(), courseTargets);
-  EXPECT_EQ(through(*fx_, bloom, view_, 3).rgba, first.rgba) << "the same frame each time";
-  EXPECT_EQ(fx_->targetsMade(), courseTargets) << "drawn 4 times, made once";
+  const Pixels first = through(bloom);
+  EXPECT_EQ(fx_->targetsMade(), 3u);
+  EXPECT_EQ(through(bloom, view_, 3).rgba, first.rgba) << "the same frame each time";
+  EXPECT_EQ(fx_->targetsMade(), 3u) << "drawn 4 times, made once";
 
   const View small = View::of(scene_->camera, 0.0, kW / 2, kH / 2);
-  through(*fx_, bloom, small, 3);
-  EXPECT_EQ(fx_->targetsMade(), 2 * courseTargets) << "another size: made again, once";
-  through(*fx_, blur, small, 3);
-  EXPECT_EQ(fx_->targetsMade(), 2 * courseTargets) << "BLUR uses the same FBO numbers and size";
+  through(bloom, small, 3);
+  EXPECT_EQ(fx_->targetsMade(), 6u) << "another size: made again, once";
+  through(blur, small, 3);
+  EXPECT_EQ(fx_->targetsMade(), 6u) << "BLUR uses the same FBO numbers at the same size";
 
-  // The engine's bloom: FBO 1 at the frame's size is there; 2..7 at 1/2, 1/4, 1/8 are new.
+  // The engine's effects: a target is one (number, size); those of another frame size go.
   EXPECT_EQ(effect("bloom"), bloom) << "the file's BLOOM before the engine's";
-  std::optional<size_t> engine;
-  for (size_t i = 0; i < scene_->effects.size(); ++i)
-    if (scene_->effects[i].engine && scene_->effects[i].name == "bloom") engine = i;
-  ASSERT_TRUE(engine);
-  ASSERT_EQ(scene_->effects[*engine].divisors.size(), 7u);
-  through(*fx_, *engine, small, 2);
-  EXPECT_EQ(fx_->targetsMade(), 2 * courseTargets + 6);
+  std::set<std::tuple<int, int, int>> held;
+  size_t made = 6;
+  auto draw = [&](const std::string& engineName, const View& v) {
+    const auto e =
+        std::find_if(scene_->effects.begin(), scene_->effects.end(),
+                     [&](const PostEffect& x) { return x.engine && x.name == engineName; });
+    ASSERT_NE(e, scene_->effects.end()) << engineName;
+    for (size_t n = 0; n < e->divisors.size(); ++n)
+      made += held.insert({static_cast<int>(n + 1), std::max(v.width / e->divisors[n], 1),
+                           std::max(v.height / e->divisors[n], 1)})
+                  .second;
+    through(*fx_, *e, v, 2);
+    EXPECT_EQ(fx_->targetsMade(), made) << engineName << " at " << v.width << "x" << v.height;
+  };
+  for (int n : {1, 2, 3}) held.insert({n, kW / 2, kH / 2});
+  draw("bloom", small);
+  EXPECT_GT(made, 6u) << "the engine's bloom has smaller targets of its own";
+  draw("dof", small);
+  draw("blur", small);
+  draw("bloom", small);
+  draw("dof", small);
+  const size_t before = made;
+  draw("blur", small);
+  EXPECT_EQ(made, before);
 
   // Back to the first size: the small ones are dropped and these made anew, once.
-  through(*fx_, bloom, view_, 2);
-  EXPECT_EQ(fx_->targetsMade(), 3 * courseTargets + 6);
-  EXPECT_EQ(through(*fx_, bloom, view_).rgba, first.rgba) << "and the frame is as before";
+  through(bloom, view_, 2);
+  EXPECT_EQ(fx_->targetsMade(), made + 3);
+  EXPECT_EQ(through(bloom).rgba, first.rgba) << "and the frame is as before";
 }
 
 // ---- An effect drawn into a run of frames ---------------------------------------------------
