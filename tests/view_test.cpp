@@ -339,3 +339,37 @@ TEST(View, SaveWritesTheSetEdits) {
             phong::test::replacedOnce(sm, "COLOR 0.2, 0.4, 1.0", "COLOR 1, 0.5, 0"));
   EXPECT_EQ(viewer.close(), 0) << viewer.output();
 }
+
+// A course folder's EM.txt under the course's keys: F1 no effect, F2 BW, F3 Blur, F4 Bloom; F12
+// saves the window's frame, grey under BW.
+TEST(View, FKeysShowACourseFoldersEffects) {
+  REQUIRE_CORPUS("Nhan1989__SimpleOpenGLESFramework");
+  const fs::path entry = fs::path(PHONG_CORPUS_DIR) / "Nhan1989__SimpleOpenGLESFramework";
+  TempDir dir;
+  Viewer viewer(dir, phong::test::shellQuote((entry / "Resources/SM.txt").string()) + " --rm " +
+                         phong::test::shellQuote((entry / "Resources/RM.txt").string()));
+  ASSERT_TRUE(viewer.waitFor("Esc quit")) << viewer.output();
+  ASSERT_TRUE(viewer.xdotool("key F2 sleep 0.5 key F12"));
+  ASSERT_TRUE(viewer.waitFor("phong view: effect BW, 1 pass")) << viewer.output();
+  ASSERT_TRUE(viewer.waitFor("phong view: saved phong_")) << viewer.output();
+  ASSERT_TRUE(viewer.xdotool("sleep 0.5 key F3"));
+  ASSERT_TRUE(viewer.waitFor("phong view: effect Blur, 1 pass")) << viewer.output();
+  ASSERT_TRUE(viewer.xdotool("sleep 0.5 key F4"));
+  ASSERT_TRUE(viewer.waitFor("phong view: effect Bloom, 7 passes")) << viewer.output();
+  ASSERT_TRUE(viewer.xdotool("sleep 0.5 key F1"));
+  ASSERT_TRUE(viewer.waitFor("phong view: no effect")) << viewer.output();
+  EXPECT_EQ(viewer.close(), 0) << viewer.output();
+  std::optional<fs::path> shot;
+  for (const fs::directory_entry& e : fs::directory_iterator(dir.path()))
+    if (e.path().extension() == ".png") shot = e.path();
+  ASSERT_TRUE(shot) << viewer.output();
+  const phong::Pixels px = readShot(*shot);
+  ASSERT_GT(px.width, 0);
+  int coloured = 0;
+  for (int y = 0; y < px.height; ++y)
+    for (int x = 0; x < px.width; ++x) {
+      const uint8_t* p = px.at(x, y);
+      coloured += std::abs(p[0] - p[1]) + std::abs(p[1] - p[2]) > 3;
+    }
+  EXPECT_EQ(coloured, 0) << "the frame under BW is not grey";
+}

@@ -1,5 +1,6 @@
 #include "app/effect_summary.h"
 
+#include <algorithm>
 #include <set>
 
 #include "app/summary.h"
@@ -66,8 +67,29 @@ void warnUnseen(const Scene& scene, const PostEffect& e, const PostEffects* effe
                            ", which this pass does not give: it reads black");
         continue;
       }
-      for (int k = 0; k < std::max(u.input.size, 1); ++k) sampled.insert(*at + static_cast<size_t>(k));
+      for (int k = 0; k < std::max(u.input.size, 1); ++k)
+        sampled.insert(*at + static_cast<size_t>(k));
     }
+    // The numbers its shader reads: OtherData[0] for the step, EFFECT_DATA k, and depth of
+    // field's four after it when there are five.
+    int used = -1;
+    for (const UniformBinding& u : program->bindings().uniforms) {
+      if (u.role == UniformRole::EffectStep) used = std::max(used, 0);
+      if (u.role == UniformRole::EffectData)
+        used = std::max(used, u.index + std::max(u.input.size, 1) - 1);
+      if (p.data.size() >= 5 &&
+          (u.role == UniformRole::EffectNear || u.role == UniformRole::EffectFar ||
+           u.role == UniformRole::EffectFade || u.role == UniformRole::EffectClarity))
+        used = std::max(used, 4);
+    }
+    if (static_cast<int>(p.data.size()) > used + 1 && !(p.data.size() == 1 && p.data[0] == 0.0f))
+      report.warning(p.line, 0, 0,
+                     "OtherData gives " + std::to_string(p.data.size()) + " number" +
+                         (p.data.size() == 1 ? "" : "s") + "; " +
+                         shaderName(scene.effectShaders[static_cast<size_t>(p.shader)]) +
+                         (used < 0 ? " reads none of it: it does nothing"
+                                   : " reads the first " + std::to_string(used + 1) +
+                                         ": the rest do nothing"));
     for (size_t i = 0; i < kPassInputs; ++i)
       if (p.inputs[i].kind != InputKind::None && !sampled.count(i))
         report.warning(p.line, 0, 0,

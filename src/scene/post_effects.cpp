@@ -29,6 +29,7 @@ std::optional<size_t> findEffect(std::span<const PostEffect> effects, std::strin
   const bool engineOnly = nameOrId.size() > kEnginePrefix.size() &&
                           sameWord(nameOrId.substr(0, kEnginePrefix.size()), kEnginePrefix);
   if (engineOnly) nameOrId.remove_prefix(kEnginePrefix.size());
+  if (nameOrId.empty()) return std::nullopt;
   const std::optional<int> id = wholeNumber(nameOrId);
   for (bool engine : {false, true})
     for (size_t i = 0; i < effects.size(); ++i) {
