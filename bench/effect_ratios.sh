@@ -14,16 +14,17 @@ python3 - "$dir/effects.json" <<'PY'
 import json, sys
 def base_name(run_name):
     return "/".join(p for p in run_name.split("/") if not p.startswith("min_time:") and p != "real_time")
-runs = {base_name(b["run_name"]): b["real_time"] for b in json.load(open(sys.argv[1]))["benchmarks"]
-        if b.get("aggregate_name") == "median"}
-plain = runs["BM_Frame/none"]
-print(f"default scene, 960x720, no effect: {plain:.2f} ms")
-for name, t in runs.items():
-    if not name.startswith("BM_Frame/") or name == "BM_Frame/none":
-        continue
-    effect = name[len("BM_Frame/"):]
-    passes = runs[f"BM_Passes/{effect}"]
-    added = t - plain
-    print(f"{effect:24s} frame {t:7.2f} ms ({t / plain:.2f}x), adds {added:6.2f} ms; "
-          f"its passes alone {passes:6.2f} ms: {added / passes:.2f}x")
+medians = [b for b in json.load(open(sys.argv[1]))["benchmarks"] if b.get("aggregate_name") == "median"]
+for key, what in (("real_time", "wall time"), ("all_threads_cpu_ms", "CPU time, all threads")):
+    runs = {base_name(b["run_name"]): b[key] for b in medians}
+    plain = runs["BM_Frame/none"]
+    print(f"{what}: default scene, 960x720, no effect: {plain:.2f} ms")
+    for name, t in runs.items():
+        if not name.startswith("BM_Frame/") or name == "BM_Frame/none":
+            continue
+        effect = name[len("BM_Frame/"):]
+        passes = runs[f"BM_Passes/{effect}"]
+        added = t - plain
+        print(f"  {effect:24s} frame {t:7.2f} ms ({t / plain:.2f}x), adds {added:6.2f} ms; "
+              f"its passes alone {passes:6.2f} ms: {added / passes:.2f}x")
 PY

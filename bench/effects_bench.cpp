@@ -5,6 +5,7 @@
 #include <benchmark/benchmark.h>
 
 #include <cstdlib>
+#include <ctime>
 #include <filesystem>
 #include <iostream>
 #include <string>
@@ -66,6 +67,12 @@ struct Fixture {
 
 enum class What { Frame, Passes };
 
+double processCpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
 void draw(benchmark::State& state, const std::string& effect, What what) {
   Fixture& f = Fixture::get();
   if (!f.effects) return state.SkipWithError(f.error.c_str());
@@ -92,7 +99,12 @@ void draw(benchmark::State& state, const std::string& effect, What what) {
   for (int i = 0; i < 2; ++i)
     if (!phong::drawFrame(*f.renderer, {&*f.effects, chosen}, view, error) || !once())
       return state.SkipWithError(error.c_str());
+  const double cpuBefore = processCpuSeconds();
   for (auto _ : state) once();
+  // The whole process's CPU time per frame (llvmpipe's threads draw): moved far less than the
+  // wall time by other work on the machine.
+  state.counters["all_threads_cpu_ms"] = benchmark::Counter(
+      1e3 * (processCpuSeconds() - cpuBefore) / static_cast<double>(state.iterations()));
 }
 
 void registerAll() {
