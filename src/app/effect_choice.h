@@ -9,12 +9,12 @@
 
 namespace phong {
 
-// The effects' programs and the one `name` chooses (empty: none), or nothing after printing
-// why (an unknown name, with the effects there are; a shader that did not build).
+// The effect `name` chooses and its programs (empty: none, and no programs built), or nothing
+// after printing why (an unknown name, with the effects there are; a shader that did not build).
 struct Effects {
-  PostEffects effects;
+  std::optional<PostEffects> effects;
   const PostEffect* chosen = nullptr;  // one of the scene's
-  EffectChoice choice() { return {&effects, chosen}; }
+  EffectChoice choice() { return {effects ? &*effects : nullptr, chosen}; }
 };
 std::optional<Effects> effectsOrComplain(const Scene& scene, const std::string& name,
                                          const char* verb);
