@@ -92,7 +92,10 @@ glm::vec2 fitDepths(float range, std::span<const Box> boxes, DepthOf depthOf, Re
     lo = std::min(lo, d.x);
     hi = std::max(hi, d.y);
   }
-  if (hi <= 0.0f) hi = range > 0.0f ? range : 1.0f;
+  if (hi <= 0.0f) {
+    lo = 0.0f;
+    hi = range > 0.0f ? range : 1.0f;
+  }
   float farDepth = hi * 1.001f;
   if (range > 0.0f) farDepth = std::min(farDepth, range);
   const float nearDepth = std::clamp(lo * 0.999f, 1e-3f * farDepth, farDepth * 0.999f);
@@ -159,9 +162,10 @@ std::optional<glm::vec2> receiverDepths(const glm::mat4& cameraView,
 }
 
 float quantiseRadius(float r) {
-  const double k = std::ceil(8.0 * std::log2(static_cast<double>(r)));
+  // Idempotent: a float step (within rounding of 2^(k/8)) is its own step.
+  double k = std::ceil(8.0 * std::log2(static_cast<double>(r)) - 1e-6);
   float q = static_cast<float>(std::exp2(k / 8.0));
-  while (q < r) q = static_cast<float>(std::exp2((k + 1.0) / 8.0));
+  while (q < r) q = static_cast<float>(std::exp2(++k / 8.0));
   return q;
 }
 
