@@ -192,6 +192,33 @@ TEST(ShadowFrustum, DirectionalCoversTheSliceReceiversAndTheCastersBetween) {
   EXPECT_GT(casterPoints, 10000);
 }
 
+TEST(ShadowFrustum, DirectionalHoldsTheWholeSliceHoweverTheCameraTurns) {
+  // A small map: snapping to its texels moves the square the most.
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<float> u(0.0f, 1.0f);
+  for (int trial = 0; trial < 3000; ++trial) {
+    const glm::vec3 eye(u(rng) * 20 - 10, u(rng) * 8, u(rng) * 20 - 10);
+    glm::vec3 up = randomUnit(rng);
+    const glm::vec3 forward = randomUnit(rng);
+    if (std::abs(glm::dot(up, forward)) > 0.95f) continue;
+    const glm::mat4 view = glm::lookAt(eye, eye + forward, up);
+    const glm::mat4 projection = glm::perspective(0.4f + u(rng), 0.5f + u(rng) * 1.5f, 0.1f, 90.0f);
+    const float sliceNear = 0.1f + u(rng) * 10, sliceFar = sliceNear + 0.5f + u(rng) * 60;
+    const int map = 64;
+    const ShadowFrustum f = fitDirectional(randomUnit(rng), view, projection, sliceNear, sliceFar,
+                                           std::span<const Box>(), std::span<const Box>(), map);
+    const glm::mat4 toWorld = glm::inverse(view), fromView = glm::inverse(projection);
+    for (int i = 0; i < 8; ++i) {
+      // The slice's corner: along the view volume's edge to depth sliceNear or sliceFar.
+      const glm::vec4 a = fromView * glm::vec4((i & 1) ? 1 : -1, (i & 2) ? 1 : -1, -1, 1);
+      const glm::vec3 edge = glm::vec3(a) / a.w;
+      const float depth = (i & 4) ? sliceFar : sliceNear;
+      const glm::vec3 corner = glm::vec3(toWorld * glm::vec4(edge * (depth / -edge.z), 1.0f));
+      ASSERT_TRUE(insideNdc(project(f.viewProjection(), corner), 1e-4f)) << trial << " " << i;
+    }
+  }
+}
+
 TEST(ShadowFrustum, DirectionalShrinksToSmallReceivers) {
   const Camera c = camera(glm::vec3(0, 5, 12), glm::vec3(0));
   const glm::vec3 direction = glm::normalize(glm::vec3(0.3f, -1.0f, 0.2f));
