@@ -72,6 +72,10 @@ Probe objectProbe(const SmField& f) {
       return {"0", in([](const ObjectDesc& o) { return !o.visible; })};
     case K::AmbientWeight:
       return {"0.25", in([](const ObjectDesc& o) { return o.ambientWeight == 0.25f; })};
+    case K::CastShadow:
+      return {"0", in([](const ObjectDesc& o) { return !o.castShadow && o.receiveShadow; })};
+    case K::ReceiveShadow:
+      return {"OFF", in([](const ObjectDesc& o) { return o.castShadow && !o.receiveShadow; })};
     case K::Label:
       return {"rock pile", in([](const ObjectDesc& o) { return o.type == "rock pile"; })};
     case K::FogColor:
@@ -132,6 +136,12 @@ Probe lightProbe(const SmField& f) {
               in([](const LightDesc& l) { return l.spotInner == 10 && l.spotOuter == 20; })};
     case K::Range:
       return {"7", in([](const LightDesc& l) { return l.range == 7.0f; })};
+    case K::Shadow:
+      return {"on", in([](const LightDesc& l) { return l.shadow; })};
+    case K::ShadowSize:
+      return {"512", in([](const LightDesc& l) { return l.shadowSize == 512 && !l.shadow; })};
+    case K::ShadowSoftness:
+      return {"2.5", in([](const LightDesc& l) { return l.shadowSoftness == 2.5f; })};
     case K::Object:
       return {"3", in([](const LightDesc& l) { return l.object == 3; })};
     case K::LightsCount:  // the section's count, in place of the header's

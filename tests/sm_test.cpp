@@ -463,6 +463,127 @@ TEST(SmLights, ExtensionKeywords) {
   EXPECT_EQ(*l.object, 3);
 }
 
+// ---- Shadows: SHADOW, SHADOW_SIZE, SHADOW_SOFTNESS of a light; CAST_SHADOW, RECEIVE_SHADOW ----
+
+// The one error of `p`: at line:col, holding every one of `words`.
+void expectErrorAt(const Parsed& p, int line, int col, const std::vector<std::string>& words) {
+  ASSERT_EQ(p.diags.errorCount(), 1u) << format(p.diags);
+  for (const Diagnostic& d : p.diags.items()) {
+    if (d.severity != Severity::Error) continue;
+    EXPECT_EQ(d.line, line) << format(d);
+    EXPECT_EQ(d.col, col) << format(d);
+    for (const std::string& w : words)
+      EXPECT_NE(d.message.find(w), std::string::npos) << "'" << w << "' not in: " << d.message;
+  }
+}
+
+TEST(SmShadows, DefaultsWhenNotGiven) {
+  Parsed p = parse("#Objects: 1\n" + object("") + light(""));
+  expectClean(p);
+  ASSERT_EQ(p.sm.lights.size(), 1u);
+  EXPECT_FALSE(p.sm.lights[0].shadow);
+  EXPECT_EQ(p.sm.lights[0].shadowSize, 0);
+  EXPECT_EQ(p.sm.lights[0].shadowSoftness, 1.0f);
+  ASSERT_EQ(p.sm.objects.size(), 1u);
+  EXPECT_TRUE(p.sm.objects[0].castShadow);
+  EXPECT_TRUE(p.sm.objects[0].receiveShadow);
+}
+
+TEST(SmShadows, ShadowTakesOnOffOneZeroInAnyCase) {
+  for (const auto& [word, on] : std::vector<std::pair<std::string, bool>>{
+           {"ON", true}, {"on", true}, {"On", true}, {"1", true},
+           {"OFF", false}, {"off", false}, {"oFf", false}, {"0", false}}) {
+    SCOPED_TRACE(word);
+    Parsed p = parse(light("SHADOW " + word + "\n"));
+    expectClean(p);
+    ASSERT_EQ(p.sm.lights.size(), 1u);
+    EXPECT_EQ(p.sm.lights[0].shadow, on);
+  }
+}
+
+TEST(SmShadows, SizeAndSoftness) {
+  Parsed p = parse(light("shadow on\nSHADOW_SIZE 2048\nshadow_softness 0\n"));
+  expectClean(p);
+  ASSERT_EQ(p.sm.lights.size(), 1u);
+  EXPECT_TRUE(p.sm.lights[0].shadow);
+  EXPECT_EQ(p.sm.lights[0].shadowSize, 2048);
+  EXPECT_EQ(p.sm.lights[0].shadowSoftness, 0.0f);
+  for (int size : {64, 128, 256, 512, 1024, 4096}) {
+    Parsed q = parse(light("SHADOW_SIZE " + std::to_string(size) + "\nSHADOW_SOFTNESS 8\n"));
+    expectClean(q);
+    ASSERT_EQ(q.sm.lights.size(), 1u);
+    EXPECT_EQ(q.sm.lights[0].shadowSize, size);
+    EXPECT_EQ(q.sm.lights[0].shadowSoftness, 8.0f);
+  }
+}
+
+TEST(SmShadows, AnUnknownShadowWordIsAnErrorAtTheWord) {
+  Parsed p = parse(light("SHADOW  yes\n"));
+  expectErrorAt(p, 6, 9, {"expected ON or OFF (or 1, 0) after SHADOW, found 'yes'"});
+  Parsed two = parse(light("SHADOW 2\n"));
+  expectErrorAt(two, 6, 8, {"ON or OFF", "'2'"});
+  Parsed none = parse(light("SHADOW\n"));
+  expectErrorAt(none, 6, 7, {"ON or OFF", "end of line"});
+  Parsed more = parse(light("SHADOW ON OFF\n"));
+  ASSERT_GE(more.diags.errorCount(), 1u) << format(more.diags);
+}
+
+TEST(SmShadows, SizeMustBeAPowerOfTwoFrom64To4096) {
+  for (const char* size : {"100", "32", "8192", "0", "-64", "1000", "63", "65"}) {
+    SCOPED_TRACE(size);
+    Parsed p = parse(light("SHADOW_SIZE " + std::string(size) + "\n"));
+    expectErrorAt(p, 6, 13,
+                  {"SHADOW_SIZE " + std::string(size) + " is not a power of two from 64 to 4096",
+                   "expected 64, 128, 256, 512, 1024, 2048 or 4096"});
+    ASSERT_EQ(p.sm.lights.size(), 1u);
+    EXPECT_EQ(p.sm.lights[0].shadowSize, 0);
+  }
+  Parsed word = parse(light("SHADOW_SIZE big\n"));
+  expectErrorAt(word, 6, 13, {"expected a power of two from 64 to 4096 after SHADOW_SIZE"});
+  Parsed fraction = parse(light("SHADOW_SIZE 512.5\n"));
+  expectErrorAt(fraction, 6, 13, {"power of two", "'512.5'"});
+}
+
+TEST(SmShadows, SoftnessMustBeFrom0To8) {
+  for (const char* r : {"-0.5", "8.5", "100"}) {
+    SCOPED_TRACE(r);
+    Parsed p = parse(light("SHADOW_SOFTNESS " + std::string(r) + "\n"));
+    expectErrorAt(p, 6, 17,
+                  {"SHADOW_SOFTNESS " + std::string(r) +
+                   " is out of range: expected a radius in texels from 0 to 8"});
+  }
+  Parsed word = parse(light("SHADOW_SOFTNESS soft\n"));
+  expectErrorAt(word, 6, 17, {"after SHADOW_SOFTNESS"});
+}
+
+TEST(SmShadows, ObjectsOptOutAnywhereAmongTheirFields) {
+  Parsed p = parse("#Objects: 3\nID 0\nCAST_SHADOW 0\nMODEL 0\nreceive_shadow OFF\nSHADER 0\n" +
+                   object("POSITION 1, 2, 3\nRECEIVE_SHADOW 0\nCAST_SHADOW on\n", 1) +
+                   object("NUM_TEXTURES 0\nCast_Shadow off\nRECEIVE_SHADOW 1\nVISIBLE 1\n", 2));
+  expectClean(p);
+  ASSERT_EQ(p.sm.objects.size(), 3u);
+  EXPECT_FALSE(p.sm.objects[0].castShadow);
+  EXPECT_FALSE(p.sm.objects[0].receiveShadow);
+  EXPECT_TRUE(p.sm.objects[1].castShadow);
+  EXPECT_FALSE(p.sm.objects[1].receiveShadow);
+  EXPECT_FALSE(p.sm.objects[2].castShadow);
+  EXPECT_TRUE(p.sm.objects[2].receiveShadow);
+}
+
+TEST(SmShadows, CastShadowTwoIsAnErrorAtTheValue) {
+  Parsed p = parse("#Objects: 1\n" + object("CAST_SHADOW 2\n"));
+  expectErrorAt(p, 5, 13, {"expected 0 or 1 (or OFF, ON) after CAST_SHADOW, found '2'"});
+  Parsed r = parse("#Objects: 1\n" + object("RECEIVE_SHADOW maybe\n"));
+  expectErrorAt(r, 5, 16, {"after RECEIVE_SHADOW, found 'maybe'"});
+}
+
+TEST(SmShadows, ASecondLineIsAnError) {
+  Parsed p = parse(light("SHADOW ON\nSHADOW OFF\n"));
+  expectErrorAt(p, 7, 1, {"a second SHADOW line in light 0"});
+  Parsed o = parse("#Objects: 1\n" + object("CAST_SHADOW 0\ncast_shadow 1\n"));
+  expectErrorAt(o, 6, 1, {"a second CAST_SHADOW line in object 0"});
+}
+
 TEST(SmLights, SpotAngleOrderIsChecked) {
   Parsed p = parse(light("SPOT_ANGLE 30 20\n"));
   expectError(p, 6, {"SPOT_ANGLE", "inner <= outer"});

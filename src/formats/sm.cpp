@@ -236,6 +236,21 @@ class SmParser : public SectionReader {
     return v;
   }
 
+  // ON, OFF, 1 or 0 (any case) after `kw`; `what` lists them for the message.
+  std::optional<bool> switchLine(Args& args, const std::string& kw, const char* what) {
+    const Token* t = args.peek();
+    std::optional<std::string_view> w = args.word(what);
+    if (!w || !args.end()) return std::nullopt;
+    const std::string u = upper(*w);
+    if (isOneOf(u, {"ON", "1"})) return true;
+    if (isOneOf(u, {"OFF", "0"})) return false;
+    const Place at = args.placeOf(*t);
+    report_.error(
+        at.line, at.col, at.length,
+        "expected " + std::string(what) + " after " + kw + ", found '" + std::string(*w) + "'");
+    return std::nullopt;
+  }
+
   void objectLine(const std::string& kw, Args& args, const Line& line) {
     if (!object_) {
       needRecord(line, "an object");
@@ -362,6 +377,12 @@ class SmParser : public SectionReader {
         }
         break;
       }
+      case Key::CastShadow:
+        if (auto on = switchLine(args, kw, "0 or 1 (or OFF, ON)")) d.castShadow = *on;
+        break;
+      case Key::ReceiveShadow:
+        if (auto on = switchLine(args, kw, "0 or 1 (or OFF, ON)")) d.receiveShadow = *on;
+        break;
       case Key::FogColor:
       case Key::FogStart:
       case Key::FogRange:
@@ -535,6 +556,36 @@ class SmParser : public SectionReader {
         if (auto v = numberLine(args, "a distance")) {
           if (*v <= 0) report_.error(at.line, at.col, at.length, "RANGE must be greater than 0");
           d.range = *v;
+        }
+        break;
+      }
+      case Key::Shadow:
+        if (auto on = switchLine(args, kw, "ON or OFF (or 1, 0)")) d.shadow = *on;
+        break;
+      case Key::ShadowSize: {
+        const Token* t = args.peek();
+        std::optional<long long> n = args.integer("a power of two from 64 to 4096");
+        if (!n || !args.end()) break;
+        if (*n < 64 || *n > 4096 || (*n & (*n - 1)) != 0) {
+          const Place at = args.placeOf(*t);
+          report_.error(at.line, at.col, at.length,
+                        kw + " " + std::string(t->text) +
+                            " is not a power of two from 64 to 4096: expected 64, 128, 256, 512, "
+                            "1024, 2048 or 4096");
+          break;
+        }
+        d.shadowSize = static_cast<int>(*n);
+        break;
+      }
+      case Key::ShadowSoftness: {
+        const Token* t = args.peek();
+        if (auto r = numberLine(args, "a radius in texels")) {
+          const Place at = args.placeOf(*t);
+          if (!(*r >= 0 && *r <= 8))
+            report_.error(at.line, at.col, at.length,
+                          kw + " " + std::string(t->text) +
+                              " is out of range: expected a radius in texels from 0 to 8");
+          d.shadowSoftness = *r;
         }
         break;
       }

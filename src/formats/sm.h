@@ -45,6 +45,7 @@ struct ObjectDesc {
   // AMBIENT_WEIGHT in the object's record: its own share of the ambient colour, in place of the
   // scene's AMBIENTWEIGHT.
   std::optional<float> ambientWeight;
+  bool castShadow = true, receiveShadow = true;  // CAST_SHADOW, RECEIVE_SHADOW
 
   float specularPower() const {
     auto it = parameters.find("SPECULAR_POWER");
@@ -70,6 +71,9 @@ struct LightDesc {
   float spotOuter = 30.0f;
   std::optional<float> range;
   std::optional<int> object;
+  bool shadow = false;
+  int shadowSize = 0;           // texels; 0: the engine's default for the light's type
+  float shadowSoftness = 1.0f;  // the filter's radius in texels
 };
 
 struct CameraDesc {

@@ -24,6 +24,8 @@ constexpr SmField kObject[] = {
     {K::Visible, "VISIBLE", {"VISIBLE"}, FieldOnce, V::Integer, 1, 1, "0 or 1"},
     {K::AmbientWeight, "AMBIENT_WEIGHT", {"AMBIENT_WEIGHT"}, FieldOnce, V::Numbers, 1, 1,
      "a weight"},
+    {K::CastShadow, "CAST_SHADOW", {"CAST_SHADOW"}, FieldOnce, V::Switch, 1, 1, "0 or 1"},
+    {K::ReceiveShadow, "RECEIVE_SHADOW", {"RECEIVE_SHADOW"}, FieldOnce, V::Switch, 1, 1, "0 or 1"},
     {K::Label, "TYPE", {"TYPE"}, FieldOnce, V::Text, 1, 1, "a label"},
     {K::SpecularPower, "SPECULAR_POWER", {"SPECULAR_POWER", "SPEC_POWER"}, FieldOnce, V::Numbers,
      1, 1, "a shininess exponent", true},
@@ -65,6 +67,11 @@ constexpr SmField kLight[] = {
     {K::SpotAngle, "SPOT_ANGLE", {"SPOT_ANGLE"}, FieldOnce, V::Numbers, 2, 2,
      "inner, outer angles in degrees"},
     {K::Range, "RANGE", {"RANGE"}, FieldOnce, V::Numbers, 1, 1, "a distance"},
+    {K::Shadow, "SHADOW", {"SHADOW"}, FieldOnce, V::Switch, 1, 1, "ON or OFF"},
+    {K::ShadowSize, "SHADOW_SIZE", {"SHADOW_SIZE"}, FieldOnce, V::Integer, 1, 1,
+     "a power of two from 64 to 4096"},
+    {K::ShadowSoftness, "SHADOW_SOFTNESS", {"SHADOW_SOFTNESS"}, FieldOnce, V::Numbers, 1, 1,
+     "a radius in texels from 0 to 8"},
     {K::Object, "OBJECT", {"OBJECT"}, FieldOnce, V::Integer, 1, 1, "an object ID"},
     {K::LightsCount, "LIGHTSCOUNT", {"LIGHTSCOUNT", "LIGHTS_COUNT", "NUM_LIGHTS", "LIGHTCOUNT"},
      Count},
@@ -224,10 +231,11 @@ const char* smKeywordHint(SmRecord record) {
     case SmRecord::Object:
       return "MODEL, NUM_TEXTURES, TEXTURE, NUM_CUBE_TEXTURES, CUBETEX, SHADER, NUM_LIGHTS, LIGHT, "
              "NUM_SPECIFIC_PARAMETER, SPECULAR_POWER, AMBIENT_WEIGHT, POSITION, ROTATION, SCALE, "
-             "TILING_FACTOR, TYPE, HEIGHTMAP, VISIBLE, FOG_START, FOG_LENGTH or FOG_COLOR";
+             "TILING_FACTOR, TYPE, HEIGHTMAP, VISIBLE, CAST_SHADOW, RECEIVE_SHADOW, FOG_START, "
+             "FOG_LENGTH or FOG_COLOR";
     case SmRecord::Light:
       return "POS/DIR, TYPE, COLOR, MOVING, RADIUS, SPEED, SPECULAR_COLOR, SPOT_DIRECTION, "
-             "SPOT_ANGLE, RANGE or OBJECT";
+             "SPOT_ANGLE, RANGE, SHADOW, SHADOW_SIZE, SHADOW_SOFTNESS or OBJECT";
     case SmRecord::Camera:
       return "POSITION, TARGET, UP, NEAR, FAR, FOV, ASPECT, SPEED or SPEED_ROT";
     case SmRecord::Fog:

@@ -38,12 +38,12 @@ enum class SmKey {
   // Objects
   Model, Shader, HeightMap, Position, Rotation, Scale, Tiling, Visible, AmbientWeight, Label,
   SpecularPower, Reflectivity, RefractionIndex, FireDmax, HeightScale, TextureCount, Texture,
-  CubeCount, Cube, LightCount, Light, ParameterCount,
+  CubeCount, Cube, LightCount, Light, ParameterCount, CastShadow, ReceiveShadow,
   // Objects and the scene's fog
   FogColor, FogStart, FogRange,
   // Lights (and Position, Speed for the camera, AmbientWeight for the ambient light)
   PosDir, LightType, Color, SpecularColor, Motion, Radius, Speed, SpotDirection, SpotAngle, Range,
-  Object, LightsCount,
+  Shadow, ShadowSize, ShadowSoftness, Object, LightsCount,
   // The camera
   Target, Up, Near, Far, Fov, Aspect, TurnSpeed,
   // The ambient light
@@ -65,6 +65,7 @@ enum class SmValue {
   Integer,    // an ID, or 0 / 1 for VISIBLE
   LightType,  // DIRECTIONAL, DIRECTION, POINT, SPOT or 0, 1, 2
   Motion,     // NONE, CIRCLE or 0, 1
+  Switch,     // ON, OFF or 1, 0
   Text,       // the rest of the line (an object's TYPE label)
 };
 

@@ -634,6 +634,8 @@ class Loader {
       o.scale = d.scale;
       o.tiling = d.tiling;
       o.visible = d.visible;
+      o.castShadow = d.castShadow;
+      o.receiveShadow = d.receiveShadow;
       if (d.fog) o.fog = Fog{glm::vec3(d.fog->color), d.fog->start, d.fog->range};
       o.ambientWeight = d.ambientWeight;
       if (ok) scene_.objects.push_back(std::move(o));
@@ -658,6 +660,9 @@ class Loader {
       l.spotInner = d.spotInner;
       l.spotOuter = d.spotOuter;
       l.range = d.range.value_or(0.0f);
+      l.shadow = d.shadow;
+      l.shadowSize = d.shadowSize;
+      l.shadowSoftness = d.shadowSoftness;
       scene_.lights.push_back(l);
     }
   }

@@ -94,6 +94,9 @@ struct Light {
   glm::vec3 spotDirection{0.0f, -1.0f, 0.0f};
   float spotInner = 20.0f, spotOuter = 30.0f;  // degrees
   float range = 0.0f;                          // 0: infinite
+  bool shadow = false;                         // SHADOW ON: it casts shadows
+  int shadowSize = 0;                          // the map's texels; 0: the default for its type
+  float shadowSoftness = 1.0f;                 // the filter's radius in texels
 };
 
 // A light as it stands at one moment.
@@ -139,6 +142,7 @@ struct Object {
   glm::vec3 scale{1.0f};
   float tiling = 1.0f;
   bool visible = true;
+  bool castShadow = true, receiveShadow = true;  // CAST_SHADOW, RECEIVE_SHADOW
   std::optional<Fog> fog;
 
   // T * Ry * Rx * Rz * S
