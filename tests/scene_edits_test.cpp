@@ -139,6 +139,47 @@ TEST_F(SaveEdits, NoRangeTakesTheLineAwayAndOwnSpecularIsWritten) {
   EXPECT_EQ(again.lights[0].color, saved.lights[0].color);
 }
 
+// The panel's shadow switches: on writes a line, back to the default takes it away again.
+TEST_F(SaveEdits, ShadowSwitchesWriteALineAndOffTakesItAway) {
+  const std::string original = phong::test::readFile(sm());
+  const phong::Scene saved = load();
+  ASSERT_EQ(saved.lights.size(), 3u);
+  ASSERT_GE(saved.objects.size(), 4u);
+  EXPECT_FALSE(saved.lights[0].shadow);
+  EXPECT_TRUE(saved.objects[1].castShadow && saved.objects[1].receiveShadow);
+  phong::SceneValues now = phong::valuesOf(saved);
+  now.lights[0].shadow = true;
+  now.lights[0].shadowSize = 2048;
+  now.lights[0].shadowSoftness = 3.0f;
+  now.objects[1].castShadow = false;
+  now.objects[3].receiveShadow = false;
+  save(saved, now);
+  const std::string written = phong::test::readFile(sm());
+  EXPECT_EQ(newLines(original, written), 5) << written;
+  EXPECT_EQ(newLines(written, original), 0) << written;
+  EXPECT_NE(written.find("COLOR 0.7, 0.66, 0.58\nSHADOW ON\nSHADOW_SIZE 2048\nSHADOW_SOFTNESS 3\n"),
+            std::string::npos)
+      << written;
+  const phong::Scene again = load();
+  EXPECT_TRUE(again.lights[0].shadow);
+  EXPECT_EQ(again.lights[0].shadowSize, 2048);
+  EXPECT_EQ(again.lights[0].shadowSoftness, 3.0f);
+  EXPECT_FALSE(again.objects[1].castShadow);
+  EXPECT_TRUE(again.objects[1].receiveShadow);
+  EXPECT_FALSE(again.objects[3].receiveShadow);
+  EXPECT_TRUE(phong::editsBetween(phong::valuesOf(again), now, again.anglesInDegrees).empty());
+  // Back to the defaults (softness 1 is written: it is a value): the lines go.
+  phong::SceneValues back = phong::valuesOf(again);
+  back.lights[0].shadow = false;
+  back.lights[0].shadowSize = 0;
+  back.objects[1].castShadow = true;
+  back.objects[3].receiveShadow = true;
+  save(again, back);
+  EXPECT_EQ(phong::test::readFile(sm()),
+            phong::test::replacedOnce(original, "COLOR 0.7, 0.66, 0.58\n",
+                                      "COLOR 0.7, 0.66, 0.58\nSHADOW_SOFTNESS 3\n"));
+}
+
 TEST(EditHistory, UndoAndRedoStepThroughWholeEdits) {
   phong::SceneValues v;
   phong::EditHistory h;

@@ -86,6 +86,60 @@ TEST_F(SetCommand, RenderWithSetEqualsTheEditedFilesRender) {
   EXPECT_NE(phong::test::readFile(plain), pa);
 }
 
+// Shadow fields by key, written in the record's style and read back; off again, the same words.
+TEST_F(SetCommand, ShadowFieldsRoundTrip) {
+  const std::string file = shellQuote(sm().string());
+  const auto on = phong("set " + file +
+                        " light.1.SHADOW=ON light.1.SHADOW_SIZE=1024 light.1.shadow_softness=2.5"
+                        " object.3.CAST_SHADOW=0 object.3.RECEIVE_SHADOW=off");
+  ASSERT_EQ(on.exitCode, 0) << on.output;
+  const std::string want = phong::test::replacedOnce(
+      phong::test::replacedOnce(original_, "SPEED 25.0\nRANGE 5.0\n",
+                                "SPEED 25.0\nRANGE 5.0\nSHADOW ON\nSHADOW_SIZE 1024\n"
+                                "SHADOW_SOFTNESS 2.5\n"),
+      "SCALE 0.8, 0.8, 0.8\nTILING_FACTOR 1.0\n",
+      "SCALE 0.8, 0.8, 0.8\nTILING_FACTOR 1.0\nCAST_SHADOW 0\nRECEIVE_SHADOW off\n");
+  EXPECT_EQ(phong::test::readFile(sm()), want);
+  const auto check = phong("check --no-compile " + file);
+  EXPECT_EQ(check.exitCode, 0) << check.output;
+  EXPECT_TRUE(check.lineHas({"light 1:", ", shadow (size 1024, softness 2.5)"})) << check.output;
+  EXPECT_TRUE(check.lineHas({"position (2.2, 0.6, 1.2)", ", casts no shadow, receives no shadow"}))
+      << check.output;
+  // The same meaning in other words leaves the bytes.
+  const auto same = phong("set " + file + " light.1.SHADOW=1 object.3.RECEIVE_SHADOW=0");
+  ASSERT_EQ(same.exitCode, 0) << same.output;
+  EXPECT_TRUE(same.has("unchanged")) << same.output;
+  EXPECT_EQ(phong::test::readFile(sm()), want);
+  const auto off = phong("set " + file + " light.1.SHADOW=off object.3.CAST_SHADOW=1");
+  ASSERT_EQ(off.exitCode, 0) << off.output;
+  const auto after = phong("check --no-compile " + file);
+  EXPECT_FALSE(after.has("shadow (size")) << after.output;
+  EXPECT_FALSE(after.has("casts no shadow")) << after.output;
+  EXPECT_TRUE(after.has("receives no shadow")) << after.output;
+  for (const char* bad : {"light.1.SHADOW=maybe", "light.1.SHADOW_SIZE=100",
+                          "light.1.SHADOW_SIZE=8192", "light.1.SHADOW_SOFTNESS=9",
+                          "object.3.CAST_SHADOW=2"}) {
+    const std::string before = phong::test::readFile(sm());
+    const auto r = phong("set " + file + " " + bad);
+    EXPECT_EQ(r.exitCode, 2) << bad << "\n" << r.output;
+    EXPECT_EQ(phong::test::readFile(sm()), before) << bad;
+  }
+}
+
+// --set turns a light's shadow on in memory: check says so, the file stays as it was.
+TEST_F(SetCommand, CheckTakesShadowSettings) {
+  const auto check = phong("check --no-compile " + shellQuote(sm().string()) +
+                           " --set light.0.SHADOW=on --set object.2.CAST_SHADOW=0");
+  EXPECT_EQ(check.exitCode, 0) << check.output;
+  EXPECT_TRUE(check.lineHas({"light 0:", ", shadow (size default, softness 1)"})) << check.output;
+  EXPECT_TRUE(check.has(", casts no shadow\n")) << check.output;
+  EXPECT_EQ(phong::test::readFile(sm()), original_);
+  const auto bad = phong("check --no-compile " + shellQuote(sm().string()) +
+                         " --set light.0.SHADOW_SIZE=300");
+  EXPECT_EQ(bad.exitCode, 2) << bad.output;
+  EXPECT_TRUE(bad.has("SHADOW_SIZE 300 is not a power of two from 64 to 4096")) << bad.output;
+}
+
 TEST_F(SetCommand, CheckAndBenchTakeSetToo) {
   const auto check =
       phong("check --no-compile " + shellQuote(sm().string()) + " --set light.2.COLOR=0.5,0.25,1");

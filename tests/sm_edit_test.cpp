@@ -153,6 +153,47 @@ TEST(SmEdit, InsertsAMissingFieldInTheRecordsStyle) {
   EXPECT_EQ(sm.lights[0].range, 5.0f);
 }
 
+TEST(SmEdit, ShadowFieldsInsertedReplacedAndRefused) {
+  Edited e = edit(kCourse, {"light.0.SHADOW=ON", "light.0.SHADOW_SIZE=2048",
+                            "light.0.SHADOW_SOFTNESS=0.5", "object.0.CAST_SHADOW=0",
+                            "object.0.receive_shadow=OFF"});
+  ASSERT_TRUE(e.text) << phong::format(e.diags);
+  const std::string on = replacedOnce(
+      replacedOnce(kCourse, "SPEED 0\r\n",
+                   "SPEED 0\r\nSHADOW ON\r\nSHADOW_SIZE 2048\r\nSHADOW_SOFTNESS 0.5\r\n"),
+      "SCALE\t1.0,\t1.0,\t1.0\r\n", "SCALE\t1.0,\t1.0,\t1.0\r\nCAST_SHADOW 0\r\nRECEIVE_SHADOW OFF\r\n");
+  EXPECT_EQ(*e.text, on);
+  const phong::SmFile sm = parse(*e.text);
+  EXPECT_TRUE(sm.lights[0].shadow);
+  EXPECT_EQ(sm.lights[0].shadowSize, 2048);
+  EXPECT_EQ(sm.lights[0].shadowSoftness, 0.5f);
+  EXPECT_FALSE(sm.objects[0].castShadow);
+  EXPECT_FALSE(sm.objects[0].receiveShadow);
+  // A value of the same meaning keeps its bytes; another replaces only the value.
+  Edited same = edit(on, {"light.0.SHADOW=1", "object.0.CAST_SHADOW=off"});
+  ASSERT_TRUE(same.text) << phong::format(same.diags);
+  EXPECT_EQ(*same.text, on);
+  Edited off = edit(on, {"light.0.SHADOW=off", "light.0.SHADOW_SIZE=64", "object.0.CAST_SHADOW=1"});
+  ASSERT_TRUE(off.text) << phong::format(off.diags);
+  EXPECT_EQ(*off.text, replacedOnce(replacedOnce(replacedOnce(on, "SHADOW ON", "SHADOW off"),
+                                                 "SHADOW_SIZE 2048", "SHADOW_SIZE 64"),
+                                    "CAST_SHADOW 0", "CAST_SHADOW 1"));
+  auto failsWith = [&](const std::string& key, const std::vector<std::string>& words) {
+    Edited bad = edit(kCourse, {key});
+    EXPECT_FALSE(bad.text) << key;
+    const std::string message = phong::format(bad.diags);
+    for (const std::string& w : words)
+      EXPECT_NE(message.find(w), std::string::npos) << "'" << w << "' not in: " << message;
+  };
+  failsWith("light.0.SHADOW=maybe", {"light SHADOW expects ON or OFF, found 'maybe'"});
+  failsWith("object.0.CAST_SHADOW=2", {"object CAST_SHADOW expects 0 or 1, found '2'"});
+  // These read back as errors.
+  failsWith("light.0.SHADOW_SIZE=100", {"SHADOW_SIZE 100 is not a power of two from 64 to 4096"});
+  failsWith("light.0.SHADOW_SIZE=0", {"SHADOW_SIZE 0 is not a power of two"});
+  failsWith("light.0.SHADOW_SOFTNESS=-1", {"SHADOW_SOFTNESS -1 is out of range"});
+  failsWith("light.0.SHADOW_SOFTNESS=8.01", {"SHADOW_SOFTNESS 8.01 is out of range"});
+}
+
 TEST(SmEdit, InsertsAtTheEndOfAFileWithoutAFinalNewline) {
   Edited e = edit(kCourse, {"camera.POSITION=0,2,8", "fog.START=10", "fog.RANGE=90"});
   ASSERT_TRUE(e.text) << phong::format(e.diags);
@@ -265,6 +306,8 @@ TEST(SmEdit, RoundTripOnEveryBundledAndCorpusScene) {
       });
       check("light." + id + ".RANGE=7.5",
             [](const phong::SmFile& s) { EXPECT_EQ(s.lights[0].range, 7.5f); });
+      check("light." + id + ".SHADOW=ON",
+            [](const phong::SmFile& s) { EXPECT_TRUE(s.lights[0].shadow); });
       check("ambient.WEIGHT=0.125",
             [](const phong::SmFile& s) { EXPECT_EQ(s.ambientWeight, 0.125f); });
       ++edits;
@@ -280,6 +323,8 @@ TEST(SmEdit, RoundTripOnEveryBundledAndCorpusScene) {
             });
       check("object." + std::to_string(id) + ".SCALE=2,3,4",
             [&](const phong::SmFile& s) { EXPECT_EQ(s.objects[k].scale, glm::vec3(2, 3, 4)); });
+      check("object." + std::to_string(id) + ".CAST_SHADOW=0",
+            [&](const phong::SmFile& s) { EXPECT_FALSE(s.objects[k].castShadow); });
       ++edits;
       break;
     }
@@ -315,7 +360,9 @@ TEST(SmEdit, EveryFieldKeywordIsRead) {
         SCOPED_TRACE(keyword);
         std::string value = f.value == phong::SmValue::LightType ? "POINT"
                             : f.value == phong::SmValue::Motion  ? "NONE"
+                            : f.value == phong::SmValue::Switch  ? "ON"
                             : f.value == phong::SmValue::Text    ? "label"
+                            : f.key == phong::SmKey::ShadowSize  ? "256"
                             : f.value == phong::SmValue::Integer ? "1"
                                                                  : "";
         if (value.empty())

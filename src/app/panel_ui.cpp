@@ -40,6 +40,20 @@ bool lightWidgets(Light& l) {
   }
   if (l.type != LightType::Directional)
     changed |= ImGui::DragFloat("RANGE (0: infinite)", &l.range, 0.1f, 0.0f, 10000.0f);
+  changed |= ImGui::Checkbox("SHADOW", &l.shadow);
+  if (l.shadow) {
+    // Through the sizes SM.txt takes: 0 the default, then 64, 128 ... 4096.
+    int step = 0;
+    while (l.shadowSize > 0 && (64 << step) < l.shadowSize && step < 6) ++step;
+    if (l.shadowSize > 0) ++step;
+    const std::string size = l.shadowSize > 0 ? std::to_string(l.shadowSize) : "default";
+    if (ImGui::SliderInt("SHADOW_SIZE", &step, 0, 7, size.c_str(), ImGuiSliderFlags_NoInput)) {
+      l.shadowSize = step > 0 ? 64 << (step - 1) : 0;
+      changed = true;
+    }
+    changed |= ImGui::DragFloat("SHADOW_SOFTNESS (texels)", &l.shadowSoftness, 0.05f, 0.0f, 8.0f,
+                                "%.2f", ImGuiSliderFlags_AlwaysClamp);
+  }
   return changed;
 }
 
@@ -60,6 +74,9 @@ bool objectWidgets(Object& o, const Renderer::ReadValues& reads) {
     changed = true;
   }
   changed |= ImGui::DragFloat3("SCALE", &o.scale.x, 0.01f);
+  changed |= ImGui::Checkbox("CAST_SHADOW", &o.castShadow);
+  ImGui::SameLine();
+  changed |= ImGui::Checkbox("RECEIVE_SHADOW", &o.receiveShadow);
   return changed;
 }
 

@@ -146,6 +146,9 @@ int wordMeaning(SmValue kind, std::string_view w) {
     if (u == "DIRECTIONAL" || u == "DIRECTION" || u == "0") return 0;
     if (u == "POINT" || u == "1") return 1;
     if (u == "SPOT" || u == "2") return 2;
+  } else if (kind == SmValue::Switch) {
+    if (u == "OFF" || u == "0") return 0;
+    if (u == "ON" || u == "1") return 1;
   } else {
     if (u == "NONE" || u == "0") return 0;
     if (u == "CIRCLE" || u == "1") return 1;
@@ -167,6 +170,7 @@ bool sameValue(SmValue kind, std::string_view written, std::string_view wanted) 
     }
     case SmValue::LightType:
     case SmValue::Motion:
+    case SmValue::Switch:
       return wordMeaning(kind, written) == wordMeaning(kind, wanted);
     case SmValue::Text:
       return written == wanted;

@@ -92,6 +92,29 @@ void lightEdits(Edits& e, const Light& was, const Light& is) {
     else
       e.add("RANGE", "").remove = true;  // no reach: infinite
   }
+  // Off and the default size need no line.
+  if (was.shadow != is.shadow) {
+    if (is.shadow)
+      e.add("SHADOW", "ON");
+    else
+      e.add("SHADOW", "").remove = true;
+  }
+  if (was.shadowSize != is.shadowSize) {
+    if (is.shadowSize > 0)
+      e.add("SHADOW_SIZE", std::to_string(is.shadowSize));
+    else
+      e.add("SHADOW_SIZE", "").remove = true;
+  }
+  e.number("SHADOW_SOFTNESS", was.shadowSoftness, is.shadowSoftness);
+}
+
+// CAST_SHADOW 0 or RECEIVE_SHADOW 0 where off; on, the default, needs no line.
+void shadowSwitch(Edits& e, const char* field, bool was, bool is) {
+  if (was == is) return;
+  if (is)
+    e.add(field, "").remove = true;
+  else
+    e.add(field, "0");
 }
 
 }  // namespace
@@ -126,6 +149,8 @@ std::vector<SmEdit> editsBetween(const SceneValues& saved, const SceneValues& no
     e.number("REFRACTION_INDEX", was.refractionIndex, is.refractionIndex);
     e.number("FIRE_DMAX", was.fireDmax, is.fireDmax);
     e.number("TILING_FACTOR", was.tiling, is.tiling);
+    shadowSwitch(e, "CAST_SHADOW", was.castShadow, is.castShadow);
+    shadowSwitch(e, "RECEIVE_SHADOW", was.receiveShadow, is.receiveShadow);
   }
   return out;
 }
