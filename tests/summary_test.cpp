@@ -71,6 +71,38 @@ TEST(CheckSummary, ListsResourcesNoObjectNames) {
       << r.output;
 }
 
+// A shadowed light says its map's size and softness; an object says which shadows it opts out of,
+// and says nothing where it keeps the defaults.
+TEST(CheckSummary, SaysWhichLightsCastShadowsAndWhichObjectsOptOut) {
+  phong::test::TempDir dir;
+  writeScene(dir, "");
+  writeFile(dir / "SM.txt",
+            "#Objects: 3\nID 0\nMODEL 0\nSHADER 0\nNUM_LIGHTS 3\nLIGHT 0\nLIGHT 1\nLIGHT 2\n"
+            "CAST_SHADOW 0\nPOSITION 1, 2, 3\n"
+            "ID 1\nMODEL 0\nSHADER 0\nRECEIVE_SHADOW off\nPOSITION 4, 5, 6\n"
+            "ID 2\nMODEL 0\nSHADER 0\nCAST_SHADOW 1\nRECEIVE_SHADOW ON\nPOSITION 7, 8, 9\n"
+            "#LIGHTS\nID 0\nTYPE DIRECTIONAL\nPOS/DIR 0, -1, 0\nCOLOR 1, 1, 1\nSHADOW ON\n"
+            "ID 1\nTYPE POINT\nPOS/DIR 0, 3, 0\nCOLOR 1, 1, 1\nshadow 1\nSHADOW_SIZE 512\n"
+            "SHADOW_SOFTNESS 2.5\n"
+            "ID 2\nTYPE POINT\nPOS/DIR 0, 4, 0\nCOLOR 1, 1, 1\nSHADOW OFF\nSHADOW_SIZE 256\n");
+  const auto r = runCommand(check(dir) + " --no-compile");
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_TRUE(r.has("position (1, 2, 3), rotation (0, 0, 0) rad, scale (1, 1, 1), casts no "
+                    "shadow\n"))
+      << r.output;
+  EXPECT_TRUE(r.has("position (4, 5, 6), rotation (0, 0, 0) rad, scale (1, 1, 1), receives no "
+                    "shadow\n"))
+      << r.output;
+  EXPECT_TRUE(r.has("position (7, 8, 9), rotation (0, 0, 0) rad, scale (1, 1, 1)\n")) << r.output;
+  EXPECT_TRUE(r.has("light 0: DIRECTIONAL direction (0, -1, 0), colour (1, 1, 1), shadow (size "
+                    "default, softness 1)\n"))
+      << r.output;
+  EXPECT_TRUE(r.has("light 1: POINT at (0, 3, 0), colour (1, 1, 1), shadow (size 512, softness "
+                    "2.5)\n"))
+      << r.output;
+  EXPECT_TRUE(r.has("light 2: POINT at (0, 4, 0), colour (1, 1, 1)\n")) << r.output;
+}
+
 // --angles says how to read ROTATION: auto (radians here: no angle exceeds 2 pi), deg, rad.
 TEST(CheckCommand, AnglesOptionPicksTheUnitOfRotations) {
   phong::test::TempDir dir;

@@ -129,7 +129,8 @@ std::string summarize(const Scene& s) {
     out += "\n";
     out += "    position " + vec(o.position) + ", rotation " + vec(o.rotation) + " rad, scale " +
            vec(o.scale) + (o.tiling != 1.0f ? ", tiling " + num(o.tiling) : "") +
-           (o.visible ? "" : ", hidden") + "\n";
+           (o.visible ? "" : ", hidden") + (o.castShadow ? "" : ", casts no shadow") +
+           (o.receiveShadow ? "" : ", receives no shadow") + "\n";
     if (o.fog)
       out += "    fog: colour " + vec(o.fog->color) + ", start " + num(o.fog->start) + ", range " +
              num(o.fog->range) + "\n";
@@ -148,6 +149,9 @@ std::string summarize(const Scene& s) {
     if (l.range > 0) out += ", range " + num(l.range);
     if (l.motion == Motion::Circle)
       out += ", MOVING CIRCLE radius " + num(l.radius) + " at " + num(l.speed) + " deg/s";
+    if (l.shadow)
+      out += ", shadow (size " + (l.shadowSize > 0 ? std::to_string(l.shadowSize) : "default") +
+             ", softness " + num(l.shadowSoftness) + ")";
     out += "\n";
   }
   const Camera& c = s.camera;
