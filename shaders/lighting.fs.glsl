@@ -13,6 +13,8 @@
 //   PHONG_INTEGER_POWER: the object's SPECULAR_POWER, where it is a whole number up to 255;
 //   PHONG_FLAT_INPUTS, PHONG_LIGHT_VECTORS, PHONG_PASS_LIGHTS: where the vertex shader is one
 //     that copies the uniforms into flat varyings (lighting.vs.glsl's passLighting).
+//   PHONG_SHADOW_MAPS n: the maps the object's shadowed lights read (shadows.fs.glsl); such a
+//     light is LIGHT_SHADOWED(first map, taps a side, then LIGHT's arguments);
 //   PHONG_CLUSTERED ivec3(tiles x, tiles y, slices): the object also takes the lights of the
 //     cluster (src/shading/light_clusters.h) its fragment falls in, read from a texture, and
 //     with PHONG_LIGHT_MASK only those of them it lists (src/gpu/clustered_lights.h); of its
@@ -21,7 +23,7 @@
 // llvmpipe, where a uniform read in this stage is slow, no uniform read. Without PHONG_LIGHTS
 // (the shader as written, which the renderer also builds, for its messages and for objects
 // whose variant failed to build) sumLights reads every light from the uniforms. Both give the
-// same colour.
+// same colour, but for shadows: only a specialised program reads the maps.
 //
 // Expects the inputs v_posW (world position) and, from the includer, the fragment's normal.
 
@@ -128,6 +130,26 @@ void addLight(int type, bool ranged, bool smoothCone, vec3 posDir, float inverse
   specular += specularColor * ((lambert > 0.0 ? specularPow(max(RdotV, 0.0)) : 0.0) * a);
 }
 
+#ifdef PHONG_SHADOW_MAPS
+#include "shadows.fs.glsl"
+
+// addLight, with what reaches the fragment of the light through its shadow maps.
+void addShadowedLight(int first, int taps, int type, bool ranged, bool smoothCone, vec3 posDir,
+                      float inverseRange2, vec3 color, vec3 specularColor, vec3 spotDir,
+                      vec2 spotCos, vec3 N, vec3 R, inout vec3 diffuse, inout vec3 specular) {
+  vec3 d = vec3(0.0), s = vec3(0.0);
+  addLight(type, ranged, smoothCone, posDir, inverseRange2, color, specularColor, spotDir, spotCos,
+           N, R, d, s);
+  if (d.r + d.g + d.b + s.r + s.g + s.b > 0.0) {
+    float visible = shadowVisibility(first, taps, type, posDir, N);
+    d *= visible;
+    s *= visible;
+  }
+  diffuse += d;
+  specular += s;
+}
+#endif
+
 #ifdef PHONG_CLUSTERED
 // A fragment stage's int is mediump unless it says otherwise: 16 bits may not reach the lists'
 // last entries.
@@ -220,6 +242,12 @@ void sumLights(vec3 N, vec3 R, out vec3 diffuse, out vec3 specular) {
 #define LIGHT(type, ranged, smoothCone, posDir, invRange2, color, specularColor, spotDir, spotCos) \
   addLight(type, ranged, smoothCone, posDir, invRange2, color, specularColor, spotDir, spotCos, N, \
            R, diffuse, specular);
+#ifdef PHONG_SHADOW_MAPS
+#define LIGHT_SHADOWED(first, taps, type, ranged, smoothCone, posDir, invRange2, color,         \
+                       specularColor, spotDir, spotCos)                                        \
+  addShadowedLight(first, taps, type, ranged, smoothCone, posDir, invRange2, color,             \
+                   specularColor, spotDir, spotCos, N, R, diffuse, specular);
+#endif
   PHONG_LIGHTS
 #ifdef PHONG_CLUSTERED
   addClusterLights(N, R, diffuse, specular);

@@ -40,6 +40,7 @@ InputType typeFor(Shape shape) {
     case Shape::SamplerCube:
       return InputType::SamplerCube;
     case Shape::USampler2D:
+    case Shape::ShadowArray:
       return InputType::OtherSampler;
   }
   return InputType::Other;

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <vector>
 
+#include "shading/shadow_layout.h"
+
 namespace phong {
 
 namespace {
@@ -83,12 +85,14 @@ bool readsSpecularPower(const ShaderProgram& program) {
 // `integerPower`, in SPECULAR_POWER) share one program.
 std::string lightDefines(const Object& o, std::span<const int> lightIndices,
                          std::span<const Light> lights, bool integerPower, bool flatInputs,
-                         int varyingComponents) {
+                         int varyingComponents, std::span<const int> shadowedLights) {
   VaryingPacker packer(flatInputs ? varyingComponents : 0);
   std::string list, copies;
   int index = 0;
+  int shadowMaps = 0;
   for (int l : lightIndices) {
-    const LightState light = lightAt(lights[static_cast<size_t>(l)], 0.0);
+    const Light& scene = lights[static_cast<size_t>(l)];
+    const LightState light = lightAt(scene, 0.0);
     const bool directional = light.type == LightType::Directional;
     const bool spot = light.type == LightType::Spot;
     const bool ranged = !directional && light.range > 0.0f;
@@ -118,12 +122,21 @@ std::string lightDefines(const Object& o, std::span<const int> lightIndices,
       spotCos = smoothCone ? value("u_spot_cos" + i, 2)
                            : "vec2(0.0, " + value("u_spot_cos" + i + ".y", 1) + ")";
     }
-    list += " LIGHT(" + std::to_string(static_cast<int>(lightTypeCode(light.type))) + ", " +
+    // A shadowed light names its first map and its filter's taps a side.
+    std::string shadow;
+    if (std::find(shadowedLights.begin(), shadowedLights.end(), l) != shadowedLights.end()) {
+      shadow = "_SHADOWED(" + std::to_string(shadowMaps) + ", " +
+               std::to_string(filterTaps(scene.shadowSoftness)) + ", ";
+      shadowMaps += shadowMapCount(light.type);
+    }
+    list += " LIGHT" + (shadow.empty() ? std::string("(") : shadow) +
+            std::to_string(static_cast<int>(lightTypeCode(light.type))) + ", " +
             (ranged ? "true" : "false") + ", " + (smoothCone ? "true" : "false") + ", " + posDir +
             ", " + inverseRange2 + ", " + color + ", " + specular + ", " + spotDir + ", " +
             spotCos + ")";
   }
   std::string defines = "#define PHONG_LIGHTS" + list + "\n";
+  if (shadowMaps > 0) defines += "#define PHONG_SHADOW_MAPS " + std::to_string(shadowMaps) + "\n";
   if (flatInputs)
     defines += "#define PHONG_FLAT_INPUTS\n#define PHONG_LIGHT_VECTORS " +
                std::to_string((packer.used() + 3) / 4) + "\n#define PHONG_PASS_LIGHTS" + copies +
@@ -145,7 +158,7 @@ std::string signatureOf(const Object& o, const LightPlan& plan, const Scene& sce
   const Shader& shader = scene.shaders[static_cast<size_t>(o.shader)];
   if (!specialisesLights(shader.fsSource)) return {};
   return lightDefines(o, plan.uniformLights, scene.lights, readsSpecularPower(own),
-                      passesLights(shader), lightComponents) +
+                      passesLights(shader), lightComponents, plan.shadowedLights) +
          clusterDefines;
 }
 

@@ -21,10 +21,11 @@ bool readsSpecularPower(const ShaderProgram& program);
 // Whether `shader`'s vertex stage copies the lighting uniforms into flat varyings.
 bool passesLights(const Shader& shader);
 
-// The defines that specialise the shader for the lights `lightIndices` of `o` (see the .cpp).
+// The defines that specialise the shader for the lights `lightIndices` of `o` (see the .cpp),
+// those of `shadowedLights` with their shadows.
 std::string lightDefines(const Object& o, std::span<const int> lightIndices,
                          std::span<const Light> lights, bool integerPower, bool flatInputs,
-                         int varyingComponents);
+                         int varyingComponents, std::span<const int> shadowedLights = {});
 
 // The light signature create() compiles `o`'s program for (`own`: its shader's general
 // program, `plan`: planLights's, `clusterDefines`: what a clustered plan adds); empty when its

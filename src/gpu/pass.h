@@ -2,6 +2,7 @@
 #pragma once
 
 #include <glm/mat4x4.hpp>
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
 #include "scene/scene.h"
@@ -25,7 +26,8 @@ struct View {
 enum class PassMode {
   Lit,    // the picture: every visible object with its program and states
   Stats,  // frame statistics: no blending, depth test and culling as the pass says
-  Depth,  // depth only: no colour writes
+  Depth,   // depth only: no colour writes
+  Shadow,  // depth only, of the objects that cast shadows, both faces (gpu/shadow_maps.h)
 };
 
 struct Pass {
@@ -33,6 +35,7 @@ struct Pass {
   PassMode mode = PassMode::Lit;
   const RenderTarget* target = nullptr;  // nullptr: the framebuffer bound now (a window's, say)
   bool clear = true;                     // colour to kClearColour (Lit) or 0 (Stats), depth to 1
+  glm::ivec2 origin{0};                  // the viewport's corner in the target
   // Stats only: whether the objects' own depth test and culling stay on.
   bool depthTest = true, culling = true;
 };

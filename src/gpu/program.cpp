@@ -92,6 +92,7 @@ InputType inputType(GLenum type) {
     case GL_SAMPLER_3D:
     case GL_SAMPLER_2D_ARRAY:
     case GL_SAMPLER_2D_SHADOW:
+    case GL_SAMPLER_2D_ARRAY_SHADOW:
     case GL_UNSIGNED_INT_SAMPLER_2D:
     case GL_INT_SAMPLER_2D:
       return InputType::OtherSampler;

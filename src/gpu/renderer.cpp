@@ -19,13 +19,17 @@ namespace {
 // The texture sampler `u` of object `o` reads, and its target (0: bind nothing).
 std::pair<GLenum, GLuint> textureFor(const UniformSlot& u, const Object& o,
                                      const SceneResources& res,
-                                     const std::optional<ClusteredLights>& clustered) {
+                                     const std::optional<ClusteredLights>& clustered,
+                                     const std::optional<ShadowMaps>& shadows) {
   switch (u.role) {
     case UniformRole::ClusterLists:
       if (clustered) return {GL_TEXTURE_2D, clustered->listsTexture()};
       return {0, 0};
     case UniformRole::LightMask:
       if (clustered) return {GL_TEXTURE_2D, clustered->maskTexture()};
+      return {0, 0};
+    case UniformRole::ShadowMaps:
+      if (shadows) return {GL_TEXTURE_2D_ARRAY, shadows->texture()};
       return {0, 0};
     case UniformRole::CubeTexture:
       if (u.type != GL_SAMPLER_CUBE) break;
@@ -82,7 +86,7 @@ View View::of(const Camera& camera, double seconds, int width, int height) {
 
 void beginPass(const Pass& pass) {
   if (pass.target != nullptr) pass.target->bind();
-  glViewport(0, 0, pass.view.width, pass.view.height);
+  glViewport(pass.origin.x, pass.origin.y, pass.view.width, pass.view.height);
   if (!pass.clear) return;
   glDepthMask(GL_TRUE);
   glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
@@ -103,6 +107,7 @@ void beginPass(const Pass& pass) {
 void Renderer::draw(const View& view) { draw(Pass{view}); }
 
 void Renderer::draw(const Pass& pass) {
+  if (pass.mode == PassMode::Lit) impl_->prepareShadows(pass.view);
   beginPass(pass);
   impl_->prepareFrame(pass.view);
   impl_->drawItems(pass);
@@ -113,17 +118,65 @@ FrameValues Renderer::Impl::frameValues(const View& view) const {
   for (const Item& item : items)
     uniformLights.insert(uniformLights.end(), item.plan.uniformLights.begin(),
                          item.plan.uniformLights.end());
-  return phong::frameValues(view, lights, uniformLights, ambientColor, ambientWeight, fog,
-                            farPlane, clustered ? &*clustered : nullptr);
+  FrameValues v = phong::frameValues(view, lights, uniformLights, ambientColor, ambientWeight, fog,
+                                     farPlane, clustered ? &*clustered : nullptr);
+  v.shadows = shadows ? &*shadows : nullptr;
+  return v;
 }
 
 void Renderer::Impl::drawItems(const Pass& pass) {
   const FrameValues frame = frameValues(pass.view);
   for (const Item& item : items)
     if (item.object.visible) drawObject(item, pass, frame);
-  if (pass.mode == PassMode::Depth) glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  finishPass(pass);
+}
+
+void Renderer::Impl::finishPass(const Pass& pass) {
+  if (pass.mode == PassMode::Depth || pass.mode == PassMode::Shadow)
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
   glBindVertexArray(0);
   glUseProgram(0);
+}
+
+// The world box of `item` as it stands.
+Box Renderer::Impl::worldBox(const Item& item) const {
+  return phong::worldBox(item.object.world(), item.boundsMin, item.boundsMax);
+}
+
+void Renderer::Impl::prepareShadows(const View& view) {
+  if (!shadows) return;
+  std::vector<const Item*> casting;
+  std::vector<Box> casterBoxes;
+  std::vector<glm::mat4> casterWorlds;
+  for (const Item& item : items) {
+    if (!item.object.visible || !item.depthProgram) continue;
+    const Box box = worldBox(item);
+    if (!castsShadows(item.object, states[static_cast<size_t>(item.object.shader)], box.min,
+                      box.max, sceneCamera))
+      continue;
+    casting.push_back(&item);
+    casterBoxes.push_back(box);
+    casterWorlds.push_back(item.object.world());
+  }
+  std::vector<ShadowMaps::LightFrame> frames;
+  for (size_t l = 0; l < lights.size(); ++l) {
+    if (shadows->mapsOf(static_cast<int>(l)).count == 0) continue;
+    ShadowMaps::LightFrame f{static_cast<int>(l), lightAt(lights[l], view.seconds), {}};
+    for (const Item& item : items) {
+      const auto& shadowed = item.plan.shadowedLights;
+      if (item.object.visible &&
+          std::find(shadowed.begin(), shadowed.end(), static_cast<int>(l)) != shadowed.end())
+        f.receivers.push_back(worldBox(item));
+    }
+    frames.push_back(std::move(f));
+  }
+  shadows->update(view, frames, {casterBoxes, casterWorlds},
+                  [&](const Pass& pass, std::span<const int> casters) {
+                    beginPass(pass);
+                    const FrameValues frame = frameValues(pass.view);
+                    for (int c : casters) drawObject(*casting[static_cast<size_t>(c)], pass, frame);
+                    finishPass(pass);
+                  });
 }
 
 void Renderer::Impl::prepareFrame(const View& view) {
@@ -147,11 +200,12 @@ void Renderer::Impl::prepareFrame(const View& view) {
 
 void Renderer::Impl::drawObject(const Item& item, const Pass& pass, const FrameValues& frame) {
   const Object& o = item.object;
-  const ShaderProgram& program = *item.program;
+  const bool shadow = pass.mode == PassMode::Shadow;
+  const ShaderProgram& program = shadow ? *item.depthProgram : *item.program;
   const RenderStates& s = states[static_cast<size_t>(o.shader)];
   const bool stats = pass.mode == PassMode::Stats;
 
-  enable(GL_CULL_FACE, s.culling && (!stats || pass.culling));
+  enable(GL_CULL_FACE, s.culling && (!stats || pass.culling) && !shadow);
   if (s.culling) {
     glCullFace(GL_BACK);
     glFrontFace(GL_CCW);
@@ -160,9 +214,10 @@ void Renderer::Impl::drawObject(const Item& item, const Pass& pass, const FrameV
   glDepthFunc(GL_LEQUAL);  // a sky drawn at depth 1 (z = w) passes where nothing is
   enable(GL_BLEND, s.blend && pass.mode == PassMode::Lit);
   if (s.blend) glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-  if (pass.mode == PassMode::Depth) glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+  if (pass.mode == PassMode::Depth || shadow) glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
 
-  const ObjectUniforms v = objectValues(o, item.plan.uniformLights, item.maskRow, frame);
+  const ObjectUniforms v = objectValues(o, item.plan.uniformLights, item.maskRow, frame,
+                                        shadow ? std::span<const int>() : item.plan.shadowedLights);
   glUseProgram(program.id());
   for (const UniformSlot& u : program.uniforms()) {
     if (u.unit < 0) {
@@ -170,10 +225,10 @@ void Renderer::Impl::drawObject(const Item& item, const Pass& pass, const FrameV
       continue;
     }
     glActiveTexture(GL_TEXTURE0 + static_cast<GLenum>(u.unit));
-    if (const auto [target, texture] = textureFor(u, o, resources, clustered); target != 0)
+    if (const auto [target, texture] = textureFor(u, o, resources, clustered, shadows); target != 0)
       glBindTexture(target, texture);
   }
-  glBindVertexArray(item.vao.get());
+  glBindVertexArray(shadow ? item.depthVao.get() : item.vao.get());
   glDrawElements(GL_TRIANGLES, resources.meshes[static_cast<size_t>(o.model)].indexCount,
                  GL_UNSIGNED_INT, nullptr);
 }

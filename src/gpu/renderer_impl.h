@@ -14,6 +14,7 @@
 #include "gpu/pass.h"
 #include "gpu/program.h"
 #include "gpu/program_cache.h"
+#include "gpu/shadow_maps.h"
 #include "gpu/renderer.h"
 #include "gpu/uniform_values.h"
 #include "gpu/uploads.h"
@@ -36,6 +37,10 @@ struct Renderer::Impl {
     std::string lightDefines;  // its program's light signature; empty for an unspecialised one
     LightPlan plan;            // which lights its uniforms hold and which the clusters give
     int maskRow = -1;          // its rows in the clusters' light mask; -1: it takes them all
+    // Its shader's vertex stage with a fragment stage that writes nothing: what its shadow is
+    // drawn with (nullptr: it casts none).
+    const ShaderProgram* depthProgram = nullptr;
+    gl::VertexArray depthVao;
   };
   SceneResources resources;
   ProgramCache programCache;
@@ -45,6 +50,9 @@ struct Renderer::Impl {
   std::vector<Light> lights;
   // The lights of the objects drawn on the clustered path; nullopt when there are none.
   std::optional<ClusteredLights> clustered;
+  // The maps of the lights whose shadows objects take; nullopt when there are none.
+  std::optional<ShadowMaps> shadows;
+  glm::vec3 sceneCamera{0.0f};  // the scene's camera: an object around it is a sky, casting none
   std::vector<std::pair<std::string, std::string>> shaderSources;  // vs, fs: what setValues keeps
   std::vector<Object> objects;  // the scene's, drawn or not: what setValues and frameStats use
   size_t modelCount = 0, textureCount = 0, cubeCount = 0;
@@ -61,9 +69,12 @@ struct Renderer::Impl {
   // The scene pass: every visible item drawn as `pass` says, into what is bound (the pass's
   // owner has bound its target, set the viewport and cleared).
   void drawItems(const Pass& pass);
-  // Before drawing a frame: the clustered lights at the view's time.
+  // Before drawing a frame: the clustered lights and the shadow maps at the view's time.
   void prepareFrame(const View& view);
+  void prepareShadows(const View& view);
   void drawObject(const Item& item, const Pass& pass, const FrameValues& frame);
+  void finishPass(const Pass& pass);
+  Box worldBox(const Item& item) const;
 };
 
 }  // namespace phong

@@ -51,7 +51,8 @@ const ShaderProgram* programFor(Renderer::Impl& r, const Scene& scene, const Obj
     if (!built && passesLights(shader))
       built = ShaderProgram::build(
           withDefines(shader, lightDefines(o, plan.uniformLights, scene.lights,
-                                           readsSpecularPower(*own), false, 0) +
+                                           readsSpecularPower(*own), false, 0,
+                                           plan.shadowedLights) +
                                   clusterDefines),
           messages);
     if (!built) {
@@ -76,6 +77,50 @@ const ShaderProgram* programFor(Renderer::Impl& r, const Scene& scene, const Obj
     return built;
   });
   return variant ? variant : own;
+}
+
+// Shader `index`'s vertex stage with a fragment stage that writes nothing: a shadow's depth pass.
+const ShaderProgram* depthProgram(Renderer::Impl& r, const Scene& scene, int index) {
+  return r.programCache.get({"shadow depth " + std::to_string(index), {}}, [&] {
+    Shader depth = scene.shaders[static_cast<size_t>(index)];
+    depth.fsPath = "shadow_depth.fs";
+    depth.fsMap = {};
+    depth.fsSource = isGlsl100(depth.vsSource)
+                         ? "precision mediump float;\nvoid main() { gl_FragColor = vec4(1.0); }\n"
+                         : "#version 300 es\nprecision mediump float;\nvoid main() {}\n";
+    Diagnostics messages;  // the vertex stage's are the shader's own, reported with it
+    return ShaderProgram::build(depth, messages);
+  });
+}
+
+// The maps of every light some object takes the shadow of, and the programs the objects that may
+// cast draw their depth with.
+void prepareShadowMaps(Renderer::Impl& r, const Scene& scene, Diagnostics& out) {
+  std::vector<int> lights;
+  for (const Renderer::Impl::Item& item : r.items)
+    for (int l : item.plan.shadowedLights)
+      if (std::find(lights.begin(), lights.end(), l) == lights.end()) lights.push_back(l);
+  if (lights.empty()) return;
+  std::sort(lights.begin(), lights.end());
+  std::string error;
+  r.shadows = ShadowMaps::create(scene.lights, lights, error);
+  if (!r.shadows) {
+    Diagnostic d;
+    d.severity = Severity::Warning;
+    d.file = scene.smPath.string();
+    d.message = error + ": the scene is drawn without shadows";
+    out.add(std::move(d));
+    return;
+  }
+  r.sceneCamera = scene.camera.position;
+  for (Renderer::Impl::Item& item : r.items) {
+    const RenderStates& states = r.states[static_cast<size_t>(item.object.shader)];
+    if (!states.depthTest || states.blend) continue;
+    item.depthProgram = depthProgram(r, scene, item.object.shader);
+    if (item.depthProgram)
+      item.depthVao = makeVertexArray(r.resources.meshes[static_cast<size_t>(item.object.model)],
+                                      *item.depthProgram);
+  }
 }
 
 // The corners of the box around `vertices`.
@@ -165,9 +210,10 @@ std::optional<Renderer> Renderer::create(const Scene& scene, Diagnostics& out) {
     r->items.push_back(
         {o, program, makeVertexArray(r->resources.meshes[static_cast<size_t>(o.model)], *program),
          static_cast<size_t>(&o - scene.objects.data()), lo, hi, std::move(defines),
-         std::move(plan), maskRow});
+         std::move(plan), maskRow, nullptr, {}});
   }
   if (r->clustered) r->clustered->upload();
+  prepareShadowMaps(*r, scene, out);
   r->modelCount = scene.models.size();
   r->textureCount = scene.textures.size();
   r->cubeCount = scene.cubeTextures.size();
@@ -196,8 +242,12 @@ bool Renderer::setValues(const Scene& scene) {
     if (scene.shaders[i].vsSource != r.shaderSources[i].first ||
         scene.shaders[i].fsSource != r.shaderSources[i].second)
       return false;
-  for (size_t i = 0; i < scene.lights.size(); ++i)
-    if (scene.lights[i].type != r.lights[i].type) return false;
+  for (size_t i = 0; i < scene.lights.size(); ++i) {
+    const Light &is = scene.lights[i], &was = r.lights[i];
+    if (is.type != was.type || is.shadow != was.shadow || is.shadowSize != was.shadowSize ||
+        is.shadowSoftness != was.shadowSoftness)
+      return false;
+  }
   for (size_t i = 0; i < scene.objects.size(); ++i)
     if (!sameStructure(scene.objects[i], r.objects[i])) return false;
   for (const Impl::Item& item : r.items) {

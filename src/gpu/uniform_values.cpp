@@ -8,6 +8,7 @@
 #include "gpu/gl.h"
 #include "gpu/light_variants.h"
 #include "gpu/renderer.h"
+#include "gpu/shadow_maps.h"
 
 namespace phong {
 
@@ -127,7 +128,7 @@ FrameValues frameValues(const View& view, const std::vector<Light>& lights,
 }
 
 ObjectUniforms objectValues(const Object& o, const std::vector<int>& uniformLights, int maskRow,
-                            const FrameValues& frame) {
+                            const FrameValues& frame, std::span<const int> shadowedLights) {
   ObjectUniforms v;
   v.world = o.world();
   v.wvp = frame.pass.viewProjection * v.world;
@@ -147,6 +148,17 @@ ObjectUniforms objectValues(const Object& o, const std::vector<int>& uniformLigh
   v.lights = uniformLights;
   v.lightCount = static_cast<float>(uniformLights.size());
   if (frame.clustered) v.maskRow = static_cast<float>(maskRow);
+  if (frame.shadows)
+    for (int l : shadowedLights) {
+      const ShadowLayout::Range maps = frame.shadows->mapsOf(l);
+      for (int m = maps.first; m < maps.first + maps.count; ++m) {
+        const auto matrix = frame.shadows->matrix(m), rect = frame.shadows->rect(m),
+                   info = frame.shadows->info(m);
+        v.shadowMatrices.insert(v.shadowMatrices.end(), matrix.begin(), matrix.end());
+        v.shadowRects.insert(v.shadowRects.end(), rect.begin(), rect.end());
+        v.shadowInfo.insert(v.shadowInfo.end(), info.begin(), info.end());
+      }
+    }
   return v;
 }
 
@@ -182,7 +194,8 @@ void setUniform(const UniformSlot& u, const UniformValues& values) {
       }
       return;
     case UniformValue::Kind::Floats:
-      return setValues(u, {v.data, static_cast<size_t>(v.components)}, v.components);
+      return setValues(u, {v.data, static_cast<size_t>(v.components)},
+                       v.elementSize > 0 ? v.elementSize : v.components);
   }
 }
 

@@ -16,6 +16,7 @@
 namespace phong {
 
 class ClusteredLights;
+class ShadowMaps;
 
 // What every object of a pass shares: its frame's and its view's uniforms, and the scene's
 // ambient weight and fog, for objects without their own.
@@ -25,6 +26,7 @@ struct FrameValues {
   float ambientWeight = 0.0f;
   Fog fog;                 // the scene's; without one, a fog that starts beyond anything drawn
   bool clustered = false;  // whether the clustered path's light mask is bound
+  const ShadowMaps* shadows = nullptr;  // the maps objects read their lights' shadows from
 };
 
 // `view`'s values: the scene's `lights` that `uniformLights` names (the objects' uniform
@@ -35,9 +37,10 @@ FrameValues frameValues(const View& view, const std::vector<Light>& lights,
                         const ClusteredLights* clustered);
 
 // `o`'s values in `frame`, lit by the scene lights `uniformLights` (which must outlive them);
-// `maskRow`: its rows in the clusters' light mask (-1: it takes them all).
+// `maskRow`: its rows in the clusters' light mask (-1: it takes them all); `shadowedLights`:
+// those whose shadows it takes, in the order of its program's maps.
 ObjectUniforms objectValues(const Object& o, const std::vector<int>& uniformLights, int maskRow,
-                            const FrameValues& frame);
+                            const FrameValues& frame, std::span<const int> shadowedLights = {});
 
 // Sets a non-sampler uniform to the value its meaning takes.
 void setUniform(const UniformSlot& u, const FrameValues& frame, const ObjectUniforms& object);

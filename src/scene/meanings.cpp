@@ -21,6 +21,11 @@ UniformValue of(const glm::vec4& v) { return {Kind::Floats, &v.x, 4}; }
 UniformValue of(const glm::mat3& m) { return {Kind::Mat3, &m[0].x, 9}; }
 UniformValue of(const glm::mat4& m) { return {Kind::Mat4, &m[0].x, 16}; }
 
+// An array of vec4s.
+UniformValue vec4s(const std::vector<float>& v) {
+  return {Kind::Floats, v.data(), static_cast<int>(v.size()), 4};
+}
+
 const glm::vec3 kNoLight{0.0f};
 const glm::vec3& firstLightPosition(V v) {
   if (v.object.lights.empty()) return kNoLight;
@@ -102,6 +107,13 @@ const Meaning kMeanings[] = {
    [](V v) { return of(v.pass.clusterFrame); }},
   {R::LightMaskRow, "LIGHT_MASK_ROW", S::Scalar, C::Object, {"u_lightMaskRow"}, true,
    [](V v) { return of(v.object.maskRow); }},
+  {R::ShadowMaps, "SHADOW_MAPS", S::ShadowArray, C::Frame, {"u_shadowMaps"}, true},
+  {R::ShadowMatrices, "SHADOW_MATRICES", S::Vector, C::Object, {"u_shadowMatrix"}, true,
+   [](V v) { return vec4s(v.object.shadowMatrices); }},
+  {R::ShadowRects, "SHADOW_RECTS", S::Vector, C::Object, {"u_shadowRect"}, true,
+   [](V v) { return vec4s(v.object.shadowRects); }},
+  {R::ShadowInfo, "SHADOW_INFO", S::Vector, C::Object, {"u_shadowInfo"}, true,
+   [](V v) { return vec4s(v.object.shadowInfo); }},
   {R::EffectInput, "INPUT", S::Sampler2D, C::Effect, {}},
   {R::EffectColor, "INPUT_COLOR", S::Sampler2D, C::Effect, {}},
   {R::EffectDepth, "INPUT_DEPTH", S::Sampler2D, C::Effect, {}},
@@ -144,12 +156,18 @@ const Meaning* meaningByAlias(std::string_view name) {
 }
 
 bool isSamplerShape(Shape shape) {
-  return shape == Shape::Sampler2D || shape == Shape::SamplerCube || shape == Shape::USampler2D;
+  return shape == Shape::Sampler2D || shape == Shape::SamplerCube || shape == Shape::USampler2D ||
+         shape == Shape::ShadowArray;
 }
 
 bool takesIndex(UniformRole role) {
   return role == UniformRole::Texture || role == UniformRole::CubeTexture ||
          role == UniformRole::EffectInput || role == UniformRole::EffectData;
+}
+
+bool takesArray(UniformRole role) {
+  return role == UniformRole::EffectData || role == UniformRole::ShadowMatrices ||
+         role == UniformRole::ShadowRects || role == UniformRole::ShadowInfo;
 }
 
 }  // namespace phong

@@ -50,6 +50,11 @@ enum class UniformRole {
   ClusterView,   // the view matrix the clusters are cut with
   ClusterFrame,  // 1/tan(half fov x), 1/tan(half fov y), first depth, slices/ln(range)
   LightMaskRow,  // the object's first row in u_lightMask
+  // The shadows of the engine's lit shaders (shadows.fs.glsl), per map of the object's lights:
+  ShadowMaps,      // the depth texture array
+  ShadowMatrices,  // world to the map, four columns each
+  ShadowRects,     // the texels its taps may read
+  ShadowInfo,      // layer, normal offset, filter step, cascades
   // An effect pass's (post effects' shaders only):
   EffectInput,       // INPUT k: the pass's input k
   EffectColor,       // its first colour input (the picture)
@@ -66,7 +71,7 @@ enum class UniformRole {
 };
 
 // Which GLSL types a meaning takes.
-enum class Shape { Mat4, Mat3, Vector, Scalar, Sampler2D, SamplerCube, USampler2D };
+enum class Shape { Mat4, Mat3, Vector, Scalar, Sampler2D, SamplerCube, USampler2D, ShadowArray };
 
 // How often a meaning's value changes: once a frame, per pass (its view), per object drawn, or
 // per light (an array, a struct array's member, or a single value for the first light), or per
@@ -102,5 +107,7 @@ bool isSamplerShape(Shape shape);
 // TEXTURE k, CUBE_TEXTURE k: the object's k-th texture or cube; INPUT k, EFFECT_DATA k: the
 // pass's k-th input or number.
 bool takesIndex(UniformRole role);
+// EFFECT_DATA and the shadows' per map values: an array of its values, not one.
+bool takesArray(UniformRole role);
 
 }  // namespace phong

@@ -46,6 +46,7 @@ bool fits(Shape shape, InputType type) {
     case Shape::SamplerCube:
       return type == InputType::SamplerCube;
     case Shape::USampler2D:
+    case Shape::ShadowArray:
       return type == InputType::OtherSampler;
   }
   return false;
@@ -67,6 +68,8 @@ const char* shapeName(Shape shape) {
       return "a samplerCube";
     case Shape::USampler2D:
       return "a usampler2D";
+    case Shape::ShadowArray:
+      return "a sampler2DArrayShadow";
   }
   return "?";
 }
@@ -539,7 +542,7 @@ UniformBinding bindValue(UniformBinding b, ShaderKind kind) {
     b.rule = BindRule::Unset;
   } else if (!fits(shapeOf(g.role), in.type) ||
              (in.size > 1 && !isLightField(g.role) && g.role != UniformRole::LightPosition &&
-              g.role != UniformRole::EffectData)) {
+              !takesArray(g.role))) {
     b.why = "read as " + meaningName(g.role) + ", which takes " + shapeName(shapeOf(g.role)) +
             (isLightField(g.role) ? " (or an array of them)" : "") + ", but it is a " +
             typeName(in.type) + (in.size > 1 ? " array" : "");

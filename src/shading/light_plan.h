@@ -16,6 +16,10 @@ namespace phong {
 // What the lit shaders' uniform arrays hold (lighting.fs.glsl's MAX_LIGHTS).
 inline constexpr int kSpecialisedLights = 16;
 
+// The most shadowed lights one object reads (shaders/shadows.fs.glsl); past them its lights
+// with SHADOW ON light it without a shadow.
+inline constexpr int kMaxShadowedLights = 4;
+
 enum class LightPath { Specialised, Clustered };
 
 struct LightPlan {
@@ -24,6 +28,10 @@ struct LightPlan {
   std::vector<int> uniformLights;
   // Clustered: scene light indices read from the cluster lists, ascending, each once.
   std::vector<int> clusteredLights;
+  // Of uniformLights, those whose shadows it receives, in the same order.
+  std::vector<int> shadowedLights;
+  // Lights with SHADOW ON that light it without a shadow (past kMaxShadowedLights).
+  std::vector<int> unshadowedLights;
 };
 
 // Whether `light` has a reach: a point or spot light with RANGE > 0.
@@ -33,6 +41,8 @@ bool isRanged(const Light& light);
 // up (`mayCluster` false: not one of the engine's lit shaders), all of them in the uniforms;
 // with more, its first kSpecialisedLights unranged lights specialised and every other light
 // clustered (an unranged one there reaches every cluster). Indices outside `lights` are skipped.
+// An object that receives shadows through a shader that can look lights up takes the shadows of
+// its first kMaxShadowedLights lights with SHADOW ON; those are always compiled in.
 LightPlan planLights(const Object& o, std::span<const Light> lights, bool mayCluster);
 
 // What `phong check` says of a plan: "specialised: 3 compiled in", "clustered: 1000 looked up

@@ -1,0 +1,82 @@
+// Shadows for lighting.fs.glsl (src/gpu/shadow_maps.h draws the maps; docs/SHADOWS.md says how).
+// With PHONG_SHADOW_MAPS n the object's shadowed lights read n maps, each a square in a layer of
+// one depth texture array: a directional light's cascades (as many as its first map's info.w
+// says), a spot light's one map, a point light's six faces in the cube's order. LIGHT_SHADOWED
+// (lighting.fs.glsl) names a light's first map, and how many taps a side its filter takes
+// (shadow_maps.h's filterTaps).
+
+uniform highp sampler2DArrayShadow u_shadowMaps;
+// Per map: world -> (u, v in the layer, depth 0..1, w) as four columns.
+uniform vec4 u_shadowMatrix[4 * PHONG_SHADOW_MAPS];
+// Per map: the texels its taps may read (u0, v0, u1, v1), half a texel inside its square.
+uniform vec4 u_shadowRect[PHONG_SHADOW_MAPS];
+// Per map: layer, normal offset (world units; per unit of distance for a spot or point light),
+// the filter's step between taps in u, v, and (first map of a directional light) its cascades.
+uniform vec4 u_shadowInfo[PHONG_SHADOW_MAPS];
+
+vec4 shadowCoord(int map, vec3 p) {
+  int m = 4 * map;
+  return mat4(u_shadowMatrix[m], u_shadowMatrix[m + 1], u_shadowMatrix[m + 2],
+              u_shadowMatrix[m + 3]) * vec4(p, 1.0);
+}
+
+// The share of `taps` x `taps` comparisons (each a bilinear 2 x 2) around uv in which depth z is
+// in front of map `map`: the taps `step` apart, centred on uv, none outside the map's square.
+float filtered(int map, vec3 uvz, int taps) {
+  vec4 info = u_shadowInfo[map];
+  vec4 rect = u_shadowRect[map];
+  float centre = float(taps - 1) * 0.5;
+  float lit = 0.0;
+  for (int j = 0; j < taps; ++j)
+    for (int i = 0; i < taps; ++i) {
+      vec2 uv = uvz.xy + (vec2(float(i), float(j)) - centre) * info.z;
+      lit += texture(u_shadowMaps, vec4(clamp(uv, rect.xy, rect.zw), info.x, uvz.z));
+    }
+  return lit / float(taps * taps);
+}
+
+// Whether uv lies inside map `map`'s square with room for the filter's taps.
+bool insideMap(int map, vec2 uv, int taps) {
+  vec2 margin = vec2(u_shadowInfo[map].z * float(taps - 1) * 0.5);
+  vec4 rect = u_shadowRect[map];
+  return all(greaterThanEqual(uv, rect.xy + margin)) && all(lessThanEqual(uv, rect.zw - margin));
+}
+
+// How much of the light reaches the fragment at v_posW with unit normal N: 1 lit, 0 shadowed.
+// `toward` is what addLight takes: a directional light's direction, else the light's position.
+float shadowVisibility(int first, int taps, int type, vec3 toward, vec3 N) {
+  if (type == DIRECTIONAL) {
+    float cosine = clamp(-dot(N, toward), 0.0, 1.0);
+    float slope = sqrt(1.0 - cosine * cosine);
+    int cascades = int(u_shadowInfo[first].w);
+    for (int k = 0; k < 4; ++k) {
+      if (k >= cascades) break;
+      int map = first + k;
+      vec3 p = v_posW + N * (u_shadowInfo[map].y * slope);
+      vec3 c = shadowCoord(map, p).xyz;
+      if (insideMap(map, c.xy, taps) && c.z <= 1.0) return filtered(map, c, taps);
+    }
+    return 1.0;  // outside every cascade
+  }
+  vec3 fromLight = v_posW - toward;
+  float distance = length(fromLight);
+  int map = first;
+  if (type == POINT) {
+    // The cube's face: the axis of the largest component, X before Y before Z on a tie.
+    vec3 a = abs(fromLight);
+    if (a.x >= a.y && a.x >= a.z)
+      map += fromLight.x >= 0.0 ? 0 : 1;
+    else if (a.y >= a.z)
+      map += fromLight.y >= 0.0 ? 2 : 3;
+    else
+      map += fromLight.z >= 0.0 ? 4 : 5;
+  }
+  float cosine = clamp(-dot(N, fromLight) / distance, 0.0, 1.0);
+  float slope = sqrt(1.0 - cosine * cosine);
+  vec3 p = v_posW + N * (u_shadowInfo[map].y * distance * slope);
+  vec4 c = shadowCoord(map, p);
+  if (c.w <= 0.0) return 1.0;
+  vec3 uvz = c.xyz / c.w;
+  if (uvz.z > 1.0 || !insideMap(map, uvz.xy, 1)) return 1.0;
+  return filtered(map, uvz, taps);
+}

@@ -1,0 +1,218 @@
+#include "gpu/shadow_maps.h"
+
+#include <algorithm>
+#include <cmath>
+#include <glm/gtc/type_ptr.hpp>
+
+#include "gpu/gl.h"
+
+namespace phong {
+
+namespace {
+
+// The depth pass's slope-scaled offset (glPolygonOffset's factor and units): a surface's own
+// depth lies behind what the map holds for it across the texel it covers.
+constexpr float kOffsetFactor = 1.5f;
+constexpr float kOffsetUnits = 2.0f;
+// The receiver's point moves along its normal by this many texels of the map (scaled by how
+// far the surface turns from the light) before it is compared.
+constexpr float kNormalOffsetTexels = 1.0f;
+
+GLint boundFramebuffer() {
+  GLint fb = 0;
+  glGetIntegerv(GL_FRAMEBUFFER_BINDING, &fb);
+  return fb;
+}
+
+}  // namespace
+
+std::optional<ShadowMaps> ShadowMaps::create(std::span<const Light> all,
+                                             std::span<const int> lights, std::string& error) {
+  ShadowMaps s;
+  s.layout_ = layoutShadowMaps(all, lights);
+  s.lights_.assign(lights.begin(), lights.end());
+  for (int l : lights) s.softness_.push_back(all[static_cast<size_t>(l)].shadowSoftness);
+  GLint maxSize = 0, maxLayers = 0;
+  glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxSize);
+  glGetIntegerv(GL_MAX_ARRAY_TEXTURE_LAYERS, &maxLayers);
+  if (s.layout_.layerSize > maxSize || s.layout_.layers > maxLayers) {
+    error = "the shadow maps need " + std::to_string(s.layout_.layers) + " layers of " +
+            std::to_string(s.layout_.layerSize) + "x" + std::to_string(s.layout_.layerSize) +
+            "; this GL takes at most " + std::to_string(maxLayers) + " of " +
+            std::to_string(maxSize) + "x" + std::to_string(maxSize);
+    return std::nullopt;
+  }
+  while (glGetError() != GL_NO_ERROR) {
+  }
+  s.texture_ = gl::Texture::create();
+  glBindTexture(GL_TEXTURE_2D_ARRAY, s.texture_.get());
+  glTexStorage3D(GL_TEXTURE_2D_ARRAY, 1, GL_DEPTH_COMPONENT24, s.layout_.layerSize,
+                 s.layout_.layerSize, std::max(s.layout_.layers, 1));
+  glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
+  glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
+  glBindTexture(GL_TEXTURE_2D_ARRAY, 0);
+  if (glGetError() != GL_NO_ERROR) {
+    error = "cannot make the shadow maps' depth texture (" + std::to_string(s.layout_.layers) +
+            " layers of " + std::to_string(s.layout_.layerSize) + "x" +
+            std::to_string(s.layout_.layerSize) + ", " +
+            std::to_string(s.layout_.bytes() / (1024 * 1024)) + " MB)";
+    return std::nullopt;
+  }
+  s.framebuffer_ = gl::Framebuffer::create();
+  const size_t maps = s.layout_.maps.size();
+  s.states_.resize(maps);
+  s.matrices_.assign(maps * 16, 0.0f);
+  s.rects_.assign(maps * 4, 0.0f);
+  s.infos_.assign(maps * 4, 0.0f);
+  for (size_t m = 0; m < maps; ++m) s.infos_[m * 4] = static_cast<float>(s.layout_.maps[m].layer);
+  return s;
+}
+
+ShadowLayout::Range ShadowMaps::mapsOf(int light) const {
+  for (size_t i = 0; i < lights_.size(); ++i)
+    if (lights_[i] == light) return layout_.lights[i];
+  return {};
+}
+
+std::span<const float> ShadowMaps::matrix(int map) const {
+  return std::span<const float>(matrices_).subspan(static_cast<size_t>(map) * 16, 16);
+}
+std::span<const float> ShadowMaps::rect(int map) const {
+  return std::span<const float>(rects_).subspan(static_cast<size_t>(map) * 4, 4);
+}
+std::span<const float> ShadowMaps::info(int map) const {
+  return std::span<const float>(infos_).subspan(static_cast<size_t>(map) * 4, 4);
+}
+
+void ShadowMaps::update(const View& view, std::span<const LightFrame> lights,
+                        const Casters& casters, const DrawCasters& draw) {
+  passesDrawn_ = 0;
+  const GLint before = boundFramebuffer();
+  bool bound = false;
+  auto bind = [&] {
+    if (bound) return;
+    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.get());
+    const GLenum none = GL_NONE;
+    glDrawBuffers(1, &none);
+    glReadBuffer(GL_NONE);
+    glEnable(GL_POLYGON_OFFSET_FILL);
+    glPolygonOffset(kOffsetFactor, kOffsetUnits);
+    bound = true;
+  };
+  std::vector<Box> all(casters.boxes.begin(), casters.boxes.end());
+  for (const LightFrame& frame : lights) {
+    const auto at = std::find(lights_.begin(), lights_.end(), frame.light);
+    if (at == lights_.end()) continue;
+    const size_t index = static_cast<size_t>(at - lights_.begin());
+    const ShadowLayout::Range range = layout_.lights[index];
+    const float softness = softness_[index];
+    const int size = layout_.maps[static_cast<size_t>(range.first)].size;
+    const float guard = filterReach(softness);
+    std::vector<ShadowFrustum> frusta;
+    const LightState& l = frame.state;
+    if (l.type == LightType::Directional) {
+      if (const auto depths = receiverDepths(view.view, view.projection, view.nearPlane,
+                                             view.farPlane, frame.receivers)) {
+        const int count = cascadeCount(depths->x, depths->y);
+        const std::vector<float> splits = cascadeSplits(depths->x, depths->y, count);
+        for (int k = 0; k < count; ++k)
+          frusta.push_back(fitDirectional(l.direction, view.view, view.projection,
+                                          splits[static_cast<size_t>(k)],
+                                          splits[static_cast<size_t>(k) + 1], frame.receivers,
+                                          casters.boxes, size));
+      }
+      infos_[static_cast<size_t>(range.first) * 4 + 3] = static_cast<float>(frusta.size());
+    } else {
+      std::vector<Box> boxes = all;
+      boxes.insert(boxes.end(), frame.receivers.begin(), frame.receivers.end());
+      if (l.type == LightType::Spot) {
+        const float outer = glm::degrees(std::acos(std::clamp(l.cosOuter, -1.0f, 1.0f)));
+        frusta.push_back(
+            spotFrustum(l.position, l.spotDirection, outer, l.range, boxes, size, guard));
+      } else {
+        const auto faces = pointFrustums(l.position, l.range, boxes, size, guard);
+        frusta.assign(faces.begin(), faces.end());
+      }
+    }
+    for (size_t k = 0; k < frusta.size(); ++k) {
+      const int map = range.first + static_cast<int>(k);
+      const MapPlace& place = layout_.maps[static_cast<size_t>(map)];
+      const ShadowFrustum& f = frusta[k];
+      // NDC to the map's square of its layer: u, v in the layer, depth 0..1.
+      const float L = static_cast<float>(layout_.layerSize);
+      const float s = static_cast<float>(place.size);
+      glm::mat4 toLayer(1.0f);
+      toLayer[0][0] = 0.5f * s / L;
+      toLayer[1][1] = 0.5f * s / L;
+      toLayer[2][2] = 0.5f;
+      toLayer[3] = glm::vec4((static_cast<float>(place.x) + 0.5f * s) / L,
+                             (static_cast<float>(place.y) + 0.5f * s) / L, 0.5f, 1.0f);
+      const glm::mat4 m = toLayer * f.viewProjection();
+      std::copy_n(glm::value_ptr(m), 16, matrices_.begin() + static_cast<long>(map) * 16);
+      float* r = &rects_[static_cast<size_t>(map) * 4];
+      r[0] = (static_cast<float>(place.x) + 0.5f) / L;
+      r[1] = (static_cast<float>(place.y) + 0.5f) / L;
+      r[2] = (static_cast<float>(place.x) + s - 0.5f) / L;
+      r[3] = (static_cast<float>(place.y) + s - 0.5f) / L;
+      float* i = &infos_[static_cast<size_t>(map) * 4];
+      i[1] = f.texelWorld * kNormalOffsetTexels;
+      i[2] = filterStep(softness) / L;
+      bind();
+      drawMap(map, f, view.seconds, casters, draw);
+    }
+  }
+  if (bound) {
+    glDisable(GL_POLYGON_OFFSET_FILL);
+    glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(before));
+    if (before == 0) {
+      const GLenum back = GL_BACK;
+      glDrawBuffers(1, &back);
+    }
+  }
+}
+
+void ShadowMaps::drawMap(int map, const ShadowFrustum& f, double seconds, const Casters& casters,
+                         const DrawCasters& draw) {
+  MapState& state = states_[static_cast<size_t>(map)];
+  std::vector<int> inReach;
+  std::vector<glm::mat4> worlds;
+  for (size_t c = 0; c < casters.boxes.size(); ++c)
+    if (intersects(f, casters.boxes[c])) {
+      inReach.push_back(static_cast<int>(c));
+      worlds.push_back(casters.worlds[c]);
+    }
+  const glm::mat4 vp = f.viewProjection();
+  if (state.drawn && state.viewProjection == vp && state.casters == inReach &&
+      state.worlds == worlds)
+    return;
+  state = {vp, inReach, std::move(worlds), true};
+
+  const MapPlace& place = layout_.maps[static_cast<size_t>(map)];
+  glFramebufferTextureLayer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, texture_.get(), 0, place.layer);
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(place.x, place.y, place.size, place.size);
+  glDepthMask(GL_TRUE);
+  glClearDepthf(1.0f);
+  glClear(GL_DEPTH_BUFFER_BIT);
+  glDisable(GL_SCISSOR_TEST);
+  Pass pass;
+  pass.view.view = f.view;
+  pass.view.projection = f.projection;
+  pass.view.eye = glm::vec3(glm::inverse(f.view)[3]);
+  pass.view.seconds = seconds;
+  pass.view.width = pass.view.height = place.size;
+  pass.view.nearPlane = f.nearPlane;
+  pass.view.farPlane = f.farPlane;
+  pass.mode = PassMode::Shadow;
+  pass.clear = false;
+  pass.origin = {place.x, place.y};
+  draw(pass, inReach);
+  ++passesDrawn_;
+  ++passesInAll_;
+}
+
+}  // namespace phong

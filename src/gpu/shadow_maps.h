@@ -1,0 +1,87 @@
+// The shadow maps of a scene's shadowed lights: squares in the layers of one depth texture
+// array (shading/shadow_layout.h), fitted to the view every frame (shading/shadow_frustum.h) and
+// drawn again only when the light, the fitted frustum or a caster in its reach changed.
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include <glm/mat4x4.hpp>
+
+#include "gpu/gl.h"
+#include "gpu/pass.h"
+#include "scene/scene.h"
+#include "shading/shadow_frustum.h"
+#include "shading/shadow_layout.h"
+
+namespace phong {
+
+class ShadowMaps {
+ public:
+  // Room for the maps of the scene lights `lights` (indices into `all`). Nothing, with `error`,
+  // when GL cannot hold them.
+  static std::optional<ShadowMaps> create(std::span<const Light> all, std::span<const int> lights,
+                                          std::string& error);
+
+  // What a frame's maps are fitted to and drawn from.
+  struct Casters {
+    std::span<const Box> boxes;          // world boxes of the objects that cast
+    std::span<const glm::mat4> worlds;   // their transforms: a change draws their maps again
+  };
+  struct LightFrame {
+    int light = 0;              // scene index
+    LightState state;           // where it stands now
+    std::vector<Box> receivers;  // world boxes of the objects that take its shadow
+  };
+  // Draws the casters `casters` (indices into Casters) as `pass` says, a depth pass into the
+  // bound framebuffer at pass.origin.
+  using DrawCasters = std::function<void(const Pass& pass, std::span<const int> casters)>;
+
+  // Fits every map to `view` and draws again the ones that changed; the framebuffer bound
+  // before is bound again.
+  void update(const View& view, std::span<const LightFrame> lights, const Casters& casters,
+              const DrawCasters& draw);
+
+  // Scene light `light`'s maps (count 0: it has none).
+  ShadowLayout::Range mapsOf(int light) const;
+  // Map `map`'s values as shaders/shadows.fs.glsl reads them: 16 floats of matrix (world to
+  // layer u, v and depth), 4 of its square's texels (u0, v0, u1, v1), 4 of info (layer, normal
+  // offset, filter step, cascades).
+  std::span<const float> matrix(int map) const;
+  std::span<const float> rect(int map) const;
+  std::span<const float> info(int map) const;
+
+  GLuint texture() const { return texture_.get(); }
+  size_t bytes() const { return layout_.bytes(); }
+  int mapCount() const { return static_cast<int>(layout_.maps.size()); }
+  // Depth passes the last update drew, and in all.
+  int passesDrawn() const { return passesDrawn_; }
+  long passesDrawnInAll() const { return passesInAll_; }
+
+ private:
+  ShadowMaps() = default;
+
+  struct MapState {
+    glm::mat4 viewProjection{0.0f};
+    std::vector<int> casters;
+    std::vector<glm::mat4> worlds;
+    bool drawn = false;
+  };
+  void drawMap(int map, const ShadowFrustum& f, double seconds, const Casters& casters,
+               const DrawCasters& draw);
+
+  ShadowLayout layout_;
+  std::vector<int> lights_;  // scene index per layout light
+  std::vector<float> softness_;
+  gl::Texture texture_;
+  gl::Framebuffer framebuffer_;
+  std::vector<MapState> states_;
+  std::vector<float> matrices_, rects_, infos_;
+  int passesDrawn_ = 0;
+  long passesInAll_ = 0;
+};
+
+}  // namespace phong
