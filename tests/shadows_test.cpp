@@ -9,6 +9,8 @@
 
 #include "formats/writers.h"
 #include "probe.h"
+#include "gpu/shadow_maps.h"
+#include "shading/shadow_frustum.h"
 #include "shading/shadow_ray.h"
 
 namespace phong::test {
@@ -108,20 +110,41 @@ class Shadows : public HeadlessScene {
     occluders_ = occluders;
   }
 
-  // Every triangle of the occluders, in world space.
-  std::vector<Triangle> occluderTriangles() const {
-    std::vector<Triangle> out;
+  // The occluders' triangles in world space, an object a group.
+  TriangleGroups occluderTriangles() const {
+    TriangleGroups out;
     for (size_t i = 1; i < scene_->objects.size(); ++i) {
       const Object& o = scene_->objects[i];
-      appendTriangles(scene_->models[static_cast<size_t>(o.model)].mesh, o.world(), out);
+      out.add(scene_->models[static_cast<size_t>(o.model)].mesh, o.world());
     }
     return out;
   }
 
-  // Compares every floor pixel that the camera sees and that lies `band` world units or more
-  // from the edge of each shadow with the lighting model, its lights dropped where blocked.
-  PixelTally compareFloor(const Pixels& frame, float band, double t = 0.0) {
-    const std::vector<Triangle> tris = occluderTriangles();
+  // The band left out around the edge of light `light`'s shadow at floor point p: the filter's
+  // radius and 1.5 texels of the map the shader reads there, as a texel falls on the floor.
+  float bandAt(size_t light, const LightState& l, glm::vec3 p) const {
+    const ShadowMaps* maps = renderer_->shadowMaps();
+    const ShadowLayout::Range range = maps->mapsOf(static_cast<int>(light));
+    const float texels = scene_->lights[light].shadowSoftness + 1.5f;
+    if (l.type != LightType::Directional) {
+      const glm::vec3 d = p - l.position;
+      const int face = l.type == LightType::Point ? pointFace(d) : 0;
+      const float cosine = std::max(std::abs(d.y) / glm::length(d), 0.2f);
+      return texels * maps->frustum(range.first + face).texelWorld * glm::length(d) / cosine;
+    }
+    const float cosine = std::max(std::abs(glm::normalize(l.direction).y), 0.2f);
+    for (int k = 0; k < maps->mapsUsed(static_cast<int>(light)); ++k) {
+      const ShadowFrustum& f = maps->frustum(range.first + k);
+      const glm::vec4 c = f.viewProjection() * glm::vec4(p, 1.0f);
+      if (std::abs(c.x) < 0.99f && std::abs(c.y) < 0.99f) return texels * f.texelWorld / cosine;
+    }
+    return 0.0f;  // outside every cascade: lit, no edge
+  }
+
+  // Compares every floor pixel that the camera sees and that lies outside the band around the
+  // edge of each shadow with the lighting model, its lights dropped where blocked.
+  PixelTally compareFloor(const Pixels& frame, double t = 0.0) {
+    const TriangleGroups tris = occluderTriangles();
     const std::vector<LightState> lights = lightsOf(0, t);
     const Surroundings around = surroundingsOf(0);
     LightState eye;
@@ -137,12 +160,15 @@ class Shadows : public HeadlessScene {
         std::vector<LightState> reaching;
         bool nearEdge = false;
         for (size_t l = 0; l < lights.size(); ++l) {
-          const bool shadowed = scene_->lights[static_cast<size_t>(scene_->objects[0].lights[l])]
-                                    .shadow;
-          if (shadowed && nearShadowEdge(*p, {0, 1, 0}, lights[l], tris, band)) nearEdge = true;
+          const auto index = static_cast<size_t>(scene_->objects[0].lights[l]);
+          const bool shadowed = scene_->lights[index].shadow;
+          if (shadowed && nearShadowEdge(*p, {0, 1, 0}, lights[l], tris,
+                                         bandAt(index, lights[l], *p)))
+            nearEdge = true;
           if (!shadowed || !occluded(*p, lights[l], tris)) reaching.push_back(lights[l]);
         }
         if (nearEdge) continue;
+        checkedInShadow_ += reaching.size() < lights.size();
         const glm::vec4 want = glm::clamp(shade({*p, {0, 1, 0}, glm::vec4(1.0f)}, around,
                                                 reaching),
                                           0.0f, 1.0f) *
@@ -154,7 +180,7 @@ class Shadows : public HeadlessScene {
 
   // How many floor pixels the model puts in some light's shadow.
   int shadowedFloorPixels(double t = 0.0) {
-    const std::vector<Triangle> tris = occluderTriangles();
+    const TriangleGroups tris = occluderTriangles();
     const std::vector<LightState> lights = lightsOf(0, t);
     int n = 0;
     for (int y = 0; y < kSize; ++y)
@@ -173,6 +199,7 @@ class Shadows : public HeadlessScene {
   }
 
   std::vector<Occluder> occluders_;
+  int checkedInShadow_ = 0;  // pixels compareFloor checked in some light's shadow
 };
 
 const std::vector<Occluder> kOccluders = {
@@ -187,8 +214,9 @@ TEST_F(Shadows, DirectionalLightMatchesTheShadowRays) {
         kOccluders);
   ASSERT_TRUE(loadAndUpload(dir_.path() / "SM.txt"));
   ASSERT_GT(shadowedFloorPixels(), 1000) << "the scene's shadows should be in view";
-  const PixelTally tally = compareFloor(render(), 0.08f);
+  const PixelTally tally = compareFloor(render());
   EXPECT_GT(tally.checked, 20000);
+  EXPECT_GT(checkedInShadow_, 800) << "the shadows themselves should be checked";
   EXPECT_EQ(tally.bad, 0) << tally.summary();
 }
 
@@ -198,8 +226,9 @@ TEST_F(Shadows, SpotLightMatchesTheShadowRays) {
         kOccluders);
   ASSERT_TRUE(loadAndUpload(dir_.path() / "SM.txt"));
   ASSERT_GT(shadowedFloorPixels(), 1000);
-  const PixelTally tally = compareFloor(render(), 0.08f);
+  const PixelTally tally = compareFloor(render());
   EXPECT_GT(tally.checked, 20000);
+  EXPECT_GT(checkedInShadow_, 800) << "the shadows themselves should be checked";
   EXPECT_EQ(tally.bad, 0) << tally.summary();
 }
 
@@ -207,8 +236,9 @@ TEST_F(Shadows, PointLightMatchesTheShadowRays) {
   write({"POS/DIR 0.3, 2.6, 0.2\nTYPE POINT\nCOLOR 0.8, 0.8, 0.8\nSHADOW ON"}, kOccluders);
   ASSERT_TRUE(loadAndUpload(dir_.path() / "SM.txt"));
   ASSERT_GT(shadowedFloorPixels(), 1000);
-  const PixelTally tally = compareFloor(render(), 0.08f);
+  const PixelTally tally = compareFloor(render());
   EXPECT_GT(tally.checked, 20000);
+  EXPECT_GT(checkedInShadow_, 800) << "the shadows themselves should be checked";
   EXPECT_EQ(tally.bad, 0) << tally.summary();
 }
 

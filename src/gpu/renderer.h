@@ -17,6 +17,8 @@
 
 namespace phong {
 
+class ShadowMaps;
+
 // The clear colour: a calm dark blue-grey.
 inline constexpr glm::vec3 kClearColour{0.1f, 0.12f, 0.16f};
 
@@ -102,6 +104,9 @@ class Renderer {
   // How scene object `object`'s lights reach it (shading/light_plan.h); nullptr for an object
   // that is not drawn.
   const LightPlan* lightPlan(size_t object) const;
+
+  // The maps of the lights whose shadows objects take; nullptr when there are none.
+  const ShadowMaps* shadowMaps() const;
 
   // How many programs create() compiled per light signature (built or not): objects that
   // share a signature share one.

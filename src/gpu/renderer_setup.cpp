@@ -294,6 +294,10 @@ const LightPlan* Renderer::lightPlan(size_t object) const {
   return nullptr;
 }
 
+const ShadowMaps* Renderer::shadowMaps() const {
+  return impl_->shadows ? &*impl_->shadows : nullptr;
+}
+
 size_t Renderer::variantCount() const { return impl_->programCache.variantCount(); }
 
 const ShaderBindings* Renderer::bindings(size_t shader) const {

@@ -31,7 +31,10 @@ std::optional<ShadowMaps> ShadowMaps::create(std::span<const Light> all,
   ShadowMaps s;
   s.layout_ = layoutShadowMaps(all, lights);
   s.lights_.assign(lights.begin(), lights.end());
-  for (int l : lights) s.softness_.push_back(all[static_cast<size_t>(l)].shadowSoftness);
+  for (int l : lights) {
+    s.softness_.push_back(all[static_cast<size_t>(l)].shadowSoftness);
+    s.types_.push_back(all[static_cast<size_t>(l)].type);
+  }
   GLint maxSize = 0, maxLayers = 0;
   glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxSize);
   glGetIntegerv(GL_MAX_ARRAY_TEXTURE_LAYERS, &maxLayers);
@@ -76,6 +79,15 @@ ShadowLayout::Range ShadowMaps::mapsOf(int light) const {
   for (size_t i = 0; i < lights_.size(); ++i)
     if (lights_[i] == light) return layout_.lights[i];
   return {};
+}
+
+int ShadowMaps::mapsUsed(int light) const {
+  const auto at = std::find(lights_.begin(), lights_.end(), light);
+  if (at == lights_.end()) return 0;
+  const auto index = static_cast<size_t>(at - lights_.begin());
+  const ShadowLayout::Range maps = layout_.lights[index];
+  if (types_[index] != LightType::Directional) return maps.count;
+  return static_cast<int>(infos_[static_cast<size_t>(maps.first) * 4 + 3]);
 }
 
 std::span<const float> ShadowMaps::matrix(int map) const {
@@ -178,6 +190,7 @@ void ShadowMaps::update(const View& view, std::span<const LightFrame> lights,
 void ShadowMaps::drawMap(int map, const ShadowFrustum& f, double seconds, const Casters& casters,
                          const DrawCasters& draw) {
   MapState& state = states_[static_cast<size_t>(map)];
+  state.frustum = f;
   std::vector<int> inReach;
   std::vector<glm::mat4> worlds;
   for (size_t c = 0; c < casters.boxes.size(); ++c)
@@ -189,7 +202,7 @@ void ShadowMaps::drawMap(int map, const ShadowFrustum& f, double seconds, const 
   if (state.drawn && state.viewProjection == vp && state.casters == inReach &&
       state.worlds == worlds)
     return;
-  state = {vp, inReach, std::move(worlds), true};
+  state = {f, vp, inReach, std::move(worlds), true};
 
   const MapPlace& place = layout_.maps[static_cast<size_t>(map)];
   glFramebufferTextureLayer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, texture_.get(), 0, place.layer);

@@ -53,6 +53,11 @@ class ShadowMaps {
   std::span<const float> matrix(int map) const;
   std::span<const float> rect(int map) const;
   std::span<const float> info(int map) const;
+  // Map `map`'s frustum as last fitted (a directional light's unused cascades: as before).
+  const ShadowFrustum& frustum(int map) const { return states_[static_cast<size_t>(map)].frustum; }
+  // How many of scene light `light`'s maps the last update fitted (a directional light's
+  // cascades; none when nothing that takes its shadow was in view).
+  int mapsUsed(int light) const;
 
   GLuint texture() const { return texture_.get(); }
   size_t bytes() const { return layout_.bytes(); }
@@ -65,6 +70,7 @@ class ShadowMaps {
   ShadowMaps() = default;
 
   struct MapState {
+    ShadowFrustum frustum;
     glm::mat4 viewProjection{0.0f};
     std::vector<int> casters;
     std::vector<glm::mat4> worlds;
@@ -76,6 +82,7 @@ class ShadowMaps {
   ShadowLayout layout_;
   std::vector<int> lights_;  // scene index per layout light
   std::vector<float> softness_;
+  std::vector<LightType> types_;
   gl::Texture texture_;
   gl::Framebuffer framebuffer_;
   std::vector<MapState> states_;

@@ -2,7 +2,10 @@
 
 #include <cmath>
 #include <glm/geometric.hpp>
+#include <algorithm>
 #include <limits>
+#include <optional>
+#include <utility>
 
 namespace phong {
 
@@ -32,40 +35,113 @@ float rayTriangle(glm::vec3 origin, glm::vec3 dir, const Triangle& t) {
   return glm::dot(e2, q) * inv;
 }
 
-bool occluded(glm::vec3 point, const LightState& light, std::span<const Triangle> triangles,
-              float startOffset) {
-  glm::vec3 dir;
+namespace {
+
+struct Ray {
+  glm::vec3 dir{0.0f};
   float end = std::numeric_limits<float>::infinity();
+};
+
+// The ray from `point` toward the light; nullopt when the point is at the light.
+std::optional<Ray> rayToLight(glm::vec3 point, const LightState& light, float startOffset) {
+  Ray r;
   if (light.type == LightType::Directional) {
-    dir = -glm::normalize(light.direction);
-  } else {
-    const glm::vec3 toLight = light.position - point;
-    end = glm::length(toLight);
-    if (end <= startOffset) return false;
-    dir = toLight / end;
+    r.dir = -glm::normalize(light.direction);
+    return r;
   }
+  const glm::vec3 toLight = light.position - point;
+  r.end = glm::length(toLight);
+  if (r.end <= startOffset) return std::nullopt;
+  r.dir = toLight / r.end;
+  return r;
+}
+
+bool blocks(glm::vec3 point, const Ray& r, std::span<const Triangle> triangles,
+            float startOffset) {
   for (const Triangle& t : triangles) {
-    const float d = rayTriangle(point, dir, t);
-    if (d >= startOffset && d < end) return true;
+    const float d = rayTriangle(point, r.dir, t);
+    if (d >= startOffset && d < r.end) return true;
   }
   return false;
 }
 
-bool nearShadowEdge(glm::vec3 point, glm::vec3 normal, const LightState& light,
-                    std::span<const Triangle> triangles, float radius, int samples) {
+// Whether the ray meets the box before its end (slabs).
+bool meetsBox(glm::vec3 point, const Ray& r, const Box& b) {
+  float t0 = 0.0f, t1 = r.end;
+  for (int i = 0; i < 3; ++i) {
+    if (std::abs(r.dir[i]) < 1e-12f) {
+      if (point[i] < b.min[i] || point[i] > b.max[i]) return false;
+      continue;
+    }
+    float a = (b.min[i] - point[i]) / r.dir[i], c = (b.max[i] - point[i]) / r.dir[i];
+    if (a > c) std::swap(a, c);
+    t0 = std::max(t0, a);
+    t1 = std::min(t1, c);
+    if (t0 > t1) return false;
+  }
+  return true;
+}
+
+// Whether the shadow at `point` differs from `here` within `radius` (see nearShadowEdge).
+template <class Occluded>
+bool edgeNear(glm::vec3 point, glm::vec3 normal, float radius, int samples, Occluded occludedAt) {
   const glm::vec3 n = glm::normalize(normal);
   const glm::vec3 other = std::abs(n.x) < 0.9f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0);
   const glm::vec3 u = glm::normalize(glm::cross(n, other));
   const glm::vec3 v = glm::cross(n, u);
-  const bool here = occluded(point, light, triangles);
+  const bool here = occludedAt(point);
   for (const float r : {radius * 0.5f, radius}) {
     for (int i = 0; i < samples; ++i) {
       const float a = 6.2831853f * static_cast<float>(i) / static_cast<float>(samples);
       const glm::vec3 q = point + r * (std::cos(a) * u + std::sin(a) * v);
-      if (occluded(q, light, triangles) != here) return true;
+      if (occludedAt(q) != here) return true;
     }
   }
   return false;
+}
+
+}  // namespace
+
+bool occluded(glm::vec3 point, const LightState& light, std::span<const Triangle> triangles,
+              float startOffset) {
+  const std::optional<Ray> r = rayToLight(point, light, startOffset);
+  return r && blocks(point, *r, triangles, startOffset);
+}
+
+bool occluded(glm::vec3 point, const LightState& light, const TriangleGroups& triangles,
+              float startOffset) {
+  const std::optional<Ray> r = rayToLight(point, light, startOffset);
+  if (!r) return false;
+  for (size_t g = 0; g < triangles.groups.size(); ++g)
+    if (meetsBox(point, *r, triangles.boxes[g]) &&
+        blocks(point, *r, triangles.groups[g], startOffset))
+      return true;
+  return false;
+}
+
+void TriangleGroups::add(const NfgMesh& mesh, const glm::mat4& world) {
+  std::vector<Triangle> group;
+  appendTriangles(mesh, world, group);
+  Box box{glm::vec3(std::numeric_limits<float>::max()), glm::vec3(-std::numeric_limits<float>::max())};
+  for (const Triangle& t : group)
+    for (const glm::vec3& p : {t.a, t.b, t.c}) {
+      box.min = glm::min(box.min, p);
+      box.max = glm::max(box.max, p);
+    }
+  boxes.push_back(box);
+  groups.push_back(std::move(group));
+}
+
+bool nearShadowEdge(glm::vec3 point, glm::vec3 normal, const LightState& light,
+                    const TriangleGroups& triangles, float radius, int samples) {
+  return edgeNear(point, normal, radius, samples,
+                  [&](glm::vec3 p) { return occluded(p, light, triangles); });
+}
+
+bool nearShadowEdge(glm::vec3 point, glm::vec3 normal, const LightState& light,
+                    std::span<const Triangle> triangles, float radius, int samples) {
+  return edgeNear(point, normal, radius, samples,
+                  [&](glm::vec3 p) { return occluded(p, light, triangles); });
 }
 
 }  // namespace phong

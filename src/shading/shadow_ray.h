@@ -9,6 +9,7 @@
 
 #include "formats/nfg.h"
 #include "scene/scene.h"
+#include "shading/shadow_frustum.h"
 
 namespace phong {
 
@@ -35,5 +36,19 @@ bool occluded(glm::vec3 point, const LightState& light, std::span<const Triangle
 // it differs from occluded() at the point.
 bool nearShadowEdge(glm::vec3 point, glm::vec3 normal, const LightState& light,
                     std::span<const Triangle> triangles, float radius, int samples = 16);
+
+// Triangles in groups, each with its box: a ray that misses a group's box skips its triangles.
+struct TriangleGroups {
+  std::vector<Box> boxes;
+  std::vector<std::vector<Triangle>> groups;
+  // A mesh's triangles moved to world by `world`, as one group.
+  void add(const NfgMesh& mesh, const glm::mat4& world);
+};
+
+// occluded and nearShadowEdge against grouped triangles.
+bool occluded(glm::vec3 point, const LightState& light, const TriangleGroups& triangles,
+              float startOffset = 1e-4f);
+bool nearShadowEdge(glm::vec3 point, glm::vec3 normal, const LightState& light,
+                    const TriangleGroups& triangles, float radius, int samples = 16);
 
 }  // namespace phong
