@@ -13,6 +13,7 @@
 #include "app/progress.h"
 #include "app/render_cmd.h"
 #include "gpu/pixels.h"
+#include "gpu/shadow_maps.h"
 
 namespace phong {
 
@@ -112,6 +113,14 @@ int runBench(const LoadOptions& options, const BenchArgs& args) {
   }
   std::optional<Renderer> unlit = rendererOrComplain(unlitScene, *context, "bench");
   if (!unlit) return kGraphics;
+  // With shadows, the same frame without them is the baseline they are measured against.
+  std::optional<Renderer> unshadowed;
+  if (lit->shadowMaps()) {
+    Scene plain = *scene;
+    for (Light& l : plain.lights) l.shadow = false;
+    unshadowed = rendererOrComplain(plain, *context, "bench");
+    if (!unshadowed) return kGraphics;
+  }
   std::optional<Effects> effects = effectsOrComplain(*scene, options.effect, "bench");
   if (!effects) return findEffect(scene->effects, options.effect) ? kGraphics : kUsage;
   const EffectChoice effect = effects->choice();
@@ -122,20 +131,29 @@ int runBench(const LoadOptions& options, const BenchArgs& args) {
   const double firstMs = timeFrame(*lit, camera, args.time, *size);
   timeFrame(*unlit, camera, args.time, *size);
   if (effect.effect) timeFrame(*lit, camera, args.time, *size, effect);
-  std::vector<double> litMs, unlitMs, effectMs;
+  if (unshadowed) timeFrame(*unshadowed, camera, args.time, *size);
+  std::vector<double> litMs, unlitMs, effectMs, unshadowedMs, redrawnMs;
   // On a terminal a bar; elsewhere the report alone, as before.
   ProgressStyle style = progressStyleFor(stdout, args.quiet);
   if (style == ProgressStyle::Lines) style = ProgressStyle::Quiet;
-  const int variants = effect.effect ? 3 : 2;
+  const int variants = 2 + (effect.effect ? 1 : 0) + (unshadowed ? 2 : 0);
   Progress progress(style, variants * args.frames, stdout, "frames");
   for (int i = 0; i < args.frames; ++i) {
+    int done = variants * i;
     litMs.push_back(timeFrame(*lit, camera, args.time, *size));
-    progress.done(variants * i);
+    progress.done(done++);
     unlitMs.push_back(timeFrame(*unlit, camera, args.time, *size));
-    progress.done(variants * i + 1);
+    progress.done(done++);
+    if (unshadowed) {
+      unshadowedMs.push_back(timeFrame(*unshadowed, camera, args.time, *size));
+      progress.done(done++);
+      lit->redrawShadows();  // as when every light or the view moves
+      redrawnMs.push_back(timeFrame(*lit, camera, args.time, *size));
+      progress.done(done++);
+    }
     if (!effect.effect) continue;
     effectMs.push_back(timeFrame(*lit, camera, args.time, *size, effect));
-    progress.done(variants * i + 2);
+    progress.done(done++);
   }
   progress.finish(false);
   const Times l = summarize(litMs), u = summarize(unlitMs);
@@ -150,6 +168,17 @@ int runBench(const LoadOptions& options, const BenchArgs& args) {
             << " fps), fastest " << ms(l.fastest) << " ms\n"
             << "unlit baseline: median " << ms(u.median) << " ms; lit / unlit "
             << ratio(l.median / u.median) << "x\n";
+  if (unshadowed) {
+    const Times plain = summarize(unshadowedMs), redrawn = summarize(redrawnMs);
+    const ShadowMaps& maps = *lit->shadowMaps();
+    std::cout << "shadows: " << maps.mapCount() << " maps ("
+              << ms(static_cast<double>(maps.bytes()) / (1024.0 * 1024.0))
+              << " MB); without them: median " << ms(plain.median)
+              << " ms; maps kept: with / without " << ratio(l.median / plain.median)
+              << "x; maps drawn every frame: median " << ms(redrawn.median) << " ms, "
+              << ratio(redrawn.median / plain.median) << "x (their passes "
+              << ms(redrawn.median - l.median) << " ms)\n";
+  }
   if (effect.effect) {
     const Times e = summarize(effectMs);
     std::cout << "effect " << effect.effect->name << ": median " << ms(e.median)

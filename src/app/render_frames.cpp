@@ -8,6 +8,7 @@
 #include "app/exit_status.h"
 #include "app/summary.h"
 #include "gpu/frame_readback.h"
+#include "gpu/shadow_maps.h"
 #include "scene/orbit.h"
 
 namespace phong {
@@ -52,7 +53,12 @@ void reportFrame(Renderer& renderer, const Scene& scene, const Camera& camera, d
   const View view = View::of(camera, t, size.width, size.height);
   const std::string why =
       formatStats(scene, renderer, renderer.frameStats(view), size.width, size.height);
-  if (stats) std::cout << why << std::flush;
+  if (stats) {
+    std::cout << why;
+    if (const ShadowMaps* maps = renderer.shadowMaps())
+      std::cout << formatShadowStats(*maps, renderer.timeShadows(view));
+    std::cout << std::flush;
+  }
   if (empty) {
     std::cerr << "phong render: warning: no object shows a single pixel at t = " << formatTime(t)
               << " (" << name << " is the background only); per object, why:\n"

@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "gpu/program.h"
+#include "gpu/shadow_maps.h"
 #include "scene/paths.h"
 #include "shading/light_plan.h"
 
@@ -281,6 +282,16 @@ std::string formatStats(const Scene& s, const Renderer& renderer,
     out += line + "\n";
   }
   return out;
+}
+
+std::string formatShadowStats(const ShadowMaps& maps, double drawMs) {
+  char text[256];
+  std::snprintf(text, sizeof text,
+                "shadows: %d maps of %d lights in %d layers of %dx%d (%.1f MB); drawing them all "
+                "takes %.2f ms\n",
+                maps.mapCount(), maps.lightCount(), maps.layers(), maps.layerSize(),
+                maps.layerSize(), static_cast<double>(maps.bytes()) / (1024.0 * 1024.0), drawMs);
+  return text;
 }
 
 }  // namespace phong

@@ -17,6 +17,9 @@ std::string bindingTable(const std::string& title, const ShaderBindings& binding
 
 // What `phong render --stats` prints: a line per object with its pixels in the frame (width x
 // height), and for one with none, why (with the inputs its shader leaves unset that matter).
+// render --stats's line on the shadow maps, `drawMs` the time drawing all of them takes.
+std::string formatShadowStats(const ShadowMaps& maps, double drawMs);
+
 std::string formatStats(const Scene& scene, const Renderer& renderer,
                         const std::vector<ObjectStats>& stats, int width, int height);
 

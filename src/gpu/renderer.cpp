@@ -2,6 +2,7 @@
 #include "gpu/renderer.h"
 
 #include <algorithm>
+#include <chrono>
 #include <glm/gtc/matrix_transform.hpp>
 #include <limits>
 #include <utility>
@@ -105,6 +106,17 @@ void beginPass(const Pass& pass) {
 }
 
 void Renderer::draw(const View& view) { draw(Pass{view}); }
+
+double Renderer::timeShadows(const View& view) {
+  if (!impl_->shadows) return 0.0;
+  impl_->shadows->invalidate();
+  glFinish();
+  const auto start = std::chrono::steady_clock::now();
+  impl_->prepareShadows(view);
+  glFinish();
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+      .count();
+}
 
 void Renderer::draw(const Pass& pass) {
   if (pass.mode == PassMode::Lit) impl_->prepareShadows(pass.view);

@@ -107,6 +107,10 @@ class Renderer {
 
   // The maps of the lights whose shadows objects take; nullptr when there are none.
   const ShadowMaps* shadowMaps() const;
+  // Every shadow map drawn again at the next frame, as if every light had moved.
+  void redrawShadows();
+  // Draws every shadow map of `view` again, waited for: how long that takes, in ms (0 with none).
+  double timeShadows(const View& view);
 
   // How many programs create() compiled per light signature (built or not): objects that
   // share a signature share one.

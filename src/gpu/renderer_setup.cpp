@@ -298,6 +298,10 @@ const ShadowMaps* Renderer::shadowMaps() const {
   return impl_->shadows ? &*impl_->shadows : nullptr;
 }
 
+void Renderer::redrawShadows() {
+  if (impl_->shadows) impl_->shadows->invalidate();
+}
+
 size_t Renderer::variantCount() const { return impl_->programCache.variantCount(); }
 
 const ShaderBindings* Renderer::bindings(size_t shader) const {

@@ -81,6 +81,10 @@ ShadowLayout::Range ShadowMaps::mapsOf(int light) const {
   return {};
 }
 
+void ShadowMaps::invalidate() {
+  for (MapState& s : states_) s.drawn = false;
+}
+
 int ShadowMaps::mapsUsed(int light) const {
   const auto at = std::find(lights_.begin(), lights_.end(), light);
   if (at == lights_.end()) return 0;

@@ -59,7 +59,13 @@ class ShadowMaps {
   // cascades; none when nothing that takes its shadow was in view).
   int mapsUsed(int light) const;
 
+  // Every map drawn again at the next update.
+  void invalidate();
+
   GLuint texture() const { return texture_.get(); }
+  int layers() const { return layout_.layers; }
+  int layerSize() const { return layout_.layerSize; }
+  int lightCount() const { return static_cast<int>(lights_.size()); }
   size_t bytes() const { return layout_.bytes(); }
   int mapCount() const { return static_cast<int>(layout_.maps.size()); }
   // Depth passes the last update drew, and in all.

@@ -24,15 +24,16 @@ int shadowMapSize(const Light& light) {
   return light.type == LightType::Point ? kDefaultPointShadowSize : kDefaultShadowSize;
 }
 
+// One bilinear comparison reaches a texel from its centre; each tap more, a step further.
 int filterTaps(float softness) {
-  if (!(softness > 0.0f)) return 1;
-  return std::clamp(static_cast<int>(std::ceil(2.0f * softness)), 1, 6);
+  if (!(softness > 1.0f)) return 1;
+  return std::clamp(static_cast<int>(std::ceil(2.0f * softness - 1.0f)), 1, 6);
 }
 
 float filterStep(float softness) {
   const int taps = filterTaps(softness);
   if (taps <= 1) return 1.0f;
-  return std::max(1.0f, 2.0f * softness / static_cast<float>(taps));
+  return std::max(1.0f, (2.0f * softness - 1.0f) / static_cast<float>(taps));
 }
 
 float filterReach(float softness) {

@@ -22,8 +22,9 @@ int shadowMapCount(LightType t);
 int shadowMapSize(const Light& light);
 
 // The filter of SHADOW_SOFTNESS r (texels): taps x taps comparisons `filterStep` texels apart,
-// each a bilinear 2 x 2. r 0: one; r 1: 2 x 2 taps a texel apart (a tent over 3 x 3 texels);
-// wider ones up to 6 x 6 taps spread over 2r.
+// each a bilinear 2 x 2, together reaching about r texels from the point. Up to r = 1: one
+// comparison; 1.5: 2 x 2 taps a texel apart (a tent over 3 x 3 texels); wider ones up to 6 x 6
+// taps spread over 2r - 1.
 int filterTaps(float softness);
 float filterStep(float softness);
 // How far past its centre a filter reaches, in texels (the guard band a map keeps free).
