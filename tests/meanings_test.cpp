@@ -80,6 +80,9 @@ TEST(Meanings, ValuesHaveTheirShapeAndComeFromTheirScope) {
   ObjectUniforms object;
   const std::vector<int> lights{2, 0};
   object.lights = lights;
+  object.shadowMatrices.assign(32, 1.0f);  // two maps
+  object.shadowRects.assign(8, 1.0f);
+  object.shadowInfo.assign(8, 1.0f);
   EffectUniforms effect;
   effect.data = {5.0f, 0.1f, 500.0f, 15.0f, 5.0f};
   const UniformValues values{frame, pass, object, effect};
@@ -100,6 +103,11 @@ TEST(Meanings, ValuesHaveTheirShapeAndComeFromTheirScope) {
         break;
       case Shape::Vector:
         EXPECT_EQ(v.kind, UniformValue::Kind::Floats) << m.name;
+        if (takesArray(m.role)) {  // the shadows' per map values: vec4s, two maps of them
+          EXPECT_EQ(v.elementSize, 4) << m.name;
+          EXPECT_EQ(v.components % 8, 0) << m.name;
+          break;
+        }
         EXPECT_GE(v.components, 2) << m.name;
         EXPECT_LE(v.components, 4) << m.name;
         break;
@@ -119,7 +127,9 @@ TEST(Meanings, ValuesHaveTheirShapeAndComeFromTheirScope) {
         // LIGHT_POSITION: the object's first light's.
         EXPECT_TRUE(
             inside(v.data, v.components, object) ||
-            (m.role == UniformRole::LightPosition && inside(v.data, v.components, frame.lights[2])))
+            (m.role == UniformRole::LightPosition && inside(v.data, v.components, frame.lights[2])) ||
+            v.data == object.shadowMatrices.data() || v.data == object.shadowRects.data() ||
+            v.data == object.shadowInfo.data())
             << m.name;
         break;
       case Scope::Light:

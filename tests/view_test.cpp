@@ -373,3 +373,67 @@ TEST(View, FKeysShowACourseFoldersEffects) {
     }
   EXPECT_EQ(coloured, 0) << "the frame under BW is not grey";
 }
+
+namespace {
+
+// The mean of r + g + b over the pixels `mask` marks.
+double meanIn(const phong::Pixels& px, const std::vector<bool>& mask) {
+  double sum = 0;
+  long n = 0;
+  for (int y = 0; y < px.height; ++y)
+    for (int x = 0; x < px.width; ++x)
+      if (mask[static_cast<size_t>(y) * px.width + x]) {
+        const uint8_t* p = px.at(x, y);
+        sum += p[0] + p[1] + p[2];
+        ++n;
+      }
+  return n ? sum / static_cast<double>(n) : 0.0;
+}
+
+}  // namespace
+
+// The sun's shadows in the window: where a headless render puts them, the window darkens as much.
+TEST(View, DrawsTheShadowsARenderDraws) {
+  const std::string scene = std::string(PHONG_SOURCE_DIR) + "/scenes/tarea10/SM.txt";
+  const std::string on = " --set light.0.SHADOW=ON";
+  std::string error;
+  phong::Pixels frames[2][2];  // [window, render][without, with]
+  for (int shadowed = 0; shadowed < 2; ++shadowed) {
+    const fs::path shot = tempPng(shadowed ? "_on.png" : "_off.png");
+    const fs::path still = tempPng(shadowed ? "_ron.png" : "_roff.png");
+    const std::string set = shadowed ? on : "";
+    phong::test::CommandResult r = phong::test::runCommand(
+        kXvfb + PHONG_BINARY + " view " + scene + set + " --exit-after 3 --screenshot " +
+        shot.string());
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    r = phong::test::runCommand(std::string(PHONG_BINARY) + " render " + scene + set + " -o " +
+                                still.string());
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    frames[0][shadowed] = phong::readPng(shot, error);
+    ASSERT_TRUE(error.empty()) << error;
+    frames[1][shadowed] = phong::readPng(still, error);
+    ASSERT_TRUE(error.empty()) << error;
+    fs::remove(shot);
+    fs::remove(still);
+  }
+  const phong::Pixels& off = frames[1][0];
+  const phong::Pixels& with = frames[1][1];
+  ASSERT_EQ(frames[0][1].width, off.width);
+  ASSERT_EQ(frames[0][1].height, off.height);
+  // Where the render's shadows fall: pixels the sun's shadow darkens by more than 60 of 765.
+  std::vector<bool> shadow(static_cast<size_t>(off.width) * off.height, false);
+  long marked = 0;
+  for (int y = 0; y < off.height; ++y)
+    for (int x = 0; x < off.width; ++x) {
+      const uint8_t *a = off.at(x, y), *b = with.at(x, y);
+      if ((a[0] + a[1] + a[2]) - (b[0] + b[1] + b[2]) > 60) {
+        shadow[static_cast<size_t>(y) * off.width + x] = true;
+        ++marked;
+      }
+    }
+  ASSERT_GT(marked, 5000) << "the render should show the sun's shadows";
+  const double rendered = meanIn(off, shadow) - meanIn(with, shadow);
+  const double window = meanIn(frames[0][0], shadow) - meanIn(frames[0][1], shadow);
+  EXPECT_NEAR(window, rendered, 0.1 * rendered)
+      << "the window darkens the shadows by " << window << ", the render by " << rendered;
+}
