@@ -1,9 +1,9 @@
-// The gallery scenes' generated assets (scenes/{spot,fog,sky,glass,fire,normalmap}/{models,
-// textures} and scenes/tarea10/textures/materials/): `phong_make_assets SCENE OUTDIR`
-// (tools/gallery.cpp) reproduces the committed files byte for byte; the meshes are well formed;
-// the sky's six faces join without seams and its cross holds the same faces; the normal map
-// holds unit normals facing out; the fire's textures have the channels its shader reads; every
-// scene passes `phong check` and names only files that exist.
+// The gallery scenes' generated assets (scenes/{spot,fog,sky,glass,fire,normalmap,lights,
+// shadows}/{models,textures} and scenes/tarea10/textures/materials/): `phong_make_assets SCENE
+// OUTDIR` (tools/gallery.cpp) reproduces the committed files byte for byte; the meshes are well
+// formed; the sky's six faces join without seams and its cross holds the same faces; the normal
+// map holds unit normals facing out; the fire's textures have the channels its shader reads;
+// every scene passes `phong check` and names only files that exist.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -48,6 +48,7 @@ const GalleryScene kGallery[] = {
     {"fire", "fire", "", 10},
     {"normalmap", "normalmap", "", 6},
     {"lights", "lights", "", 10, true},
+    {"shadows", "shadows", "", 14},
     {"tarea10-materials", "tarea10", "textures/materials", 7},
 };
 

@@ -60,6 +60,7 @@ constexpr Picture kPictures[] = {
     {"Fire", "fire", 1.0, "docs/gallery/fire.png"},
     {"NormalMap", "normalmap", 0.0, "docs/gallery/normalmap.png"},
     {"ManyLights", "lights", 2.0, "docs/gallery/lights.png"},
+    {"Shadows", "shadows", 0.0, "docs/gallery/shadows.png"},
 };
 
 void PrintTo(const Picture& p, std::ostream* os) { *os << p.scene << " at t=" << p.seconds; }

@@ -1,7 +1,8 @@
 // The gallery scenes' meshes and textures (scenes/spot, fog, sky, glass, fire, normalmap, lights,
-// and the materials of scenes/tarea10; for lights its SM.txt too): a sky cube map drawn from each texel's direction, a
-// brick wall's colour and tangent-space normal map, the fire's colour, displacement and mask, a
-// vase for car paint, quads and a floor. Deterministic, like the rest of the tool.
+// shadows, and the materials of scenes/tarea10; for lights its SM.txt too): a sky cube map drawn
+// from each texel's direction, a brick wall's colour and tangent-space normal map, the fire's
+// colour, displacement and mask, a vase for car paint, a sign's boards, quads and a floor.
+// Deterministic, like the rest of the tool.
 
 #include "gallery.h"
 
@@ -466,6 +467,37 @@ void writeNormalMap(const fs::path& out) {
   writeImage(d.textures, "floor.tga", floorTiles(kStoneLight, kStoneDark, kStoneJoint), true);
 }
 
+// A sign's boards: four horizontal planks of painted wood, dark gaps between them, a grain along
+// u; 128 x 128, clamped (one sign, no tiling needed).
+Image signBoards() {
+  return paint(kFireSize, kFireSize, [](int x, int y) {
+    constexpr int kBoard = kFireSize / 4;
+    const int board = y / kBoard, in = y % kBoard;
+    if (in < 2 || in > kBoard - 3) return rgb(58, 40, 26);
+    const double s = double(x) / kFireSize, t = double(y) / kFireSize;
+    const double grain = tiledNoise(s, t, 4, 32, 601u + static_cast<uint32_t>(board));
+    const double shade = hash01(static_cast<uint32_t>(board), 5u);
+    const dvec3 tone = mix(rgb(74, 132, 96), rgb(64, 118, 88), shade);
+    return tone * (0.86 + 0.22 * grain);
+  });
+}
+
+// Shadows from three lights (a sun, a spot and a moving point light) over boxes, a column, a ball,
+// a ring, a one-sided sign and a brick block on a floor.
+void writeShadows(const fs::path& out) {
+  const Dirs d = makeDirs(out);
+  writeFloorAndShapes(d.models, 40, 24, 48, 18);
+  writeMesh(d.models, "sign.nfg", quadMesh());
+  writeImage(d.textures, "floor.tga", floorTiles(kStoneLight, kStoneDark, kStoneJoint), true);
+  writeImage(d.textures, "red.tga", solid(200, 40, 36), true);
+  writeImage(d.textures, "blue.tga", solid(44, 92, 200), true);
+  writeImage(d.textures, "yellow.tga", solid(230, 184, 40), true);
+  writeImage(d.textures, "white.tga", solid(236, 234, 228), true);
+  writeImage(d.textures, "sign.tga", signBoards(), false);
+  writeImage(d.textures, "bricks.tga", bricksColour(), false);
+  writeImage(d.textures, "bricks_normal.tga", bricksNormalMap(), false);
+}
+
 // A festival of lanterns: kLanterns small moving lights of many colours over a dark floor and
 // nine pale objects, under a faint blue moon. Its SM.txt is written here too: every object lists
 // every light, which no one would type.
@@ -565,6 +597,7 @@ bool writeGalleryScene(std::string_view name, const std::filesystem::path& out) 
       {"fire", writeFire},
       {"normalmap", writeNormalMap},
       {"lights", writeLanterns},
+      {"shadows", writeShadows},
       {"tarea10-materials", writeTarea10Next},
   };
   for (const auto& [scene, write] : kWriters)
