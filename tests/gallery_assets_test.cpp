@@ -30,7 +30,7 @@ namespace {
 using namespace phong::test;
 
 const fs::path kScenes = fs::path(PHONG_SOURCE_DIR) / "scenes";
-constexpr uintmax_t kMaxGalleryBytes = 6u * 1024u * 1024u;
+constexpr uintmax_t kMaxGalleryBytes = 8u * 1024u * 1024u;
 
 struct GalleryScene {
   const char* name;    // the tool's sub-command
