@@ -60,20 +60,23 @@ float shadowVisibility(int first, int taps, int type, vec3 toward, vec3 N) {
   }
   vec3 fromLight = v_posW - toward;
   float distance = length(fromLight);
+  float cosine = clamp(-dot(N, fromLight) / distance, 0.0, 1.0);
+  float slope = sqrt(1.0 - cosine * cosine);
+  // Every face's normal offset is the same: the face is the offset point's, which then lies
+  // within it however near the seam the fragment is.
+  vec3 p = v_posW + N * (u_shadowInfo[first].y * distance * slope);
   int map = first;
   if (type == POINT) {
     // The cube's face: the axis of the largest component, X before Y before Z on a tie.
-    vec3 a = abs(fromLight);
+    vec3 d = p - toward;
+    vec3 a = abs(d);
     if (a.x >= a.y && a.x >= a.z)
-      map += fromLight.x >= 0.0 ? 0 : 1;
+      map += d.x >= 0.0 ? 0 : 1;
     else if (a.y >= a.z)
-      map += fromLight.y >= 0.0 ? 2 : 3;
+      map += d.y >= 0.0 ? 2 : 3;
     else
-      map += fromLight.z >= 0.0 ? 4 : 5;
+      map += d.z >= 0.0 ? 4 : 5;
   }
-  float cosine = clamp(-dot(N, fromLight) / distance, 0.0, 1.0);
-  float slope = sqrt(1.0 - cosine * cosine);
-  vec3 p = v_posW + N * (u_shadowInfo[map].y * distance * slope);
   vec4 c = shadowCoord(map, p);
   if (c.w <= 0.0) return 1.0;
   vec3 uvz = c.xyz / c.w;

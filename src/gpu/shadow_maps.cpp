@@ -10,12 +10,15 @@ namespace phong {
 
 namespace {
 
-// The depth pass's slope-scaled offset (glPolygonOffset's factor and units): a surface's own
-// depth lies behind what the map holds for it across the texel it covers.
+// The depth pass's slope-scaled offset (glPolygonOffset's factor, times the light's filter
+// reach in texels, and units): a surface's own depth lies behind what the map holds for it at
+// every texel its filter reads (filterReach), at any slope.
 constexpr float kOffsetFactor = 1.5f;
 constexpr float kOffsetUnits = 2.0f;
-// The receiver's point moves along its normal by this many texels of the map (scaled by how
-// far the surface turns from the light) before it is compared.
+// The receiver's point moves along its normal by this many texels of the map, scaled by the sine
+// of the angle between the normal and the light, before it is compared: on a plane, a margin of
+// as many texels of its depth slope at any angle. Shadow edges move by as much (at most), so it
+// stays one texel and the depth offset above covers the filter.
 constexpr float kNormalOffsetTexels = 1.0f;
 
 GLint boundFramebuffer() {
@@ -112,7 +115,6 @@ void ShadowMaps::update(const View& view, std::span<const LightFrame> lights,
     glDrawBuffers(1, &none);
     glReadBuffer(GL_NONE);
     glEnable(GL_POLYGON_OFFSET_FILL);
-    glPolygonOffset(kOffsetFactor, kOffsetUnits);
     bound = true;
   };
   std::vector<Box> all(casters.boxes.begin(), casters.boxes.end());
@@ -174,6 +176,7 @@ void ShadowMaps::update(const View& view, std::span<const LightFrame> lights,
       i[1] = f.texelWorld * kNormalOffsetTexels;
       i[2] = filterStep(softness) / L;
       bind();
+      glPolygonOffset(kOffsetFactor * guard, kOffsetUnits);
       drawMap(map, f, view.seconds, casters, draw);
     }
   }
