@@ -5,7 +5,6 @@
 #include <cmath>
 #include <glm/gtc/type_ptr.hpp>
 #include <fstream>
-#include <iostream>
 #include <string>
 #include <vector>
 
@@ -400,7 +399,6 @@ TEST_F(Shadows, ABoxOnTheFloorIsShadowedRightFromItsFoot) {
   }
   EXPECT_GT(checked, 5000);
   EXPECT_GT(nearFoot, 100) << "the camera should see the floor within 3 texels of the foot";
-  std::cout << "checked " << checked << " near " << nearFoot << " gap " << gap << "\n";
   EXPECT_LE(gap, 1.0f) << "lit " << gap << " texels from the box's face: " << worst;
 }
 
@@ -624,7 +622,6 @@ TEST_F(Shadows, APointOutsideEveryMapIsLit) {
   }
   EXPECT_GT(inside.checked, 5000);
   EXPECT_GT(outside.checked, 2000);
-  std::cout << "in " << inside.checked << " out " << outside.checked << " outshadow " << outsideInShadow << "\n";
   EXPECT_GT(outsideInShadow, 100) << "the far box's shadow should lie outside the maps";
   EXPECT_EQ(inside.bad, 0) << inside.summary(" inside the maps");
   EXPECT_EQ(outside.bad, 0) << outside.summary(" outside every map");

@@ -347,13 +347,16 @@ std::array<ShadowFrustum, 6> pointFrustums(glm::vec3 position, float range,
         const glm::vec3 gap = glm::max(glm::max(b.min - position, position - b.max), glm::vec3(0));
         return range <= 0.0f || glm::length(gap) <= range;
       });
+  // A face also sees into its guard band, past its boundary, where a point's depth along the
+  // face's axis is less than its major-axis distance by up to tan(fov / 2).
+  const float nearDepth = d.x / std::tan(fov * 0.5f);
   std::array<ShadowFrustum, 6> faces;
   for (int i = 0; i < 6; ++i) {
     ShadowFrustum& f = faces[static_cast<size_t>(i)];
     f.view = glm::lookAt(position, position + pointFaceDirection(i), pointFaceUp(i));
-    f.projection = glm::perspective(fov, 1.0f, d.x, d.y);
+    f.projection = glm::perspective(fov, 1.0f, nearDepth, d.y);
     f.texelWorld = 2.0f * std::tan(fov * 0.5f) / static_cast<float>(std::max(mapSize, 1));
-    f.nearPlane = d.x;
+    f.nearPlane = nearDepth;
     f.farPlane = d.y;
   }
   return faces;

@@ -85,7 +85,7 @@ glm::vec3 pointFaceUp(int face);
 // A point light's six faces in GL cube order, each a perspective of guardedFov(45 degrees): a
 // direction on a face's boundary lies guardTexels texels inside its map. One near/far for all six
 // (a point's depth in its face is its major-axis distance), fitted to the boxes (near >= 1e-3 *
-// far, far <= range when range > 0).
+// far, far <= range when range > 0), the near divided by tan(fov / 2) for the guard band.
 std::array<ShadowFrustum, 6> pointFrustums(glm::vec3 position, float range,
                                            std::span<const Box> boxes, int mapSize,
                                            float guardTexels);
