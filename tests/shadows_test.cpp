@@ -6,6 +6,7 @@
 #include <glm/gtc/type_ptr.hpp>
 #include <fstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "formats/writers.h"
@@ -71,10 +72,13 @@ NfgMesh sphereMesh(int slices, int stacks) {
 }
 
 struct Occluder {
+  Occluder(std::string m, glm::vec3 p, glm::vec3 s, glm::vec3 r = glm::vec3(0.0f),
+           std::string f = "")
+      : model(std::move(m)), position(p), scale(s), rotation(r), fields(std::move(f)) {}
   std::string model;  // box, sphere or quad
   glm::vec3 position, scale;
-  glm::vec3 rotation{0.0f};  // radians
-  std::string fields;        // more lines of its record
+  glm::vec3 rotation;  // radians
+  std::string fields;  // more lines of its record
 };
 
 // The direction of a directional light `elevation` degrees above the horizon, travelling toward
