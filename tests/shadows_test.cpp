@@ -3,15 +3,15 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <glm/gtc/type_ptr.hpp>
 #include <fstream>
+#include <glm/gtc/type_ptr.hpp>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "formats/writers.h"
-#include "probe.h"
 #include "gpu/shadow_maps.h"
+#include "probe.h"
 #include "shading/shadow_frustum.h"
 #include "shading/shadow_layout.h"
 #include "shading/shadow_ray.h"
@@ -177,8 +177,7 @@ class Shadows : public HeadlessScene {
     PixelTally tally(4.0f);
     for (int y = 0; y < kSize; ++y)
       for (int x = 0; x < kSize; ++x) {
-        const auto p = onPlane(pixelRay(static_cast<float>(x) + 0.5f,
-                                        static_cast<float>(y) + 0.5f),
+        const auto p = onPlane(pixelRay(static_cast<float>(x) + 0.5f, static_cast<float>(y) + 0.5f),
                                floorHalf_);
         if (!p || occluded(*p, eye, tris)) continue;  // off the floor, or hidden by an occluder
         std::vector<LightState> reaching;
@@ -186,17 +185,16 @@ class Shadows : public HeadlessScene {
         for (size_t l = 0; l < lights.size(); ++l) {
           const auto index = static_cast<size_t>(scene_->objects[0].lights[l]);
           const bool shadowed = scene_->lights[index].shadow;
-          if (shadowed && nearShadowEdge(*p, {0, 1, 0}, lights[l], tris,
-                                         bandAt(index, lights[l], *p)))
+          if (shadowed &&
+              nearShadowEdge(*p, {0, 1, 0}, lights[l], tris, bandAt(index, lights[l], *p)))
             nearEdge = true;
           if (!shadowed || !occluded(*p, lights[l], tris)) reaching.push_back(lights[l]);
         }
         if (nearEdge) continue;
         checkedInShadow_ += reaching.size() < lights.size();
-        const glm::vec4 want = glm::clamp(shade({*p, {0, 1, 0}, glm::vec4(1.0f)}, around,
-                                                reaching),
-                                          0.0f, 1.0f) *
-                               255.0f;
+        const glm::vec4 want =
+            glm::clamp(shade({*p, {0, 1, 0}, glm::vec4(1.0f)}, around, reaching), 0.0f, 1.0f) *
+            255.0f;
         tally.add(x, y, &frame.rgba[(static_cast<size_t>(y) * kSize + x) * 4], want, *p);
       }
     return tally;
@@ -209,8 +207,7 @@ class Shadows : public HeadlessScene {
     int n = 0;
     for (int y = 0; y < kSize; ++y)
       for (int x = 0; x < kSize; ++x) {
-        const auto p = onPlane(pixelRay(static_cast<float>(x) + 0.5f,
-                                        static_cast<float>(y) + 0.5f),
+        const auto p = onPlane(pixelRay(static_cast<float>(x) + 0.5f, static_cast<float>(y) + 0.5f),
                                floorHalf_);
         if (!p) continue;
         for (const LightState& l : lights)
@@ -235,8 +232,7 @@ class Shadows : public HeadlessScene {
     std::vector<FloorPixel> out;
     for (int y = 0; y < kSize; ++y)
       for (int x = 0; x < kSize; ++x) {
-        const auto p = onPlane(pixelRay(static_cast<float>(x) + 0.5f,
-                                        static_cast<float>(y) + 0.5f),
+        const auto p = onPlane(pixelRay(static_cast<float>(x) + 0.5f, static_cast<float>(y) + 0.5f),
                                floorHalf_);
         if (p && !occluded(*p, eye, tris)) out.push_back({x, y, *p});
       }
@@ -256,8 +252,7 @@ class Shadows : public HeadlessScene {
     const glm::vec3 toward = l.type == LightType::Directional ? -l.direction : l.position - p;
     const float cosine = std::clamp(glm::normalize(toward).y, 0.0f, 1.0f);
     const float perDistance = l.type == LightType::Directional ? 1.0f : glm::length(toward);
-    return renderer_->shadowMaps()->info(map)[1] * perDistance *
-           std::sqrt(1.0f - cosine * cosine);
+    return renderer_->shadowMaps()->info(map)[1] * perDistance * std::sqrt(1.0f - cosine * cosine);
   }
 
   // The map of directional light `light` that the shader reads at floor point p (as
@@ -324,7 +319,6 @@ TEST_F(Shadows, PointLightMatchesTheShadowRays) {
   EXPECT_GT(checkedInShadow_, 800) << "the shadows themselves should be checked";
   EXPECT_EQ(tally.bad, 0) << tally.summary();
 }
-
 
 // ---- Acne: the floor alone, casting onto itself --------------------------------------------
 
@@ -432,9 +426,9 @@ TEST_F(Shadows, ThinOccludersLetNoLightThrough) {
     for (size_t i = 1; i < kThin.size(); ++i) {
       const glm::vec3 below(kThin[i].position.x, 0.0f, kThin[i].position.z);
       const int face = l.type == LightType::Point ? pointFace(below - l.position) : 0;
-      const int map = l.type == LightType::Directional ? cascadeAt(0, below)
-                                                       : renderer_->shadowMaps()->mapsOf(0).first +
-                                                             face;
+      const int map = l.type == LightType::Directional
+                          ? cascadeAt(0, below)
+                          : renderer_->shadowMaps()->mapsOf(0).first + face;
       ASSERT_GE(map, 0);
       EXPECT_LT(2.0f * kThin[i].scale.y, normalOffsetAt(map, l, below)) << light;
     }
@@ -530,8 +524,8 @@ TEST_F(Shadows, TheMapsStayPutWhileTheCameraMovesByLessThanATexel) {
 TEST_F(Shadows, ObjectsThatOptOutLookAsWithoutShadows) {
   auto floorOf = [&](const Pixels& frame) {
     std::vector<uint8_t> out;
-    for (const FloorPixel& f : floorPixels()) out.insert(out.end(), frame.at(f.x, f.y),
-                                                         frame.at(f.x, f.y) + 4);
+    for (const FloorPixel& f : floorPixels())
+      out.insert(out.end(), frame.at(f.x, f.y), frame.at(f.x, f.y) + 4);
     return out;
   };
   const std::string shadowed = sun(50, 20), plain = sun(50, 20, "SHADOW OFF");
@@ -619,9 +613,8 @@ TEST_F(Shadows, APointOutsideEveryMapIsLit) {
       outsideInShadow += blocked;
       outside.add(f.x, f.y, frame.at(f.x, f.y), floorModel(f.p, {sunlight}), f.p);
     } else if (!nearShadowEdge(f.p, {0, 1, 0}, sunlight, tris, bandAt(0, sunlight, f.p))) {
-      inside.add(f.x, f.y, frame.at(f.x, f.y), floorModel(f.p, blocked ? std::vector<LightState>{}
-                                                                       : std::vector{sunlight}),
-                 f.p);
+      inside.add(f.x, f.y, frame.at(f.x, f.y),
+                 floorModel(f.p, blocked ? std::vector<LightState>{} : std::vector{sunlight}), f.p);
     }
   }
   EXPECT_GT(inside.checked, 5000);
@@ -637,7 +630,8 @@ TEST_F(Shadows, HardAndWideFiltersMatchTheShadowRays) {
   for (const char* softness : {"0", "3"}) {
     write({sun(50, 200, std::string("SHADOW ON\nSHADOW_SOFTNESS ") + softness),
            "POS/DIR 0.3, 2.6, 0.2\nTYPE POINT\nCOLOR 0.5, 0.5, 0.5\nSHADOW ON\n"
-           "SHADOW_SOFTNESS " + std::string(softness)},
+           "SHADOW_SOFTNESS " +
+               std::string(softness)},
           kOccluders);
     ASSERT_TRUE(loadAndUpload(dir_.path() / "SM.txt"));
     ASSERT_GT(shadowedFloorPixels(), 1000);
