@@ -626,22 +626,26 @@ TEST_F(Shadows, APointOutsideEveryMapIsLit) {
 
 // ---- Softness -------------------------------------------------------------------------------
 
-TEST_F(Shadows, HardAndWideFiltersMatchTheShadowRays) {
-  for (const char* softness : {"0", "3"}) {
-    write({sun(50, 200, std::string("SHADOW ON\nSHADOW_SOFTNESS ") + softness),
+class ShadowsSoftness : public Shadows {
+ protected:
+  // A sun and a point light, both of SHADOW_SOFTNESS `softness`, against the shadow rays.
+  void expectMatches(const std::string& softness) {
+    write({sun(50, 200, "SHADOW ON\nSHADOW_SOFTNESS " + softness),
            "POS/DIR 0.3, 2.6, 0.2\nTYPE POINT\nCOLOR 0.5, 0.5, 0.5\nSHADOW ON\n"
            "SHADOW_SOFTNESS " +
-               std::string(softness)},
+               softness},
           kOccluders);
     ASSERT_TRUE(loadAndUpload(dir_.path() / "SM.txt"));
     ASSERT_GT(shadowedFloorPixels(), 1000);
-    checkedInShadow_ = 0;
     const PixelTally tally = compareFloor(render());
     EXPECT_GT(tally.checked, 20000);
-    EXPECT_GT(checkedInShadow_, 800) << "softness " << softness;
-    EXPECT_EQ(tally.bad, 0) << "softness " << softness << ": " << tally.summary();
+    EXPECT_GT(checkedInShadow_, 800);
+    EXPECT_EQ(tally.bad, 0) << tally.summary();
   }
-}
+};
+
+TEST_F(ShadowsSoftness, AHardFilterMatchesTheShadowRays) { expectMatches("0"); }
+TEST_F(ShadowsSoftness, AWideFilterMatchesTheShadowRays) { expectMatches("3"); }
 
 }  // namespace
 }  // namespace phong::test
