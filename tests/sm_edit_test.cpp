@@ -306,8 +306,10 @@ TEST(SmEdit, RoundTripOnEveryBundledAndCorpusScene) {
       });
       check("light." + id + ".RANGE=7.5",
             [](const phong::SmFile& s) { EXPECT_EQ(s.lights[0].range, 7.5f); });
-      check("light." + id + ".SHADOW=ON",
-            [](const phong::SmFile& s) { EXPECT_TRUE(s.lights[0].shadow); });
+      // The other way from what the scene has (a gallery scene's lights have SHADOW ON).
+      const bool shadow = !sm.lights[0].shadow;
+      check("light." + id + ".SHADOW=" + (shadow ? "ON" : "OFF"),
+            [&](const phong::SmFile& s) { EXPECT_EQ(s.lights[0].shadow, shadow); });
       check("ambient.WEIGHT=0.125",
             [](const phong::SmFile& s) { EXPECT_EQ(s.ambientWeight, 0.125f); });
       ++edits;
@@ -323,8 +325,9 @@ TEST(SmEdit, RoundTripOnEveryBundledAndCorpusScene) {
             });
       check("object." + std::to_string(id) + ".SCALE=2,3,4",
             [&](const phong::SmFile& s) { EXPECT_EQ(s.objects[k].scale, glm::vec3(2, 3, 4)); });
-      check("object." + std::to_string(id) + ".CAST_SHADOW=0",
-            [&](const phong::SmFile& s) { EXPECT_FALSE(s.objects[k].castShadow); });
+      const bool casts = !sm.objects[k].castShadow;
+      check("object." + std::to_string(id) + ".CAST_SHADOW=" + (casts ? "1" : "0"),
+            [&](const phong::SmFile& s) { EXPECT_EQ(s.objects[k].castShadow, casts); });
       ++edits;
       break;
     }
