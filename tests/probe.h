@@ -61,6 +61,39 @@ inline NfgMesh planeMesh(float half, float binormalZ = 1.0f) {
   return m;
 }
 
+// A vertex with its position, normal and uv; binormal +Z, tangent +X.
+inline NfgVertex meshVertex(glm::vec3 pos, glm::vec3 norm, glm::vec2 uv) {
+  NfgVertex v;
+  v.pos = pos;
+  v.norm = norm;
+  v.binorm = {0.0f, 0.0f, 1.0f};
+  v.tgt = {1.0f, 0.0f, 0.0f};
+  v.uv = uv;
+  return v;
+}
+
+// A unit sphere at the origin, counter-clockwise seen from outside, with exact unit normals.
+inline NfgMesh sphereMesh(int slices, int stacks) {
+  NfgMesh m;
+  const float pi = 3.14159265358979f;
+  for (int i = 0; i <= stacks; ++i)
+    for (int j = 0; j <= slices; ++j) {
+      const float theta = pi * static_cast<float>(i) / static_cast<float>(stacks);
+      const float phi = 2.0f * pi * static_cast<float>(j) / static_cast<float>(slices);
+      const glm::vec3 p(std::sin(theta) * std::cos(phi), std::cos(theta),
+                        -std::sin(theta) * std::sin(phi));
+      m.vertices.push_back(meshVertex(p, p,
+                                  {static_cast<float>(j) / static_cast<float>(slices),
+                                   static_cast<float>(i) / static_cast<float>(stacks)}));
+    }
+  auto at = [&](int i, int j) { return static_cast<uint32_t>(i * (slices + 1) + j); };
+  for (int i = 0; i < stacks; ++i)
+    for (int j = 0; j < slices; ++j)
+      m.indices.insert(m.indices.end(), {at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j),
+                                         at(i + 1, j + 1), at(i, j + 1)});
+  return m;
+}
+
 // A 4x4 texture of one colour, given as bytes so the shader's sample is exact.
 inline Image flatImage(glm::u8vec4 c) {
   Image img{4, 4, 4, {}};

@@ -22,16 +22,6 @@ namespace {
 constexpr int kSize = 256;
 constexpr float kFloorHalf = 6.0f;
 
-NfgVertex vertex(glm::vec3 p, glm::vec3 n, glm::vec2 uv) {
-  NfgVertex v;
-  v.pos = p;
-  v.norm = n;
-  v.binorm = {0.0f, 0.0f, 1.0f};
-  v.tgt = {1.0f, 0.0f, 0.0f};
-  v.uv = uv;
-  return v;
-}
-
 // A box from -1 to 1, four vertices a face with the face's normal, counter-clockwise outside.
 NfgMesh boxMesh() {
   NfgMesh m;
@@ -45,29 +35,9 @@ NfgMesh boxMesh() {
       if (sign < 0) std::swap(u, v);
       const auto base = static_cast<uint32_t>(m.vertices.size());
       for (glm::vec2 c : {glm::vec2(-1, -1), glm::vec2(1, -1), glm::vec2(1, 1), glm::vec2(-1, 1)})
-        m.vertices.push_back(vertex(n + c.x * u + c.y * v, n, c * 0.5f + 0.5f));
+        m.vertices.push_back(meshVertex(n + c.x * u + c.y * v, n, c * 0.5f + 0.5f));
       m.indices.insert(m.indices.end(), {base, base + 1, base + 2, base, base + 2, base + 3});
     }
-  return m;
-}
-
-// A unit sphere, counter-clockwise seen from outside.
-NfgMesh sphereMesh(int slices, int stacks) {
-  NfgMesh m;
-  const float pi = 3.14159265358979f;
-  for (int i = 0; i <= stacks; ++i)
-    for (int j = 0; j <= slices; ++j) {
-      const float theta = pi * static_cast<float>(i) / static_cast<float>(stacks);
-      const float phi = 2.0f * pi * static_cast<float>(j) / static_cast<float>(slices);
-      const glm::vec3 p(std::sin(theta) * std::cos(phi), std::cos(theta),
-                        -std::sin(theta) * std::sin(phi));
-      m.vertices.push_back(vertex(p, p, {0.0f, 0.0f}));
-    }
-  auto at = [&](int i, int j) { return static_cast<uint32_t>(i * (slices + 1) + j); };
-  for (int i = 0; i < stacks; ++i)
-    for (int j = 0; j < slices; ++j)
-      m.indices.insert(m.indices.end(), {at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j),
-                                         at(i + 1, j + 1), at(i, j + 1)});
   return m;
 }
 
@@ -200,6 +170,14 @@ class Shadows : public HeadlessScene {
     return tally;
   }
 
+  // The whole floor, its shadows among it, against the shadow rays.
+  void expectFloorMatchesTheShadowRays() {
+    const PixelTally tally = compareFloor(render());
+    EXPECT_GT(tally.checked, 20000);
+    EXPECT_GT(checkedInShadow_, 800) << "the shadows themselves should be checked";
+    EXPECT_EQ(tally.bad, 0) << tally.summary();
+  }
+
   // How many floor pixels the model puts in some light's shadow.
   int shadowedFloorPixels(double t = 0.0) {
     const TriangleGroups tris = occluderTriangles();
@@ -292,10 +270,7 @@ TEST_F(Shadows, DirectionalLightMatchesTheShadowRays) {
         kOccluders);
   ASSERT_TRUE(loadAndUpload(dir_.path() / "SM.txt"));
   ASSERT_GT(shadowedFloorPixels(), 1000) << "the scene's shadows should be in view";
-  const PixelTally tally = compareFloor(render());
-  EXPECT_GT(tally.checked, 20000);
-  EXPECT_GT(checkedInShadow_, 800) << "the shadows themselves should be checked";
-  EXPECT_EQ(tally.bad, 0) << tally.summary();
+  expectFloorMatchesTheShadowRays();
 }
 
 TEST_F(Shadows, SpotLightMatchesTheShadowRays) {
@@ -304,20 +279,14 @@ TEST_F(Shadows, SpotLightMatchesTheShadowRays) {
         kOccluders);
   ASSERT_TRUE(loadAndUpload(dir_.path() / "SM.txt"));
   ASSERT_GT(shadowedFloorPixels(), 1000);
-  const PixelTally tally = compareFloor(render());
-  EXPECT_GT(tally.checked, 20000);
-  EXPECT_GT(checkedInShadow_, 800) << "the shadows themselves should be checked";
-  EXPECT_EQ(tally.bad, 0) << tally.summary();
+  expectFloorMatchesTheShadowRays();
 }
 
 TEST_F(Shadows, PointLightMatchesTheShadowRays) {
   write({"POS/DIR 0.3, 2.6, 0.2\nTYPE POINT\nCOLOR 0.8, 0.8, 0.8\nSHADOW ON"}, kOccluders);
   ASSERT_TRUE(loadAndUpload(dir_.path() / "SM.txt"));
   ASSERT_GT(shadowedFloorPixels(), 1000);
-  const PixelTally tally = compareFloor(render());
-  EXPECT_GT(tally.checked, 20000);
-  EXPECT_GT(checkedInShadow_, 800) << "the shadows themselves should be checked";
-  EXPECT_EQ(tally.bad, 0) << tally.summary();
+  expectFloorMatchesTheShadowRays();
 }
 
 // ---- Acne: the floor alone, casting onto itself --------------------------------------------
