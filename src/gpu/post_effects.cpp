@@ -14,12 +14,6 @@ constexpr float kQuad[] = {-1, -1, 0, 0, 0, 1, -1, 0, 1, 0, -1, 1, 0, 0, 1, 1, 1
 
 }  // namespace
 
-GLuint boundFramebuffer() {
-  GLint bound = 0;
-  glGetIntegerv(GL_FRAMEBUFFER_BINDING, &bound);
-  return static_cast<GLuint>(bound);
-}
-
 PostEffects PostEffects::create(const Scene& scene, Diagnostics& out) {
   PostEffects fx;
   fx.focus_ = glm::length(scene.camera.target - scene.camera.position);

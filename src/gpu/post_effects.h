@@ -62,9 +62,6 @@ class PostEffects {
   size_t made_ = 0;
 };
 
-// The framebuffer bound now (GL_FRAMEBUFFER_BINDING).
-GLuint boundFramebuffer();
-
 // What a frame is drawn through: no effect, or one of Scene::effects.
 struct EffectChoice {
   PostEffects* effects = nullptr;

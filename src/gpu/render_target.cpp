@@ -4,6 +4,12 @@
 
 namespace phong {
 
+GLuint boundFramebuffer() {
+  GLint bound = 0;
+  glGetIntegerv(GL_FRAMEBUFFER_BINDING, &bound);
+  return static_cast<GLuint>(bound);
+}
+
 namespace {
 
 std::string hex(unsigned value) {

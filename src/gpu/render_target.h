@@ -21,6 +21,9 @@ struct TargetSpec {
   bool sampled = false;
 };
 
+// The framebuffer bound now (GL_FRAMEBUFFER_BINDING).
+GLuint boundFramebuffer();
+
 class RenderTarget {
  public:
   // Makes the attachments and the framebuffer in the current context. On failure `error` names

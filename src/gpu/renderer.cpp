@@ -157,28 +157,30 @@ Box Renderer::Impl::worldBox(const Item& item) const {
 
 void Renderer::Impl::prepareShadows(const View& view) {
   if (!shadows) return;
+  std::vector<Box> boxes;  // per item, as it stands
+  for (const Item& item : items) boxes.push_back(worldBox(item));
   std::vector<const Item*> casting;
   std::vector<Box> casterBoxes;
   std::vector<glm::mat4> casterWorlds;
-  for (const Item& item : items) {
-    if (!item.object.visible || !item.depthProgram) continue;
-    const Box box = worldBox(item);
-    if (!castsShadows(item.object, states[static_cast<size_t>(item.object.shader)], box.min,
-                      box.max, sceneCamera))
+  for (size_t i = 0; i < items.size(); ++i) {
+    const Item& item = items[i];
+    if (!item.object.visible || !item.depthProgram ||
+        !castsShadows(item.object, states[static_cast<size_t>(item.object.shader)], boxes[i].min,
+                      boxes[i].max, sceneCamera))
       continue;
     casting.push_back(&item);
-    casterBoxes.push_back(box);
+    casterBoxes.push_back(boxes[i]);
     casterWorlds.push_back(item.object.world());
   }
   std::vector<ShadowMaps::LightFrame> frames;
   for (size_t l = 0; l < lights.size(); ++l) {
     if (shadows->mapsOf(static_cast<int>(l)).count == 0) continue;
     ShadowMaps::LightFrame f{static_cast<int>(l), lightAt(lights[l], view.seconds), {}};
-    for (const Item& item : items) {
-      const auto& shadowed = item.plan.shadowedLights;
-      if (item.object.visible &&
+    for (size_t i = 0; i < items.size(); ++i) {
+      const auto& shadowed = items[i].plan.shadowedLights;
+      if (items[i].object.visible &&
           std::find(shadowed.begin(), shadowed.end(), static_cast<int>(l)) != shadowed.end())
-        f.receivers.push_back(worldBox(item));
+        f.receivers.push_back(boxes[i]);
     }
     frames.push_back(std::move(f));
   }

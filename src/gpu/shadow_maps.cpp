@@ -5,6 +5,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "gpu/gl.h"
+#include "gpu/render_target.h"
 
 namespace phong {
 
@@ -20,12 +21,6 @@ constexpr float kOffsetUnits = 2.0f;
 // as many texels of its depth slope at any angle. Shadow edges move by as much (at most), so it
 // stays one texel and the depth offset above covers the filter.
 constexpr float kNormalOffsetTexels = 1.0f;
-
-GLint boundFramebuffer() {
-  GLint fb = 0;
-  glGetIntegerv(GL_FRAMEBUFFER_BINDING, &fb);
-  return fb;
-}
 
 }  // namespace
 
@@ -50,6 +45,7 @@ std::optional<ShadowMaps> ShadowMaps::create(std::span<const Light> all,
   }
   while (glGetError() != GL_NO_ERROR) {
   }
+  const GLuint before = boundFramebuffer();
   s.texture_ = gl::Texture::create();
   glBindTexture(GL_TEXTURE_2D_ARRAY, s.texture_.get());
   glTexStorage3D(GL_TEXTURE_2D_ARRAY, 1, GL_DEPTH_COMPONENT24, s.layout_.layerSize,
@@ -68,7 +64,13 @@ std::optional<ShadowMaps> ShadowMaps::create(std::span<const Light> all,
             std::to_string(s.layout_.bytes() / (1024 * 1024)) + " MB)";
     return std::nullopt;
   }
+  // Depth only: the framebuffer draws and reads no colour.
   s.framebuffer_ = gl::Framebuffer::create();
+  glBindFramebuffer(GL_FRAMEBUFFER, s.framebuffer_.get());
+  const GLenum none = GL_NONE;
+  glDrawBuffers(1, &none);
+  glReadBuffer(GL_NONE);
+  glBindFramebuffer(GL_FRAMEBUFFER, before);
   const size_t maps = s.layout_.maps.size();
   s.states_.resize(maps);
   s.matrices_.assign(maps * 16, 0.0f);
@@ -110,18 +112,14 @@ std::span<const float> ShadowMaps::info(int map) const {
 void ShadowMaps::update(const View& view, std::span<const LightFrame> lights,
                         const Casters& casters, const DrawCasters& draw) {
   passesDrawn_ = 0;
-  const GLint before = boundFramebuffer();
+  const GLuint before = boundFramebuffer();
   bool bound = false;
   auto bind = [&] {
     if (bound) return;
     glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.get());
-    const GLenum none = GL_NONE;
-    glDrawBuffers(1, &none);
-    glReadBuffer(GL_NONE);
     glEnable(GL_POLYGON_OFFSET_FILL);
     bound = true;
   };
-  std::vector<Box> all(casters.boxes.begin(), casters.boxes.end());
   for (const LightFrame& frame : lights) {
     const auto at = std::find(lights_.begin(), lights_.end(), frame.light);
     if (at == lights_.end()) continue;
@@ -145,7 +143,7 @@ void ShadowMaps::update(const View& view, std::span<const LightFrame> lights,
       }
       infos_[static_cast<size_t>(range.first) * 4 + 3] = static_cast<float>(frusta.size());
     } else {
-      std::vector<Box> boxes = all;
+      std::vector<Box> boxes(casters.boxes.begin(), casters.boxes.end());
       boxes.insert(boxes.end(), frame.receivers.begin(), frame.receivers.end());
       if (l.type == LightType::Spot) {
         const float outer = glm::degrees(std::acos(std::clamp(l.cosOuter, -1.0f, 1.0f)));
@@ -186,11 +184,7 @@ void ShadowMaps::update(const View& view, std::span<const LightFrame> lights,
   }
   if (bound) {
     glDisable(GL_POLYGON_OFFSET_FILL);
-    glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(before));
-    if (before == 0) {
-      const GLenum back = GL_BACK;
-      glDrawBuffers(1, &back);
-    }
+    glBindFramebuffer(GL_FRAMEBUFFER, before);
   }
 }
 
