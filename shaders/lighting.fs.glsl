@@ -13,8 +13,10 @@
 //   PHONG_INTEGER_POWER: the object's SPECULAR_POWER, where it is a whole number up to 255;
 //   PHONG_FLAT_INPUTS, PHONG_LIGHT_VECTORS, PHONG_PASS_LIGHTS: where the vertex shader is one
 //     that copies the uniforms into flat varyings (lighting.vs.glsl's passLighting).
-//   PHONG_SHADOW_MAPS n: the maps the object's shadowed lights read (shadows.fs.glsl); such a
-//     light is LIGHT_SHADOWED(first map, taps a side, then LIGHT's arguments);
+//   PHONG_SHADOW_MAPS n: the maps the object's shadowed lights read (shadows.fs.glsl), their
+//     squares PHONG_SHADOW_RECTS and PHONG_SHADOW_LAYERS; such a light is LIGHT_SHADOWED(first
+//     map, taps a side, first v_shadow or -1, then LIGHT's arguments); PHONG_SHADOW_VARYINGS and
+//     PHONG_PASS_SHADOWS: the v_shadow the vertex stage computes (lighting.vs.glsl);
 //   PHONG_CLUSTERED ivec3(tiles x, tiles y, slices): the object also takes the lights of the
 //     cluster (src/shading/light_clusters.h) its fragment falls in, read from a texture, and
 //     with PHONG_LIGHT_MASK only those of them it lists (src/gpu/clustered_lights.h); of its
@@ -134,14 +136,15 @@ void addLight(int type, bool ranged, bool smoothCone, vec3 posDir, float inverse
 #include "shadows.fs.glsl"
 
 // addLight, with what reaches the fragment of the light through its shadow maps.
-void addShadowedLight(int first, int taps, int type, bool ranged, bool smoothCone, vec3 posDir,
-                      float inverseRange2, vec3 color, vec3 specularColor, vec3 spotDir,
-                      vec2 spotCos, vec3 N, vec3 R, inout vec3 diffuse, inout vec3 specular) {
+void addShadowedLight(int first, int taps, int slot, int type, bool ranged, bool smoothCone,
+                      vec3 posDir, float inverseRange2, vec3 color, vec3 specularColor,
+                      vec3 spotDir, vec2 spotCos, vec3 N, vec3 R, inout vec3 diffuse,
+                      inout vec3 specular) {
   vec3 d = vec3(0.0), s = vec3(0.0);
   addLight(type, ranged, smoothCone, posDir, inverseRange2, color, specularColor, spotDir, spotCos,
            N, R, d, s);
   if (d.r + d.g + d.b + s.r + s.g + s.b > 0.0) {
-    float visible = shadowVisibility(first, taps, type, posDir, N);
+    float visible = shadowVisibility(first, taps, slot, type, posDir, N);
     d *= visible;
     s *= visible;
   }
@@ -243,9 +246,9 @@ void sumLights(vec3 N, vec3 R, out vec3 diffuse, out vec3 specular) {
   addLight(type, ranged, smoothCone, posDir, invRange2, color, specularColor, spotDir, spotCos, N, \
            R, diffuse, specular);
 #ifdef PHONG_SHADOW_MAPS
-#define LIGHT_SHADOWED(first, taps, type, ranged, smoothCone, posDir, invRange2, color,         \
+#define LIGHT_SHADOWED(first, taps, slot, type, ranged, smoothCone, posDir, invRange2, color,   \
                        specularColor, spotDir, spotCos)                                        \
-  addShadowedLight(first, taps, type, ranged, smoothCone, posDir, invRange2, color,             \
+  addShadowedLight(first, taps, slot, type, ranged, smoothCone, posDir, invRange2, color,       \
                    specularColor, spotDir, spotCos, N, R, diffuse, specular);
 #endif
   PHONG_LIGHTS

@@ -33,6 +33,6 @@ void main() {
   v_uv = a_uv * u_tilingFactor;
   gl_Position = u_WVP * vec4(a_posL, 1.0);
 #ifdef PHONG_FLAT_INPUTS
-  passLighting(0.0);
+  passLighting(0.0, v_posW, v_normW);
 #endif
 }

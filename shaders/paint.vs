@@ -27,6 +27,6 @@ void main() {
   v_uv = a_uv * u_tilingFactor;
   gl_Position = u_WVP * vec4(a_posL, 1.0);
 #ifdef PHONG_FLAT_INPUTS
-  passLighting(u_reflectivity);
+  passLighting(u_reflectivity, v_posW, v_normW);
 #endif
 }

@@ -2,17 +2,23 @@
 // With PHONG_SHADOW_MAPS n the object's shadowed lights read n maps, each a square in a layer of
 // one depth texture array: a directional light's cascades (as many as its first map's info.w
 // says), a spot light's one map, a point light's six faces in the cube's order. LIGHT_SHADOWED
-// (lighting.fs.glsl) names a light's first map, and how many taps a side its filter takes
-// (shadow_maps.h's filterTaps).
+// (lighting.fs.glsl) names a light's first map, how many taps a side its filter takes
+// (shadow_maps.h's filterTaps) and its first v_shadow (lighting.vs.glsl's passShadows; -1: the
+// coordinates are computed here from the uniforms).
 
 uniform highp sampler2DArrayShadow u_shadowMaps;
+// Per map, fixed for the scene: the texels its taps may read (u0, v0, u1, v1), half a texel
+// inside its square, and (layer, the filter's step between taps in u and v).
+const vec4 kShadowRect[PHONG_SHADOW_MAPS] = vec4[](PHONG_SHADOW_RECTS);
+const vec2 kShadowLayer[PHONG_SHADOW_MAPS] = vec2[](PHONG_SHADOW_LAYERS);
 // Per map: world -> (u, v in the layer, depth 0..1, w) as four columns.
 uniform vec4 u_shadowMatrix[4 * PHONG_SHADOW_MAPS];
-// Per map: the texels its taps may read (u0, v0, u1, v1), half a texel inside its square.
-uniform vec4 u_shadowRect[PHONG_SHADOW_MAPS];
-// Per map: layer, normal offset (world units; per unit of distance for a spot or point light),
-// the filter's step between taps in u, v, and (first map of a directional light) its cascades.
+// Per map: (layer, normal offset (world units; per unit of distance for a spot or point light),
+// filter step, and for a directional light's first map its cascades).
 uniform vec4 u_shadowInfo[PHONG_SHADOW_MAPS];
+#ifdef PHONG_SHADOW_VARYINGS
+in vec4 v_shadow[PHONG_SHADOW_VARYINGS];
+#endif
 
 vec4 shadowCoord(int map, vec3 p) {
   int m = 4 * map;
@@ -21,31 +27,50 @@ vec4 shadowCoord(int map, vec3 p) {
 }
 
 // The share of `taps` x `taps` comparisons (each a bilinear 2 x 2) around uv in which depth z is
-// in front of map `map`: the taps `step` apart, centred on uv, none outside the map's square.
-float filtered(int map, vec3 uvz, int taps) {
-  vec4 info = u_shadowInfo[map];
-  vec4 rect = u_shadowRect[map];
+// in front of the map in square `rect` of layer.x: the taps layer.y apart, centred on uv, none
+// outside the square.
+float filtered(vec4 rect, vec2 layer, vec3 uvz, int taps) {
   float centre = float(taps - 1) * 0.5;
   float lit = 0.0;
   for (int j = 0; j < taps; ++j)
     for (int i = 0; i < taps; ++i) {
-      vec2 uv = uvz.xy + (vec2(float(i), float(j)) - centre) * info.z;
-      lit += texture(u_shadowMaps, vec4(clamp(uv, rect.xy, rect.zw), info.x, uvz.z));
+      vec2 uv = uvz.xy + (vec2(float(i), float(j)) - centre) * layer.y;
+      lit += texture(u_shadowMaps, vec4(clamp(uv, rect.xy, rect.zw), layer.x, uvz.z));
     }
   return lit / float(taps * taps);
 }
 
 // Whether uv lies inside map `map`'s square with room for the filter's taps.
 bool insideMap(int map, vec2 uv, int taps) {
-  vec2 margin = vec2(u_shadowInfo[map].z * float(taps - 1) * 0.5);
-  vec4 rect = u_shadowRect[map];
+  vec2 margin = vec2(kShadowLayer[map].y * float(taps - 1) * 0.5);
+  vec4 rect = kShadowRect[map];
   return all(greaterThanEqual(uv, rect.xy + margin)) && all(lessThanEqual(uv, rect.zw - margin));
 }
 
 // How much of the light reaches the fragment at v_posW with unit normal N: 1 lit, 0 shadowed.
 // `toward` is what addLight takes: a directional light's direction, else the light's position.
-float shadowVisibility(int first, int taps, int type, vec3 toward, vec3 N) {
+float shadowVisibility(int first, int taps, int slot, int type, vec3 toward, vec3 N) {
   if (type == DIRECTIONAL) {
+#ifdef PHONG_SHADOW_VARYINGS
+    if (slot >= 0) {
+      // The cascade chosen first and looked up once: no lookup per cascade tried.
+      vec3 c = vec3(0.0);
+      vec4 rect = vec4(0.0);
+      vec2 layer = vec2(0.0);
+      bool found = false;
+      vec4 a = v_shadow[slot], b = v_shadow[slot + 1], e = v_shadow[slot + 2];
+      vec3 cascade[4] = vec3[](a.xyz, vec3(a.w, b.xy), vec3(b.zw, e.x), e.yzw);
+      for (int k = 0; k < 4; ++k) {
+        vec3 ck = cascade[k];
+        bool here = !found && insideMap(first + k, ck.xy, taps) && ck.z <= 1.0;
+        c = here ? ck : c;
+        rect = here ? kShadowRect[first + k] : rect;
+        layer = here ? kShadowLayer[first + k] : layer;
+        found = found || here;
+      }
+      return found ? filtered(rect, layer, c, taps) : 1.0;  // lit outside every cascade
+    }
+#endif
     float cosine = clamp(-dot(N, toward), 0.0, 1.0);
     float slope = sqrt(1.0 - cosine * cosine);
     int cascades = int(u_shadowInfo[first].w);
@@ -54,7 +79,8 @@ float shadowVisibility(int first, int taps, int type, vec3 toward, vec3 N) {
       int map = first + k;
       vec3 p = v_posW + N * (u_shadowInfo[map].y * slope);
       vec3 c = shadowCoord(map, p).xyz;
-      if (insideMap(map, c.xy, taps) && c.z <= 1.0) return filtered(map, c, taps);
+      if (insideMap(map, c.xy, taps) && c.z <= 1.0)
+        return filtered(kShadowRect[map], kShadowLayer[map], c, taps);
     }
     return 1.0;  // outside every cascade
   }
@@ -62,24 +88,32 @@ float shadowVisibility(int first, int taps, int type, vec3 toward, vec3 N) {
   float distance = length(fromLight);
   float cosine = clamp(-dot(N, fromLight) / distance, 0.0, 1.0);
   float slope = sqrt(1.0 - cosine * cosine);
-  // Every face's normal offset is the same: the face is the offset point's, which then lies
-  // within it however near the seam the fragment is.
-  vec3 p = v_posW + N * (u_shadowInfo[first].y * distance * slope);
+  vec4 c;
   int map = first;
-  if (type == POINT) {
-    // The cube's face: the axis of the largest component, X before Y before Z on a tie.
-    vec3 d = p - toward;
-    vec3 a = abs(d);
-    if (a.x >= a.y && a.x >= a.z)
-      map += d.x >= 0.0 ? 0 : 1;
-    else if (a.y >= a.z)
-      map += d.y >= 0.0 ? 2 : 3;
-    else
-      map += d.z >= 0.0 ? 4 : 5;
+#ifdef PHONG_SHADOW_VARYINGS
+  if (slot >= 0) {
+    c = v_shadow[slot] + v_shadow[slot + 1] * (distance * slope);  // a spot light's
+  } else
+#endif
+  {
+    // Every face's normal offset is the same: the face is the offset point's, which then lies
+    // within it however near the seam the fragment is.
+    vec3 p = v_posW + N * (u_shadowInfo[first].y * distance * slope);
+    if (type == POINT) {
+      // The cube's face: the axis of the largest component, X before Y before Z on a tie.
+      vec3 d = p - toward;
+      vec3 a = abs(d);
+      if (a.x >= a.y && a.x >= a.z)
+        map += d.x >= 0.0 ? 0 : 1;
+      else if (a.y >= a.z)
+        map += d.y >= 0.0 ? 2 : 3;
+      else
+        map += d.z >= 0.0 ? 4 : 5;
+    }
+    c = shadowCoord(map, p);
   }
-  vec4 c = shadowCoord(map, p);
   if (c.w <= 0.0) return 1.0;
   vec3 uvz = c.xyz / c.w;
   if (uvz.z > 1.0 || !insideMap(map, uvz.xy, 1)) return 1.0;
-  return filtered(map, uvz, taps);
+  return filtered(kShadowRect[map], kShadowLayer[map], uvz, taps);
 }

@@ -81,7 +81,6 @@ TEST(Meanings, ValuesHaveTheirShapeAndComeFromTheirScope) {
   const std::vector<int> lights{2, 0};
   object.lights = lights;
   object.shadowMatrices.assign(32, 1.0f);  // two maps
-  object.shadowRects.assign(8, 1.0f);
   object.shadowInfo.assign(8, 1.0f);
   EffectUniforms effect;
   effect.data = {5.0f, 0.1f, 500.0f, 15.0f, 5.0f};
@@ -128,8 +127,7 @@ TEST(Meanings, ValuesHaveTheirShapeAndComeFromTheirScope) {
         EXPECT_TRUE(
             inside(v.data, v.components, object) ||
             (m.role == UniformRole::LightPosition && inside(v.data, v.components, frame.lights[2])) ||
-            v.data == object.shadowMatrices.data() || v.data == object.shadowRects.data() ||
-            v.data == object.shadowInfo.data())
+            v.data == object.shadowMatrices.data() || v.data == object.shadowInfo.data())
             << m.name;
         break;
       case Scope::Light:

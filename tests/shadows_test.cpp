@@ -242,7 +242,8 @@ class Shadows : public HeadlessScene {
     const LightState l = lightAt(scene_->lights[light], 0.0);
     for (int k = 0; k < maps->mapsUsed(static_cast<int>(light)); ++k) {
       const int map = range.first + k;
-      const std::span<const float> m = maps->matrix(map), r = maps->rect(map);
+      const std::span<const float> m = maps->matrix(map);
+      const std::array<float, 4> r = maps->rect(map);
       const glm::vec3 q = p + glm::vec3(0.0f, normalOffsetAt(map, l, p), 0.0f);
       const glm::vec4 c = glm::make_mat4(m.data()) * glm::vec4(q, 1.0f);
       const float margin = maps->info(map)[2] * static_cast<float>(taps - 1) * 0.5f;

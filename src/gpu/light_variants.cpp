@@ -1,7 +1,9 @@
 #include "gpu/light_variants.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdio>
 #include <vector>
 
 #include "shading/shadow_layout.h"
@@ -49,6 +51,31 @@ class VaryingPacker {
   int used_ = 0;
 };
 
+// `v` as a GLSL float literal that reads back as the same float.
+std::string glslFloat(float v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.9g", static_cast<double>(v));
+  std::string out = text;
+  if (out.find_first_of(".e") == std::string::npos) out += ".0";
+  return out;
+}
+
+// The vec4 varyings of lighting.vs.glsl's passShadows a shadowed light of type `t` takes: a
+// directional light's cascades and a spot light's map have their coordinates computed per vertex;
+// a point light's face is chosen per fragment, from the uniforms.
+int shadowVaryings(LightType t) {
+  switch (t) {
+    case LightType::Directional:
+      static_assert(kMaxCascades == 4, "passDirectionalShadow packs four cascades in three");
+      return 3;
+    case LightType::Spot:
+      return 2;
+    case LightType::Point:
+      return 0;
+  }
+  return 0;
+}
+
 }  // namespace
 
 float lightTypeCode(LightType t) {
@@ -82,14 +109,29 @@ bool readsSpecularPower(const ShaderProgram& program) {
 // values travel as flat varyings while `varyingComponents` last, the rest are read from the
 // uniforms. The defines depend only on what lightAt keeps fixed over time (the type, the
 // colours being equal, RANGE > 0, inner > outer), so objects that match in these (and, with
-// `integerPower`, in SPECULAR_POWER) share one program.
+// `integerPower`, in SPECULAR_POWER) share one program. A light of `shadowedLights` with maps
+// in `shadows` is LIGHT_SHADOWED, its maps' squares in PHONG_SHADOW_RECTS and PHONG_SHADOW_LAYERS;
+// with flat inputs, while the varyings hold them, a directional or spot light's map coordinates
+// are computed per vertex (PHONG_SHADOW_VARYINGS, PHONG_PASS_SHADOWS).
 std::string lightDefines(const Object& o, std::span<const int> lightIndices,
                          std::span<const Light> lights, bool integerPower, bool flatInputs,
-                         int varyingComponents, std::span<const int> shadowedLights) {
-  VaryingPacker packer(flatInputs ? varyingComponents : 0);
-  std::string list, copies;
+                         int varyingComponents, std::span<const int> shadowedLights,
+                         const ShadowMaps* shadows) {
+  auto shadowed = [&](int l) {
+    return shadows && shadows->mapsOf(l).count > 0 &&
+           std::find(shadowedLights.begin(), shadowedLights.end(), l) != shadowedLights.end();
+  };
+  // The shadow coordinates computed per vertex, while the varyings hold them.
+  int shadowVectors = 0;
+  for (int l : lightIndices)
+    if (shadowed(l)) shadowVectors += shadowVaryings(lights[static_cast<size_t>(l)].type);
+  const bool shadowVertices =
+      flatInputs && shadowVectors > 0 && 4 * shadowVectors <= varyingComponents;
+  VaryingPacker packer(flatInputs ? varyingComponents - (shadowVertices ? 4 * shadowVectors : 0)
+                                  : 0);
+  std::string list, copies, shadowCopies, rects, layers;
   int index = 0;
-  int shadowMaps = 0;
+  int shadowMaps = 0, shadowSlot = 0;
   for (int l : lightIndices) {
     const Light& scene = lights[static_cast<size_t>(l)];
     const LightState light = lightAt(scene, 0.0);
@@ -122,12 +164,31 @@ std::string lightDefines(const Object& o, std::span<const int> lightIndices,
       spotCos = smoothCone ? value("u_spot_cos" + i, 2)
                            : "vec2(0.0, " + value("u_spot_cos" + i + ".y", 1) + ")";
     }
-    // A shadowed light names its first map and its filter's taps a side.
+    // A shadowed light names its first map, its filter's taps a side and its first shadow
+    // varying (-1: none, the fragment stage reads the uniforms); its maps' squares, layers and
+    // filter step are fixed for the scene, so they are constants.
     std::string shadow;
-    if (std::find(shadowedLights.begin(), shadowedLights.end(), l) != shadowedLights.end()) {
+    if (shadowed(l)) {
+      const int slots = shadowVertices ? shadowVaryings(light.type) : 0;
       shadow = "_SHADOWED(" + std::to_string(shadowMaps) + ", " +
-               std::to_string(filterTaps(scene.shadowSoftness)) + ", ";
-      shadowMaps += shadowMapCount(light.type);
+               std::to_string(filterTaps(scene.shadowSoftness)) + ", " +
+               std::to_string(slots > 0 ? shadowSlot : -1) + ", ";
+      if (slots > 0)
+        shadowCopies += std::string(directional ? " passDirectionalShadow(" : " passSpotShadow(") +
+                        std::to_string(shadowSlot) + ", " + std::to_string(shadowMaps) +
+                        (directional ? ", u_pos_dir" + i : std::string()) + ", posW, N);";
+      shadowSlot += slots;
+      const ShadowLayout::Range maps = shadows->mapsOf(l);
+      const float step =
+          filterStep(scene.shadowSoftness) / static_cast<float>(shadows->layerSize());
+      for (int m = maps.first; m < maps.first + maps.count; ++m) {
+        const std::array<float, 4> r = shadows->rect(m);
+        rects += std::string(rects.empty() ? "" : ", ") + "vec4(" + glslFloat(r[0]) + ", " +
+                 glslFloat(r[1]) + ", " + glslFloat(r[2]) + ", " + glslFloat(r[3]) + ")";
+        layers += std::string(layers.empty() ? "" : ", ") + "vec2(" +
+                  glslFloat(static_cast<float>(shadows->layer(m))) + ", " + glslFloat(step) + ")";
+      }
+      shadowMaps += maps.count;
     }
     list += " LIGHT" + (shadow.empty() ? std::string("(") : shadow) +
             std::to_string(static_cast<int>(lightTypeCode(light.type))) + ", " +
@@ -136,7 +197,13 @@ std::string lightDefines(const Object& o, std::span<const int> lightIndices,
             spotCos + ")";
   }
   std::string defines = "#define PHONG_LIGHTS" + list + "\n";
-  if (shadowMaps > 0) defines += "#define PHONG_SHADOW_MAPS " + std::to_string(shadowMaps) + "\n";
+  if (shadowMaps > 0)
+    defines += "#define PHONG_SHADOW_MAPS " + std::to_string(shadowMaps) +
+               "\n#define PHONG_SHADOW_RECTS " + rects + "\n#define PHONG_SHADOW_LAYERS " +
+               layers + "\n";
+  if (shadowSlot > 0)
+    defines += "#define PHONG_SHADOW_VARYINGS " + std::to_string(shadowSlot) +
+               "\n#define PHONG_PASS_SHADOWS" + shadowCopies + "\n";
   if (flatInputs)
     defines += "#define PHONG_FLAT_INPUTS\n#define PHONG_LIGHT_VECTORS " +
                std::to_string((packer.used() + 3) / 4) + "\n#define PHONG_PASS_LIGHTS" + copies +
@@ -154,11 +221,11 @@ bool passesLights(const Shader& shader) {
 
 std::string signatureOf(const Object& o, const LightPlan& plan, const Scene& scene,
                         const ShaderProgram& own, int lightComponents,
-                        const std::string& clusterDefines) {
+                        const std::string& clusterDefines, const ShadowMaps* shadows) {
   const Shader& shader = scene.shaders[static_cast<size_t>(o.shader)];
   if (!specialisesLights(shader.fsSource)) return {};
   return lightDefines(o, plan.uniformLights, scene.lights, readsSpecularPower(own),
-                      passesLights(shader), lightComponents, plan.shadowedLights) +
+                      passesLights(shader), lightComponents, plan.shadowedLights, shadows) +
          clusterDefines;
 }
 

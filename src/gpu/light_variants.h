@@ -7,6 +7,7 @@
 #include <string>
 
 #include "gpu/program.h"
+#include "gpu/shadow_maps.h"
 #include "scene/scene.h"
 #include "shading/light_plan.h"
 
@@ -22,16 +23,17 @@ bool readsSpecularPower(const ShaderProgram& program);
 bool passesLights(const Shader& shader);
 
 // The defines that specialise the shader for the lights `lightIndices` of `o` (see the .cpp),
-// those of `shadowedLights` with their shadows.
+// those of `shadowedLights` that have maps in `shadows` with their shadows.
 std::string lightDefines(const Object& o, std::span<const int> lightIndices,
                          std::span<const Light> lights, bool integerPower, bool flatInputs,
-                         int varyingComponents, std::span<const int> shadowedLights = {});
+                         int varyingComponents, std::span<const int> shadowedLights = {},
+                         const ShadowMaps* shadows = nullptr);
 
 // The light signature create() compiles `o`'s program for (`own`: its shader's general
 // program, `plan`: planLights's, `clusterDefines`: what a clustered plan adds); empty when its
 // shader is not specialised per light signature.
 std::string signatureOf(const Object& o, const LightPlan& plan, const Scene& scene,
                         const ShaderProgram& own, int lightComponents,
-                        const std::string& clusterDefines);
+                        const std::string& clusterDefines, const ShadowMaps* shadows);
 
 }  // namespace phong

@@ -40,7 +40,8 @@ const ShaderProgram* programFor(Renderer::Impl& r, const Scene& scene, const Obj
                                 std::string& defines, Diagnostics& out) {
   const Shader& shader = scene.shaders[static_cast<size_t>(o.shader)];
   const ShaderProgram* own = r.programs[static_cast<size_t>(o.shader)];
-  defines = signatureOf(o, plan, scene, *own, r.lightComponents, clusterDefines);
+  const ShadowMaps* shadows = r.shadows ? &*r.shadows : nullptr;
+  defines = signatureOf(o, plan, scene, *own, r.lightComponents, clusterDefines, shadows);
   if (defines.empty()) return own;
   const ShaderProgram* variant = r.programCache.get(sceneProgramKey(o.shader, defines), [&] {
     Diagnostics messages;
@@ -52,7 +53,7 @@ const ShaderProgram* programFor(Renderer::Impl& r, const Scene& scene, const Obj
       built = ShaderProgram::build(
           withDefines(shader, lightDefines(o, plan.uniformLights, scene.lights,
                                            readsSpecularPower(*own), false, 0,
-                                           plan.shadowedLights) +
+                                           plan.shadowedLights, shadows) +
                                   clusterDefines),
           messages);
     if (!built) {
@@ -93,25 +94,30 @@ const ShaderProgram* depthProgram(Renderer::Impl& r, const Scene& scene, int ind
   });
 }
 
-// The maps of every light some object takes the shadow of, and the programs the objects that may
-// cast draw their depth with.
-void prepareShadowMaps(Renderer::Impl& r, const Scene& scene, Diagnostics& out) {
+// The maps of every light some object of `drawn` takes the shadow of; when GL cannot hold them,
+// none, and no object takes a shadow.
+void makeShadowMaps(Renderer::Impl& r, const Scene& scene,
+                    std::vector<std::pair<const Object*, LightPlan>>& drawn, Diagnostics& out) {
   std::vector<int> lights;
-  for (const Renderer::Impl::Item& item : r.items)
-    for (int l : item.plan.shadowedLights)
+  for (const auto& [object, plan] : drawn)
+    for (int l : plan.shadowedLights)
       if (std::find(lights.begin(), lights.end(), l) == lights.end()) lights.push_back(l);
   if (lights.empty()) return;
   std::sort(lights.begin(), lights.end());
   std::string error;
   r.shadows = ShadowMaps::create(scene.lights, lights, error);
-  if (!r.shadows) {
-    Diagnostic d;
-    d.severity = Severity::Warning;
-    d.file = scene.smPath.string();
-    d.message = error + ": the scene is drawn without shadows";
-    out.add(std::move(d));
-    return;
-  }
+  if (r.shadows) return;
+  Diagnostic d;
+  d.severity = Severity::Warning;
+  d.file = scene.smPath.string();
+  d.message = error + ": the scene is drawn without shadows";
+  out.add(std::move(d));
+  for (auto& [object, plan] : drawn) plan.shadowedLights.clear();
+}
+
+// The programs the objects that may cast draw their depth with.
+void prepareCasters(Renderer::Impl& r, const Scene& scene) {
+  if (!r.shadows) return;
   r.sceneCamera = scene.camera.position;
   for (Renderer::Impl::Item& item : r.items) {
     const RenderStates& states = r.states[static_cast<size_t>(item.object.shader)];
@@ -195,6 +201,7 @@ std::optional<Renderer> Renderer::create(const Scene& scene, Diagnostics& out) {
     drawn.emplace_back(&o, std::move(plan));
   }
   if (!clusteredLights.empty()) r->clustered.emplace(std::move(clusteredLights));
+  makeShadowMaps(*r, scene, drawn, out);
 
   for (auto& [object, plan] : drawn) {
     const Object& o = *object;
@@ -213,7 +220,7 @@ std::optional<Renderer> Renderer::create(const Scene& scene, Diagnostics& out) {
          std::move(plan), maskRow, nullptr, {}});
   }
   if (r->clustered) r->clustered->upload();
-  prepareShadowMaps(*r, scene, out);
+  prepareCasters(*r, scene);
   r->modelCount = scene.models.size();
   r->textureCount = scene.textures.size();
   r->cubeCount = scene.cubeTextures.size();
@@ -262,7 +269,8 @@ bool Renderer::setValues(const Scene& scene) {
         item.plan.path == LightPath::Clustered
             ? ClusteredLights::defines(item.maskRow >= 0, scene.lights, item.plan.clusteredLights)
             : std::string();
-    if (signatureOf(o, item.plan, scene, own, r.lightComponents, clusterDefines) !=
+    if (signatureOf(o, item.plan, scene, own, r.lightComponents, clusterDefines,
+                    r.shadows ? &*r.shadows : nullptr) !=
         item.lightDefines)
       return false;
   }

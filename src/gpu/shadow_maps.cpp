@@ -74,7 +74,6 @@ std::optional<ShadowMaps> ShadowMaps::create(std::span<const Light> all,
   const size_t maps = s.layout_.maps.size();
   s.states_.resize(maps);
   s.matrices_.assign(maps * 16, 0.0f);
-  s.rects_.assign(maps * 4, 0.0f);
   s.infos_.assign(maps * 4, 0.0f);
   for (size_t m = 0; m < maps; ++m) s.infos_[m * 4] = static_cast<float>(s.layout_.maps[m].layer);
   return s;
@@ -102,9 +101,14 @@ int ShadowMaps::mapsUsed(int light) const {
 std::span<const float> ShadowMaps::matrix(int map) const {
   return std::span<const float>(matrices_).subspan(static_cast<size_t>(map) * 16, 16);
 }
-std::span<const float> ShadowMaps::rect(int map) const {
-  return std::span<const float>(rects_).subspan(static_cast<size_t>(map) * 4, 4);
+std::array<float, 4> ShadowMaps::rect(int map) const {
+  const MapPlace& p = layout_.maps[static_cast<size_t>(map)];
+  const float L = static_cast<float>(layout_.layerSize);
+  const float x = static_cast<float>(p.x), y = static_cast<float>(p.y),
+              s = static_cast<float>(p.size);
+  return {(x + 0.5f) / L, (y + 0.5f) / L, (x + s - 0.5f) / L, (y + s - 0.5f) / L};
 }
+
 std::span<const float> ShadowMaps::info(int map) const {
   return std::span<const float>(infos_).subspan(static_cast<size_t>(map) * 4, 4);
 }
@@ -169,17 +173,21 @@ void ShadowMaps::update(const View& view, std::span<const LightFrame> lights,
                              (static_cast<float>(place.y) + 0.5f * s) / L, 0.5f, 1.0f);
       const glm::mat4 m = toLayer * f.viewProjection();
       std::copy_n(glm::value_ptr(m), 16, matrices_.begin() + static_cast<long>(map) * 16);
-      float* r = &rects_[static_cast<size_t>(map) * 4];
-      r[0] = (static_cast<float>(place.x) + 0.5f) / L;
-      r[1] = (static_cast<float>(place.y) + 0.5f) / L;
-      r[2] = (static_cast<float>(place.x) + s - 0.5f) / L;
-      r[3] = (static_cast<float>(place.y) + s - 0.5f) / L;
       float* i = &infos_[static_cast<size_t>(map) * 4];
       i[1] = f.texelWorld * kNormalOffsetTexels;
       i[2] = filterStep(softness) / L;
       bind();
       glPolygonOffset(kOffsetFactor * guard, kOffsetUnits);
       drawMap(map, f, view.seconds, casters, draw);
+    }
+    // The cascades not fitted take every point to (-1, -1, 2): outside.
+    for (int k = static_cast<int>(frusta.size()); k < range.count; ++k) {
+      float* m = &matrices_[static_cast<size_t>(range.first + k) * 16];
+      std::fill_n(m, 12, 0.0f);
+      m[12] = -1.0f;
+      m[13] = -1.0f;
+      m[14] = 2.0f;
+      m[15] = 1.0f;
     }
   }
   if (bound) {

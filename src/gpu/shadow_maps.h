@@ -3,6 +3,7 @@
 // drawn again only when the light, the fitted frustum or a caster in its reach changed.
 #pragma once
 
+#include <array>
 #include <functional>
 #include <optional>
 #include <span>
@@ -48,11 +49,14 @@ class ShadowMaps {
   // Scene light `light`'s maps (count 0: it has none).
   ShadowLayout::Range mapsOf(int light) const;
   // Map `map`'s values as shaders/shadows.fs.glsl reads them: 16 floats of matrix (world to
-  // layer u, v and depth), 4 of its square's texels (u0, v0, u1, v1), 4 of info (layer, normal
-  // offset, filter step, cascades).
+  // layer u, v and depth; a directional light's unused cascades map every point outside), 4 of
+  // info (layer, normal offset, filter step, cascades).
   std::span<const float> matrix(int map) const;
-  std::span<const float> rect(int map) const;
   std::span<const float> info(int map) const;
+  // The texels map `map`'s taps may read, half a texel inside its square: (u0, v0, u1, v1) in
+  // its layer, and its layer. Fixed for the renderer's life.
+  std::array<float, 4> rect(int map) const;
+  int layer(int map) const { return layout_.maps[static_cast<size_t>(map)].layer; }
   // Map `map`'s frustum as last fitted (a directional light's unused cascades: as before).
   const ShadowFrustum& frustum(int map) const { return states_[static_cast<size_t>(map)].frustum; }
   // How many of scene light `light`'s maps the last update fitted (a directional light's
@@ -92,7 +96,7 @@ class ShadowMaps {
   gl::Texture texture_;
   gl::Framebuffer framebuffer_;
   std::vector<MapState> states_;
-  std::vector<float> matrices_, rects_, infos_;
+  std::vector<float> matrices_, infos_;
   int passesDrawn_ = 0;
   long passesInAll_ = 0;
 };

@@ -152,10 +152,8 @@ ObjectUniforms objectValues(const Object& o, const std::vector<int>& uniformLigh
     for (int l : shadowedLights) {
       const ShadowLayout::Range maps = frame.shadows->mapsOf(l);
       for (int m = maps.first; m < maps.first + maps.count; ++m) {
-        const auto matrix = frame.shadows->matrix(m), rect = frame.shadows->rect(m),
-                   info = frame.shadows->info(m);
+        const auto matrix = frame.shadows->matrix(m), info = frame.shadows->info(m);
         v.shadowMatrices.insert(v.shadowMatrices.end(), matrix.begin(), matrix.end());
-        v.shadowRects.insert(v.shadowRects.end(), rect.begin(), rect.end());
         v.shadowInfo.insert(v.shadowInfo.end(), info.begin(), info.end());
       }
     }

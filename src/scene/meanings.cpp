@@ -110,8 +110,6 @@ const Meaning kMeanings[] = {
   {R::ShadowMaps, "SHADOW_MAPS", S::ShadowArray, C::Frame, {"u_shadowMaps"}, true},
   {R::ShadowMatrices, "SHADOW_MATRICES", S::Vector, C::Object, {"u_shadowMatrix"}, true,
    [](V v) { return vec4s(v.object.shadowMatrices); }},
-  {R::ShadowRects, "SHADOW_RECTS", S::Vector, C::Object, {"u_shadowRect"}, true,
-   [](V v) { return vec4s(v.object.shadowRects); }},
   {R::ShadowInfo, "SHADOW_INFO", S::Vector, C::Object, {"u_shadowInfo"}, true,
    [](V v) { return vec4s(v.object.shadowInfo); }},
   {R::EffectInput, "INPUT", S::Sampler2D, C::Effect, {}},
@@ -167,7 +165,7 @@ bool takesIndex(UniformRole role) {
 
 bool takesArray(UniformRole role) {
   return role == UniformRole::EffectData || role == UniformRole::ShadowMatrices ||
-         role == UniformRole::ShadowRects || role == UniformRole::ShadowInfo;
+         role == UniformRole::ShadowInfo;
 }
 
 }  // namespace phong

@@ -53,7 +53,6 @@ enum class UniformRole {
   // The shadows of the engine's lit shaders (shadows.fs.glsl), per map of the object's lights:
   ShadowMaps,      // the depth texture array
   ShadowMatrices,  // world to the map, four columns each
-  ShadowRects,     // the texels its taps may read
   ShadowInfo,      // layer, normal offset, filter step, cascades
   // An effect pass's (post effects' shaders only):
   EffectInput,       // INPUT k: the pass's input k

@@ -47,8 +47,8 @@ struct ObjectUniforms {
   std::span<const int> lights;  // the lights its uniforms hold, in FrameUniforms::lights
   float lightCount = 0.0f;      // lights.size()
   float maskRow = -1.0f;
-  // Per map of the lights whose shadows it takes (shaders/shadows.fs.glsl): 16, 4 and 4 floats.
-  std::vector<float> shadowMatrices, shadowRects, shadowInfo;
+  // Per map of the lights whose shadows it takes (shaders/shadows.fs.glsl): 16 and 4 floats.
+  std::vector<float> shadowMatrices, shadowInfo;
 };
 
 // One post effect pass's: its target's size, its OtherData, what depth of field reads from them.
