@@ -78,7 +78,10 @@ TEST(ShaderBinding, MatricesTheWordsCannotSettleStayUnset) {
   expectUnset("u_matT", T::Mat4, "its words name nothing");
   expectUnset("u_transform", T::Mat4, "ambiguous");
   expectUnset("u_modelProjection", T::Mat4, "ambiguous");
-  expectUnset("u_LightSpaceMatrix", T::Mat4, "shadow maps are not supported");
+  // A light's or shadow map's transform other than its projection times its view.
+  expectUnset("u_lightView", T::Mat4, "other than its projection times its view");
+  expectUnset("u_lightMVP", T::Mat4, "other than its projection times its view");
+  expectUnset("u_shadowBiasMatrix", T::Mat4, "into texture space");
   expectUnset("u_inverseView", T::Mat4, "no transform the engine computes");
   EXPECT_TRUE(bindOne("u_matT", T::Mat4).matters);
 }
@@ -220,7 +223,22 @@ TEST(ShaderBinding, SamplersThatNameNothingTakeTheTexturesLeftInDeclarationOrder
     }
   // A lone sampler is texture 0, as GL leaves it.
   EXPECT_EQ(indexOf(bindSamplers({{"whatever", T::Sampler2D}}), "whatever"), 0);
-  EXPECT_EQ(indexOf(bindSamplers({{"u_ShadowMap", T::Sampler2D}}), "u_ShadowMap"), -1);
+}
+
+TEST(ShaderBinding, CourseShadowInputsByTheirWords) {
+  for (const char* name :
+       {"u_LightSpaceMatrix", "lightSpaceMatrix", "u_lightVP", "u_lightViewProjection",
+        "u_lightMatrix", "u_matLightSpace", "u_shadowViewProj"})
+    expectRole(name, T::Mat4, UniformRole::LightSpaceMatrix);
+  // A shadow map is no texture of the object's: the blend map after it is texture 0.
+  const ShaderBindings b = bindSamplers({{"u_ShadowMap", T::Sampler2D},
+                                         {"u_sunShadowTex", T::Sampler2D},
+                                         {"u_blend", T::Sampler2D}});
+  EXPECT_EQ(b.uniforms[0].role, UniformRole::ShadowMap);
+  EXPECT_EQ(b.uniforms[0].rule, BindRule::Exact);
+  EXPECT_EQ(b.uniforms[1].role, UniformRole::ShadowMap);
+  EXPECT_EQ(b.uniforms[1].rule, BindRule::Words);
+  EXPECT_EQ(indexOf(b, "u_blend"), 0);
 }
 
 TEST(ShaderBinding, AttributesByWords) {

@@ -95,19 +95,18 @@ TEST_F(ShaderNames, SamplersByNumberThenByDeclarationOrder) {
   EXPECT_EQ(diags_.warningCount(), 0u) << text_;
 }
 
-TEST_F(ShaderNames, ShadowMapInputsAreWarnedAsUnsupported) {
-  build("uniform sampler2D u_ShadowMap;\nuniform mat4 u_LightSpaceMatrix;\n",
-        "texture2D(u_ShadowMap, v_uv) + u_LightSpaceMatrix * vec4(1.0)");
-  EXPECT_EQ(slot("u_ShadowMap")->role, phong::UniformRole::Unknown);
-  EXPECT_NE(text_.find("names.fs:3:19: warning: uniform 'u_ShadowMap' is left unset: shadow maps "
-                       "are not supported: it reads a white texture"),
+TEST_F(ShaderNames, ShadowMapInputsAreBoundAndOtherLightTransformsWarned) {
+  build("uniform sampler2D u_ShadowMap;\nuniform mat4 u_LightSpaceMatrix;\nuniform mat4 u_lightView;\n",
+        "texture2D(u_ShadowMap, v_uv) + u_LightSpaceMatrix * u_lightView * vec4(1.0)");
+  EXPECT_EQ(slot("u_ShadowMap")->role, phong::UniformRole::ShadowMap);
+  EXPECT_EQ(slot("u_LightSpaceMatrix")->role, phong::UniformRole::LightSpaceMatrix);
+  EXPECT_EQ(slot("u_lightView"), nullptr);
+  EXPECT_NE(text_.find("names.fs:5:14: warning: uniform 'u_lightView' is left unset: a light's "
+                       "transform other than its projection times its view"),
             std::string::npos)
       << text_;
-  EXPECT_NE(text_.find("names.fs:4:14: warning: uniform 'u_LightSpaceMatrix' is left unset: a "
-                       "light's or shadow map's transform: shadow maps are not supported"),
-            std::string::npos)
-      << text_;
-  EXPECT_EQ(text_.find("UNIFORM u_ShadowMap"), std::string::npos) << text_;
+  EXPECT_EQ(text_.find("'u_ShadowMap'"), std::string::npos) << text_;
+  EXPECT_EQ(text_.find("'u_LightSpaceMatrix'"), std::string::npos) << text_;
 }
 
 TEST_F(ShaderNames, AnUnsetMatrixIsAWarningWithTheFix) {

@@ -80,7 +80,7 @@ class Shadows : public HeadlessScene {
     writeFile(dir_.path() / "RM.txt",
               "#Models: 4\nID 0\nFILE floor.nfg\nID 1\nFILE box.nfg\nID 2\nFILE sphere.nfg\n"
               "ID 3\nFILE quad.nfg\n#2D Textures: 1\nID 0\nFILE white.tga\nTILING REPEAT\n"
-              "#Cube Textures: 0\n#Shaders: 1\nID 0\nVS phong.vs\nFS phong.fs\nSTATES 2\n"
+              "#Cube Textures: 0\n#Shaders: 1\nID 0\n" + shaderFiles_ + "\nSTATES 2\n"
               "STATE CULLING\nSTATE DEPTH_TEST\n");
     std::ofstream sm(dir_.path() / "SM.txt");
     sm << "#Objects: " << occluders.size() + 1 << "\n";
@@ -255,6 +255,7 @@ class Shadows : public HeadlessScene {
   }
 
   float floorHalf_ = kFloorHalf;
+  std::string shaderFiles_ = "VS phong.vs\nFS phong.fs";  // RM.txt's lines for shader 0
   std::vector<Occluder> occluders_;
   int checkedInShadow_ = 0;  // pixels compareFloor checked in some light's shadow
 };
@@ -559,6 +560,65 @@ TEST_F(Shadows, SpotLightShadowsAtTheConesHardEdge) {
 }
 
 // ---- Outside every map ----------------------------------------------------------------------
+
+// A course shader (GLSL ES 1.00, as course folders write them) that compares its own light-space
+// position with its shadow map's depth: white where lit, black where shadowed.
+constexpr char kCourseVs[] = R"(attribute vec3 a_posL;
+uniform mat4 u_WVP;
+uniform mat4 u_W;
+uniform mat4 u_LightSpaceMatrix;
+varying vec4 v_FragPosLightSpace;
+void main() {
+  v_FragPosLightSpace = u_LightSpaceMatrix * u_W * vec4(a_posL, 1.0);
+  gl_Position = u_WVP * vec4(a_posL, 1.0);
+}
+)";
+constexpr char kCourseFs[] = R"(precision highp float;
+uniform sampler2D u_shadowMap;
+varying vec4 v_FragPosLightSpace;
+void main() {
+  vec3 c = v_FragPosLightSpace.xyz / v_FragPosLightSpace.w * 0.5 + 0.5;
+  float lit = c.z - 0.002 > texture2D(u_shadowMap, c.xy).r ? 0.0 : 1.0;
+  gl_FragColor = vec4(vec3(lit), 1.0);
+}
+)";
+
+TEST_F(Shadows, CourseShadersReadTheLightSpaceMatrixAndTheMap) {
+  writeFile(dir_.path() / "course.vs", kCourseVs);
+  writeFile(dir_.path() / "course.fs", kCourseFs);
+  shaderFiles_ = "VS course.vs\nFS course.fs";
+  const std::vector<Occluder> occluders = {{"box", {0.0f, 0.5f, 0.0f}, {0.5f, 0.5f, 0.5f}},
+                                           {"sphere", {-2.5f, 1.2f, 1.5f}, {0.6f, 0.6f, 0.6f}}};
+  for (const std::string& light :
+       {sun(50, 30), std::string("POS/DIR 1.0, 7.0, 1.0\nTYPE SPOT\nSPOT_DIRECTION -0.1, -1.0, -0.1\n"
+                                 "SPOT_ANGLE 45, 50\nCOLOR 0.8, 0.8, 0.8\nSHADOW ON")}) {
+    SCOPED_TRACE(light);
+    write({light}, occluders);
+    ASSERT_TRUE(loadAndUpload(dir_.path() / "SM.txt"));
+    const ShadowMaps* maps = renderer_->shadowMaps();
+    ASSERT_NE(maps, nullptr);
+    ASSERT_NE(maps->courseTexture(0), 0u);
+    const Pixels frame = render();
+    EXPECT_EQ(maps->mapsUsed(0), 1) << "a course shader reads one map";
+    const TriangleGroups tris = occluderTriangles();
+    const LightState l = lightsOf(0, 0.0)[0];
+    PixelTally tally(4.0f);
+    int shadowed = 0;
+    for (const FloorPixel& f : floorPixels()) {
+      if (l.type == LightType::Spot && glm::dot(glm::normalize(f.p - l.position),
+                                                glm::normalize(l.spotDirection)) < l.cosOuter)
+        continue;  // outside the cone: the shader reads the map's edge
+      if (nearShadowEdge(f.p, {0, 1, 0}, l, tris, bandAt(0, l, f.p))) continue;
+      const bool blocked = occluded(f.p, l, tris);
+      shadowed += blocked;
+      tally.add(f.x, f.y, frame.at(f.x, f.y), glm::vec4(glm::vec3(blocked ? 0.0f : 255.0f), 255.0f),
+                f.p);
+    }
+    EXPECT_GT(tally.checked, 5000);
+    EXPECT_GT(shadowed, 500) << "the shadows themselves should be checked";
+    EXPECT_EQ(tally.bad, 0) << tally.summary();
+  }
+}
 
 TEST_F(Shadows, APointOutsideEveryMapIsLit) {
   // A floor far bigger than the view, a box whose shadow lies beyond what the maps are fitted

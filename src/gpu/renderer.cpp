@@ -19,6 +19,7 @@ namespace {
 
 // The texture sampler `u` of object `o` reads, and its target (0: bind nothing).
 std::pair<GLenum, GLuint> textureFor(const UniformSlot& u, const Object& o,
+                                     std::span<const int> shadowedLights,
                                      const SceneResources& res,
                                      const std::optional<ClusteredLights>& clustered,
                                      const std::optional<ShadowMaps>& shadows) {
@@ -32,6 +33,11 @@ std::pair<GLenum, GLuint> textureFor(const UniformSlot& u, const Object& o,
     case UniformRole::ShadowMaps:
       if (shadows) return {GL_TEXTURE_2D_ARRAY, shadows->texture()};
       return {0, 0};
+    case UniformRole::ShadowMap:
+      if (u.type != GL_SAMPLER_2D || !shadows || shadowedLights.empty()) break;
+      if (const GLuint t = shadows->courseTexture(shadowedLights.front()); t != 0)
+        return {GL_TEXTURE_2D, t};
+      break;  // white: nothing in shadow
     case UniformRole::CubeTexture:
       if (u.type != GL_SAMPLER_CUBE) break;
       if (!o.cubeTextures.empty()) {
@@ -239,7 +245,8 @@ void Renderer::Impl::drawObject(const Item& item, const Pass& pass, const FrameV
       continue;
     }
     glActiveTexture(GL_TEXTURE0 + static_cast<GLenum>(u.unit));
-    if (const auto [target, texture] = textureFor(u, o, resources, clustered, shadows); target != 0)
+    if (const auto [target, texture] = textureFor(u, o, item.plan.shadowedLights, resources, clustered, shadows);
+        target != 0)
       glBindTexture(target, texture);
   }
   glBindVertexArray(shadow ? item.depthVao.get() : item.vao.get());

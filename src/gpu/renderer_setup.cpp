@@ -25,6 +25,13 @@ bool sameStructure(const Object& a, const Object& b) {
          a.shader == b.shader && a.lights == b.lights && a.heightMap == b.heightMap;
 }
 
+// Whether `program` reads a course shader's shadow inputs.
+bool readsCourseShadow(const ShaderProgram& program) {
+  for (const UniformSlot& u : program.uniforms())
+    if (u.role == UniformRole::LightSpaceMatrix || u.role == UniformRole::ShadowMap) return true;
+  return false;
+}
+
 std::string objectName(const Object& o) {
   return "object " + std::to_string(o.head.id) +
          (o.head.label.empty() ? "" : " ('" + o.head.label + "')");
@@ -97,7 +104,8 @@ const ShaderProgram* depthProgram(Renderer::Impl& r, const Scene& scene, int ind
 // The maps of every light some object of `drawn` takes the shadow of; when GL cannot hold them,
 // none, and no object takes a shadow.
 void makeShadowMaps(Renderer::Impl& r, const Scene& scene,
-                    std::vector<std::pair<const Object*, LightPlan>>& drawn, Diagnostics& out) {
+                    std::vector<std::pair<const Object*, LightPlan>>& drawn,
+                    std::span<const int> courseLights, Diagnostics& out) {
   std::vector<int> lights;
   for (const auto& [object, plan] : drawn)
     for (int l : plan.shadowedLights)
@@ -105,7 +113,7 @@ void makeShadowMaps(Renderer::Impl& r, const Scene& scene,
   if (lights.empty()) return;
   std::sort(lights.begin(), lights.end());
   std::string error;
-  r.shadows = ShadowMaps::create(scene.lights, lights, error);
+  r.shadows = ShadowMaps::create(scene.lights, lights, courseLights, error);
   if (r.shadows) return;
   Diagnostic d;
   d.severity = Severity::Warning;
@@ -171,6 +179,7 @@ std::optional<Renderer> Renderer::create(const Scene& scene, Diagnostics& out) {
   // Which objects are drawn, and how their lights reach them (shading/light_plan.h).
   std::vector<std::pair<const Object*, LightPlan>> drawn;
   std::vector<int> clusteredLights;  // the union of the clustered plans', ascending
+  std::vector<int> courseLights;     // the lights whose shadows course shaders read
   for (const Object& o : scene.objects) {
     const bool drawable = o.model >= 0 && o.model < static_cast<int>(r->resources.meshes.size()) &&
                           o.shader >= 0 && o.shader < static_cast<int>(r->programs.size());
@@ -192,6 +201,12 @@ std::optional<Renderer> Renderer::create(const Scene& scene, Diagnostics& out) {
       out.add(std::move(d));
       plan.uniformLights.resize(static_cast<size_t>(std::max(0, program.maxLights())));
     }
+    if (readsCourseShadow(program))
+      if (const int l = courseShadowLight(o, scene.lights); l >= 0) {
+        plan.shadowedLights = {l};
+        if (std::find(courseLights.begin(), courseLights.end(), l) == courseLights.end())
+          courseLights.push_back(l);
+      }
     if (plan.path == LightPath::Clustered) {
       std::vector<int> merged;
       std::set_union(clusteredLights.begin(), clusteredLights.end(), plan.clusteredLights.begin(),
@@ -201,7 +216,7 @@ std::optional<Renderer> Renderer::create(const Scene& scene, Diagnostics& out) {
     drawn.emplace_back(&o, std::move(plan));
   }
   if (!clusteredLights.empty()) r->clustered.emplace(std::move(clusteredLights));
-  makeShadowMaps(*r, scene, drawn, out);
+  makeShadowMaps(*r, scene, drawn, courseLights, out);
 
   for (auto& [object, plan] : drawn) {
     const Object& o = *object;

@@ -25,7 +25,9 @@ constexpr float kNormalOffsetTexels = 1.0f;
 }  // namespace
 
 std::optional<ShadowMaps> ShadowMaps::create(std::span<const Light> all,
-                                             std::span<const int> lights, std::string& error) {
+                                             std::span<const int> lights,
+                                             std::span<const int> courseLights,
+                                             std::string& error) {
   ShadowMaps s;
   s.layout_ = layoutShadowMaps(all, lights);
   s.lights_.assign(lights.begin(), lights.end());
@@ -33,6 +35,7 @@ std::optional<ShadowMaps> ShadowMaps::create(std::span<const Light> all,
     s.softness_.push_back(all[static_cast<size_t>(l)].shadowSoftness);
     s.types_.push_back(all[static_cast<size_t>(l)].type);
   }
+  s.course_.resize(lights.size());
   GLint maxSize = 0, maxLayers = 0;
   glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxSize);
   glGetIntegerv(GL_MAX_ARRAY_TEXTURE_LAYERS, &maxLayers);
@@ -57,6 +60,22 @@ std::optional<ShadowMaps> ShadowMaps::create(std::span<const Light> all,
   glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
   glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
   glBindTexture(GL_TEXTURE_2D_ARRAY, 0);
+  // A course shader samples its copy as a plain texture: depth in r, nearest, no comparison.
+  for (size_t i = 0; i < lights.size(); ++i) {
+    if (std::find(courseLights.begin(), courseLights.end(), lights[i]) == courseLights.end() ||
+        s.types_[i] == LightType::Point)
+      continue;
+    const int size = s.layout_.maps[static_cast<size_t>(s.layout_.lights[i].first)].size;
+    s.course_[i].texture = gl::Texture::create();
+    glBindTexture(GL_TEXTURE_2D, s.course_[i].texture.get());
+    glTexStorage2D(GL_TEXTURE_2D, 1, GL_DEPTH_COMPONENT24, size, size);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    if (!s.courseFramebuffer_) s.courseFramebuffer_ = gl::Framebuffer::create();
+  }
   if (glGetError() != GL_NO_ERROR) {
     error = "cannot make the shadow maps' depth texture (" + std::to_string(s.layout_.layers) +
             " layers of " + std::to_string(s.layout_.layerSize) + "x" +
@@ -79,10 +98,36 @@ std::optional<ShadowMaps> ShadowMaps::create(std::span<const Light> all,
   return s;
 }
 
+int ShadowMaps::lightIndex(int light) const {
+  const auto at = std::find(lights_.begin(), lights_.end(), light);
+  return at == lights_.end() ? -1 : static_cast<int>(at - lights_.begin());
+}
+
 ShadowLayout::Range ShadowMaps::mapsOf(int light) const {
-  for (size_t i = 0; i < lights_.size(); ++i)
-    if (lights_[i] == light) return layout_.lights[i];
-  return {};
+  const int i = lightIndex(light);
+  return i < 0 ? ShadowLayout::Range{} : layout_.lights[static_cast<size_t>(i)];
+}
+
+const glm::mat4* ShadowMaps::courseMatrix(int light) const {
+  const int i = lightIndex(light);
+  if (i < 0 || !course_[static_cast<size_t>(i)].texture) return nullptr;
+  return &course_[static_cast<size_t>(i)].viewProjection;
+}
+
+GLuint ShadowMaps::courseTexture(int light) const {
+  const int i = lightIndex(light);
+  return i < 0 ? 0 : course_[static_cast<size_t>(i)].texture.get();
+}
+
+size_t ShadowMaps::bytes() const {
+  size_t total = layout_.bytes();
+  for (size_t i = 0; i < course_.size(); ++i)
+    if (course_[i].texture) {
+      const MapPlace& first = layout_.maps[static_cast<size_t>(layout_.lights[i].first)];
+      total += static_cast<size_t>(first.size) * static_cast<size_t>(first.size) *
+               static_cast<size_t>(kShadowDepthBytes);
+    }
+  return total;
 }
 
 void ShadowMaps::invalidate() {
@@ -90,11 +135,10 @@ void ShadowMaps::invalidate() {
 }
 
 int ShadowMaps::mapsUsed(int light) const {
-  const auto at = std::find(lights_.begin(), lights_.end(), light);
-  if (at == lights_.end()) return 0;
-  const auto index = static_cast<size_t>(at - lights_.begin());
-  const ShadowLayout::Range maps = layout_.lights[index];
-  if (types_[index] != LightType::Directional) return maps.count;
+  const int i = lightIndex(light);
+  if (i < 0) return 0;
+  const ShadowLayout::Range maps = layout_.lights[static_cast<size_t>(i)];
+  if (types_[static_cast<size_t>(i)] != LightType::Directional) return maps.count;
   return static_cast<int>(infos_[static_cast<size_t>(maps.first) * 4 + 3]);
 }
 
@@ -125,9 +169,9 @@ void ShadowMaps::update(const View& view, std::span<const LightFrame> lights,
     bound = true;
   };
   for (const LightFrame& frame : lights) {
-    const auto at = std::find(lights_.begin(), lights_.end(), frame.light);
-    if (at == lights_.end()) continue;
-    const size_t index = static_cast<size_t>(at - lights_.begin());
+    const int found = lightIndex(frame.light);
+    if (found < 0) continue;
+    const auto index = static_cast<size_t>(found);
     const ShadowLayout::Range range = layout_.lights[index];
     const float softness = softness_[index];
     const int size = layout_.maps[static_cast<size_t>(range.first)].size;
@@ -137,7 +181,8 @@ void ShadowMaps::update(const View& view, std::span<const LightFrame> lights,
     if (l.type == LightType::Directional) {
       if (const auto depths = receiverDepths(view.view, view.projection, view.nearPlane,
                                              view.farPlane, frame.receivers)) {
-        const int count = cascadeCount(depths->x, depths->y);
+        // A course shader reads one map.
+        const int count = course_[index].texture ? 1 : cascadeCount(depths->x, depths->y);
         const std::vector<float> splits = cascadeSplits(depths->x, depths->y, count);
         for (int k = 0; k < count; ++k)
           frusta.push_back(fitDirectional(l.direction, view.view, view.projection,
@@ -178,7 +223,11 @@ void ShadowMaps::update(const View& view, std::span<const LightFrame> lights,
       i[2] = filterStep(softness) / L;
       bind();
       glPolygonOffset(kOffsetFactor * guard, kOffsetUnits);
-      drawMap(map, f, view.seconds, casters, draw);
+      const bool drawn = drawMap(map, f, view.seconds, casters, draw);
+      if (k == 0 && course_[index].texture) {
+        course_[index].viewProjection = f.viewProjection();
+        if (drawn) copyForCourse(index, map);
+      }
     }
     // The cascades not fitted take every point to (-1, -1, 2): outside.
     for (int k = static_cast<int>(frusta.size()); k < range.count; ++k) {
@@ -196,7 +245,17 @@ void ShadowMaps::update(const View& view, std::span<const LightFrame> lights,
   }
 }
 
-void ShadowMaps::drawMap(int map, const ShadowFrustum& f, double seconds, const Casters& casters,
+void ShadowMaps::copyForCourse(size_t index, int map) {
+  const MapPlace& place = layout_.maps[static_cast<size_t>(map)];
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, courseFramebuffer_.get());
+  glFramebufferTexture2D(GL_DRAW_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D,
+                         course_[index].texture.get(), 0);
+  glBlitFramebuffer(place.x, place.y, place.x + place.size, place.y + place.size, 0, 0,
+                    place.size, place.size, GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+  glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.get());
+}
+
+bool ShadowMaps::drawMap(int map, const ShadowFrustum& f, double seconds, const Casters& casters,
                          const DrawCasters& draw) {
   MapState& state = states_[static_cast<size_t>(map)];
   state.frustum = f;
@@ -210,7 +269,7 @@ void ShadowMaps::drawMap(int map, const ShadowFrustum& f, double seconds, const 
   const glm::mat4 vp = f.viewProjection();
   if (state.drawn && state.viewProjection == vp && state.casters == inReach &&
       state.worlds == worlds)
-    return;
+    return false;
   state = {f, vp, inReach, std::move(worlds), true};
 
   const MapPlace& place = layout_.maps[static_cast<size_t>(map)];
@@ -235,6 +294,7 @@ void ShadowMaps::drawMap(int map, const ShadowFrustum& f, double seconds, const 
   draw(pass, inReach);
   ++passesDrawn_;
   ++passesInAll_;
+  return true;
 }
 
 }  // namespace phong

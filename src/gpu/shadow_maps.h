@@ -22,10 +22,12 @@ namespace phong {
 
 class ShadowMaps {
  public:
-  // Room for the maps of the scene lights `lights` (indices into `all`). Nothing, with `error`,
-  // when GL cannot hold them.
+  // Room for the maps of the scene lights `lights` (indices into `all`), and for those of them in
+  // `courseLights` (directional or spot lights a course shader reads) a copy of their map as a
+  // plain 2D depth texture: such a directional light has one map, no cascades. Nothing, with
+  // `error`, when GL cannot hold them.
   static std::optional<ShadowMaps> create(std::span<const Light> all, std::span<const int> lights,
-                                          std::string& error);
+                                          std::span<const int> courseLights, std::string& error);
 
   // What a frame's maps are fitted to and drawn from.
   struct Casters {
@@ -63,6 +65,12 @@ class ShadowMaps {
   // cascades; none when nothing that takes its shadow was in view).
   int mapsUsed(int light) const;
 
+  // A course shader's view of scene light `light`'s shadow (LIGHT_SPACE_MATRIX, SHADOW_MAP): world
+  // to its map's clip space, and the 2D depth texture its map is copied to; nullptr and 0 when it
+  // has none.
+  const glm::mat4* courseMatrix(int light) const;
+  GLuint courseTexture(int light) const;
+
   // Every map drawn again at the next update.
   void invalidate();
 
@@ -70,7 +78,7 @@ class ShadowMaps {
   int layers() const { return layout_.layers; }
   int layerSize() const { return layout_.layerSize; }
   int lightCount() const { return static_cast<int>(lights_.size()); }
-  size_t bytes() const { return layout_.bytes(); }
+  size_t bytes() const;  // the depth texture array's and the course copies' 
   int mapCount() const { return static_cast<int>(layout_.maps.size()); }
   // Depth passes the last update drew, and in all.
   int passesDrawn() const { return passesDrawn_; }
@@ -86,13 +94,23 @@ class ShadowMaps {
     std::vector<glm::mat4> worlds;
     bool drawn = false;
   };
-  void drawMap(int map, const ShadowFrustum& f, double seconds, const Casters& casters,
+  // Whether it drew: a map whose frustum and casters are as before is kept.
+  bool drawMap(int map, const ShadowFrustum& f, double seconds, const Casters& casters,
                const DrawCasters& draw);
+  void copyForCourse(size_t index, int map);
+  int lightIndex(int light) const;  // in lights_, or -1
+
+  struct Course {
+    gl::Texture texture;  // 0: the light has no course copy
+    glm::mat4 viewProjection{1.0f};
+  };
 
   ShadowLayout layout_;
   std::vector<int> lights_;  // scene index per layout light
   std::vector<float> softness_;
   std::vector<LightType> types_;
+  std::vector<Course> course_;  // per layout light
+  gl::Framebuffer courseFramebuffer_;
   gl::Texture texture_;
   gl::Framebuffer framebuffer_;
   std::vector<MapState> states_;

@@ -148,6 +148,8 @@ ObjectUniforms objectValues(const Object& o, const std::vector<int>& uniformLigh
   v.lights = uniformLights;
   v.lightCount = static_cast<float>(uniformLights.size());
   if (frame.clustered) v.maskRow = static_cast<float>(maskRow);
+  if (frame.shadows && !shadowedLights.empty())
+    if (const glm::mat4* m = frame.shadows->courseMatrix(shadowedLights.front())) v.lightSpace = *m;
   if (frame.shadows)
     for (int l : shadowedLights) {
       const ShadowLayout::Range maps = frame.shadows->mapsOf(l);

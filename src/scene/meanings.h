@@ -54,6 +54,9 @@ enum class UniformRole {
   ShadowMaps,      // the depth texture array
   ShadowMatrices,  // world to the map, four columns each
   ShadowInfo,      // layer, normal offset, filter step, cascades
+  // A course shader's shadow, of the object's first shadowed directional or spot light:
+  LightSpaceMatrix,  // world to the clip space of its map (projection times view)
+  ShadowMap,         // its map's depths: a 2D depth texture, no comparison
   // An effect pass's (post effects' shaders only):
   EffectInput,       // INPUT k: the pass's input k
   EffectColor,       // its first colour input (the picture)

@@ -245,21 +245,39 @@ struct Guess {
   bool unsupported = false;
 };
 
+std::string factorsOf(const Words& w) {
+  std::string factors;
+  for (const std::string& word : w.all())
+    for (char f : matrixFactors(word))
+      if (factors.find(f) == std::string::npos) factors += f;
+  return factors;
+}
+
 Guess matrixByWords(const Words& w) {
   if (w.has({"normal", "norm", "nrm", "normalmatrix", "normalmat"}))
     return {UniformRole::NormalMatrix, {}};
-  if (isShadowInput(w) || w.has({"light", "shadow", "bias"}))
+  if (w.has({"bias", "biased", "texture", "tex", "uv"}) && (isShadowInput(w) || w.has({"light"})))
     return {UniformRole::Unknown,
-            "a light's or shadow map's transform: shadow maps are not supported", true};
+            "a shadow map's transform into texture space: the engine gives "
+            "LIGHT_SPACE_MATRIX, into clip space",
+            true};
+  if (isShadowInput(w) || w.has({"light"})) {
+    // The light's projection times its view: what the words say, or a light's matrix alone.
+    const std::string factors = factorsOf(w);
+    const bool viewProjection = factors.size() == 2 && factors.find('W') == std::string::npos;
+    const bool plain = factors.empty() || (factors == "W" && !w.has({"model", "world"}));
+    if (viewProjection || plain) return {UniformRole::LightSpaceMatrix, {}};
+    return {UniformRole::Unknown,
+            "a light's transform other than its projection times its view: the engine gives "
+            "LIGHT_SPACE_MATRIX",
+            true};
+  }
   if (w.has(
           {"inverse", "inv", "prev", "previous", "old", "last", "bone", "bones", "texture", "tex"}))
     return {UniformRole::Unknown, "no transform the engine computes"};
   if (w.has({"transform", "xform", "trans", "matrix", "mat"}) && w.all().size() == 1)
     return {UniformRole::Unknown, "ambiguous: it could be WORLD or WORLD_VIEW_PROJECTION"};
-  std::string factors;
-  for (const std::string& word : w.all())
-    for (char f : matrixFactors(word))
-      if (factors.find(f) == std::string::npos) factors += f;
+  const std::string factors = factorsOf(w);
   const bool world = factors.find('W') != std::string::npos;
   const bool view = factors.find('V') != std::string::npos;
   const bool projection = factors.find('P') != std::string::npos;
@@ -582,9 +600,15 @@ void bindSamplers(std::vector<UniformBinding>& samplers, InputType kind) {
         claimed.insert(*k);
         continue;
       }
+      if (const Meaning* m = meaningByAlias(b.input.name);
+          m && m->role == UniformRole::ShadowMap) {
+        b.role = m->role;
+        b.rule = BindRule::Exact;
+        continue;
+      }
       if (isShadowInput(meaningfulWords(b.input.name))) {
-        b.why = "shadow maps are not supported: it reads a white texture (nothing in shadow)";
-        b.unsupported = true;
+        b.role = UniformRole::ShadowMap;
+        b.rule = BindRule::Words;
         continue;
       }
     } else if (const Meaning* m = meaningByAlias(b.input.name); m && m->role == role) {

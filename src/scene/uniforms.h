@@ -49,6 +49,7 @@ struct ObjectUniforms {
   float maskRow = -1.0f;
   // Per map of the lights whose shadows it takes (shaders/shadows.fs.glsl): 16 and 4 floats.
   std::vector<float> shadowMatrices, shadowInfo;
+  glm::mat4 lightSpace{1.0f};  // LIGHT_SPACE_MATRIX
 };
 
 // One post effect pass's: its target's size, its OtherData, what depth of field reads from them.

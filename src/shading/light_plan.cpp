@@ -44,6 +44,15 @@ LightPlan planLights(const Object& o, std::span<const Light> lights, bool mayClu
   return plan;
 }
 
+int courseShadowLight(const Object& o, std::span<const Light> lights) {
+  if (!o.receiveShadow) return -1;
+  for (int l : o.lights)
+    if (l >= 0 && l < static_cast<int>(lights.size()) && lights[static_cast<size_t>(l)].shadow &&
+        lights[static_cast<size_t>(l)].type != LightType::Point)
+      return l;
+  return -1;
+}
+
 std::string describe(const LightPlan& plan) {
   std::string out =
       plan.path == LightPath::Specialised

@@ -47,6 +47,10 @@ LightPlan planLights(const Object& o, std::span<const Light> lights, bool mayClu
 
 // What `phong check` says of a plan: "specialised: 3 compiled in", "clustered: 1000 looked up
 // per pixel, 1 compiled in".
+// The light whose shadow a course shader of `o` reads (LIGHT_SPACE_MATRIX, SHADOW_MAP): its first
+// with SHADOW ON that is directional or spot (one map each), when it receives shadows; -1: none.
+int courseShadowLight(const Object& o, std::span<const Light> lights);
+
 std::string describe(const LightPlan& plan);
 
 }  // namespace phong
