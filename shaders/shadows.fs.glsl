@@ -8,13 +8,19 @@
 
 uniform highp sampler2DArrayShadow u_shadowMaps;
 // Per map, fixed for the scene: the texels its taps may read (u0, v0, u1, v1), half a texel
-// inside its square, and (layer, the filter's step between taps in u and v).
+// inside its square, and (layer, the filter's step between taps in u and v, for a point light's
+// face the change of u and v per unit of right or up over the major axis).
 const vec4 kShadowRect[PHONG_SHADOW_MAPS] = vec4[](PHONG_SHADOW_RECTS);
-const vec2 kShadowLayer[PHONG_SHADOW_MAPS] = vec2[](PHONG_SHADOW_LAYERS);
+const vec3 kShadowLayer[PHONG_SHADOW_MAPS] = vec3[](PHONG_SHADOW_LAYERS);
+#ifdef PHONG_POINT_FACES
+// The right and up axes of each face of a point light's cube.
+const vec3 kPointFace[12] = vec3[](PHONG_POINT_FACES);
+#endif
 // Per map: world -> (u, v in the layer, depth 0..1, w) as four columns.
 uniform vec4 u_shadowMatrix[4 * PHONG_SHADOW_MAPS];
 // Per map: (layer, normal offset (world units; per unit of distance for a spot or point light),
-// filter step, and for a directional light's first map its cascades).
+// then the filter step and a directional light's cascades, or a point light's depth z + w / m in
+// a face from the major-axis distance m).
 uniform vec4 u_shadowInfo[PHONG_SHADOW_MAPS];
 #ifdef PHONG_SHADOW_VARYINGS
 in vec4 v_shadow[PHONG_SHADOW_VARYINGS];
@@ -40,12 +46,29 @@ float filtered(vec4 rect, vec2 layer, vec3 uvz, int taps) {
   return lit / float(taps * taps);
 }
 
-// Whether uv lies inside map `map`'s square with room for the filter's taps.
-bool insideMap(int map, vec2 uv, int taps) {
-  vec2 margin = vec2(kShadowLayer[map].y * float(taps - 1) * 0.5);
-  vec4 rect = kShadowRect[map];
+// Whether uv lies inside the square `rect` with room for the filter's taps `step` apart.
+bool insideMap(vec4 rect, float step, vec2 uv, int taps) {
+  vec2 margin = vec2(step * float(taps - 1) * 0.5);
   return all(greaterThanEqual(uv, rect.xy + margin)) && all(lessThanEqual(uv, rect.zw - margin));
 }
+
+bool insideMap(int map, vec2 uv, int taps) {
+  return insideMap(kShadowRect[map], kShadowLayer[map].y, uv, taps);
+}
+
+#ifdef PHONG_POINT_FACES
+// Where d (from the light), its major-axis distance `major`, falls in face `face` of the point
+// light whose first map is `first`: as the face's matrix would put it, depth z + w / major.
+void pointFaceCoord(int first, int face, vec3 d, float major, vec2 depth, out vec3 uvz,
+                    out vec4 rect, out vec2 layer) {
+  int map = first + face;
+  rect = kShadowRect[map];
+  layer = kShadowLayer[map].xy;
+  vec2 rightUp = vec2(dot(kPointFace[2 * face], d), dot(kPointFace[2 * face + 1], d));
+  uvz = vec3((rect.xy + rect.zw) * 0.5 + rightUp * (kShadowLayer[map].z / major),
+             depth.x + depth.y / major);
+}
+#endif
 
 // How much of the light reaches the fragment at v_posW with unit normal N: 1 lit, 0 shadowed.
 // `toward` is what addLight takes: a directional light's direction, else the light's position.
@@ -65,7 +88,7 @@ float shadowVisibility(int first, int taps, int slot, int type, vec3 toward, vec
         bool here = !found && insideMap(first + k, ck.xy, taps) && ck.z <= 1.0;
         c = here ? ck : c;
         rect = here ? kShadowRect[first + k] : rect;
-        layer = here ? kShadowLayer[first + k] : layer;
+        layer = here ? kShadowLayer[first + k].xy : layer;
         found = found || here;
       }
       return found ? filtered(rect, layer, c, taps) : 1.0;  // lit outside every cascade
@@ -80,7 +103,7 @@ float shadowVisibility(int first, int taps, int slot, int type, vec3 toward, vec
       vec3 p = v_posW + N * (u_shadowInfo[map].y * slope);
       vec3 c = shadowCoord(map, p).xyz;
       if (insideMap(map, c.xy, taps) && c.z <= 1.0)
-        return filtered(kShadowRect[map], kShadowLayer[map], c, taps);
+        return filtered(kShadowRect[map], kShadowLayer[map].xy, c, taps);
     }
     return 1.0;  // outside every cascade
   }
@@ -89,31 +112,49 @@ float shadowVisibility(int first, int taps, int slot, int type, vec3 toward, vec
   float cosine = clamp(-dot(N, fromLight) / distance, 0.0, 1.0);
   float slope = sqrt(1.0 - cosine * cosine);
   vec4 c;
-  int map = first;
 #ifdef PHONG_SHADOW_VARYINGS
   if (slot >= 0) {
     c = v_shadow[slot] + v_shadow[slot + 1] * (distance * slope);  // a spot light's
   } else
 #endif
   {
+    vec4 info = u_shadowInfo[first];
     // Every face's normal offset is the same: the face is the offset point's, which then lies
     // within it however near the seam the fragment is.
-    vec3 p = v_posW + N * (u_shadowInfo[first].y * distance * slope);
+    vec3 p = v_posW + N * (info.y * distance * slope);
+#ifdef PHONG_POINT_FACES
     if (type == POINT) {
-      // The cube's face: the axis of the largest component, X before Y before Z on a tie.
+      // The cube's face: the axis of the largest component, X before Y before Z on a tie. Each
+      // face's values are read at a constant index: no matrix picked per fragment.
       vec3 d = p - toward;
       vec3 a = abs(d);
-      if (a.x >= a.y && a.x >= a.z)
-        map += d.x >= 0.0 ? 0 : 1;
-      else if (a.y >= a.z)
-        map += d.y >= 0.0 ? 2 : 3;
-      else
-        map += d.z >= 0.0 ? 4 : 5;
+      vec3 uvz;
+      vec4 rect;
+      vec2 layer;
+      if (a.x >= a.y && a.x >= a.z) {
+        if (d.x >= 0.0)
+          pointFaceCoord(first, 0, d, a.x, info.zw, uvz, rect, layer);
+        else
+          pointFaceCoord(first, 1, d, a.x, info.zw, uvz, rect, layer);
+      } else if (a.y >= a.z) {
+        if (d.y >= 0.0)
+          pointFaceCoord(first, 2, d, a.y, info.zw, uvz, rect, layer);
+        else
+          pointFaceCoord(first, 3, d, a.y, info.zw, uvz, rect, layer);
+      } else {
+        if (d.z >= 0.0)
+          pointFaceCoord(first, 4, d, a.z, info.zw, uvz, rect, layer);
+        else
+          pointFaceCoord(first, 5, d, a.z, info.zw, uvz, rect, layer);
+      }
+      if (!(uvz.z <= 1.0) || !insideMap(rect, layer.y, uvz.xy, 1)) return 1.0;
+      return filtered(rect, layer, uvz, taps);
     }
-    c = shadowCoord(map, p);
+#endif
+    c = shadowCoord(first, p);
   }
   if (c.w <= 0.0) return 1.0;
   vec3 uvz = c.xyz / c.w;
-  if (uvz.z > 1.0 || !insideMap(map, uvz.xy, 1)) return 1.0;
-  return filtered(kShadowRect[map], kShadowLayer[map], uvz, taps);
+  if (uvz.z > 1.0 || !insideMap(first, uvz.xy, 1)) return 1.0;
+  return filtered(kShadowRect[first], kShadowLayer[first].xy, uvz, taps);
 }

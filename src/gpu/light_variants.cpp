@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <vector>
 
+#include <glm/gtc/matrix_transform.hpp>
+
 #include "shading/shadow_layout.h"
 
 namespace phong {
@@ -76,6 +78,20 @@ int shadowVaryings(LightType t) {
   return 0;
 }
 
+// The right and up axes of a point light's six faces as their views take them
+// (shading/shadow_frustum.h): 12 vec3s.
+std::string pointFaceAxes() {
+  std::string out;
+  for (int face = 0; face < 6; ++face) {
+    const glm::mat4 view =
+        glm::lookAt(glm::vec3(0.0f), pointFaceDirection(face), pointFaceUp(face));
+    for (int row = 0; row < 2; ++row)
+      out += std::string(out.empty() ? "" : ", ") + "vec3(" + glslFloat(view[0][row]) + ", " +
+             glslFloat(view[1][row]) + ", " + glslFloat(view[2][row]) + ")";
+  }
+  return out;
+}
+
 }  // namespace
 
 float lightTypeCode(LightType t) {
@@ -132,6 +148,7 @@ std::string lightDefines(const Object& o, std::span<const int> lightIndices,
   std::string list, copies, shadowCopies, rects, layers;
   int index = 0;
   int shadowMaps = 0, shadowSlot = 0;
+  bool pointFaces = false;
   for (int l : lightIndices) {
     const Light& scene = lights[static_cast<size_t>(l)];
     const LightState light = lightAt(scene, 0.0);
@@ -179,14 +196,24 @@ std::string lightDefines(const Object& o, std::span<const int> lightIndices,
                         (directional ? ", u_pos_dir" + i : std::string()) + ", posW, N);";
       shadowSlot += slots;
       const ShadowLayout::Range maps = shadows->mapsOf(l);
-      const float step =
-          filterStep(scene.shadowSoftness) / static_cast<float>(shadows->layerSize());
+      const float layerSize = static_cast<float>(shadows->layerSize());
+      const float step = filterStep(scene.shadowSoftness) / layerSize;
+      // A point light's faces: u, v from a face's centre per unit of right or up over the
+      // major axis.
+      float faceScale = 0.0f;
+      if (light.type == LightType::Point) {
+        const int size = shadowMapSize(scene);
+        faceScale = 0.5f * static_cast<float>(size) / layerSize /
+                    std::tan(0.5f * pointFaceFov(size, filterReach(scene.shadowSoftness)));
+        pointFaces = true;
+      }
       for (int m = maps.first; m < maps.first + maps.count; ++m) {
         const std::array<float, 4> r = shadows->rect(m);
         rects += std::string(rects.empty() ? "" : ", ") + "vec4(" + glslFloat(r[0]) + ", " +
                  glslFloat(r[1]) + ", " + glslFloat(r[2]) + ", " + glslFloat(r[3]) + ")";
-        layers += std::string(layers.empty() ? "" : ", ") + "vec2(" +
-                  glslFloat(static_cast<float>(shadows->layer(m))) + ", " + glslFloat(step) + ")";
+        layers += std::string(layers.empty() ? "" : ", ") + "vec3(" +
+                  glslFloat(static_cast<float>(shadows->layer(m))) + ", " + glslFloat(step) +
+                  ", " + glslFloat(faceScale) + ")";
       }
       shadowMaps += maps.count;
     }
@@ -201,6 +228,7 @@ std::string lightDefines(const Object& o, std::span<const int> lightIndices,
     defines += "#define PHONG_SHADOW_MAPS " + std::to_string(shadowMaps) +
                "\n#define PHONG_SHADOW_RECTS " + rects + "\n#define PHONG_SHADOW_LAYERS " +
                layers + "\n";
+  if (pointFaces) defines += "#define PHONG_POINT_FACES " + pointFaceAxes() + "\n";
   if (shadowSlot > 0)
     defines += "#define PHONG_SHADOW_VARYINGS " + std::to_string(shadowSlot) +
                "\n#define PHONG_PASS_SHADOWS" + shadowCopies + "\n";

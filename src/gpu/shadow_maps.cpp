@@ -221,6 +221,11 @@ void ShadowMaps::update(const View& view, std::span<const LightFrame> lights,
       float* i = &infos_[static_cast<size_t>(map) * 4];
       i[1] = f.texelWorld * kNormalOffsetTexels;
       i[2] = filterStep(softness) / L;
+      if (l.type == LightType::Point) {
+        // A point's depth in a face from its major-axis distance m: z + w / m.
+        i[2] = 0.5f - 0.5f * f.projection[2][2];
+        i[3] = 0.5f * f.projection[3][2];
+      }
       bind();
       glPolygonOffset(kOffsetFactor * guard, kOffsetUnits);
       const bool drawn = drawMap(map, f, view.seconds, casters, draw);

@@ -52,7 +52,8 @@ class ShadowMaps {
   ShadowLayout::Range mapsOf(int light) const;
   // Map `map`'s values as shaders/shadows.fs.glsl reads them: 16 floats of matrix (world to
   // layer u, v and depth; a directional light's unused cascades map every point outside), 4 of
-  // info (layer, normal offset, filter step, cascades).
+  // info (layer, normal offset, then the filter step and a directional light's cascades, or a
+  // point light's depth z + w / m in a face from the major-axis distance m).
   std::span<const float> matrix(int map) const;
   std::span<const float> info(int map) const;
   // The texels map `map`'s taps may read, half a texel inside its square: (u0, v0, u1, v1) in

@@ -326,10 +326,14 @@ glm::vec3 pointFaceUp(int face) {
   return kUps[static_cast<size_t>(face)];
 }
 
+float pointFaceFov(int mapSize, float guardTexels) {
+  return guardedFov(glm::radians(45.0f), mapSize, guardTexels);
+}
+
 std::array<ShadowFrustum, 6> pointFrustums(glm::vec3 position, float range,
                                            std::span<const Box> boxes, int mapSize,
                                            float guardTexels) {
-  const float fov = guardedFov(glm::radians(45.0f), mapSize, guardTexels);
+  const float fov = pointFaceFov(mapSize, guardTexels);
   // A point's depth in its face is its distance along the major axis: over a box, its largest
   // is at a corner and its smallest the per-axis distances' largest.
   const glm::vec2 d = fitDepths(

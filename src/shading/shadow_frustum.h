@@ -81,8 +81,10 @@ ShadowFrustum spotFrustum(glm::vec3 position, glm::vec3 spotDirection, float out
 // The view direction and up vector of a point light's face, in GL cube order +X,-X,+Y,-Y,+Z,-Z.
 glm::vec3 pointFaceDirection(int face);
 glm::vec3 pointFaceUp(int face);
+// The field of view of each of a point light's faces: guardedFov(45 degrees).
+float pointFaceFov(int mapSize, float guardTexels);
 
-// A point light's six faces in GL cube order, each a perspective of guardedFov(45 degrees): a
+// A point light's six faces in GL cube order, each a perspective of pointFaceFov: a
 // direction on a face's boundary lies guardTexels texels inside its map. One near/far for all six
 // (a point's depth in its face is its major-axis distance), fitted to the boxes (near >= 1e-3 *
 // far, far <= range when range > 0), the near divided by tan(fov / 2) for the guard band.
