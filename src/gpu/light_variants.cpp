@@ -64,7 +64,7 @@ std::string glslFloat(float v) {
 
 // The vec4 varyings of lighting.vs.glsl's passShadows a shadowed light of type `t` takes: a
 // directional light's cascades and a spot light's map have their coordinates computed per vertex;
-// a point light's face is chosen per fragment, from the uniforms.
+// a point light's face is found per fragment.
 int shadowVaryings(LightType t) {
   switch (t) {
     case LightType::Directional:
@@ -90,6 +90,32 @@ std::string pointFaceAxes() {
              glslFloat(view[1][row]) + ", " + glslFloat(view[2][row]) + ")";
   }
   return out;
+}
+
+// Appends scene light `l`'s maps' squares (vec4s) and (layer, filter step, point face scale)
+// (vec3s) to the lists shadows.fs.glsl's kShadowRect and kShadowLayer are made of; returns how
+// many maps it has.
+int appendMapConstants(const ShadowMaps& shadows, int l, const Light& light, std::string& rects,
+                       std::string& layers) {
+  const ShadowLayout::Range maps = shadows.mapsOf(l);
+  const float layerSize = static_cast<float>(shadows.layerSize());
+  const float step = filterStep(light.shadowSoftness) / layerSize;
+  // A point light's faces: u, v from a face's centre per unit of right or up over the major axis.
+  float faceScale = 0.0f;
+  if (light.type == LightType::Point) {
+    const int size = shadowMapSize(light);
+    faceScale = 0.5f * static_cast<float>(size) / layerSize /
+                std::tan(0.5f * pointFaceFov(size, filterReach(light.shadowSoftness)));
+  }
+  for (int m = maps.first; m < maps.first + maps.count; ++m) {
+    const std::array<float, 4> r = shadows.rect(m);
+    rects += std::string(rects.empty() ? "" : ", ") + "vec4(" + glslFloat(r[0]) + ", " +
+             glslFloat(r[1]) + ", " + glslFloat(r[2]) + ", " + glslFloat(r[3]) + ")";
+    layers += std::string(layers.empty() ? "" : ", ") + "vec3(" +
+              glslFloat(static_cast<float>(shadows.layer(m))) + ", " + glslFloat(step) + ", " +
+              glslFloat(faceScale) + ")";
+  }
+  return maps.count;
 }
 
 }  // namespace
@@ -195,27 +221,8 @@ std::string lightDefines(const Object& o, std::span<const int> lightIndices,
                         std::to_string(shadowSlot) + ", " + std::to_string(shadowMaps) +
                         (directional ? ", u_pos_dir" + i : std::string()) + ", posW, N);";
       shadowSlot += slots;
-      const ShadowLayout::Range maps = shadows->mapsOf(l);
-      const float layerSize = static_cast<float>(shadows->layerSize());
-      const float step = filterStep(scene.shadowSoftness) / layerSize;
-      // A point light's faces: u, v from a face's centre per unit of right or up over the
-      // major axis.
-      float faceScale = 0.0f;
-      if (light.type == LightType::Point) {
-        const int size = shadowMapSize(scene);
-        faceScale = 0.5f * static_cast<float>(size) / layerSize /
-                    std::tan(0.5f * pointFaceFov(size, filterReach(scene.shadowSoftness)));
-        pointFaces = true;
-      }
-      for (int m = maps.first; m < maps.first + maps.count; ++m) {
-        const std::array<float, 4> r = shadows->rect(m);
-        rects += std::string(rects.empty() ? "" : ", ") + "vec4(" + glslFloat(r[0]) + ", " +
-                 glslFloat(r[1]) + ", " + glslFloat(r[2]) + ", " + glslFloat(r[3]) + ")";
-        layers += std::string(layers.empty() ? "" : ", ") + "vec3(" +
-                  glslFloat(static_cast<float>(shadows->layer(m))) + ", " + glslFloat(step) +
-                  ", " + glslFloat(faceScale) + ")";
-      }
-      shadowMaps += maps.count;
+      shadowMaps += appendMapConstants(*shadows, l, scene, rects, layers);
+      pointFaces = pointFaces || light.type == LightType::Point;
     }
     list += " LIGHT" + (shadow.empty() ? std::string("(") : shadow) +
             std::to_string(static_cast<int>(lightTypeCode(light.type))) + ", " +
