@@ -297,6 +297,60 @@ test('a course folder opened through the folder input loads as phong check loads
   await page.close();
 });
 
+// A course shader (GLSL ES 1.00) that takes its light's shadow as course shaders do.
+const courseShadowVs = `attribute vec3 a_posL;
+attribute vec2 a_uv;
+uniform mat4 u_WVP;
+uniform mat4 u_W;
+uniform mat4 u_LightSpaceMatrix;
+varying vec2 v_uv;
+varying vec4 v_FragPosLightSpace;
+void main() {
+  v_uv = a_uv;
+  v_FragPosLightSpace = u_LightSpaceMatrix * u_W * vec4(a_posL, 1.0);
+  gl_Position = u_WVP * vec4(a_posL, 1.0);
+}
+`;
+const courseShadowFs = `precision highp float;
+uniform sampler2D u_texture0;
+uniform sampler2D u_ShadowMap;
+varying vec2 v_uv;
+varying vec4 v_FragPosLightSpace;
+void main() {
+  vec3 c = v_FragPosLightSpace.xyz / v_FragPosLightSpace.w * 0.5 + 0.5;
+  float shadow = c.z - 0.002 > texture2D(u_ShadowMap, c.xy).r ? 0.4 : 1.0;
+  gl_FragColor = vec4(texture2D(u_texture0, v_uv).rgb * shadow, 1.0);
+}
+`;
+
+test('a course shader reads its light-space matrix and shadow map in the page as natively', async () => {
+  const res = join(work, 'course_shadows', 'Resources');
+  mkdirSync(res, { recursive: true });
+  for (const sub of ['models', 'textures'])
+    cpSync(join(source, 'scenes/shadows', sub), join(res, sub), { recursive: true });
+  const rm = readFileSync(join(source, 'scenes/shadows/RM.txt'), 'utf8')
+    .replace('VS phong.vs\nFS phong.fs', 'VS course.vs\nFS course.fs');
+  assert.match(rm, /VS course\.vs/);
+  writeFileSync(join(res, 'RM.txt'), rm);
+  writeFileSync(join(res, 'SM.txt'), readFileSync(join(source, 'scenes/shadows/SM.txt')));
+  writeFileSync(join(res, 'course.vs'), courseShadowVs);
+  writeFileSync(join(res, 'course.fs'), courseShadowFs);
+  const dir = join(work, 'course_shadows');
+  const png = join(out, 'course_shadows_native.png');
+  mkdirSync(out, { recursive: true });
+  nativeRender(['Resources/SM.txt', '--size', '480x360'], png, dir);
+  const { page, title } = await open('?scene=tarea10&size=480x360&panel=0&paused=1', 480, 360);
+  assert.equal(title, 'phong: ready');
+  const input = await page.$('#folder');
+  await page.evaluate(() => { document.title = 'phong: opening'; });
+  await input.uploadFile(dir);
+  const r = await settled(page);
+  assert.equal(r.title, 'phong: ready', r.diagnostics);
+  await frames(page);
+  await expectMatch(page, png, 'course_shadows_page');
+  await page.close();
+});
+
 test('a course .zip dropped on the page loads with the --base picked', async () => {
   const original = join(corpus, 'precision19__Kien_3D_Training');
   assert.ok(existsSync(original), `no corpus at ${corpus}`);
