@@ -143,6 +143,21 @@ TEST(SmEdit, EqualValuesLeaveTheBytes) {
   EXPECT_EQ(*e.text, kCourse);
 }
 
+TEST(SmEdit, LeavesTheNotesAfterASectionsCountAlone) {
+  // Past a blank line after the count's last record the reader ignores the rest of the section:
+  // its FOG_START is no fog, so the edit adds one rather than changing the ignored line.
+  const std::string text =
+      "#Cameras: 1\nID 0\nPOSITION 0 1 5\nTARGET 0 0 0\nUP 0 1 0\nFOVY 1.0\nNEAR 0.1\n"
+      "FAR 500\n\nnotes: a terrain\nID 3\nFOG_START 10.0\n";
+  Edited e = edit(text, {"fog.START=2"});
+  ASSERT_TRUE(e.text) << phong::format(e.diags);
+  EXPECT_NE(e.text->find("FOG_START 10.0\n"), std::string::npos) << *e.text;
+  Diagnostics d;
+  const phong::SmFile back = phong::parseSm(*e.text, "SM.txt", d);
+  ASSERT_TRUE(back.fog) << *e.text;
+  EXPECT_EQ(back.fog->start, 2.0f);
+}
+
 TEST(SmEdit, InsertsAMissingFieldInTheRecordsStyle) {
   Edited e = edit(kCourse, {"light.0.SPECULAR_COLOR=0.5,0.5,0.5", "light.0.RANGE=5"});
   ASSERT_TRUE(e.text) << phong::format(e.diags);

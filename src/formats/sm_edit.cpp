@@ -45,12 +45,21 @@ class Index {
     Purpose purpose = Purpose::General;
     std::string spelled;
     int current = -1;
+    // As the reader (formats/sections.h): past a blank line after the last of the records a
+    // section's count gives, an unknown keyword starts notes, ignored up to the next header.
+    std::optional<long long> count;
+    long long recordLines = 0;
+    bool inNotes = false;
     for (size_t i = 0; i < lines_.size(); ++i) {
       const Line& line = lines_[i];
+      const bool afterABreak = i > 0 && line.number > lines_[i - 1].number + 1;
       if (isHeader(line)) {
         std::optional<SectionHeader> h = parseHeader(line, report);
         section = h ? smSectionOf(h->name, &purpose) : SmSection::None;
         spelled = h ? h->spelled : "";
+        count = h ? h->count : std::nullopt;
+        recordLines = 0;
+        inNotes = false;
         current = -1;
         if (section == SmSection::Lights && !lightsHeader) lightsHeader = i;
         if (section == SmSection::Camera && h->name == "CAMERA" && !find(SmRecord::Camera))
@@ -59,11 +68,18 @@ class Index {
           current = open(SmRecord::Fog, 0, spelled, i);
         continue;
       }
+      if (inNotes) continue;
       size_t last = 0;
       const std::string kw = section == SmSection::Camera
                                  ? smKeywordOf(SmRecord::Camera, line, last)
                                  : keywordOf(line.tokens[0]);
       const size_t value = last + 1;
+      if (kw == "ID") ++recordLines;
+      if (kw != "ID" && afterABreak && count && recordLines == *count && recordLines > 0 &&
+          !knownIn(section, kw)) {
+        inNotes = true;
+        continue;
+      }
       if (kw == "ID" && section != SmSection::Fog && section != SmSection::None) {
         current = -1;
         long long id = 0;
@@ -111,6 +127,24 @@ class Index {
         r.last = i;  // its counts and lists, which keep it going
       }
     }
+  }
+
+  // Whether the reader takes keyword `kw` in `section` (else, past the count, it starts notes).
+  static bool knownIn(SmSection section, const std::string& kw) {
+    switch (section) {
+      case SmSection::Objects:
+        return findSmKeyword(SmRecord::Object, kw) != nullptr;
+      case SmSection::Lights:
+        return findSmKeyword(SmRecord::Light, kw) || findSmField(SmRecord::Ambient, kw, false) ||
+               findHeaderlessFog(kw);
+      case SmSection::Camera:
+        return findSmKeyword(SmRecord::Camera, kw) || findHeaderlessFog(kw);
+      case SmSection::Fog:
+        return findSmKeyword(SmRecord::Fog, kw) != nullptr;
+      case SmSection::None:
+        return true;
+    }
+    return true;
   }
 
   const std::vector<Line>& lines() const { return lines_; }
