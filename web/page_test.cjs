@@ -250,26 +250,33 @@ test('every bundled scene matches its native render', async () => {
 
 // ---- Opening folders and .zip files.
 
-test('a course folder opened through the folder input loads as phong check loads it', async () => {
-  const dir = writeCourseFolder();
-  const png = join(out, 'course_native.png');
-  mkdirSync(out, { recursive: true });
-  nativeRender(['Resources/SM.txt', '--size', '480x360'], png, dir);
+// The page at 480x360 with folder `dir` opened through the folder input: its first scene loads
+// and matches the native render `png` (shot `shot`).
+async function openFolder(dir, png, shot) {
   const { page, title } = await open('?scene=tarea10&size=480x360&panel=0&paused=1', 480, 360);
   assert.equal(title, 'phong: ready');
   const input = await page.$('#folder');
   await page.evaluate(() => { document.title = 'phong: opening'; });
   await input.uploadFile(dir);
-  let r = await settled(page);
+  const r = await settled(page);
   assert.equal(r.title, 'phong: ready', r.diagnostics);
   await frames(page);
-  await expectMatch(page, png, 'course_page');
+  await expectMatch(page, png, shot);
+  return page;
+}
+
+test('a course folder opened through the folder input loads as phong check loads it', async () => {
+  const dir = writeCourseFolder();
+  const png = join(out, 'course_native.png');
+  mkdirSync(out, { recursive: true });
+  nativeRender(['Resources/SM.txt', '--size', '480x360'], png, dir);
+  const page = await openFolder(dir, png, 'course_page');
   // Two SM files: the picker offers both, SM.txt first; SM1.txt's errors are phong check's.
   const sms = await page.$$eval('#sm option', (os) => os.map((o) => o.value));
   assert.deepEqual(sms, ['Resources/SM.txt', 'Resources/SM1.txt']);
   assert.equal(await page.$eval('#choices', (e) => e.hidden), false);
   await page.select('#sm', 'Resources/SM1.txt');
-  r = await settled(page);
+  let r = await settled(page);
   assert.equal(r.title, 'phong: error');
   const check = phong(['check', '--no-compile', 'Resources/SM1.txt'], dir);
   assert.notEqual(check.status, 0);
@@ -339,15 +346,7 @@ test('a course shader reads its light-space matrix and shadow map in the page as
   const png = join(out, 'course_shadows_native.png');
   mkdirSync(out, { recursive: true });
   nativeRender(['Resources/SM.txt', '--size', '480x360'], png, dir);
-  const { page, title } = await open('?scene=tarea10&size=480x360&panel=0&paused=1', 480, 360);
-  assert.equal(title, 'phong: ready');
-  const input = await page.$('#folder');
-  await page.evaluate(() => { document.title = 'phong: opening'; });
-  await input.uploadFile(dir);
-  const r = await settled(page);
-  assert.equal(r.title, 'phong: ready', r.diagnostics);
-  await frames(page);
-  await expectMatch(page, png, 'course_shadows_page');
+  const page = await openFolder(dir, png, 'course_shadows_page');
   await page.close();
 });
 
