@@ -34,14 +34,15 @@ vec4 shadowCoord(int map, vec3 p) {
 
 // The share of `taps` x `taps` comparisons (each a bilinear 2 x 2) around uv in which depth z is
 // in front of the map in square `rect` of layer.x: the taps layer.y apart, centred on uv, none
-// outside the square.
+// outside the square (one tap needs no clamp: every caller has found uv inside it).
 float filtered(vec4 rect, vec2 layer, vec3 uvz, int taps) {
   float centre = float(taps - 1) * 0.5;
   float lit = 0.0;
   for (int j = 0; j < taps; ++j)
     for (int i = 0; i < taps; ++i) {
       vec2 uv = uvz.xy + (vec2(float(i), float(j)) - centre) * layer.y;
-      lit += texture(u_shadowMaps, vec4(clamp(uv, rect.xy, rect.zw), layer.x, uvz.z));
+      if (taps > 1) uv = clamp(uv, rect.xy, rect.zw);
+      lit += texture(u_shadowMaps, vec4(uv, layer.x, uvz.z));
     }
   return lit / float(taps * taps);
 }
@@ -76,21 +77,20 @@ float shadowVisibility(int first, int taps, int slot, int type, vec3 toward, vec
   if (type == DIRECTIONAL) {
 #ifdef PHONG_SHADOW_VARYINGS
     if (slot >= 0) {
-      // The cascade chosen first and looked up once: no lookup per cascade tried.
-      vec3 c = vec3(0.0);
-      vec4 rect = vec4(0.0);
-      vec2 layer = vec2(0.0);
-      bool found = false;
+      // The cascade chosen first and looked up once: no lookup per cascade tried. Tried from
+      // the last, so the first that holds the point is the one left.
       vec4 a = v_shadow[slot], b = v_shadow[slot + 1], e = v_shadow[slot + 2];
       vec3 cascade[4] = vec3[](a.xyz, vec3(a.w, b.xy), vec3(b.zw, e.x), e.yzw);
-      for (int k = 0; k < 4; ++k) {
-        vec3 ck = cascade[k];
-        bool here = !found && insideMap(first + k, ck.xy, taps) && ck.z <= 1.0;
-        c = here ? ck : c;
+      vec3 c = vec3(0.0, 0.0, 2.0);  // beyond every map: none holds the point
+      vec4 rect = kShadowRect[first];
+      vec2 layer = kShadowLayer[first].xy;
+      for (int k = 3; k >= 0; --k) {
+        bool here = insideMap(first + k, cascade[k].xy, taps) && cascade[k].z <= 1.0;
+        c = here ? cascade[k] : c;
         rect = here ? kShadowRect[first + k] : rect;
         layer = here ? kShadowLayer[first + k].xy : layer;
-        found = found || here;
       }
+      bool found = c.z <= 1.0;
       return found ? filtered(rect, layer, c, taps) : 1.0;  // lit outside every cascade
     }
 #endif
