@@ -521,9 +521,48 @@ Frame engineBlur(const Frame& in, float k, glm::vec2 direction) {
   });
 }
 
-Frame engineAdd(const Frame& a, const Frame& b, int w, int h, float mix) {
+// post_bright.fs: at a w x h size, the mean of each texel's four quadrants, each the mean of 4
+// bilinear fetches keeping only what is brighter than the threshold.
+Frame engineBright(const Frame& in, int w, int h, float threshold) {
+  const glm::vec2 texel = 1.0f / glm::vec2(static_cast<float>(w), static_cast<float>(h));
+  const glm::vec2 q = 0.25f * texel, d = 0.125f * texel;
+  auto bright = [&](glm::vec2 centre) {
+    const glm::vec3 c = 0.25f * (glm::vec3(linear(in, centre + glm::vec2(-d.x, -d.y))) +
+                                 glm::vec3(linear(in, centre + glm::vec2(d.x, -d.y))) +
+                                 glm::vec3(linear(in, centre + glm::vec2(-d.x, d.y))) +
+                                 glm::vec3(linear(in, centre + glm::vec2(d.x, d.y))));
+    const float l = luminance(c);
+    return c * (std::max(l - threshold, 0.0f) / std::max(l, 1e-4f));
+  };
   return drawQuad(w, h, [&](glm::vec2 uv) {
-    return glm::vec4(glm::vec3(linear(a, uv)) + glm::vec3(linear(b, uv)) * mix, 1.0f);
+    return glm::vec4(0.25f * (bright(uv + glm::vec2(-q.x, -q.y)) + bright(uv + glm::vec2(q.x, -q.y)) +
+                              bright(uv + glm::vec2(-q.x, q.y)) + bright(uv + glm::vec2(q.x, q.y))),
+                     1.0f);
+  });
+}
+
+// post_glow.vs + .fs, PassDraw::AddGrid: `glow` (a sum of smaller frames, filtered) read at the
+// corners of cells `cell` pixels wide, times mix, interpolated over each cell's two triangles
+// (split from its bottom-right to its top-left corner) and added to `frame`.
+Frame engineAddGrid(const Frame& frame, const std::function<glm::vec3(glm::vec2 uv)>& glow,
+                    int cell, float mix) {
+  const std::vector<float> xs = gridLines(frame.w, cell), ys = gridLines(frame.h, cell);
+  auto corner = [&](size_t i, size_t j) {
+    return glow({xs[i] / static_cast<float>(frame.w), ys[j] / static_cast<float>(frame.h)}) * mix;
+  };
+  auto cellOf = [](const std::vector<float>& lines, float at) {
+    size_t i = 0;
+    while (i + 2 < lines.size() && lines[i + 1] <= at) ++i;
+    return std::pair{i, (at - lines[i]) / (lines[i + 1] - lines[i])};
+  };
+  return drawQuad(frame.w, frame.h, [&](glm::vec2 uv) {
+    const auto [i, s] = cellOf(xs, uv.x * static_cast<float>(frame.w));
+    const auto [j, t] = cellOf(ys, uv.y * static_cast<float>(frame.h));
+    const glm::vec3 a = corner(i, j), b = corner(i + 1, j), c = corner(i, j + 1),
+                    d = corner(i + 1, j + 1);
+    const glm::vec3 g = s + t <= 1.0f ? a + s * (b - a) + t * (c - a)
+                                      : d + (1.0f - s) * (c - d) + (1.0f - t) * (b - d);
+    return glm::vec4(glm::vec3(linear(frame, uv)) + g, 1.0f);
   });
 }
 
@@ -847,14 +886,19 @@ TEST_F(PostEffectsGpu, EnginesBwBlurBloomAndDof) {
   EXPECT_TRUE(matches(through(effect("blur")), engineBlur(across, 2.0f, kDown)))
       << "the engine's blur";
 
-  // Bright parts at a quarter of the size, blurred at 1/8 and 1/16, summed, added.
-  const Frame quarter = engineDown(in, kW / 4, kH / 4, 0.7f);
-  Frame eighth = engineDown(quarter, kW / 8, kH / 8, 0.0f);
+  // Bright parts at an eighth of the size, blurred there and at 1/16, added to the frame's copy
+  // as a grid of 16-pixel cells.
+  Frame eighth = engineBright(in, kW / 8, kH / 8, 0.7f);
   eighth = engineBlur(engineBlur(eighth, 1.0f, kAcross), 1.0f, kDown);
   Frame sixteenth = engineDown(eighth, kW / 16, kH / 16, 0.0f);
   sixteenth = engineBlur(engineBlur(sixteenth, 1.0f, kAcross), 1.0f, kDown);
-  const Frame glow = engineAdd(eighth, sixteenth, kW / 8, kH / 8, 1.0f);
-  EXPECT_TRUE(matches(through(effect("bloom")), engineAdd(in, glow, kW, kH, 0.8f)))
+  auto glow = [&](glm::vec2 uv) {
+    return glm::vec3(linear(eighth, uv)) + glm::vec3(linear(sixteenth, uv));
+  };
+  int glowing = 0;
+  for (const glm::vec4& p : eighth.px) glowing += p.r + p.g + p.b > 0.02f;
+  EXPECT_GT(glowing, 0) << "nothing bright enough to glow: the test shows little";
+  EXPECT_TRUE(matches(through(effect("bloom")), engineAddGrid(in, glow, 16, 0.8f)))
       << "the engine's bloom";
 
   // A blurred copy a quarter of the size, mixed in by the distance from the focus.

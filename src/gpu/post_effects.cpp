@@ -12,6 +12,20 @@ namespace {
 // x, y, z, u, v: the whole target, as a triangle strip.
 constexpr float kQuad[] = {-1, -1, 0, 0, 0, 1, -1, 0, 1, 0, -1, 1, 0, 0, 1, 1, 1, 0, 1, 1};
 
+// Points `program`'s position and uv attributes at the bound array buffer's x, y, z, u, v.
+void bindQuadAttributes(const ShaderProgram& program) {
+  const GLsizei stride = 5 * sizeof(float);
+  if (GLint at = program.attribute(AttributeRole::Position); at >= 0) {
+    glEnableVertexAttribArray(static_cast<GLuint>(at));
+    glVertexAttribPointer(static_cast<GLuint>(at), 3, GL_FLOAT, GL_FALSE, stride, nullptr);
+  }
+  if (GLint at = program.attribute(AttributeRole::Uv); at >= 0) {
+    glEnableVertexAttribArray(static_cast<GLuint>(at));
+    glVertexAttribPointer(static_cast<GLuint>(at), 2, GL_FLOAT, GL_FALSE, stride,
+                          reinterpret_cast<const void*>(3 * sizeof(float)));
+  }
+}
+
 }  // namespace
 
 PostEffects PostEffects::create(const Scene& scene, Diagnostics& out) {
@@ -31,16 +45,7 @@ PostEffects PostEffects::create(const Scene& scene, Diagnostics& out) {
     if (const std::optional<ShaderProgram>& p = fx.programs_.back()) {
       glBindVertexArray(vao.get());
       glBindBuffer(GL_ARRAY_BUFFER, fx.quad_.get());
-      const GLsizei stride = 5 * sizeof(float);
-      if (GLint at = p->attribute(AttributeRole::Position); at >= 0) {
-        glEnableVertexAttribArray(static_cast<GLuint>(at));
-        glVertexAttribPointer(static_cast<GLuint>(at), 3, GL_FLOAT, GL_FALSE, stride, nullptr);
-      }
-      if (GLint at = p->attribute(AttributeRole::Uv); at >= 0) {
-        glEnableVertexAttribArray(static_cast<GLuint>(at));
-        glVertexAttribPointer(static_cast<GLuint>(at), 2, GL_FLOAT, GL_FALSE, stride,
-                              reinterpret_cast<const void*>(3 * sizeof(float)));
-      }
+      bindQuadAttributes(*p);
       glBindVertexArray(0);
     }
     fx.quads_.push_back(std::move(vao));
@@ -64,6 +69,7 @@ const RenderTarget* PostEffects::target(int number, int divisor, int width, int 
                                         std::string& error) {
   if (width != width_ || height != height_) {
     targets_.clear();
+    grids_.clear();
     width_ = width;
     height_ = height;
   }
@@ -134,6 +140,54 @@ void PostEffects::runPasses(const PostEffect& effect, const View& view, GLuint s
   glViewport(0, 0, view.width, view.height);
 }
 
+bool PostEffects::blitInput(const EffectPass& pass, int width, int height) const {
+  const PassInput& in = pass.inputs[0];
+  if (in.kind != InputKind::Colour || in.fbo < 1 || static_cast<size_t>(in.fbo) > used_.size())
+    return false;
+  const RenderTarget& from = *used_[static_cast<size_t>(in.fbo - 1)];
+  GLint samples = 0;
+  glGetIntegerv(GL_SAMPLE_BUFFERS, &samples);  // a multisampled framebuffer takes no blit
+  if (samples != 0 || from.width() != width || from.height() != height) return false;
+  GLint drawn = 0;
+  glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &drawn);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, from.framebuffer());
+  glBlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(drawn));
+  return true;
+}
+
+const GridMesh& PostEffects::grid(const EffectPass& pass, int width, int height) {
+  const auto key = std::make_tuple(pass.shader, pass.grid, width, height);
+  if (auto it = grids_.find(key); it != grids_.end()) return it->second;
+  const std::vector<float> xs = gridLines(width, pass.grid), ys = gridLines(height, pass.grid);
+  std::vector<float> vertices;  // x, y, z, u, v as the quad's
+  for (float y : ys)
+    for (float x : xs) {
+      const float u = x / static_cast<float>(width), v = y / static_cast<float>(height);
+      vertices.insert(vertices.end(), {2.0f * u - 1.0f, 2.0f * v - 1.0f, 0.0f, u, v});
+    }
+  std::vector<GLuint> indices;
+  const auto columns = static_cast<GLuint>(xs.size());
+  for (GLuint j = 0; j + 1 < ys.size(); ++j)
+    for (GLuint i = 0; i + 1 < columns; ++i) {
+      const GLuint a = j * columns + i, b = a + 1, c = a + columns, d = c + 1;
+      indices.insert(indices.end(), {a, b, c, b, d, c});
+    }
+  GridMesh mesh{gl::VertexArray::create(), gl::Buffer::create(), gl::Buffer::create(),
+                static_cast<GLsizei>(indices.size())};
+  glBindVertexArray(mesh.vao.get());
+  glBindBuffer(GL_ARRAY_BUFFER, mesh.vertices.get());
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(float)),
+               vertices.data(), GL_STATIC_DRAW);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, mesh.indices.get());
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(indices.size() * sizeof(GLuint)),
+               indices.data(), GL_STATIC_DRAW);
+  bindQuadAttributes(*programs_[static_cast<size_t>(pass.shader)]);
+  glBindVertexArray(0);
+  glBindBuffer(GL_ARRAY_BUFFER, 0);
+  return grids_.emplace(key, std::move(mesh)).first->second;
+}
+
 void PostEffects::drawPass(const EffectPass& pass, const View& view, const RenderTarget* into,
                            GLuint screen) {
   const ShaderProgram& program = *programs_[static_cast<size_t>(pass.shader)];
@@ -146,8 +200,14 @@ void PostEffects::drawPass(const EffectPass& pass, const View& view, const Rende
     glBindFramebuffer(GL_FRAMEBUFFER, screen);
     glViewport(0, 0, view.width, view.height);
   }
-  glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
-  glClear(GL_COLOR_BUFFER_BIT);
+  if (pass.draw == PassDraw::Copy && blitInput(pass, frame.width, frame.height)) return;
+  if (pass.draw == PassDraw::AddGrid) {
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_ONE, GL_ONE);
+  } else {
+    glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+  }
   for (size_t i = 0; i < kPassInputs; ++i) {
     const PassInput& in = pass.inputs[i];
     GLuint texture = 0;
@@ -183,8 +243,15 @@ void PostEffects::drawPass(const EffectPass& pass, const View& view, const Rende
     }
     setUniform(u, {frameUniforms, passUniforms, object, values});
   }
-  glBindVertexArray(quads_[static_cast<size_t>(pass.shader)].get());
-  glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+  if (pass.draw == PassDraw::AddGrid) {
+    const GridMesh& mesh = grid(pass, frame.width, frame.height);
+    glBindVertexArray(mesh.vao.get());
+    glDrawElements(GL_TRIANGLES, mesh.indexCount, GL_UNSIGNED_INT, nullptr);
+    glDisable(GL_BLEND);
+  } else {
+    glBindVertexArray(quads_[static_cast<size_t>(pass.shader)].get());
+    glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+  }
   glBindVertexArray(0);
 }
 

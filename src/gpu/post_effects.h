@@ -20,6 +20,14 @@ namespace phong {
 
 class Renderer;
 
+// A grid of cells over a target: a vertex at each cell's centre and along the edges, as
+// triangles, with the attributes of one effect shader.
+struct GridMesh {
+  gl::VertexArray vao;
+  gl::Buffer vertices, indices;
+  GLsizei indexCount = 0;
+};
+
 class PostEffects {
  public:
   // Builds the programs of scene.effectShaders in the current context. Their compiler messages
@@ -50,6 +58,11 @@ class PostEffects {
   void runPasses(const PostEffect& effect, const View& view, GLuint screen);
   void drawPass(const EffectPass& pass, const View& view, const RenderTarget* into,
                 GLuint screen);
+  // PassDraw::Copy as a blit into what is bound (`width` x `height`); false when that cannot
+  // take one, or the input is not a colour of that size.
+  bool blitInput(const EffectPass& pass, int width, int height) const;
+  // PassDraw::AddGrid's mesh over a width x height target, with pass.shader's attributes.
+  const GridMesh& grid(const EffectPass& pass, int width, int height);
   std::vector<const RenderTarget*> used_;  // the current effect's targets, by number - 1
 
   float focus_ = 10.0f;  // the camera's distance to its target
@@ -58,6 +71,8 @@ class PostEffects {
   gl::Buffer quad_;
   // Targets by (number, width, height); those of another frame size are dropped.
   std::map<std::tuple<int, int, int>, RenderTarget> targets_;
+  // Grids by (shader, cell, width, height); those of another frame size are dropped.
+  std::map<std::tuple<int, int, int, int>, GridMesh> grids_;
   int width_ = 0, height_ = 0;
   size_t made_ = 0;
 };

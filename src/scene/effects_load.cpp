@@ -24,10 +24,13 @@ constexpr EngineInput none{InputKind::None, 0};
 
 struct EnginePass {
   const char* name;
-  const char* fs;  // in the engine's shaders/ folder; every pass's vertex shader is post.vs
+  const char* fs;  // in the engine's shaders/ folder
   std::array<EngineInput, kPassInputs> inputs;
   int target;
   std::vector<float> data;
+  PassDraw draw = PassDraw::Quad;
+  int grid = 0;
+  const char* vs = "post.vs";
 };
 
 struct EngineEffect {
@@ -47,18 +50,19 @@ std::vector<EngineEffect> engineEffects() {
        {{"across", "post_blur.fs", {c(1), none, none}, 2, {2.0f, 1.0f, 0.0f}},
         {"down", "post_blur.fs", {c(2), none, none}, 0, {2.0f, 0.0f, 1.0f}}}},
       // Bright parts at a quarter of the size, blurred at an eighth and a sixteenth, summed,
-      // added: full-size passes cost the most on a CPU rasteriser, so there is one.
+      // added onto a copy of the frame: full-size passes cost the most on a CPU rasteriser, so
+      // the frame is copied (a blit) and the glow added as a grid of 16-pixel cells.
       {"bloom",
-       {1, 4, 8, 8, 16, 16},
-       {{"bright", "post_down.fs", {c(1), none, none}, 2, {0.7f}},
-        {"down", "post_down.fs", {c(2), none, none}, 3, {0.0f}},
-        {"blur 1/8", "post_blur.fs", {c(3), none, none}, 4, kAcross},
-        {"blur 1/8", "post_blur.fs", {c(4), none, none}, 3, kDown},
-        {"down", "post_down.fs", {c(3), none, none}, 5, {0.0f}},
-        {"blur 1/16", "post_blur.fs", {c(5), none, none}, 6, kAcross},
-        {"blur 1/16", "post_blur.fs", {c(6), none, none}, 5, kDown},
-        {"up", "post_add.fs", {c(3), c(5), none}, 4, {1.0f}},
-        {"glow", "post_bloom.fs", {c(1), c(4), none}, 0, {0.8f}}}},
+       {1, 8, 8, 16, 16},
+       {{"bright", "post_bright.fs", {c(1), none, none}, 2, {0.7f}},
+        {"blur 1/8", "post_blur.fs", {c(2), none, none}, 3, kAcross},
+        {"blur 1/8", "post_blur.fs", {c(3), none, none}, 2, kDown},
+        {"down", "post_down.fs", {c(2), none, none}, 4, {0.0f}},
+        {"blur 1/16", "post_blur.fs", {c(4), none, none}, 5, kAcross},
+        {"blur 1/16", "post_blur.fs", {c(5), none, none}, 4, kDown},
+        {"frame", "post_copy.fs", {c(1), none, none}, 0, {}, PassDraw::Copy},
+        {"glow", "post_glow.fs", {c(2), c(4), none}, 0, {0.8f}, PassDraw::AddGrid, 16,
+         "post_glow.vs"}}},
       // A blurred copy a quarter of the size, mixed with the sharp frame by distance from the
       // focus.
       {"dof",
@@ -75,7 +79,6 @@ void addEngineEffects(Scene& scene, const fs::path& shaders, int firstId, Diagno
   SourceReporter report(out, file, {});
   const std::vector<fs::path> roots{shaders};
   std::map<std::string, int> loaded;  // fragment shader -> index into effectShaders
-  const PathRef vs{"post.vs", {}};
   int id = firstId;
   for (const EngineEffect& e : engineEffects()) {
     PostEffect effect{id++, std::string(e.name), true, e.divisors, {}};
@@ -83,7 +86,7 @@ void addEngineEffects(Scene& scene, const fs::path& shaders, int firstId, Diagno
     for (const EnginePass& p : e.passes) {
       auto [at, fresh] = loaded.try_emplace(p.fs, -1);
       if (fresh) {
-        const PathRef fsRef{p.fs, {}};
+        const PathRef vs{p.vs, {}}, fsRef{p.fs, {}};
         RecordHead head{static_cast<int>(scene.effectShaders.size()), p.fs, {}, Purpose::General};
         if (std::optional<Shader> s = readShader({head, vs, fsRef, {}, {}, ShaderKind::Effect},
                                                  roots, shaders, report, {}, out)) {
@@ -95,7 +98,7 @@ void addEngineEffects(Scene& scene, const fs::path& shaders, int firstId, Diagno
         ok = false;
         continue;
       }
-      EffectPass pass{p.name, at->second, {}, p.target, p.data, 0};
+      EffectPass pass{p.name, at->second, {}, p.target, p.data, 0, p.draw, p.grid};
       for (size_t i = 0; i < kPassInputs; ++i)
         pass.inputs[i] = {p.inputs[i].kind, p.inputs[i].target, {}};
       effect.passes.push_back(std::move(pass));

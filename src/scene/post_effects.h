@@ -1,6 +1,7 @@
 // Post effects ready to draw: an EM.txt's effects, its shaders read, and the engine's own (bw,
 // blur, bloom, dof). The scene is drawn into target 1; each pass then draws one quad through an
-// effect shader into a target (N) or the screen (0), reading up to three targets' textures.
+// effect shader into a target (N) or the screen (0), reading up to three targets' textures (the
+// engine's bloom also copies and adds: PassDraw).
 // docs/EFFECTS.md says what each does. No GL here.
 #pragma once
 
@@ -17,6 +18,18 @@
 
 namespace phong {
 
+// How a pass draws: EM.txt's passes are all Quad.
+enum class PassDraw {
+  Quad,  // clears its target, then one quad over it through its shader
+  // Its first input copied into its target (a blit; where the target cannot take one, as a
+  // multisampled window cannot, its shader's quad).
+  Copy,
+  // Added onto what its target holds (blended one to one, not cleared), drawn as a grid of
+  // cells `grid` target pixels wide whose corners' values the vertex stage reads: on a CPU
+  // rasteriser the corners' values interpolated cost far less than a filtered read per pixel.
+  AddGrid,
+};
+
 struct EffectPass {
   std::string name;
   int shader = 0;  // index into Scene::effectShaders
@@ -24,6 +37,8 @@ struct EffectPass {
   int target = 0;           // 0: the screen; N: target N
   std::vector<float> data;  // OtherData
   int line = 0;             // where EM.txt writes it (0: the engine's)
+  PassDraw draw = PassDraw::Quad;
+  int grid = 0;  // AddGrid's cell, in target pixels
 };
 
 struct PostEffect {
@@ -52,6 +67,10 @@ std::string effectList(std::span<const PostEffect> effects);
 // colour input (its first when it has one). nullopt: the pass gives it nothing.
 std::optional<size_t> effectInputPosition(UniformRole role, int index,
                                           const std::array<PassInput, kPassInputs>& inputs);
+
+// Where PassDraw::AddGrid's vertex columns (or rows) lie across a target `size` pixels wide: at
+// 0, at the centre of each `cell`-wide cell that starts inside it, and at `size`.
+std::vector<float> gridLines(int size, int cell);
 
 // What a pass's shader reads besides its inputs.
 struct EffectFrame {
