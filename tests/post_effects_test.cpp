@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "gpu/context.h"
+#include "gpu/gl.h"
 #include "gpu/pixels.h"
 #include "gpu/program.h"
 #include "gpu/renderer.h"
@@ -109,6 +110,15 @@ TEST(PostEffectsPure, StepIsKTimesATexelAndItsDiagonal) {
   }
   const EffectUniforms none = effectUniforms(EffectPass{}, {64, 48, 0.1f, 500.0f, 10.0f});
   EXPECT_EQ(none.step, glm::vec4(0.0f)) << "no OtherData: no step";
+}
+
+TEST(PostEffectsPure, GridLinesAtTheEdgesAndEachCellsCentre) {
+  EXPECT_EQ(gridLines(64, 16), (std::vector<float>{0, 8, 24, 40, 56, 64}));
+  EXPECT_EQ(gridLines(48, 16), (std::vector<float>{0, 8, 24, 40, 48}));
+  EXPECT_EQ(gridLines(50, 16), (std::vector<float>{0, 8, 24, 40, 50})) << "a last cell cut short";
+  EXPECT_EQ(gridLines(4, 16), (std::vector<float>{0, 4})) << "one cell, smaller than the grid's";
+  EXPECT_EQ(gridLines(5, 0), (std::vector<float>{0, 0.5f, 1.5f, 2.5f, 3.5f, 4.5f, 5}))
+      << "a cell of no size is one pixel";
 }
 
 TEST(PostEffectsPure, FiveNumbersGiveDepthOfFieldsValuesElseTheCameras) {
@@ -917,6 +927,33 @@ TEST_F(PostEffectsGpu, EnginesBwBlurBloomAndDof) {
   });
   EXPECT_GT(mixed, 0) << "no pixel between sharp and blurred: the test shows little";
   EXPECT_TRUE(matches(through(effect("dof")), want)) << "the engine's dof";
+}
+
+// A multisampled screen (a window's) takes no blit: bloom's frame pass draws its quad there,
+// and the picture, resolved, is the one drawn onto a plain screen.
+TEST_F(PostEffectsGpu, BloomOntoAMultisampledScreenCopiesTheFrameByAQuad) {
+  ASSERT_TRUE(load());
+  const Pixels plain = through(effect("bloom"));
+  context_->makeCurrent();
+  gl::Renderbuffer colour = gl::Renderbuffer::create();
+  glBindRenderbuffer(GL_RENDERBUFFER, colour.get());
+  glRenderbufferStorageMultisample(GL_RENDERBUFFER, 4, GL_RGBA8, kW, kH);
+  gl::Framebuffer screen = gl::Framebuffer::create();
+  glBindFramebuffer(GL_FRAMEBUFFER, screen.get());
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour.get());
+  ASSERT_EQ(glCheckFramebufferStatus(GL_FRAMEBUFFER), static_cast<GLenum>(GL_FRAMEBUFFER_COMPLETE));
+  GLint samples = 0;
+  glGetIntegerv(GL_SAMPLE_BUFFERS, &samples);
+  ASSERT_EQ(samples, 1) << "the screen is not multisampled: the test shows nothing";
+  std::string error;
+  ASSERT_TRUE(fx_->draw(*renderer_, scene_->effects.at(effect("bloom")), view_, screen.get(), error))
+      << error;
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, screen.get());
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, context_->target().framebuffer());
+  glBlitFramebuffer(0, 0, kW, kH, 0, 0, kW, kH, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBindFramebuffer(GL_FRAMEBUFFER, context_->target().framebuffer());
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+  EXPECT_TRUE(matches(renderer_->readPixels(kW, kH), fromPixels(plain)));
 }
 
 // ---- Ping-pong in any order: an EM.txt of the test's own ------------------------------------

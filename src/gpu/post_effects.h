@@ -1,6 +1,6 @@
 // Post effects on the GPU: each effect shader's program, the targets its passes draw into (made
-// once per frame size, remade when it changes), and one quad drawn per pass. The scene is
-// drawn into target 1 by the Renderer, which knows nothing of effects.
+// once per frame size, remade when it changes), and per pass one quad, a blit or a grid
+// (PassDraw). The scene is drawn into target 1 by the Renderer, which knows nothing of effects.
 #pragma once
 
 #include <map>
