@@ -11,6 +11,7 @@ uniform float u_mix;
 out vec3 v_glow;
 
 void main() {
-  v_glow = (textureLod(u_texture0, a_uv, 0.0).rgb + textureLod(u_texture1, a_uv, 0.0).rgb) * u_mix;
+  vec3 glow = textureLod(u_texture0, a_uv, 0.0).rgb + textureLod(u_texture1, a_uv, 0.0).rgb;
+  v_glow = glow * u_mix;
   gl_Position = vec4(a_posL, 1.0);
 }

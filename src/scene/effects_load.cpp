@@ -49,9 +49,9 @@ std::vector<EngineEffect> engineEffects() {
        {1, 1},
        {{"across", "post_blur.fs", {c(1), none, none}, 2, {2.0f, 1.0f, 0.0f}},
         {"down", "post_blur.fs", {c(2), none, none}, 0, {2.0f, 0.0f, 1.0f}}}},
-      // Bright parts at a quarter of the size, blurred at an eighth and a sixteenth, summed,
-      // added onto a copy of the frame: full-size passes cost the most on a CPU rasteriser, so
-      // the frame is copied (a blit) and the glow added as a grid of 16-pixel cells.
+      // Bright parts at an eighth of the size, blurred there and at a sixteenth, both added onto
+      // a copy of the frame: full-size passes cost the most on a CPU rasteriser, so the frame is
+      // copied (a blit) and the glow added as a grid of 16-pixel cells.
       {"bloom",
        {1, 8, 8, 16, 16},
        {{"bright", "post_bright.fs", {c(1), none, none}, 2, {0.7f}},

@@ -26,7 +26,7 @@ enum class PassDraw {
   Copy,
   // Added onto what its target holds (blended one to one, not cleared), drawn as a grid of
   // cells `grid` target pixels wide whose corners' values the vertex stage reads: on a CPU
-  // rasteriser the corners' values interpolated cost far less than a filtered read per pixel.
+  // rasteriser the corners' values interpolated cost less than a filtered read per pixel.
   AddGrid,
 };
 
