@@ -10,11 +10,10 @@ uniform float u_threshold;
 in vec2 v_uv;
 out vec4 fragColor;
 
+#include "post_box.fs.glsl"
+
 vec3 bright(vec2 centre, vec2 d) {
-  vec3 c = 0.25 * (texture(u_texture0, centre + vec2(-d.x, -d.y)).rgb +
-                   texture(u_texture0, centre + vec2(d.x, -d.y)).rgb +
-                   texture(u_texture0, centre + vec2(-d.x, d.y)).rgb +
-                   texture(u_texture0, centre + vec2(d.x, d.y)).rgb);
+  vec3 c = boxMean(u_texture0, centre, d);
   float luminance = dot(c, vec3(0.2126, 0.7152, 0.0722));
   return c * (max(luminance - u_threshold, 0.0) / max(luminance, 1e-4));
 }

@@ -503,19 +503,19 @@ Frame engineBw(const Frame& in) {
   return drawQuad(in.w, in.h, [&](glm::vec2 uv) { return grey(luminance(linear(in, uv))); });
 }
 
+// post_box.fs.glsl: the mean of 4 bilinear fetches at +-d around uv.
+glm::vec3 boxMean(const Frame& in, glm::vec2 uv, glm::vec2 d) {
+  return 0.25f * (glm::vec3(linear(in, uv + glm::vec2(-d.x, -d.y))) +
+                  glm::vec3(linear(in, uv + glm::vec2(d.x, -d.y))) +
+                  glm::vec3(linear(in, uv + glm::vec2(-d.x, d.y))) +
+                  glm::vec3(linear(in, uv + glm::vec2(d.x, d.y))));
+}
+
 // post_down.fs: a smaller copy, 4 bilinear fetches a quarter of a target texel from its centre
-// averaged; of that, only what is brighter than the threshold (0: all).
-Frame engineDown(const Frame& in, int w, int h, float threshold) {
+// averaged.
+Frame engineDown(const Frame& in, int w, int h) {
   const glm::vec2 d = 0.25f / glm::vec2(static_cast<float>(w), static_cast<float>(h));
-  return drawQuad(w, h, [&](glm::vec2 uv) {
-    const glm::vec3 c = 0.25f * (glm::vec3(linear(in, uv + glm::vec2(-d.x, -d.y))) +
-                                 glm::vec3(linear(in, uv + glm::vec2(d.x, -d.y))) +
-                                 glm::vec3(linear(in, uv + glm::vec2(-d.x, d.y))) +
-                                 glm::vec3(linear(in, uv + glm::vec2(d.x, d.y))));
-    const float l = luminance(c);
-    const float keep = threshold > 0.0f ? std::max(l - threshold, 0.0f) / std::max(l, 1e-4f) : 1.0f;
-    return glm::vec4(c * keep, 1.0f);
-  });
+  return drawQuad(w, h, [&](glm::vec2 uv) { return glm::vec4(boxMean(in, uv, d), 1.0f); });
 }
 
 // One direction of the separable blur: 9 Gaussian taps in 5 bilinear fetches, k texels apart.
@@ -537,10 +537,7 @@ Frame engineBright(const Frame& in, int w, int h, float threshold) {
   const glm::vec2 texel = 1.0f / glm::vec2(static_cast<float>(w), static_cast<float>(h));
   const glm::vec2 q = 0.25f * texel, d = 0.125f * texel;
   auto bright = [&](glm::vec2 centre) {
-    const glm::vec3 c = 0.25f * (glm::vec3(linear(in, centre + glm::vec2(-d.x, -d.y))) +
-                                 glm::vec3(linear(in, centre + glm::vec2(d.x, -d.y))) +
-                                 glm::vec3(linear(in, centre + glm::vec2(-d.x, d.y))) +
-                                 glm::vec3(linear(in, centre + glm::vec2(d.x, d.y))));
+    const glm::vec3 c = boxMean(in, centre, d);
     const float l = luminance(c);
     return c * (std::max(l - threshold, 0.0f) / std::max(l, 1e-4f));
   };
@@ -900,7 +897,7 @@ TEST_F(PostEffectsGpu, EnginesBwBlurBloomAndDof) {
   // as a grid of 16-pixel cells.
   Frame eighth = engineBright(in, kW / 8, kH / 8, 0.7f);
   eighth = engineBlur(engineBlur(eighth, 1.0f, kAcross), 1.0f, kDown);
-  Frame sixteenth = engineDown(eighth, kW / 16, kH / 16, 0.0f);
+  Frame sixteenth = engineDown(eighth, kW / 16, kH / 16);
   sixteenth = engineBlur(engineBlur(sixteenth, 1.0f, kAcross), 1.0f, kDown);
   auto glow = [&](glm::vec2 uv) {
     return glm::vec3(linear(eighth, uv)) + glm::vec3(linear(sixteenth, uv));
@@ -914,7 +911,7 @@ TEST_F(PostEffectsGpu, EnginesBwBlurBloomAndDof) {
   // A blurred copy a quarter of the size, mixed in by the distance from the focus.
   const Frame z = sceneDepth();
   const Frame soft =
-      engineBlur(engineBlur(engineDown(in, kW / 4, kH / 4, 0.0f), 1.0f, kAcross), 1.0f, kDown);
+      engineBlur(engineBlur(engineDown(in, kW / 4, kH / 4), 1.0f, kAcross), 1.0f, kDown);
   const float n = view_.nearPlane, f = view_.farPlane;
   const float focus = glm::length(scene_->camera.target - scene_->camera.position);
   const float fade = std::max(focus * 0.5f, n);

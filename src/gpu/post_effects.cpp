@@ -140,7 +140,7 @@ void PostEffects::runPasses(const PostEffect& effect, const View& view, GLuint s
   glViewport(0, 0, view.width, view.height);
 }
 
-bool PostEffects::blitInput(const EffectPass& pass, int width, int height) const {
+bool PostEffects::blitInput(const EffectPass& pass, GLuint into, int width, int height) const {
   const PassInput& in = pass.inputs[0];
   if (in.kind != InputKind::Colour || in.fbo < 1 || static_cast<size_t>(in.fbo) > used_.size())
     return false;
@@ -148,11 +148,9 @@ bool PostEffects::blitInput(const EffectPass& pass, int width, int height) const
   GLint samples = 0;
   glGetIntegerv(GL_SAMPLE_BUFFERS, &samples);  // a multisampled framebuffer takes no blit
   if (samples != 0 || from.width() != width || from.height() != height) return false;
-  GLint drawn = 0;
-  glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &drawn);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, from.framebuffer());
   glBlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-  glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(drawn));
+  glBindFramebuffer(GL_FRAMEBUFFER, into);
   return true;
 }
 
@@ -200,7 +198,9 @@ void PostEffects::drawPass(const EffectPass& pass, const View& view, const Rende
     glBindFramebuffer(GL_FRAMEBUFFER, screen);
     glViewport(0, 0, view.width, view.height);
   }
-  if (pass.draw == PassDraw::Copy && blitInput(pass, frame.width, frame.height)) return;
+  if (pass.draw == PassDraw::Copy &&
+      blitInput(pass, into ? into->framebuffer() : screen, frame.width, frame.height))
+    return;
   if (pass.draw == PassDraw::AddGrid) {
     glEnable(GL_BLEND);
     glBlendFunc(GL_ONE, GL_ONE);

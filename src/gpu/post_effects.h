@@ -58,9 +58,9 @@ class PostEffects {
   void runPasses(const PostEffect& effect, const View& view, GLuint screen);
   void drawPass(const EffectPass& pass, const View& view, const RenderTarget* into,
                 GLuint screen);
-  // PassDraw::Copy as a blit into what is bound (`width` x `height`); false when that cannot
-  // take one, or the input is not a colour of that size.
-  bool blitInput(const EffectPass& pass, int width, int height) const;
+  // PassDraw::Copy as a blit into framebuffer `into` (bound, `width` x `height`); false when
+  // that cannot take one, or the input is not a colour of that size.
+  bool blitInput(const EffectPass& pass, GLuint into, int width, int height) const;
   // PassDraw::AddGrid's mesh over a width x height target, with pass.shader's attributes.
   const GridMesh& grid(const EffectPass& pass, int width, int height);
   std::vector<const RenderTarget*> used_;  // the current effect's targets, by number - 1

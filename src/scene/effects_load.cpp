@@ -57,7 +57,7 @@ std::vector<EngineEffect> engineEffects() {
        {{"bright", "post_bright.fs", {c(1), none, none}, 2, {0.7f}},
         {"blur 1/8", "post_blur.fs", {c(2), none, none}, 3, kAcross},
         {"blur 1/8", "post_blur.fs", {c(3), none, none}, 2, kDown},
-        {"down", "post_down.fs", {c(2), none, none}, 4, {0.0f}},
+        {"down", "post_down.fs", {c(2), none, none}, 4, {}},
         {"blur 1/16", "post_blur.fs", {c(4), none, none}, 5, kAcross},
         {"blur 1/16", "post_blur.fs", {c(5), none, none}, 4, kDown},
         {"frame", "post_copy.fs", {c(1), none, none}, 0, {}, PassDraw::Copy},
@@ -67,7 +67,7 @@ std::vector<EngineEffect> engineEffects() {
       // focus.
       {"dof",
        {1, 4, 4},
-       {{"down", "post_down.fs", {c(1), none, none}, 2, {0.0f}},
+       {{"down", "post_down.fs", {c(1), none, none}, 2, {}},
         {"blur", "post_blur.fs", {c(2), none, none}, 3, kAcross},
         {"blur", "post_blur.fs", {c(3), none, none}, 2, kDown},
         {"focus", "post_dof.fs", {c(1), d(1), c(2)}, 0, {}}}},
