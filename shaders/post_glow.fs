@@ -1,10 +1,12 @@
 #version 300 es
-// bloom's glow as post_glow.vs interpolates it, added (blended one to one) onto the frame.
+// bloom's glow over one cell, bilinear between the corners post_glow.vs read, added (blended one
+// to one) onto the frame.
 precision highp float;
 
-in vec3 v_glow;
+flat in vec3 v_glow00, v_glow10, v_glow01, v_glow11;
 out vec4 fragColor;
 
 void main() {
-  fragColor = vec4(v_glow, 0.0);
+  vec2 f = vec2(gl_PointCoord.x, 1.0 - gl_PointCoord.y);  // gl_PointCoord's y runs down
+  fragColor = vec4(mix(mix(v_glow00, v_glow10, f.x), mix(v_glow01, v_glow11, f.x), f.y), 0.0);
 }

@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <functional>
 #include <glm/geometric.hpp>
@@ -110,15 +111,6 @@ TEST(PostEffectsPure, StepIsKTimesATexelAndItsDiagonal) {
   }
   const EffectUniforms none = effectUniforms(EffectPass{}, {64, 48, 0.1f, 500.0f, 10.0f});
   EXPECT_EQ(none.step, glm::vec4(0.0f)) << "no OtherData: no step";
-}
-
-TEST(PostEffectsPure, GridLinesAtTheEdgesAndEachCellsCentre) {
-  EXPECT_EQ(gridLines(64, 16), (std::vector<float>{0, 8, 24, 40, 56, 64}));
-  EXPECT_EQ(gridLines(48, 16), (std::vector<float>{0, 8, 24, 40, 48}));
-  EXPECT_EQ(gridLines(50, 16), (std::vector<float>{0, 8, 24, 40, 50})) << "a last cell cut short";
-  EXPECT_EQ(gridLines(4, 16), (std::vector<float>{0, 4})) << "one cell, smaller than the grid's";
-  EXPECT_EQ(gridLines(5, 0), (std::vector<float>{0, 0.5f, 1.5f, 2.5f, 3.5f, 4.5f, 5}))
-      << "a cell of no size is one pixel";
 }
 
 TEST(PostEffectsPure, FiveNumbersGiveDepthOfFieldsValuesElseTheCameras) {
@@ -548,32 +540,44 @@ Frame engineBright(const Frame& in, int w, int h, float threshold) {
   });
 }
 
+const glm::vec2 kAcross{1.0f, 0.0f}, kDown{0.0f, 1.0f};
+
 // post_glow.vs + .fs, PassDraw::AddGrid: `glow` (a sum of smaller frames, filtered) read at the
-// corners of cells `cell` pixels wide, times mix, interpolated over each cell's two triangles
-// (split from its bottom-right to its top-left corner) and added to `frame`.
+// corners of square cells `cell` pixels wide from the bottom left, times mix, bilinear between
+// them over each cell and added to `frame`; a cell whose corners all add less than half a step
+// of a byte is left out.
 Frame engineAddGrid(const Frame& frame, const std::function<glm::vec3(glm::vec2 uv)>& glow,
                     int cell, float mix) {
-  const std::vector<float> xs = gridLines(frame.w, cell), ys = gridLines(frame.h, cell);
-  auto corner = [&](size_t i, size_t j) {
-    return glow({xs[i] / static_cast<float>(frame.w), ys[j] / static_cast<float>(frame.h)}) * mix;
-  };
-  auto cellOf = [](const std::vector<float>& lines, float at) {
-    size_t i = 0;
-    while (i + 2 < lines.size() && lines[i + 1] <= at) ++i;
-    return std::pair{i, (at - lines[i]) / (lines[i + 1] - lines[i])};
-  };
+  const glm::vec2 size(static_cast<float>(frame.w), static_cast<float>(frame.h));
+  const float side = static_cast<float>(cell);
   return drawQuad(frame.w, frame.h, [&](glm::vec2 uv) {
-    const auto [i, s] = cellOf(xs, uv.x * static_cast<float>(frame.w));
-    const auto [j, t] = cellOf(ys, uv.y * static_cast<float>(frame.h));
-    const glm::vec3 a = corner(i, j), b = corner(i + 1, j), c = corner(i, j + 1),
-                    d = corner(i + 1, j + 1);
-    const glm::vec3 g = s + t <= 1.0f ? a + s * (b - a) + t * (c - a)
-                                      : d + (1.0f - s) * (c - d) + (1.0f - t) * (b - d);
+    const glm::vec2 at = uv * size, corner = glm::floor(at / side) * side;
+    auto read = [&](float i, float j) { return glow((corner + side * glm::vec2(i, j)) / size) * mix; };
+    const glm::vec3 a = read(0, 0), b = read(1, 0), c = read(0, 1), d = read(1, 1);
+    const glm::vec3 most = glm::max(glm::max(a, b), glm::max(c, d));
+    const glm::vec2 f = (at - corner) / side;
+    const glm::vec3 g = std::max({most.r, most.g, most.b}) < 0.5f / 255.0f
+                            ? glm::vec3(0.0f)
+                            : glm::mix(glm::mix(a, b, f.x), glm::mix(c, d, f.x), f.y);
     return glm::vec4(glm::vec3(linear(frame, uv)) + g, 1.0f);
   });
 }
 
-const glm::vec2 kAcross{1.0f, 0.0f}, kDown{0.0f, 1.0f};
+// The engine's bloom: bright parts at an eighth of the size, blurred there and at 1/16, added to
+// the frame's copy over cells of 16 pixels.
+Frame engineBloom(const Frame& in) {
+  Frame eighth = engineBright(in, in.w / 8, in.h / 8, 0.7f);
+  eighth = engineBlur(engineBlur(eighth, 1.0f, kAcross), 1.0f, kDown);
+  Frame sixteenth = engineDown(eighth, in.w / 16, in.h / 16);
+  sixteenth = engineBlur(engineBlur(sixteenth, 1.0f, kAcross), 1.0f, kDown);
+  int glowing = 0;
+  for (const glm::vec4& p : eighth.px) glowing += p.r + p.g + p.b > 0.02f;
+  EXPECT_GT(glowing, 0) << "nothing bright enough to glow: the test shows little";
+  auto glow = [&](glm::vec2 uv) {
+    return glm::vec3(linear(eighth, uv)) + glm::vec3(linear(sixteenth, uv));
+  };
+  return engineAddGrid(in, glow, 16, 0.8f);
+}
 
 // ---- Comparing ------------------------------------------------------------------------------
 
@@ -893,20 +897,7 @@ TEST_F(PostEffectsGpu, EnginesBwBlurBloomAndDof) {
   EXPECT_TRUE(matches(through(effect("blur")), engineBlur(across, 2.0f, kDown)))
       << "the engine's blur";
 
-  // Bright parts at an eighth of the size, blurred there and at 1/16, added to the frame's copy
-  // as a grid of 16-pixel cells.
-  Frame eighth = engineBright(in, kW / 8, kH / 8, 0.7f);
-  eighth = engineBlur(engineBlur(eighth, 1.0f, kAcross), 1.0f, kDown);
-  Frame sixteenth = engineDown(eighth, kW / 16, kH / 16);
-  sixteenth = engineBlur(engineBlur(sixteenth, 1.0f, kAcross), 1.0f, kDown);
-  auto glow = [&](glm::vec2 uv) {
-    return glm::vec3(linear(eighth, uv)) + glm::vec3(linear(sixteenth, uv));
-  };
-  int glowing = 0;
-  for (const glm::vec4& p : eighth.px) glowing += p.r + p.g + p.b > 0.02f;
-  EXPECT_GT(glowing, 0) << "nothing bright enough to glow: the test shows little";
-  EXPECT_TRUE(matches(through(effect("bloom")), engineAddGrid(in, glow, 16, 0.8f)))
-      << "the engine's bloom";
+  EXPECT_TRUE(matches(through(effect("bloom")), engineBloom(in))) << "the engine's bloom";
 
   // A blurred copy a quarter of the size, mixed in by the distance from the focus.
   const Frame z = sceneDepth();
@@ -924,6 +915,29 @@ TEST_F(PostEffectsGpu, EnginesBwBlurBloomAndDof) {
   });
   EXPECT_GT(mixed, 0) << "no pixel between sharp and blurred: the test shows little";
   EXPECT_TRUE(matches(through(effect("dof")), want)) << "the engine's dof";
+}
+
+// A frame whose sides are not whole cells (56 x 40: three and a half by two and a half): the
+// last cells reach past it, and nothing is drawn there, on a screen larger than the frame.
+TEST_F(PostEffectsGpu, BloomOverPartCellsDrawsNothingPastTheFrame) {
+  ASSERT_TRUE(load());
+  const View small = View::of(scene_->camera, 0.0, 56, 40);
+  const Frame in = fromPixels(straight(small));
+  context_->makeCurrent();
+  glClearColor(0.2f, 0.4f, 0.6f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
+  EXPECT_TRUE(matches(through(effect("bloom"), small), engineBloom(in)));
+  const Pixels screen = renderer_->readPixels(kW, kH);
+  int past = 0, changed = 0;
+  const uint8_t cleared[4] = {51, 102, 153, 255};
+  for (int row = 0; row < kH; ++row)  // top first
+    for (int x = 0; x < kW; ++x) {
+      if (x < small.width && kH - 1 - row < small.height) continue;
+      ++past;
+      changed += std::memcmp(screen.at(x, row), cleared, 4) != 0;
+    }
+  EXPECT_GT(past, 0);
+  EXPECT_EQ(changed, 0) << "of " << past << " pixels past the frame";
 }
 
 // A multisampled screen (a window's) takes no blit: bloom's frame pass draws its quad there,

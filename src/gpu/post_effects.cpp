@@ -1,5 +1,7 @@
 #include "gpu/post_effects.h"
 
+#include <algorithm>
+
 #include <glm/geometric.hpp>
 
 #include "gpu/renderer.h"
@@ -34,6 +36,9 @@ PostEffects PostEffects::create(const Scene& scene, Diagnostics& out) {
   fx.quad_ = gl::Buffer::create();
   glBindBuffer(GL_ARRAY_BUFFER, fx.quad_.get());
   glBufferData(GL_ARRAY_BUFFER, sizeof(kQuad), kQuad, GL_STATIC_DRAW);
+  GLfloat pointSizes[2] = {1.0f, 1.0f};
+  glGetFloatv(GL_ALIASED_POINT_SIZE_RANGE, pointSizes);
+  fx.widestPoint_ = std::max(static_cast<int>(pointSizes[1]), 1);
   for (const Shader& shader : scene.effectShaders) {
     Diagnostics messages;
     fx.programs_.push_back(ShaderProgram::build(shader, messages));
@@ -155,31 +160,25 @@ bool PostEffects::blitInput(const EffectPass& pass, GLuint into, int width, int 
 }
 
 const GridMesh& PostEffects::grid(const EffectPass& pass, int width, int height) {
-  const auto key = std::make_tuple(pass.shader, pass.grid, width, height);
+  const int cell = std::clamp(pass.grid, 1, widestPoint_);
+  const auto key = std::make_tuple(pass.shader, cell, width, height);
   if (auto it = grids_.find(key); it != grids_.end()) return it->second;
-  const std::vector<float> xs = gridLines(width, pass.grid), ys = gridLines(height, pass.grid);
-  std::vector<float> vertices;  // x, y, z, u, v as the quad's
-  for (float y : ys)
-    for (float x : xs) {
-      const float u = x / static_cast<float>(width), v = y / static_cast<float>(height);
-      vertices.insert(vertices.end(), {2.0f * u - 1.0f, 2.0f * v - 1.0f, 0.0f, u, v});
+  GridMesh mesh{gl::VertexArray::create(), gl::Buffer::create(), cell, (width + cell - 1) / cell,
+                (height + cell - 1) / cell};
+  // x, y, z, u, v as the quad's: the centre in the grid's viewport (whole cells), on the target.
+  std::vector<float> points;
+  const float w = static_cast<float>(width), h = static_cast<float>(height);
+  const float across = static_cast<float>(mesh.columns * cell), up = static_cast<float>(mesh.rows * cell);
+  for (int j = 0; j < mesh.rows; ++j)
+    for (int i = 0; i < mesh.columns; ++i) {
+      const float x = (static_cast<float>(i) + 0.5f) * static_cast<float>(cell);
+      const float y = (static_cast<float>(j) + 0.5f) * static_cast<float>(cell);
+      points.insert(points.end(), {2.0f * x / across - 1.0f, 2.0f * y / up - 1.0f, 0.0f, x / w, y / h});
     }
-  std::vector<GLuint> indices;
-  const auto columns = static_cast<GLuint>(xs.size());
-  for (GLuint j = 0; j + 1 < ys.size(); ++j)
-    for (GLuint i = 0; i + 1 < columns; ++i) {
-      const GLuint a = j * columns + i, b = a + 1, c = a + columns, d = c + 1;
-      indices.insert(indices.end(), {a, b, c, b, d, c});
-    }
-  GridMesh mesh{gl::VertexArray::create(), gl::Buffer::create(), gl::Buffer::create(),
-                static_cast<GLsizei>(indices.size())};
   glBindVertexArray(mesh.vao.get());
-  glBindBuffer(GL_ARRAY_BUFFER, mesh.vertices.get());
-  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(float)),
-               vertices.data(), GL_STATIC_DRAW);
-  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, mesh.indices.get());
-  glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(indices.size() * sizeof(GLuint)),
-               indices.data(), GL_STATIC_DRAW);
+  glBindBuffer(GL_ARRAY_BUFFER, mesh.points.get());
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(points.size() * sizeof(float)),
+               points.data(), GL_STATIC_DRAW);
   bindQuadAttributes(*programs_[static_cast<size_t>(pass.shader)]);
   glBindVertexArray(0);
   glBindBuffer(GL_ARRAY_BUFFER, 0);
@@ -230,7 +229,10 @@ void PostEffects::drawPass(const EffectPass& pass, const View& view, const Rende
   passUniforms.viewProjection = view.projection * view.view;
   passUniforms.eye = view.eye;
   const ObjectUniforms object;
-  const EffectUniforms values = effectUniforms(pass, frame);
+  EffectUniforms values = effectUniforms(pass, frame);
+  const GridMesh* mesh =
+      pass.draw == PassDraw::AddGrid ? &grid(pass, frame.width, frame.height) : nullptr;
+  if (mesh) values.cell = static_cast<float>(mesh->cell);
   for (const UniformSlot& u : program.uniforms()) {
     if (isEffectMeaning(u.role) && isSamplerShape(meaningOf(u.role).shape)) {
       // A sampler reads the pass input its meaning names; an array, the inputs from there on.
@@ -243,10 +245,15 @@ void PostEffects::drawPass(const EffectPass& pass, const View& view, const Rende
     }
     setUniform(u, {frameUniforms, passUniforms, object, values});
   }
-  if (pass.draw == PassDraw::AddGrid) {
-    const GridMesh& mesh = grid(pass, frame.width, frame.height);
-    glBindVertexArray(mesh.vao.get());
-    glDrawElements(GL_TRIANGLES, mesh.indexCount, GL_UNSIGNED_INT, nullptr);
+  if (mesh) {
+    // Whole cells, those at the right and top reaching past the target, cut off at its edges.
+    glViewport(0, 0, mesh->columns * mesh->cell, mesh->rows * mesh->cell);
+    glScissor(0, 0, frame.width, frame.height);
+    glEnable(GL_SCISSOR_TEST);
+    glBindVertexArray(mesh->vao.get());
+    glDrawArrays(GL_POINTS, 0, mesh->columns * mesh->rows);
+    glDisable(GL_SCISSOR_TEST);
+    glViewport(0, 0, frame.width, frame.height);
     glDisable(GL_BLEND);
   } else {
     glBindVertexArray(quads_[static_cast<size_t>(pass.shader)].get());

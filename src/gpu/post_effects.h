@@ -20,12 +20,12 @@ namespace phong {
 
 class Renderer;
 
-// A grid of cells over a target: a vertex at each cell's centre and along the edges, as
-// triangles, with the attributes of one effect shader.
+// A grid of square cells from a target's bottom left corner, the last ones reaching past its
+// edges: a point at each cell's centre, with the attributes of one effect shader.
 struct GridMesh {
   gl::VertexArray vao;
-  gl::Buffer vertices, indices;
-  GLsizei indexCount = 0;
+  gl::Buffer points;
+  int cell = 0, columns = 0, rows = 0;
 };
 
 class PostEffects {
@@ -61,7 +61,8 @@ class PostEffects {
   // PassDraw::Copy as a blit into framebuffer `into` (bound, `width` x `height`); false when
   // that cannot take one, or the input is not a colour of that size.
   bool blitInput(const EffectPass& pass, GLuint into, int width, int height) const;
-  // PassDraw::AddGrid's mesh over a width x height target, with pass.shader's attributes.
+  // PassDraw::AddGrid's mesh over a width x height target, with pass.shader's attributes: its
+  // cells pass.grid pixels wide, or as wide as a point can be where that is less.
   const GridMesh& grid(const EffectPass& pass, int width, int height);
   std::vector<const RenderTarget*> used_;  // the current effect's targets, by number - 1
 
@@ -69,6 +70,7 @@ class PostEffects {
   std::vector<std::optional<ShaderProgram>> programs_;
   std::vector<gl::VertexArray> quads_;  // per program: the quad's attributes
   gl::Buffer quad_;
+  int widestPoint_ = 1;  // in pixels
   // Targets by (number, width, height); those of another frame size are dropped.
   std::map<std::tuple<int, int, int>, RenderTarget> targets_;
   // Grids by (shader, cell, width, height); those of another frame size are dropped.

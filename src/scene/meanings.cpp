@@ -137,6 +137,8 @@ const Meaning kMeanings[] = {
   {R::EffectResolution, "EFFECT_RESOLUTION", S::Vector, C::Effect,
    {"u_resolution", "u_screenSize"}, false,
    [](V v) { return of(v.effect.resolution); }},
+  {R::EffectCell, "EFFECT_CELL", S::Scalar, C::Effect, {"u_cell"}, true,
+   [](V v) { return of(v.effect.cell); }},
 };
 // clang-format on
 

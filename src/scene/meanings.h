@@ -69,6 +69,7 @@ enum class UniformRole {
   EffectFade,        // the distance over which sharp turns to blurred
   EffectClarity,     // the distance in focus
   EffectResolution,  // the target's (w, h, 1/w, 1/h)
+  EffectCell,        // PassDraw::AddGrid's cell, in target pixels
   Unknown,       // left unset (a sampler reads a blank texture)
 };
 

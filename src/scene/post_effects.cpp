@@ -106,14 +106,4 @@ EffectUniforms effectUniforms(const EffectPass& pass, const EffectFrame& frame) 
   return u;
 }
 
-std::vector<float> gridLines(int size, int cell) {
-  std::vector<float> lines{0.0f};
-  const int step = std::max(cell, 1);
-  for (int start = 0; start < size; start += step)
-    lines.push_back(static_cast<float>(start) + 0.5f * static_cast<float>(step));
-  lines.back() = std::min(lines.back(), static_cast<float>(size));
-  if (lines.back() < static_cast<float>(size)) lines.push_back(static_cast<float>(size));
-  return lines;
-}
-
 }  // namespace phong

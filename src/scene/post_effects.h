@@ -25,8 +25,9 @@ enum class PassDraw {
   // multisampled window cannot, its shader's quad).
   Copy,
   // Added onto what its target holds (blended one to one, not cleared), drawn as a grid of
-  // cells `grid` target pixels wide whose corners' values the vertex stage reads: on a CPU
-  // rasteriser the corners' values interpolated cost less than a filtered read per pixel.
+  // square cells `grid` target pixels wide, a point each, whose corners' values the vertex stage
+  // reads and the fragment stage interpolates: on a CPU rasteriser that costs less than a
+  // filtered read per pixel, and a cell that adds nothing is not drawn.
   AddGrid,
 };
 
@@ -67,10 +68,6 @@ std::string effectList(std::span<const PostEffect> effects);
 // colour input (its first when it has one). nullopt: the pass gives it nothing.
 std::optional<size_t> effectInputPosition(UniformRole role, int index,
                                           const std::array<PassInput, kPassInputs>& inputs);
-
-// Where PassDraw::AddGrid's vertex columns (or rows) lie across a target `size` pixels wide: at
-// 0, at the centre of each `cell`-wide cell that starts inside it, and at `size`.
-std::vector<float> gridLines(int size, int cell);
 
 // What a pass's shader reads besides its inputs.
 struct EffectFrame {

@@ -714,8 +714,8 @@ bool takesMeaning(ShaderKind kind, UniformRole role) {
   if (role == UniformRole::Unknown) return true;
   const Meaning& m = meaningOf(role);
   if (kind == ShaderKind::Scene) return m.scope != Scope::Effect;
-  return !m.engineOnly &&
-         (m.scope == Scope::Frame || m.scope == Scope::Pass || m.scope == Scope::Effect);
+  if (m.engineOnly) return m.scope == Scope::Effect;  // the engine's own effect shaders'
+  return m.scope == Scope::Frame || m.scope == Scope::Pass || m.scope == Scope::Effect;
 }
 
 ShaderBindings bindShaderInputs(std::span<const ShaderInput> uniforms,

@@ -58,6 +58,7 @@ struct EffectUniforms {
   std::vector<float> data;  // OtherData as written
   float nearPlane = 0.1f, farPlane = 500.0f, fade = 1.0f, clarity = 0.0f;
   glm::vec4 resolution{1.0f};
+  float cell = 0.0f;  // PassDraw::AddGrid's, in pixels
 };
 
 struct UniformValues {
