@@ -523,6 +523,21 @@ Frame engineBlur(const Frame& in, float k, glm::vec2 direction) {
   });
 }
 
+// post_down_blur.fs: the 9 taps of post_blur's kernel k target texels apart, over a copy of `in`
+// half its size: each tap one filtered fetch at the corner of 2x2 texels of `in`.
+Frame engineDownBlur(const Frame& in, float k, glm::vec2 direction) {
+  const int w = in.w / 2, h = in.h / 2;
+  const glm::vec2 step = k * direction / glm::vec2(static_cast<float>(w), static_cast<float>(h));
+  const float weights[] = {924, 792, 495, 220, 66};
+  return drawQuad(w, h, [&](glm::vec2 uv) {
+    glm::vec3 sum = weights[0] * glm::vec3(linear(in, uv));
+    for (int n = 1; n <= 4; ++n)
+      sum += weights[n] * (glm::vec3(linear(in, uv + step * static_cast<float>(n))) +
+                           glm::vec3(linear(in, uv - step * static_cast<float>(n))));
+    return glm::vec4(sum / 4070.0f, 1.0f);
+  });
+}
+
 // post_bright.fs: at a w x h size, the mean of each texel's four quadrants, each the mean of 4
 // bilinear fetches keeping only what is brighter than the threshold.
 Frame engineBright(const Frame& in, int w, int h, float threshold) {
@@ -563,20 +578,24 @@ Frame engineAddGrid(const Frame& frame, const std::function<glm::vec3(glm::vec2 
   });
 }
 
-// The engine's bloom: bright parts at an eighth of the size, blurred there and at 1/16, added to
-// the frame's copy over cells of 16 pixels.
-Frame engineBloom(const Frame& in) {
-  Frame eighth = engineBright(in, in.w / 8, in.h / 8, 0.7f);
-  eighth = engineBlur(engineBlur(eighth, 1.0f, kAcross), 1.0f, kDown);
-  Frame sixteenth = engineDown(eighth, in.w / 16, in.h / 16);
-  sixteenth = engineBlur(engineBlur(sixteenth, 1.0f, kAcross), 1.0f, kDown);
+// The engine's bloom: bright parts at an eighth of the size, blurred there and, halved, at 1/16,
+// added to the frame's copy over cells of 16 pixels.
+struct Bloom {
+  Frame eighth, sixteenth, out;  // targets 4 and 6, and the screen
+};
+Bloom engineBloom(const Frame& in) {
+  const Frame bright = engineBright(in, in.w / 8, in.h / 8, 0.7f);
+  Bloom b;
+  b.eighth = engineBlur(engineBlur(bright, 1.0f, kAcross), 1.0f, kDown);
+  b.sixteenth = engineBlur(engineDownBlur(bright, 1.0f, kAcross), 1.0f, kDown);
   int glowing = 0;
-  for (const glm::vec4& p : eighth.px) glowing += p.r + p.g + p.b > 0.02f;
+  for (const glm::vec4& p : b.sixteenth.px) glowing += p.r + p.g + p.b > 0.02f;
   EXPECT_GT(glowing, 0) << "nothing bright enough to glow: the test shows little";
   auto glow = [&](glm::vec2 uv) {
-    return glm::vec3(linear(eighth, uv)) + glm::vec3(linear(sixteenth, uv));
+    return glm::vec3(linear(b.eighth, uv)) + glm::vec3(linear(b.sixteenth, uv));
   };
-  return engineAddGrid(in, glow, 16, 0.8f);
+  b.out = engineAddGrid(in, glow, 16, 0.8f);
+  return b;
 }
 
 // ---- Comparing ------------------------------------------------------------------------------
@@ -897,7 +916,7 @@ TEST_F(PostEffectsGpu, EnginesBwBlurBloomAndDof) {
   EXPECT_TRUE(matches(through(effect("blur")), engineBlur(across, 2.0f, kDown)))
       << "the engine's blur";
 
-  EXPECT_TRUE(matches(through(effect("bloom")), engineBloom(in))) << "the engine's bloom";
+  EXPECT_TRUE(matches(through(effect("bloom")), engineBloom(in).out)) << "the engine's bloom";
 
   // A blurred copy a quarter of the size, mixed in by the distance from the focus.
   const Frame z = sceneDepth();
@@ -917,6 +936,45 @@ TEST_F(PostEffectsGpu, EnginesBwBlurBloomAndDof) {
   EXPECT_TRUE(matches(through(effect("dof")), want)) << "the engine's dof";
 }
 
+// Bloom's levels over a frame of the test's own, dark with a white band down its left and bright
+// squares, which glow at both sizes: each level and the picture against the model.
+TEST_F(PostEffectsGpu, EnginesBloomLevelsOverBrightSquares) {
+  ASSERT_TRUE(load());
+  const size_t bloom = effect("bloom");
+  (void)through(bloom);  // makes the targets
+  Frame in{kW, kH, std::vector<glm::vec4>(kW * kH, glm::vec4(0.1f, 0.15f, 0.2f, 1.0f))};
+  auto rect = [&](int x0, int y0, int w, int h, glm::vec4 c) {
+    for (int y = y0; y < y0 + h; ++y)
+      for (int x = x0; x < x0 + w; ++x) in.px[static_cast<size_t>(y * kW + x)] = c;
+  };
+  auto square = [&](int x0, int y0, int side, glm::vec4 c) { rect(x0, y0, side, side, c); };
+  rect(0, 0, 21, kH, glm::vec4(1.0f, 0.95f, 0.8f, 1.0f));
+  square(40, 24, 6, glm::vec4(0.3f, 1.0f, 1.0f, 1.0f));
+  square(30, 4, 2, glm::vec4(1.0f, 1.0f, 1.0f, 1.0f));
+  std::vector<uint8_t> bytes;
+  for (const glm::vec4& c : in.px)
+    for (int k = 0; k < 4; ++k) bytes.push_back(static_cast<uint8_t>(std::lround(c[k] * 255.0f)));
+  const RenderTarget* frame = fx_->drawnTarget(1);
+  ASSERT_NE(frame, nullptr);
+  glBindTexture(GL_TEXTURE_2D, frame->colourTexture());
+  glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, kW, kH, GL_RGBA, GL_UNSIGNED_BYTE, bytes.data());
+  glBindTexture(GL_TEXTURE_2D, 0);
+  for (glm::vec4& c : in.px) c = glm::round(c * 255.0f) / 255.0f;
+
+  std::string error;
+  ASSERT_TRUE(fx_->drawPasses(scene_->effects.at(bloom), view_, context_->target().framebuffer(),
+                              error))
+      << error;
+  const Bloom want = engineBloom(in);
+  int strong = 0;
+  for (const glm::vec4& p : want.sixteenth.px) strong += p.r > 0.05f;
+  EXPECT_GT(strong, 0) << "the squares hardly glow at 1/16: the test shows little";
+  ASSERT_NE(fx_->drawnTarget(6), nullptr);
+  EXPECT_TRUE(matches(fx_->drawnTarget(4)->readPixels(), want.eighth)) << "the glow at 1/8";
+  EXPECT_TRUE(matches(fx_->drawnTarget(6)->readPixels(), want.sixteenth)) << "the glow at 1/16";
+  EXPECT_TRUE(matches(renderer_->readPixels(kW, kH), want.out)) << "the picture";
+}
+
 // A frame whose sides are not whole cells (56 x 40: three and a half by two and a half): the
 // last cells reach past it, and nothing is drawn there, on a screen larger than the frame.
 TEST_F(PostEffectsGpu, BloomOverPartCellsDrawsNothingPastTheFrame) {
@@ -926,7 +984,7 @@ TEST_F(PostEffectsGpu, BloomOverPartCellsDrawsNothingPastTheFrame) {
   context_->makeCurrent();
   glClearColor(0.2f, 0.4f, 0.6f, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT);
-  EXPECT_TRUE(matches(through(effect("bloom"), small), engineBloom(in)));
+  EXPECT_TRUE(matches(through(effect("bloom"), small), engineBloom(in).out));
   const Pixels screen = renderer_->readPixels(kW, kH);
   int past = 0, changed = 0;
   const uint8_t cleared[4] = {51, 102, 153, 255};

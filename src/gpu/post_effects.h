@@ -51,6 +51,12 @@ class PostEffects {
 
   // How many targets have been made (for tests: once per size, not per frame).
   size_t targetsMade() const { return made_; }
+  // Target `number` (from 1) of the effect drawn last, as its passes left it (for tests).
+  const RenderTarget* drawnTarget(int number) const {
+    return number >= 1 && static_cast<size_t>(number) <= used_.size()
+               ? used_[static_cast<size_t>(number - 1)]
+               : nullptr;
+  }
 
  private:
   const RenderTarget* target(int number, int divisor, int width, int height, std::string& error);

@@ -51,17 +51,17 @@ std::vector<EngineEffect> engineEffects() {
         {"down", "post_blur.fs", {c(2), none, none}, 0, {2.0f, 0.0f, 1.0f}}}},
       // Bright parts at an eighth of the size, blurred there and at a sixteenth, both added onto
       // a copy of the frame: full-size passes cost the most on a CPU rasteriser, so the frame is
-      // copied (a blit) and the glow added as a grid of 16-pixel cells.
+      // copied (a blit) and the glow added as a grid of 16-pixel cells. The two sizes' blurs
+      // take turns, so that no pass waits for the one just before it.
       {"bloom",
-       {1, 8, 8, 16, 16},
-       {{"bright", "post_bright.fs", {c(1), none, none}, 2, {0.7f}},
+       {1, 8, 8, 8, 16, 16},
+       {{"frame", "post_copy.fs", {c(1), none, none}, 0, {}, PassDraw::Copy},
+        {"bright", "post_bright.fs", {c(1), none, none}, 2, {0.7f}},
+        {"blur 1/16", "post_down_blur.fs", {c(2), none, none}, 5, kAcross},
         {"blur 1/8", "post_blur.fs", {c(2), none, none}, 3, kAcross},
-        {"blur 1/8", "post_blur.fs", {c(3), none, none}, 2, kDown},
-        {"down", "post_down.fs", {c(2), none, none}, 4, {}},
-        {"blur 1/16", "post_blur.fs", {c(4), none, none}, 5, kAcross},
-        {"blur 1/16", "post_blur.fs", {c(5), none, none}, 4, kDown},
-        {"frame", "post_copy.fs", {c(1), none, none}, 0, {}, PassDraw::Copy},
-        {"glow", "post_glow.fs", {c(2), c(4), none}, 0, {0.8f}, PassDraw::AddGrid, 16,
+        {"blur 1/16", "post_blur.fs", {c(5), none, none}, 6, kDown},
+        {"blur 1/8", "post_blur.fs", {c(3), none, none}, 4, kDown},
+        {"glow", "post_glow.fs", {c(4), c(6), none}, 0, {0.8f}, PassDraw::AddGrid, 16,
          "post_glow.vs"}}},
       // A blurred copy a quarter of the size, mixed with the sharp frame by distance from the
       // focus.
