@@ -11,12 +11,14 @@ uniform float u_data[3];
 in vec2 v_uv;
 out vec4 fragColor;
 
+// The two taps n steps either side.
+vec3 pair(vec2 step, float n) {
+  return texture(u_texture0, v_uv + n * step).rgb + texture(u_texture0, v_uv - n * step).rgb;
+}
+
 void main() {
   vec2 step = u_data[0] * vec2(u_data[1], u_data[2]) * u_resolution.zw;
-  vec3 sum = texture(u_texture0, v_uv).rgb * (924.0 / 4070.0);
-  sum += (texture(u_texture0, v_uv + step).rgb + texture(u_texture0, v_uv - step).rgb) * (792.0 / 4070.0);
-  sum += (texture(u_texture0, v_uv + 2.0 * step).rgb + texture(u_texture0, v_uv - 2.0 * step).rgb) * (495.0 / 4070.0);
-  sum += (texture(u_texture0, v_uv + 3.0 * step).rgb + texture(u_texture0, v_uv - 3.0 * step).rgb) * (220.0 / 4070.0);
-  sum += (texture(u_texture0, v_uv + 4.0 * step).rgb + texture(u_texture0, v_uv - 4.0 * step).rgb) * (66.0 / 4070.0);
-  fragColor = vec4(sum, 1.0);
+  vec3 sum = 924.0 * texture(u_texture0, v_uv).rgb + 792.0 * pair(step, 1.0) +
+             495.0 * pair(step, 2.0) + 220.0 * pair(step, 3.0) + 66.0 * pair(step, 4.0);
+  fragColor = vec4(sum / 4070.0, 1.0);
 }

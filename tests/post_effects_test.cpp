@@ -549,9 +549,10 @@ Frame engineBright(const Frame& in, int w, int h, float threshold) {
     return c * (std::max(l - threshold, 0.0f) / std::max(l, 1e-4f));
   };
   return drawQuad(w, h, [&](glm::vec2 uv) {
-    return glm::vec4(0.25f * (bright(uv + glm::vec2(-q.x, -q.y)) + bright(uv + glm::vec2(q.x, -q.y)) +
-                              bright(uv + glm::vec2(-q.x, q.y)) + bright(uv + glm::vec2(q.x, q.y))),
-                     1.0f);
+    return glm::vec4(
+        0.25f * (bright(uv + glm::vec2(-q.x, -q.y)) + bright(uv + glm::vec2(q.x, -q.y)) +
+                 bright(uv + glm::vec2(-q.x, q.y)) + bright(uv + glm::vec2(q.x, q.y))),
+        1.0f);
   });
 }
 
@@ -567,7 +568,9 @@ Frame engineAddGrid(const Frame& frame, const std::function<glm::vec3(glm::vec2 
   const float side = static_cast<float>(cell);
   return drawQuad(frame.w, frame.h, [&](glm::vec2 uv) {
     const glm::vec2 at = uv * size, corner = glm::floor(at / side) * side;
-    auto read = [&](float i, float j) { return glow((corner + side * glm::vec2(i, j)) / size) * mix; };
+    auto read = [&](float i, float j) {
+      return glow((corner + side * glm::vec2(i, j)) / size) * mix;
+    };
     const glm::vec3 a = read(0, 0), b = read(1, 0), c = read(0, 1), d = read(1, 1);
     const glm::vec3 most = glm::max(glm::max(a, b), glm::max(c, d));
     const glm::vec2 f = (at - corner) / side;
@@ -962,8 +965,8 @@ TEST_F(PostEffectsGpu, EnginesBloomLevelsOverBrightSquares) {
   for (glm::vec4& c : in.px) c = glm::round(c * 255.0f) / 255.0f;
 
   std::string error;
-  ASSERT_TRUE(fx_->drawPasses(scene_->effects.at(bloom), view_, context_->target().framebuffer(),
-                              error))
+  ASSERT_TRUE(
+      fx_->drawPasses(scene_->effects.at(bloom), view_, context_->target().framebuffer(), error))
       << error;
   const Bloom want = engineBloom(in);
   int strong = 0;
@@ -1015,7 +1018,8 @@ TEST_F(PostEffectsGpu, BloomOntoAMultisampledScreenCopiesTheFrameByAQuad) {
   glGetIntegerv(GL_SAMPLE_BUFFERS, &samples);
   ASSERT_EQ(samples, 1) << "the screen is not multisampled: the test shows nothing";
   std::string error;
-  ASSERT_TRUE(fx_->draw(*renderer_, scene_->effects.at(effect("bloom")), view_, screen.get(), error))
+  ASSERT_TRUE(
+      fx_->draw(*renderer_, scene_->effects.at(effect("bloom")), view_, screen.get(), error))
       << error;
   glBindFramebuffer(GL_READ_FRAMEBUFFER, screen.get());
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, context_->target().framebuffer());

@@ -1,7 +1,6 @@
 #include "gpu/post_effects.h"
 
 #include <algorithm>
-
 #include <glm/geometric.hpp>
 
 #include "gpu/renderer.h"
@@ -168,12 +167,14 @@ const GridMesh& PostEffects::grid(const EffectPass& pass, int width, int height)
   // x, y, z, u, v as the quad's: the centre in the grid's viewport (whole cells), on the target.
   std::vector<float> points;
   const float w = static_cast<float>(width), h = static_cast<float>(height);
-  const float across = static_cast<float>(mesh.columns * cell), up = static_cast<float>(mesh.rows * cell);
+  const float across = static_cast<float>(mesh.columns * cell),
+              up = static_cast<float>(mesh.rows * cell);
   for (int j = 0; j < mesh.rows; ++j)
     for (int i = 0; i < mesh.columns; ++i) {
       const float x = (static_cast<float>(i) + 0.5f) * static_cast<float>(cell);
       const float y = (static_cast<float>(j) + 0.5f) * static_cast<float>(cell);
-      points.insert(points.end(), {2.0f * x / across - 1.0f, 2.0f * y / up - 1.0f, 0.0f, x / w, y / h});
+      points.insert(points.end(),
+                    {2.0f * x / across - 1.0f, 2.0f * y / up - 1.0f, 0.0f, x / w, y / h});
     }
   glBindVertexArray(mesh.vao.get());
   glBindBuffer(GL_ARRAY_BUFFER, mesh.points.get());

@@ -62,8 +62,7 @@ class PostEffects {
   const RenderTarget* target(int number, int divisor, int width, int height, std::string& error);
   bool makeTargets(const PostEffect& effect, const View& view, std::string& error);
   void runPasses(const PostEffect& effect, const View& view, GLuint screen);
-  void drawPass(const EffectPass& pass, const View& view, const RenderTarget* into,
-                GLuint screen);
+  void drawPass(const EffectPass& pass, const View& view, const RenderTarget* into, GLuint screen);
   // PassDraw::Copy as a blit into framebuffer `into` (bound, `width` x `height`); false when
   // that cannot take one, or the input is not a colour of that size.
   bool blitInput(const EffectPass& pass, GLuint into, int width, int height) const;
