@@ -3,10 +3,10 @@
 // to one) onto the frame.
 precision highp float;
 
-flat in vec3 v_glow00, v_glow10, v_glow01, v_glow11;
+flat in vec3 v_topLeft, v_across, v_down, v_twist;
 out vec4 fragColor;
 
 void main() {
-  vec2 f = vec2(gl_PointCoord.x, 1.0 - gl_PointCoord.y);  // gl_PointCoord's y runs down
-  fragColor = vec4(mix(mix(v_glow00, v_glow10, f.x), mix(v_glow01, v_glow11, f.x), f.y), 0.0);
+  vec2 p = gl_PointCoord;
+  fragColor = vec4(v_topLeft + p.x * v_across + p.y * v_down + (p.x * p.y) * v_twist, 0.0);
 }
