@@ -192,6 +192,25 @@ TEST_F(ViewerFrame, HeldKeysMoveTheCameraUnlessCtrlIsDown) {
   EXPECT_NE(viewer_->camera().forward(), turned);
 }
 
+// A press that comes with the cursor somewhere else turns nothing; moving with the button held
+// turns the camera.
+TEST_F(ViewerFrame, ADragTurnsByWhatTheCursorMovedWhileTheButtonWasDown) {
+  start(true);
+  show();
+  frame(0.0);
+  const glm::vec3 ahead = viewer_->camera().forward();
+  ViewerInput drag;
+  drag.dragging = true;
+  drag.mouseDx = 240;
+  drag.mouseDy = 180;
+  frame(0.02, drag);
+  EXPECT_EQ(viewer_->camera().forward(), ahead) << "the jump that came with the press";
+  drag.mouseDx = 12;
+  drag.mouseDy = 4;
+  frame(0.02, drag);
+  EXPECT_NE(viewer_->camera().forward(), ahead);
+}
+
 TEST_F(ViewerFrame, PressesReachTheirHooks) {
   start(true);
   show();

@@ -231,10 +231,13 @@ bool Viewer::frame(const ViewerInput& in) {
     }
   }
   auto act = [&](A a) { return pressed[static_cast<size_t>(a)]; };
-  if (in.dragging && mouse) {
+  // A drag turns by what the cursor moved while the button was down: not by a jump that came
+  // with the press (a click where the cursor was not at the last frame).
+  if (in.dragging && wasDragging_ && mouse) {
     fly.mouseDx = static_cast<float>(in.mouseDx);
     fly.mouseDy = static_cast<float>(in.mouseDy);
   }
+  wasDragging_ = in.dragging;
 
   if (act(A::Panel)) panelOpen_ = !panelOpen_;
   if (act(A::Quit)) hooks_.quit();

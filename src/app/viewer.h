@@ -141,6 +141,7 @@ class Viewer {
   double sceneTime_ = 0;
   double last_;
   bool paused_, showLights_, panelOpen_, orbiting_;
+  bool wasDragging_ = false;  // the mouse button, at the last frame
   int frames_ = 0;
   int effect_ = -1;
 };
