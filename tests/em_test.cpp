@@ -581,16 +581,27 @@ TEST(EmErrors, UnknownKeysAndSections) {
   expectBad({withPass("Target: 0", "Taget: 0"),
              17,
              1,
-             {"unknown key 'Taget:' in an effect record", "Target"}});
-  expectBad({"#Shaders: 1\nID 0\nVSFile: a.vs\nFSFile: b.fs\nSTATES 1\n",
+             {"unknown key 'Taget:' in an effect record", "Target", "did you mean 'Target'?"}});
+  expectBad({"#Shaders: 1\nID 0\nVSFile: a.vs\nFSFile: b.fs\nName: X\n",
              5,
              1,
-             {"unknown key 'STATES' in an EM shader record", "VSFile"}});
+             {"unknown key 'Name:' in an EM shader record", "VSFile", "a key of #Effects"}});
   expectBad({"#FBO\nFBOs 3\n", 2, 1, {"unknown key 'FBOs' in #FBO: expected NoFBO n"}});
   expectBad({"#FBO\n\n#Effects: 0\n", 1, 1, {"#FBO gives no FBO count", "NoFBO n"}});
   expectBad(
       {"#Passes: 1\n", 1, 1, {"unknown EM.txt section '#Passes'", "#Shaders, #FBO or #Effects"}});
   expectBad({"NoFBO 3\n", 1, 1, {"expected a section header such as '#Shaders: 1'"}});
+}
+
+TEST(EmErrors, AKeyOfTheAuthorsOwnProgramIsSkipped) {
+  Parsed p = parse("#Shaders: 1\nID 0\nVSFile: a.vs\nFSFile: b.fs\nSTATES 1\n");
+  ASSERT_EQ(p.diags.errorCount(), 0u) << format(p.diags);
+  ASSERT_EQ(p.diags.warningCount(), 1u) << format(p.diags);
+  EXPECT_NE(p.diags.items()[0].message.find("unknown key 'STATES' in an EM shader record, close "
+                                            "to none phong reads"),
+            std::string::npos)
+      << format(p.diags);
+  EXPECT_EQ(p.em.shaders.size(), 1u);
 }
 
 // ---- Garbage ----

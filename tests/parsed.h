@@ -1,8 +1,9 @@
-// RM.txt and SM.txt parsed from a string, in the shape the parser checks of support.h take.
+// RM.txt, SM.txt and EM.txt parsed from a string, in the shape the parser checks of support.h take.
 #pragma once
 
 #include <string_view>
 
+#include "formats/em.h"
 #include "formats/rm.h"
 #include "formats/sm.h"
 
@@ -20,6 +21,12 @@ struct ParsedSm {
   Diagnostics diags;
 };
 
+struct ParsedEm {
+  static constexpr const char* kFile = "EM.txt";
+  EmFile em;
+  Diagnostics diags;
+};
+
 inline ParsedRm parseRmText(std::string_view text) {
   ParsedRm p;
   p.rm = parseRm(text, ParsedRm::kFile, p.diags);
@@ -29,6 +36,12 @@ inline ParsedRm parseRmText(std::string_view text) {
 inline ParsedSm parseSmText(std::string_view text) {
   ParsedSm p;
   p.sm = parseSm(text, ParsedSm::kFile, p.diags);
+  return p;
+}
+
+inline ParsedEm parseEmText(std::string_view text) {
+  ParsedEm p;
+  p.em = parseEm(text, ParsedEm::kFile, p.diags);
   return p;
 }
 

@@ -258,8 +258,8 @@ TEST(RmRecords, OneLineRecords) {
 }
 
 TEST(RmRecords, UnknownKeywordIsNamed) {
-  Parsed p = parse("#Models: 1\nID 0\nFILE a.nfg\nCOLOR 2\n");
-  expectError(p, 4, {"unknown keyword 'COLOR'", "model", "FILE"});
+  Parsed p = parse("#Models: 1\nID 0\nFILE a.nfg\nSCALLE 2\n");
+  expectError(p, 4, {"unknown keyword 'SCALLE'", "model", "FILE", "did you mean 'SCALE'?"});
 }
 
 // ---- 2D textures ----

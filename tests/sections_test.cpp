@@ -12,10 +12,13 @@ namespace {
 
 struct ListInfo {
   const char* name;
+  const char* spellings;
   Purpose purpose;
 };
 
-constexpr ListInfo kLists[] = {{"ITEMS", Purpose::General}, {"SKYITEMS", Purpose::Skybox}};
+constexpr ListInfo kLists[] = {{"#Items", "ITEM*", Purpose::General},
+                               {"#SkyItems", "SKY ITEM*", Purpose::Skybox}};
+const KeyTable<ListInfo> kListTable{std::span<const ListInfo>(kLists)};
 
 struct Item {
   RecordHead head;
@@ -35,7 +38,7 @@ class ItemReader : public SectionReader {
 
  private:
   void startSection(const Line& line) override {
-    list_ = open(line, std::span<const ListInfo>(kLists), "T.txt", "#Items or #SkyItems");
+    list_ = open(line, kListTable, "T.txt", "#Items or #SkyItems");
     if (list_) opened.push_back(header().spelled);
   }
 

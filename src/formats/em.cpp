@@ -5,6 +5,7 @@
 #include <optional>
 #include <set>
 
+#include "formats/keys.h"
 #include "formats/sections.h"
 #include "formats/text.h"
 
@@ -14,14 +15,21 @@ namespace {
 enum class Section { Shaders, Fbo, Effects };
 
 struct SectionInfo {
-  const char* name;  // upper case, no blanks
+  const char* name;
+  const char* spellings;  // keys.h's patterns
   Section kind;
 };
 
 constexpr SectionInfo kSections[] = {
-    {"SHADERS", Section::Shaders}, {"SHADER", Section::Shaders},  {"FBO", Section::Fbo},
-    {"FBOS", Section::Fbo},        {"EFFECTS", Section::Effects}, {"EFFECT", Section::Effects},
+    {"#Shaders", "SHADER*", Section::Shaders},
+    {"#FBO", "FBO*", Section::Fbo},
+    {"#Effects", "EFFECT*", Section::Effects},
 };
+
+const KeyTable<SectionInfo>& sectionTable() {
+  static const KeyTable<SectionInfo> table{std::span<const SectionInfo>(kSections)};
+  return checkedTable(table, "EM.txt section");
+}
 
 enum class Key {
   None,
@@ -38,64 +46,63 @@ enum class Key {
   Colours,
   Depths,
   Target,
-  OtherData
+  OtherData,
+  DataCount
 };
 
-struct KeyWord {
-  const char* word;  // upper case, without its colon
+// One key of a section: what it is, its canonical spelling, its spellings (keys.h's patterns).
+struct KeyRow {
   Key key;
-  Section section;
+  const char* name;
+  const char* spellings;
+  bool listed = true;  // named in the message about an unknown key
 };
 
-constexpr KeyWord kKeys[] = {
-    {"ID", Key::Id, Section::Shaders},
-    {"VSFILE", Key::Vs, Section::Shaders},
-    {"VS", Key::Vs, Section::Shaders},
-    {"FSFILE", Key::Fs, Section::Shaders},
-    {"FS", Key::Fs, Section::Shaders},
-    {"UNIFORM", Key::Binding, Section::Shaders},
-    {"ATTRIBUTE", Key::Binding, Section::Shaders},
-    {"NOFBO", Key::NoFbo, Section::Fbo},
-    {"NOFBOS", Key::NoFbo, Section::Fbo},
-    {"ID", Key::Id, Section::Effects},
-    {"NAME", Key::Name, Section::Effects},
-    {"NOPASSES", Key::NoPasses, Section::Effects},
-    {"PASSID", Key::PassId, Section::Effects},
-    {"PASSNAME", Key::PassName, Section::Effects},
-    {"SHADERID", Key::ShaderId, Section::Effects},
-    {"TEXTURES", Key::Colours, Section::Effects},
-    {"TEXTURE", Key::Colours, Section::Effects},
-    {"COLORTEXTURES", Key::Colours, Section::Effects},
-    {"COLOURTEXTURES", Key::Colours, Section::Effects},
-    {"COLORTEXTURE", Key::Colours, Section::Effects},
-    {"COLOURTEXTURE", Key::Colours, Section::Effects},
-    {"DEPTHTEXTURES", Key::Depths, Section::Effects},
-    {"DEPTHTEXTURE", Key::Depths, Section::Effects},
-    {"DEPTHS", Key::Depths, Section::Effects},
-    {"TARGET", Key::Target, Section::Effects},
-    {"OTHERDATA", Key::OtherData, Section::Effects},
+// clang-format off
+constexpr KeyRow kShaderKeys[] = {
+    {Key::Id, "ID", "ID", false},
+    {Key::Vs, "VSFile", "VS FILE?|VERTEX SHADER? FILE?"},
+    {Key::Fs, "FSFile", "FS FILE?|FRAGMENT SHADER? FILE?"},
+    {Key::Binding, "UNIFORM", "UNIFORM"},
+    {Key::Binding, "ATTRIBUTE", "ATTRIBUTE"},
 };
 
-Key keyOf(Section section, std::string_view word) {
-  const std::string k = keywordOf(Token{word, 0, false});
-  for (const KeyWord& w : kKeys)
-    if (w.section == section && k == w.word) return w.key;
-  return Key::None;
-}
+constexpr KeyRow kFboKeys[] = {
+    {Key::NoFbo, "NoFBO", "#FBO"},
+};
 
-Key keyOf(Section section, const Token& t) { return t.quoted ? Key::None : keyOf(section, t.text); }
+constexpr KeyRow kEffectKeys[] = {
+    {Key::Id, "ID", "ID", false},
+    {Key::Name, "Name", "EFFECT? NAME"},
+    {Key::NoPasses, "NoPasses", "#PASS"},
+    {Key::PassId, "PassID", "PASS ID"},
+    {Key::PassName, "PassName", "PASS NAME"},
+    {Key::ShaderId, "ShaderID", "SHADER ID"},
+    {Key::Colours, "Textures", "TEXTURE*|COLOR ~ TEXTURE*"},
+    {Key::Depths, "DepthTextures", "DEPTH ~ TEXTURE*|DEPTH*"},
+    {Key::Target, "Target", "TARGET"},
+    {Key::OtherData, "OtherData", "OTHER DATA"},
+    {Key::DataCount, "NoOtherData", "#OTHER DATA", false},
+};
+// clang-format on
 
-const char* expectedKeys(Section section) {
+const KeyTable<KeyRow>& keysOf(Section section) {
+  static const KeyTable<KeyRow> shaders{std::span<const KeyRow>(kShaderKeys)},
+      fbo{std::span<const KeyRow>(kFboKeys)}, effects{std::span<const KeyRow>(kEffectKeys)};
   switch (section) {
     case Section::Shaders:
-      return "VSFile, FSFile (or VS, FS), UNIFORM or ATTRIBUTE";
+      return checkedTable(shaders, "EM.txt #Shaders");
     case Section::Fbo:
-      return "NoFBO n";
+      return checkedTable(fbo, "EM.txt #FBO");
     case Section::Effects:
-      return "Name, NoPasses, PassID, PassName, ShaderID, Textures, DepthTextures, Target or "
-             "OtherData";
+      break;
   }
-  return "";
+  return checkedTable(effects, "EM.txt #Effects");
+}
+
+std::string expectedKeys(Section section) {
+  return keyList(keysOf(section).rows(), [](const KeyRow& r) { return r.listed; }) +
+         (section == Section::Fbo ? " n" : "");
 }
 
 // "----", "====", "*****": lines that only separate.
@@ -145,6 +152,9 @@ struct PendingPass {
   std::optional<Place> coloursLine, depthsLine, nameLine, shaderLine, targetLine, dataLine;
   std::string coloursKey, depthsKey;  // as spelt, for messages
   std::optional<DataCount> dataCount;
+  std::optional<DataCount> dataDeclared;  // a count of the OtherData values under its own key
+  std::optional<Place> dataCountLine;
+  std::string dataCountKey;  // as spelt, for messages
 };
 
 struct PendingEffect {
@@ -173,8 +183,7 @@ class EmParser : public SectionReader {
   bool ignored(const Line& line) const override { return isSeparator(line); }
 
   void startSection(const Line& line) override {
-    section_ =
-        open(line, std::span<const SectionInfo>(kSections), "EM.txt", "#Shaders, #FBO or #Effects");
+    section_ = open(line, sectionTable(), "EM.txt", "#Shaders, #FBO or #Effects");
     if (!section_ || section_->kind != Section::Fbo) return;
     fboHeader_ = Place{line.number, line.tokens[0].col, line.endCol() - line.tokens[0].col};
     if (header().count) {
@@ -226,51 +235,79 @@ class EmParser : public SectionReader {
     std::optional<RecordHead> head = startRecord(line, args, Purpose::General);
     if (!head) return std::nullopt;
     first = args.position();
-    if (first >= line.tokens.size() || keyOf(section_->kind, line.tokens[first]) == Key::None) {
+    if (first >= line.tokens.size() || !keyAt(line, first)) {
       head->label = labelOf(line, first);
       first = line.tokens.size();
     }
     return head;
   }
 
+  // The key at token `k` of `line`, in words as many as it is written in (`last`), or nullptr.
+  const KeyRow* keyAt(const Line& line, size_t k, size_t& last) const {
+    return keysOf(section_->kind).match(line, k, last);
+  }
+  bool keyAt(const Line& line, size_t k) const {
+    size_t last = 0;
+    return keyAt(line, k, last) != nullptr;
+  }
+  bool keyNext(const Args& args) const { return keyAt(args.line(), args.position()); }
+
   // Runs `statement` over the line's statements from token `k`, until one fails.
   template <class Statement>
   void statements(const Line& line, size_t k, Statement statement) {
     while (k < line.tokens.size()) {
-      Args args(line, k, report_);
+      size_t last = k;
+      const KeyRow* row = keyAt(line, k, last);
+      Args args(line, k, last, report_);
+      if (!row) {
+        // A key of the author's own program: skipped up to the next key.
+        if (!unknownKey(args)) return;
+        for (++k; k < line.tokens.size() && !keyAt(line, k);) ++k;
+        continue;
+      }
       // "Target : 2": a colon written apart.
       if (args.peek() && !args.peek()->quoted && args.peek()->text == ":") args.word("");
-      if (!(this->*statement)(args)) return;
+      if (!(this->*statement)(args, row->key)) return;
       k = args.position();
     }
   }
 
   // The end of the line, or the next statement's key on it; else reported.
-  bool endOrKey(Args& args) const {
-    return (args.peek() && keyOf(section_->kind, *args.peek()) != Key::None) || args.end();
+  bool endOrKey(Args& args) const { return keyNext(args) || args.end(); }
+
+  const char* recordName() const {
+    switch (section_->kind) {
+      case Section::Shaders:
+        return "an EM shader record";
+      case Section::Effects:
+        return "an effect record";
+      case Section::Fbo:
+        break;
+    }
+    return "#FBO";
   }
 
-  bool unknownKey(Args& args, std::string_view record) {
-    const Place at = args.keywordPlace();
-    report_.error(at.line, at.col, at.length,
-                  "unknown key '" + std::string(args.keyword().text) + "' in " +
-                      std::string(record) + ": expected " + expectedKeys(section_->kind));
-    return false;
+  bool unknownKey(const Args& args) {
+    const std::string where =
+        section_->kind == Section::Fbo ? header().spelled : std::string(recordName());
+    std::string hint = didYouMean(keysOf(section_->kind).near(args.keyword().text));
+    for (const SectionInfo& other : kSections)
+      if (hint.empty() && other.kind != section_->kind && keysOf(other.kind).find(args.keyword()))
+        hint = "'" + std::string(args.keyword().text) + "' is a key of " + other.name;
+    return SectionReader::unknownKey(args, "key", where, expectedKeys(section_->kind), hint);
   }
 
   // The rest of the line as written: a name may hold key words ("Depth Texture View").
   static std::optional<PathRef> readName(Args& args, const char* what) {
     const Token* t = args.peek();
-    std::optional<std::string> name = args.path(what, [](std::string_view) { return false; });
+    std::optional<std::string> name = args.path(what, [](size_t) { return false; });
     if (!name) return std::nullopt;
     return PathRef{*name, args.placeOf(*t)};
   }
 
   std::optional<PathRef> readPath(Args& args, const char* what) {
-    const Section section = section_->kind;
     const Token* t = args.peek();
-    std::optional<std::string> p =
-        args.path(what, [section](std::string_view w) { return keyOf(section, w) != Key::None; });
+    std::optional<std::string> p = args.path(what, [&](size_t k) { return keyAt(args.line(), k); });
     if (!p) return std::nullopt;
     return PathRef{*p, args.placeOf(*t)};
   }
@@ -292,7 +329,9 @@ class EmParser : public SectionReader {
   // ---- #Shaders ----
 
   void shaderLine(const Line& line) {
-    const Key k0 = keyOf(Section::Shaders, line.tokens[0]);
+    size_t last = 0;
+    const KeyRow* row = keyAt(line, 0, last);
+    const Key k0 = row ? row->key : Key::None;
     size_t first = 0;
     if (k0 == Key::Id) {
       endShader();
@@ -309,13 +348,13 @@ class EmParser : public SectionReader {
     statements(line, first, &EmParser::shaderStatement);
   }
 
-  bool shaderStatement(Args& args) {
+  bool shaderStatement(Args& args, Key key) {
     PendingShader& s = *shader_;
     const std::string record = "shader " + std::to_string(s.head.id);
-    switch (keyOf(Section::Shaders, args.keyword())) {
+    switch (key) {
       case Key::Vs:
       case Key::Fs: {
-        const bool vs = keyOf(Section::Shaders, args.keyword()) == Key::Vs;
+        const bool vs = key == Key::Vs;
         std::optional<PathRef>& into = vs ? s.vs : s.fs;
         if (into) {
           const Place at = args.keywordPlace();
@@ -330,9 +369,18 @@ class EmParser : public SectionReader {
       }
       case Key::Binding:
         return readBinding(args, s.bindings);
-      default:
-        return unknownKey(args, "an EM shader record");
+      default:  // ID past a record's start
+        return unexpected(args);
     }
+  }
+
+  // A key of this section where it does not belong ("VS a.vs ID 1": an ID starts a line).
+  bool unexpected(const Args& args) {
+    const Place at = args.keywordPlace();
+    report_.error(at.line, at.col, at.length,
+                  "unknown key '" + std::string(args.keyword().text) + "' in " + recordName() +
+                      ": expected " + expectedKeys(section_->kind));
+    return false;
   }
 
   void endShader() {
@@ -377,9 +425,11 @@ class EmParser : public SectionReader {
   }
 
   void fboLine(const Line& line) {
-    Args args(line, 0, report_);
-    if (keyOf(Section::Fbo, line.tokens[0]) != Key::NoFbo) {
-      unknownKey(args, header().spelled);
+    size_t last = 0;
+    const KeyRow* row = keyAt(line, 0, last);
+    Args args(line, 0, last, report_);
+    if (!row) {
+      unknownKey(args);
       return;
     }
     if (args.peek() && !args.peek()->quoted && args.peek()->text == ":") args.word("");
@@ -389,11 +439,11 @@ class EmParser : public SectionReader {
     const Place at = args.placeOf(*t);
     if (*n < 0) {
       report_.error(at.line, at.col, at.length,
-                    "expected the number of FBOs (0 or more) after " + keywordOf(line.tokens[0]) +
+                    "expected the number of FBOs (0 or more) after " + keywordOf(args.keyword()) +
                         ", found '" + std::string(t->text) + "'");
       return;
     }
-    setFboCount(*n, at, std::string(line.tokens[0].text) + " ");
+    setFboCount(*n, at, std::string(args.keyword().text) + " ");
     args.end();
   }
 
@@ -410,12 +460,15 @@ class EmParser : public SectionReader {
   std::string passName(const EmPass& p) const { return passName(p, effect_->effect); }
 
   void effectLine(const Line& line) {
-    if (effect_ && effect_->pass && effect_->pass->dataCount && allNumbers(line)) {
+    if (effect_ && effect_->pass && (effect_->pass->dataCount || effect_->pass->dataDeclared) &&
+        allNumbers(line)) {
       dataLine(line);
       return;
     }
     endData();
-    const Key k0 = keyOf(Section::Effects, line.tokens[0]);
+    size_t last = 0;
+    const KeyRow* row = keyAt(line, 0, last);
+    const Key k0 = row ? row->key : Key::None;
     size_t first = 0;
     if (k0 == Key::Id) {
       endEffect();
@@ -431,9 +484,8 @@ class EmParser : public SectionReader {
     statements(line, first, &EmParser::effectStatement);
   }
 
-  bool effectStatement(Args& args) {
+  bool effectStatement(Args& args, Key key) {
     PendingEffect& e = *effect_;
-    const Key key = keyOf(Section::Effects, args.keyword());
     switch (key) {
       case Key::Name: {
         if (!once(e.nameLine, args, effectName(e.effect))) return false;
@@ -473,6 +525,7 @@ class EmParser : public SectionReader {
       case Key::Depths:
       case Key::Target:
       case Key::OtherData:
+      case Key::DataCount:
         if (!e.pass) {
           if (!e.skipPass && !e.reportedNoPass) {
             const Place at = args.keywordPlace();
@@ -485,7 +538,7 @@ class EmParser : public SectionReader {
         }
         return passStatement(args, key);
       default:
-        return unknownKey(args, "an effect record");
+        return unexpected(args);
     }
   }
 
@@ -502,7 +555,7 @@ class EmParser : public SectionReader {
     p.id = id->id;
     const Place kw = args.keywordPlace();
     p.place = {kw.line, kw.col, args.line().endCol() - kw.col};
-    if (const Token* next = args.peek(); !next || keyOf(Section::Effects, *next) == Key::None) {
+    if (args.atEnd() || !keyNext(args)) {
       p.label = labelOf(args.line(), args.position());
       args.skipToEnd();
     }
@@ -554,21 +607,40 @@ class EmParser : public SectionReader {
         p.targetPlace = args.placeOf(*t);
         return endOrKey(args);
       }
+      case Key::DataCount: {
+        if (!once(pp.dataCountLine, args, passName(p))) return false;
+        const Token* t = args.peek();
+        std::optional<long long> n = args.integer("the number of OtherData values");
+        if (!n) return false;
+        const Place at = args.placeOf(*t);
+        if (*n < 0) {
+          report_.error(at.line, at.col, at.length,
+                        "expected the number of OtherData values (0 or more) after " +
+                            keywordOf(args.keyword()) + ", found '" + std::string(t->text) + "'");
+          return false;
+        }
+        pp.dataDeclared = DataCount{*n, at};
+        pp.dataCountKey = keyAsWritten(args.keyword());
+        return endOrKey(args);
+      }
       case Key::OtherData: {
-        if (!once(pp.dataLine, args, passName(p))) return false;
+        // Under a count of their own, the values may take several lines.
+        if (!pp.dataDeclared && !once(pp.dataLine, args, passName(p))) return false;
         const Token* first = args.peek();
-        while (!args.atEnd() && keyOf(Section::Effects, *args.peek()) == Key::None) {
+        const size_t before = p.data.size();
+        while (!args.atEnd() && !keyNext(args)) {
           const Token* t = args.peek();
           std::optional<float> v = args.number("an effect parameter");
           if (!v) return false;
           p.data.push_back({*v, args.placeOf(*t)});
         }
-        if (p.data.empty()) {
+        if (p.data.size() == before) {
           args.missing("one or more numbers");
           return false;
         }
         long long count = 0;
-        if (p.data.size() == 1 && args.atEnd() && parseInteger(first->text, count) && count >= 0)
+        if (!pp.dataDeclared && p.data.size() == 1 && args.atEnd() &&
+            parseInteger(first->text, count) && count >= 0)
           pp.dataCount = DataCount{count, args.placeOf(*first)};
         return true;
       }
@@ -577,9 +649,22 @@ class EmParser : public SectionReader {
     }
   }
 
-  // One of the number lines after "OtherData: n".
+  // One of the number lines after "OtherData: n", or after a count of the values of its own.
   void dataLine(const Line& line) {
     PendingPass& pp = *effect_->pass;
+    if (!pp.dataCount) {
+      for (const Token& t : line.tokens) {
+        double v = 0;
+        if (parseDouble(t.text, v) != NumberStatus::Ok || std::fabs(v) > double(FLT_MAX)) {
+          report_.error(line.number, t.col, t.width(),
+                        "expected an effect parameter (a finite number) after " +
+                            upper(pp.dataCountKey) + ", found '" + std::string(t.text) + "'");
+          continue;
+        }
+        pp.pass.data.push_back({static_cast<float>(v), {line.number, t.col, t.width()}});
+      }
+      return;
+    }
     DataCount& c = *pp.dataCount;
     if (!c.counting) pp.pass.data.clear();  // n was the count, not a value
     c.counting = true;
@@ -643,11 +728,11 @@ class EmParser : public SectionReader {
     std::array<PassInput, kPassInputs>& into = depthLine ? pp.depths : pp.colours;
     size_t n = 0;
     const Line& line = args.line();
-    while (!args.atEnd() && keyOf(Section::Effects, *args.peek()) == Key::None) {
+    while (!args.atEnd() && !keyNext(args)) {
       const Token& t = *args.peek();
       if (n == kPassInputs) {
         size_t more = n;
-        while (!args.atEnd() && keyOf(Section::Effects, *args.peek()) == Key::None) {
+        while (!args.atEnd() && !keyNext(args)) {
           ++more;
           args.word("");
         }
@@ -715,6 +800,12 @@ class EmParser : public SectionReader {
       report_.error(
           at.line, at.col, at.length,
           passName(pp.pass) + " has no Target line: expected Target: 0 (the screen) or N (FBO N)");
+    if (const std::optional<DataCount>& c = pp.dataDeclared;
+        c && static_cast<size_t>(c->count) != pp.pass.data.size())
+      report_.error(c->at.line, c->at.col, c->at.length,
+                    pp.dataCountKey + " " + std::to_string(c->count) + " but " +
+                        std::to_string(pp.pass.data.size()) + " OtherData number(s) follow in " +
+                        passName(pp.pass));
     mergeInputs(pp);
     e.effect.passes.push_back(std::move(pp.pass));
   }
@@ -798,6 +889,14 @@ class EmParser : public SectionReader {
 
 EmFile parseEm(std::string_view text, std::string_view file, Diagnostics& out) {
   return EmParser(text, file, out).run();
+}
+
+std::vector<KeyPattern> emKeyPatterns() {
+  std::vector<KeyPattern> out;
+  addPatterns(out, "EM.txt section", sectionTable().rows());
+  for (const SectionInfo& section : kSections)
+    addPatterns(out, std::string("EM.txt ") + section.name, keysOf(section.kind).rows());
+  return out;
 }
 
 const EmShaderDesc* findEmShader(const EmFile& em, int id) {

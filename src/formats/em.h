@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "formats/diagnostics.h"
+#include "formats/keys.h"
 #include "formats/record.h"
 #include "formats/rm.h"
 
@@ -65,6 +66,9 @@ struct EmFile {
 // about it can point at it (an FBO number past the count reads as none, or as the screen for a
 // target), but callers run only a file without errors.
 EmFile parseEm(std::string_view text, std::string_view file, Diagnostics& out);
+
+// The rows of the reader's tables: sections and each section's keys.
+std::vector<KeyPattern> emKeyPatterns();
 
 // The EM shader with `id`, or nullptr.
 const EmShaderDesc* findEmShader(const EmFile& em, int id);

@@ -1,10 +1,9 @@
 // Reading the arguments of one "KEYWORD args..." statement, with precise messages.
 #pragma once
 
+#include <glm/vec4.hpp>
 #include <optional>
 #include <string>
-
-#include <glm/vec4.hpp>
 
 #include "formats/text.h"
 
@@ -22,11 +21,18 @@ struct IdRef {
   Place place;
 };
 
-// Reads the arguments after tokens[first] (the keyword) of one line.
+// Reads the arguments after the keyword of one line: tokens[keyword], or tokens[first..last]
+// for a key written in several words ("no passes: 2").
 class Args {
  public:
   Args(const Line& line, size_t keyword, SourceReporter& report)
-      : line_(line), keyword_(line.tokens[keyword]), next_(keyword + 1), report_(report) {}
+      : Args(line, keyword, keyword, report) {}
+  Args(const Line& line, size_t first, size_t last, SourceReporter& report)
+      : line_(line),
+        keyword_(first == last ? line.tokens[first]
+                               : Token{line.span(first, last), line.tokens[first].col, false}),
+        next_(last + 1),
+        report_(report) {}
 
   bool atEnd() const { return next_ >= line_.tokens.size(); }
   size_t position() const { return next_; }
@@ -43,8 +49,8 @@ class Args {
   std::optional<float> number(const char* what);
   // min..max numbers (components beyond those given keep `fallback`'s).
   std::optional<glm::vec4> vector(int min, int max, const char* what, glm::vec4 fallback = {});
-  // The rest of the line as written (a path that may hold blanks), or up to a token for which
-  // `stop` is true.
+  // The rest of the line as written (a path that may hold blanks), or up to the token k for
+  // which `stop(k)` is true.
   template <class Stop>
   std::optional<std::string> path(const char* what, Stop stop);
   // Reports anything left on the line.
@@ -55,7 +61,7 @@ class Args {
 
  private:
   const Line& line_;
-  const Token& keyword_;
+  Token keyword_;
   size_t next_;
   SourceReporter& report_;
 };
@@ -72,8 +78,7 @@ std::optional<std::string> Args::path(const char* what, Stop stop) {
     return std::string(first.text);
   }
   size_t last = next_;
-  while (last + 1 < line_.tokens.size() && !line_.tokens[last + 1].quoted &&
-         !stop(line_.tokens[last + 1].text))
+  while (last + 1 < line_.tokens.size() && !line_.tokens[last + 1].quoted && !stop(last + 1))
     ++last;
   std::string_view text = line_.span(next_, last);
   next_ = last + 1;

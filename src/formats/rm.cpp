@@ -3,6 +3,7 @@
 #include <array>
 #include <map>
 
+#include "formats/keys.h"
 #include "formats/sections.h"
 #include "formats/text.h"
 
@@ -10,31 +11,44 @@ namespace phong {
 
 const char* purposeName(Purpose p) {
   switch (p) {
-    case Purpose::General: return "general";
-    case Purpose::Terrain: return "terrain";
-    case Purpose::Skybox: return "sky box";
-    case Purpose::Fire: return "fire";
+    case Purpose::General:
+      return "general";
+    case Purpose::Terrain:
+      return "terrain";
+    case Purpose::Skybox:
+      return "sky box";
+    case Purpose::Fire:
+      return "fire";
   }
   return "?";
 }
 
 const char* wrapName(Wrap w) {
   switch (w) {
-    case Wrap::Repeat: return "REPEAT";
-    case Wrap::Clamp: return "CLAMP";
-    case Wrap::Mirror: return "MIRROR";
+    case Wrap::Repeat:
+      return "REPEAT";
+    case Wrap::Clamp:
+      return "CLAMP";
+    case Wrap::Mirror:
+      return "MIRROR";
   }
   return "?";
 }
 
 const char* filterName(Filter f) {
   switch (f) {
-    case Filter::Nearest: return "NEAREST";
-    case Filter::Linear: return "LINEAR";
-    case Filter::NearestMipmapNearest: return "NEAREST_MIPMAP_NEAREST";
-    case Filter::LinearMipmapNearest: return "LINEAR_MIPMAP_NEAREST";
-    case Filter::NearestMipmapLinear: return "NEAREST_MIPMAP_LINEAR";
-    case Filter::LinearMipmapLinear: return "LINEAR_MIPMAP_LINEAR";
+    case Filter::Nearest:
+      return "NEAREST";
+    case Filter::Linear:
+      return "LINEAR";
+    case Filter::NearestMipmapNearest:
+      return "NEAREST_MIPMAP_NEAREST";
+    case Filter::LinearMipmapNearest:
+      return "LINEAR_MIPMAP_NEAREST";
+    case Filter::NearestMipmapLinear:
+      return "NEAREST_MIPMAP_LINEAR";
+    case Filter::LinearMipmapLinear:
+      return "LINEAR_MIPMAP_LINEAR";
   }
   return "?";
 }
@@ -45,119 +59,244 @@ enum class Kind { Model, Texture, Cube, Shader, HeightMap };
 
 const char* kindName(Kind k) {
   switch (k) {
-    case Kind::Model: return "model";
-    case Kind::Texture: return "2D texture";
-    case Kind::Cube: return "cube texture";
-    case Kind::Shader: return "shader";
-    case Kind::HeightMap: return "height map";
+    case Kind::Model:
+      return "model";
+    case Kind::Texture:
+      return "2D texture";
+    case Kind::Cube:
+      return "cube texture";
+    case Kind::Shader:
+      return "shader";
+    case Kind::HeightMap:
+      return "height map";
   }
   return "?";
 }
 
 struct SectionInfo {
-  const char* name;  // upper case, no blanks
+  const char* name;
+  const char* spellings;  // keys.h's patterns
   Kind kind;
   Purpose purpose;
 };
 
+// clang-format off
 constexpr SectionInfo kSections[] = {
-    {"MODELS", Kind::Model, Purpose::General},
-    {"MODEL", Kind::Model, Purpose::General},
-    {"2DTEXTURES", Kind::Texture, Purpose::General},
-    {"2DTEXTURE", Kind::Texture, Purpose::General},
-    {"CUBETEXTURES", Kind::Cube, Purpose::General},
-    {"CUBETEXTURE", Kind::Cube, Purpose::General},
-    {"CUBEMAP", Kind::Cube, Purpose::General},
-    {"CUBEMAPS", Kind::Cube, Purpose::General},
-    {"SHADERS", Kind::Shader, Purpose::General},
-    {"SHADER", Kind::Shader, Purpose::General},
-    {"HEIGHTMAP", Kind::HeightMap, Purpose::General},
-    {"HEIGHTMAPS", Kind::HeightMap, Purpose::General},
-    {"TERRAIN", Kind::Model, Purpose::Terrain},
-    {"TERRAIN2DTEXTURES", Kind::Texture, Purpose::Terrain},
-    {"TERRAINTEXTURES", Kind::Texture, Purpose::Terrain},
-    {"TERRAINSHADERS", Kind::Shader, Purpose::Terrain},
-    {"SKYBOX", Kind::Model, Purpose::Skybox},
-    {"CUBEMAPSHADERS", Kind::Shader, Purpose::Skybox},
-    {"SKYBOXSHADERS", Kind::Shader, Purpose::Skybox},
-    {"FIRE", Kind::Model, Purpose::Fire},
-    {"FIRETEXTURES", Kind::Texture, Purpose::Fire},
-    {"FIRE2DTEXTURES", Kind::Texture, Purpose::Fire},
-    {"FIRESHADERS", Kind::Shader, Purpose::Fire},
+    {"#Models", "MODEL*", Kind::Model, Purpose::General},
+    {"#2D Textures", "2D? TEXTURE*", Kind::Texture, Purpose::General},
+    {"#Cube Textures", "CUBE TEXTURE*|CUBE MAP*", Kind::Cube, Purpose::General},
+    {"#Shaders", "SHADER*", Kind::Shader, Purpose::General},
+    {"#Height Maps", "HEIGHT MAP*", Kind::HeightMap, Purpose::General},
+    {"#Terrain", "TERRAIN*", Kind::Model, Purpose::Terrain},
+    {"#Terrain2DTextures", "TERRAIN 2D? TEXTURE*", Kind::Texture, Purpose::Terrain},
+    {"#TerrainShaders", "TERRAIN SHADER*", Kind::Shader, Purpose::Terrain},
+    {"#Skybox", "SKYBOX*", Kind::Model, Purpose::Skybox},
+    {"#CubeMapShaders", "CUBE MAP SHADER*|SKYBOX SHADER*", Kind::Shader, Purpose::Skybox},
+    {"#Fire", "FIRE*", Kind::Model, Purpose::Fire},
+    {"#FireTextures", "FIRE 2D? TEXTURE*", Kind::Texture, Purpose::Fire},
+    {"#FireShaders", "FIRE SHADER*", Kind::Shader, Purpose::Fire},
+};
+// clang-format on
+
+const KeyTable<SectionInfo>& sectionTable() {
+  static const KeyTable<SectionInfo> table{std::span<const SectionInfo>(kSections)};
+  return checkedTable(table, "RM.txt section");
+}
+
+enum class Key {
+  Id,
+  File,
+  TerrainFile,
+  HeightMap,
+  Scale,
+  Offset,
+  Component,
+  Face,
+  Tiling,
+  Wrap,
+  GlWrap,  // GL_REPEAT ... standing as a statement of its own
+  Filter,
+  MinFilter,
+  MagFilter,
+  Vs,
+  Fs,
+  States,
+  State,
+  GlState,
+  BlendFactors,
+  Binding,
 };
 
-constexpr std::array<const char*, 6> kFaceNames = {"RIGHT", "LEFT", "TOP", "BOTTOM", "FRONT", "BACK"};
+// One keyword of a record kind: what it is, its canonical spelling, its spellings.
+struct KeyRow {
+  Key key;
+  const char* name;
+  const char* spellings;
+  bool listed = true;  // named in the message about an unknown keyword
+  int index = 0;       // a cube face (+X, -X, +Y, -Y, +Z, -Z) or a GL state
+};
 
-int faceIndex(std::string_view w) {
-  for (size_t i = 0; i < kFaceNames.size(); ++i)
-    if (iequals(w, kFaceNames[i])) return static_cast<int>(i);
-  return -1;
+enum GlState { kCullFace, kDepthTest, kBlend };
+
+// clang-format off
+constexpr KeyRow kModelKeys[] = {
+    {Key::Id, "ID", "ID", false},
+    {Key::File, "FILE", "FILE"},
+    {Key::TerrainFile, "TERRAIN_FILE", "TERRAIN FILE"},
+    {Key::HeightMap, "HEIGHTMAP", "HEIGHT MAP"},
+    {Key::Scale, "SCALE", "SCALE"},
+    {Key::Offset, "OFFSET", "OFFSET"},
+};
+
+constexpr KeyRow kHeightMapKeys[] = {
+    {Key::Id, "ID", "ID", false},
+    {Key::File, "FILE", "FILE"},
+};
+
+#define PHONG_SAMPLER_KEYS(faceFilters)                                         \
+  {Key::Tiling, "TILING", "TILING"},                                          \
+  {Key::Wrap, "WRAP", "WRAP"},                                                \
+  {Key::Filter, "FILTER", "FILTER"},                                          \
+  {Key::MinFilter, "MINFILTER", "MIN FILTER", faceFilters},                   \
+  {Key::MagFilter, "MAGFILTER", "MAG FILTER", faceFilters},                   \
+  {Key::GlWrap, "GL_REPEAT", "GL REPEAT", false},                             \
+  {Key::GlWrap, "GL_CLAMP_TO_EDGE", "GL CLAMP|GL CLAMP TO EDGE", false},      \
+  {Key::GlWrap, "GL_MIRRORED_REPEAT", "GL MIRROR|GL MIRRORED REPEAT?", false}
+
+constexpr KeyRow kTextureKeys[] = {
+    {Key::Id, "ID", "ID", false},
+    {Key::File, "FILE", "FILE"},
+    PHONG_SAMPLER_KEYS(true),
+};
+
+constexpr KeyRow kCubeKeys[] = {
+    {Key::Id, "ID", "ID", false},
+    {Key::File, "FILE", "FILE"},
+    {Key::Component, "COMPONENT", "COMPONENT"},
+    {Key::Face, "RIGHT", "RIGHT", true, 0},
+    {Key::Face, "LEFT", "LEFT", true, 1},
+    {Key::Face, "TOP", "TOP", true, 2},
+    {Key::Face, "BOTTOM", "BOTTOM", true, 3},
+    {Key::Face, "FRONT", "FRONT", true, 4},
+    {Key::Face, "BACK", "BACK", true, 5},
+    PHONG_SAMPLER_KEYS(false),
+};
+#undef PHONG_SAMPLER_KEYS
+
+constexpr KeyRow kShaderKeys[] = {
+    {Key::Id, "ID", "ID", false},
+    {Key::Vs, "VS", "VS FILE?|VERTEX SHADER? FILE?"},
+    {Key::Fs, "FS", "FS FILE?|FRAGMENT SHADER? FILE?"},
+    {Key::States, "STATES", "STATES|#STATE"},
+    {Key::State, "STATE", "STATE"},
+    {Key::Binding, "UNIFORM", "UNIFORM"},
+    {Key::Binding, "ATTRIBUTE", "ATTRIBUTE"},
+    {Key::GlState, "GL_CULL_FACE", "GL CULL FACE", false, kCullFace},
+    {Key::GlState, "GL_DEPTH_TEST", "GL DEPTH TEST", false, kDepthTest},
+    {Key::GlState, "GL_BLEND", "GL BLEND", false, kBlend},
+    {Key::BlendFactors, "GL_SRC_ALPHA", "GL SRC ALPHA", false},
+};
+
+// The words of values.
+constexpr WordRow kWraps[] = {
+    {static_cast<int>(Wrap::Repeat), "REPEAT", "GL? REPEAT"},
+    {static_cast<int>(Wrap::Clamp), "CLAMP", "GL? CLAMP|GL? CLAMP TO EDGE"},
+    {static_cast<int>(Wrap::Mirror), "MIRROR", "GL? MIRROR|GL? MIRRORED|GL? MIRRORED REPEAT"},
+};
+
+constexpr WordRow kFilters[] = {
+    {static_cast<int>(Filter::Nearest), "NEAREST", "GL? NEAREST"},
+    {static_cast<int>(Filter::Linear), "LINEAR", "GL? LINEAR"},
+    {static_cast<int>(Filter::NearestMipmapNearest), "NEAREST_MIPMAP_NEAREST", "GL? NEAREST MIPMAP NEAREST"},
+    {static_cast<int>(Filter::LinearMipmapNearest), "LINEAR_MIPMAP_NEAREST", "GL? LINEAR MIPMAP NEAREST"},
+    {static_cast<int>(Filter::NearestMipmapLinear), "NEAREST_MIPMAP_LINEAR", "GL? NEAREST MIPMAP LINEAR"},
+    {static_cast<int>(Filter::LinearMipmapLinear), "LINEAR_MIPMAP_LINEAR", "GL? LINEAR MIPMAP LINEAR"},
+};
+
+// "LINEAR_LINEAR" and the like: two filter names joined without MIPMAP, read as A_MIPMAP_B
+// (filtering within a level, then between levels), the only mipmap filter they name.
+constexpr WordRow kJoinedFilters[] = {
+    {static_cast<int>(Filter::LinearMipmapLinear), "LINEAR_LINEAR", "GL? LINEAR LINEAR"},
+    {static_cast<int>(Filter::LinearMipmapNearest), "LINEAR_NEAREST", "GL? LINEAR NEAREST"},
+    {static_cast<int>(Filter::NearestMipmapLinear), "NEAREST_LINEAR", "GL? NEAREST LINEAR"},
+    {static_cast<int>(Filter::NearestMipmapNearest), "NEAREST_NEAREST", "GL? NEAREST NEAREST"},
+};
+
+enum RenderState { kCulling, kDepth, kBlending, kAlphaTest };
+constexpr WordRow kStates[] = {
+    {kCulling, "CULLING", "CULLING|CULL FACE?"},
+    {kDepth, "DEPTH_TEST", "DEPTH TEST?"},
+    {kBlending, "BLEND", "BLEND"},
+    {kBlending, "ALPHA", "ALPHA"},
+    {kAlphaTest, "ALPHA_TEST", "ALPHA TEST"},
+};
+// clang-format on
+
+template <class Row, size_t N>
+const KeyTable<Row>& table(const Row (&rows)[N], const char* name) {
+  // One table per array: built at its first use, checked for conflicts then.
+  static const KeyTable<Row> built{std::span<const Row>(rows)};
+  return checkedTable(built, name);
 }
 
-std::optional<Wrap> wrapFromWord(std::string_view w) {
-  std::string u = upper(w);
-  if (u.starts_with("GL_")) u = u.substr(3);
-  if (u == "REPEAT") return Wrap::Repeat;
-  if (u == "CLAMP" || u == "CLAMP_TO_EDGE") return Wrap::Clamp;
-  if (u == "MIRROR" || u == "MIRRORED" || u == "MIRRORED_REPEAT") return Wrap::Mirror;
-  return std::nullopt;
-}
-
-// "LINEAR_LINEAR" and the like: two filter names joined without MIPMAP, read as
-// A_MIPMAP_B (filtering within a level, then between levels), the only mipmap filter they name.
-std::optional<Filter> joinedFilter(std::string_view w) {
-  std::string u = upper(w);
-  if (u.starts_with("GL_")) u = u.substr(3);
-  if (u == "LINEAR_LINEAR") return Filter::LinearMipmapLinear;
-  if (u == "LINEAR_NEAREST") return Filter::LinearMipmapNearest;
-  if (u == "NEAREST_LINEAR") return Filter::NearestMipmapLinear;
-  if (u == "NEAREST_NEAREST") return Filter::NearestMipmapNearest;
-  return std::nullopt;
-}
-
-std::optional<Filter> filterFromWord(std::string_view w) {
-  std::string u = upper(w);
-  if (u.starts_with("GL_")) u = u.substr(3);
-  for (Filter f : {Filter::Nearest, Filter::Linear, Filter::NearestMipmapNearest,
-                   Filter::LinearMipmapNearest, Filter::NearestMipmapLinear,
-                   Filter::LinearMipmapLinear})
-    if (u == filterName(f)) return f;
-  return std::nullopt;
-}
-
-// Keywords of each record kind; a path stops at any of them.
-bool isKeyword(Kind kind, std::string_view w) {
-  auto any = [&](std::initializer_list<const char*> ks) {
-    for (const char* k : ks)
-      if (iequals(w, k)) return true;
-    return false;
-  };
-  if (any({"ID"})) return true;
+const KeyTable<KeyRow>& keysOf(Kind kind) {
   switch (kind) {
     case Kind::Model:
-      return any({"FILE", "TERRAIN_FILE", "HEIGHTMAP", "SCALE", "OFFSET"});
-    case Kind::HeightMap: return any({"FILE"});
+      return table(kModelKeys, "RM.txt model");
+    case Kind::HeightMap:
+      return table(kHeightMapKeys, "RM.txt height map");
     case Kind::Texture:
+      return table(kTextureKeys, "RM.txt 2D texture");
     case Kind::Cube:
-      return any({"FILE", "TILING", "WRAP", "FILTER", "MINFILTER", "MAGFILTER", "COMPONENT"}) ||
-             faceIndex(w) >= 0 || wrapFromWord(w).has_value();
+      return table(kCubeKeys, "RM.txt cube texture");
     case Kind::Shader:
-      return any({"VS", "FS", "STATES", "STATE", "GL_CULL_FACE", "GL_DEPTH_TEST", "GL_BLEND",
-                  "GL_SRC_ALPHA", "UNIFORM", "ATTRIBUTE"});
+      break;
   }
-  return false;
+  return table(kShaderKeys, "RM.txt shader");
 }
 
-const char* expectedKeywords(Kind kind) {
-  switch (kind) {
-    case Kind::Model:
-      return "FILE, TERRAIN_FILE, HEIGHTMAP, SCALE or OFFSET";
-    case Kind::HeightMap: return "FILE";
-    case Kind::Texture: return "FILE, TILING, WRAP, FILTER, MINFILTER or MAGFILTER";
-    case Kind::Cube:
-      return "FILE, COMPONENT, RIGHT, LEFT, TOP, BOTTOM, FRONT, BACK, TILING, WRAP or FILTER";
-    case Kind::Shader: return "VS, FS, STATES, STATE, UNIFORM or ATTRIBUTE";
-  }
+std::optional<Wrap> wrapFromWord(const Token& t) {
+  std::optional<int> w = wordValue(table(kWraps, "RM.txt wrap mode"), t, false);
+  return w ? std::optional<Wrap>(static_cast<Wrap>(*w)) : std::nullopt;
+}
+
+std::optional<Filter> filterFromWord(const Token& t) {
+  std::optional<int> f = wordValue(table(kFilters, "RM.txt filter"), t, false);
+  return f ? std::optional<Filter>(static_cast<Filter>(*f)) : std::nullopt;
+}
+
+std::optional<Filter> joinedFilter(const Token& t) {
+  std::optional<int> f = wordValue(table(kJoinedFilters, "RM.txt joined filter"), t, false);
+  return f ? std::optional<Filter>(static_cast<Filter>(*f)) : std::nullopt;
+}
+
+// Keywords of each record kind; a path stops at any of them, and at a wrap mode.
+bool isKeyword(Kind kind, const Token& t) {
+  if (keysOf(kind).find(t)) return true;
+  return (kind == Kind::Texture || kind == Kind::Cube) && wrapFromWord(t).has_value();
+}
+
+const char* faceName(size_t index) {
+  for (const KeyRow& r : kCubeKeys)
+    if (r.key == Key::Face && r.index == static_cast<int>(index)) return r.name;
+  return "?";
+}
+
+std::string expectedKeywords(Kind kind) {
+  return keyList(keysOf(kind).rows(), [](const KeyRow& r) { return r.listed; });
+}
+
+// Why a word no keyword of a `kind` record spells is not a key of the author's own program
+// either: it is a keyword of another kind of record, or a value; else "".
+std::string misplaced(Kind kind, const Token& t) {
+  const std::string written = "'" + std::string(t.text) + "' is ";
+  for (Kind other : {Kind::Model, Kind::Texture, Kind::Cube, Kind::Shader, Kind::HeightMap})
+    if (other != kind && keysOf(other).find(t))
+      return written + "a keyword of " + kindName(other) + " records";
+  if (wrapFromWord(t) || filterFromWord(t) || joinedFilter(t))
+    return written + "a wrap mode or a filter, which follows TILING, WRAP or FILTER";
+  if (wordValue(table(kStates, "RM.txt render state"), t, false))
+    return written + "a render state, which follows STATE";
   return "";
 }
 
@@ -178,6 +317,7 @@ struct Pending {
   int stateLines = 0;
   long long orphanStates = 0;  // state lines of an ignored, repeated STATES block still to skip
   bool statesListed = false;
+  int numberedStates = 0;  // state lines that are only a number
   bool blendLine = false;  // a GL_BLEND line was read: blend factors may follow
   RenderStates states{false, false, false, false};
   std::vector<BindingLine> bindings;
@@ -195,25 +335,41 @@ class RmParser : public SectionReader {
 
  private:
   void startSection(const Line& line) override {
-    section_ = open(line, std::span<const SectionInfo>(kSections), "RM.txt",
+    section_ = open(line, sectionTable(), "RM.txt",
                     "#Models, #2D Textures, #Cube Textures, #Shaders or #Height Map "
                     "(or a per-purpose list: #Terrain, #Terrain2DTextures, "
                     "#TerrainShaders, #Skybox, #CubeMap, #CubeMapShaders, #Fire, "
                     "#FireTextures, #FireShaders)");
   }
 
+  const KeyTable<KeyRow>& keys() const { return keysOf(section_->kind); }
+
+  // Whether a statement starts at token `k`: a key, in as many words as it is written in.
+  bool keyStartsAt(const Line& line, size_t k) const {
+    size_t last = k;
+    return keys().match(line, k, last) || isKeyword(section_->kind, line.tokens[k]);
+  }
+
+  static bool allIntegers(const Line& line) {
+    long long n = 0;
+    for (const Token& t : line.tokens)
+      if (t.quoted || !parseInteger(t.text, n)) return false;
+    return true;
+  }
+
   void sectionLine(const Line& line) override {
     const Kind kind = section_->kind;
-    size_t first = 0;
-    if (iequals(line.tokens[0].text, "ID")) {
+    size_t first = 0, last = 0;
+    const KeyRow* row = keys().match(line, 0, last);
+    if (row && row->key == Key::Id) {
       endRecord();
-      Args args(line, 0, report_);
+      Args args(line, 0, last, report_);
       std::optional<RecordHead> head = startRecord(line, args, section_->purpose);
       if (!head) return;
       current_.emplace();
       current_->head = std::move(*head);
       first = args.position();
-      if (first >= line.tokens.size() || !isKeyword(kind, line.tokens[first].text)) {
+      if (first >= line.tokens.size() || !keyStartsAt(line, first)) {
         current_->head.label = labelOf(line, first);
         return;
       }
@@ -221,112 +377,138 @@ class RmParser : public SectionReader {
       needRecord(line, "a " + std::string(kindName(kind)) + " record");
       return;
     }
-    if (first == 0 && !current_->expectBarePath && !isKeyword(kind, line.tokens[0].text) &&
+    Pending& r = *current_;
+    if (first == 0 && kind == Kind::Shader && allIntegers(line) &&
+        (r.orphanStates > 0 || (r.statesCount && r.stateLines < *r.statesCount))) {
+      numberedState();
+      return;
+    }
+    if (first == 0 && !r.expectBarePath && !keyStartsAt(line, 0) &&
         notes({line.number, line.tokens[0].col, line.endCol() - line.tokens[0].col}))
       return;
-    if (current_->expectBarePath) {
-      current_->expectBarePath = false;
-      if (!isKeyword(kind, line.tokens[0].text)) {
-        std::string path = line.tokens[0].quoted ? std::string(line.tokens[0].text)
-                                                 : std::string(line.span(0, line.tokens.size() - 1));
-        current_->heightMap = PathRef{path, {line.number, line.tokens[0].col,
-                                             line.endCol() - line.tokens[0].col}};
+    if (r.expectBarePath) {
+      r.expectBarePath = false;
+      if (!keyStartsAt(line, 0)) {
+        std::string path = line.tokens[0].quoted
+                               ? std::string(line.tokens[0].text)
+                               : std::string(line.span(0, line.tokens.size() - 1));
+        r.heightMap =
+            PathRef{path, {line.number, line.tokens[0].col, line.endCol() - line.tokens[0].col}};
         return;
       }
     }
     statements(line, first);
   }
 
+  // A state line that is only a number, after STATES n: a code of the program the file was
+  // written for, which phong cannot know (endRecord says how the block is read).
+  void numberedState() {
+    Pending& r = *current_;
+    if (r.orphanStates > 0) {
+      --r.orphanStates;
+      return;
+    }
+    ++r.stateLines;
+    ++r.numberedStates;
+  }
+
   void statements(const Line& line, size_t k) {
+    Pending& r = *current_;
     while (k < line.tokens.size()) {
-      Args args(line, k, report_);
-      if (!statement(args)) return;
+      size_t last = k;
+      const KeyRow* row = keys().match(line, k, last);
+      Args args(line, k, last, report_);
+      if (r.orphanStates > 0 && section_->kind == Kind::Shader &&
+          (row ? row->key == Key::State || row->key == Key::GlState || row->key == Key::BlendFactors
+               : upper(line.tokens[k].text).starts_with("GL_"))) {
+        --r.orphanStates;
+        return;
+      }
+      if (!row) {
+        const Kind kind = section_->kind;
+        std::string hint = didYouMean(keys().near(args.keyword().text));
+        if (hint.empty()) hint = misplaced(kind, args.keyword());
+        if (!unknownKey(args, "keyword", std::string("a ") + kindName(kind) + " record",
+                        expectedKeywords(kind), hint))
+          return;
+        for (++k; k < line.tokens.size() && !keyStartsAt(line, k);) ++k;
+        continue;
+      }
+      if (!statement(args, *row)) return;
       k = args.position();
     }
   }
 
   std::optional<PathRef> readPath(Args& args, const char* what) {
-    Kind kind = section_->kind;
     const Token* t = args.peek();
     std::optional<std::string> p =
-        args.path(what, [kind](std::string_view w) { return isKeyword(kind, w); });
+        args.path(what, [&](size_t k) { return keyStartsAt(args.line(), k); });
     if (!p) return std::nullopt;
     return PathRef{*p, args.placeOf(*t)};
   }
 
   // Reads one statement; false stops the line (after an error).
-  bool statement(Args& args) {
+  bool statement(Args& args, const KeyRow& row) {
     Pending& r = *current_;
-    const std::string kw = upper(args.keyword().text);
-    const Kind kind = section_->kind;
-    if (r.orphanStates > 0 && kind == Kind::Shader && (kw == "STATE" || kw.starts_with("GL_"))) {
-      --r.orphanStates;
-      args.skipToEnd();
-      return true;
-    }
-    if (kw == "FILE" && kind != Kind::Shader) {
-      std::optional<PathRef> p = readPath(args, "a file path");
-      if (!p) return false;
-      r.files.push_back(*p);
-      return true;
-    }
-    if (kind == Kind::Model && kw == "HEIGHTMAP") {
-      Place at = args.keywordPlace();
-      std::optional<PathRef> p = readPath(args, "a height map path (or \"\" for none)");
-      if (!p) return false;
-      if (p->path.empty()) return true;  // HEIGHTMAP "": none
-      if (r.heightMap) {
+    switch (row.key) {
+      case Key::Id: {  // past a record's start: an ID starts a line
+        const Place at = args.keywordPlace();
         report_.error(at.line, at.col, at.length,
-                      "model " + std::to_string(r.head.id) +
-                          " has a second height map: expected one per model");
-        report_.note(r.heightMap->place.line, r.heightMap->place.col, r.heightMap->place.length,
-                     "the first is here");
+                      "unknown keyword '" + std::string(args.keyword().text) + "' in a " +
+                          kindName(section_->kind) + " record: expected " +
+                          expectedKeywords(section_->kind));
         return false;
       }
-      r.heightMap = *p;
-      return true;
-    }
-    if (kind == Kind::Model && (kw == "SCALE" || kw == "OFFSET")) {
-      Place at = args.keywordPlace();
-      std::optional<float> v = args.number(kw == "SCALE" ? "a height per byte value" : "a height");
-      if (!v) return false;
-      std::optional<NumberRef>& into = kw == "SCALE" ? r.heightScale : r.heightOffset;
-      if (into) {
-        report_.error(
-            at.line, at.col, at.length,
-            "a second " + kw + " line in model " + std::to_string(r.head.id) + ": expected one");
-        return false;
+      case Key::File:
+      case Key::TerrainFile: {
+        std::optional<PathRef> p = readPath(args, "a file path");
+        if (!p) return false;
+        r.files.push_back(*p);
+        r.expectBarePath = row.key == Key::TerrainFile;
+        return true;
       }
-      into = NumberRef{*v, at};
-      return args.end();
-    }
-    if (kind == Kind::Model && kw == "TERRAIN_FILE") {
-      std::optional<PathRef> p = readPath(args, "a file path");
-      if (!p) return false;
-      r.files.push_back(*p);
-      r.expectBarePath = true;
-      return true;
-    }
-    if (kind == Kind::Texture || kind == Kind::Cube) {
-      if (kw == "COMPONENT" && kind == Kind::Cube) {
+      case Key::HeightMap:
+        return heightMap(args);
+      case Key::Scale:
+      case Key::Offset: {
+        const bool scale = row.key == Key::Scale;
+        Place at = args.keywordPlace();
+        std::optional<float> v = args.number(scale ? "a height per byte value" : "a height");
+        if (!v) return false;
+        std::optional<NumberRef>& into = scale ? r.heightScale : r.heightOffset;
+        if (into) {
+          report_.error(at.line, at.col, at.length,
+                        "a second " + std::string(row.name) + " line in model " +
+                            std::to_string(r.head.id) + ": expected one");
+          return false;
+        }
+        into = NumberRef{*v, at};
+        return args.end();
+      }
+      case Key::Component: {
         std::optional<PathRef> p = readPath(args, "a face image path");
         if (!p) return false;
         r.components.push_back(*p);
         return true;
       }
-      if (int face = faceIndex(kw); face >= 0 && kind == Kind::Cube) {
+      case Key::Face: {
         Place at = args.keywordPlace();
         std::optional<PathRef> p = readPath(args, "a face image path");
         if (!p) return false;
-        if (r.named[static_cast<size_t>(face)])
+        std::optional<PathRef>& face = r.named[static_cast<size_t>(row.index)];
+        if (face)
           report_.error(at.line, at.col, at.length,
-                        "face " + kw + " given twice in cube texture " + std::to_string(r.head.id));
-        r.named[static_cast<size_t>(face)] = *p;
+                        "face " + std::string(row.name) + " given twice in cube texture " +
+                            std::to_string(r.head.id));
+        face = *p;
         return true;
       }
-      if (kw == "TILING" || kw == "WRAP") return wrap(args, true);
-      if (std::optional<Wrap> w = wrapFromWord(kw); w && kw.starts_with("GL_")) return wrap(args, false);
-      if (kw == "FILTER") {
+      case Key::Tiling:
+      case Key::Wrap:
+        return wrap(args, true);
+      case Key::GlWrap:
+        return wrap(args, false);
+      case Key::Filter: {
         std::optional<Filter> mn = filter(args, "a minification filter");
         if (!mn) return false;
         std::optional<Filter> mg = filter(args, "a magnification filter", true);
@@ -335,96 +517,38 @@ class RmParser : public SectionReader {
         r.sampler.magFilter = *mg;
         return args.end();
       }
-      if (kw == "MINFILTER" || kw == "MAGFILTER") {
-        bool mag = kw == "MAGFILTER";
-        std::optional<Filter> f = filter(args, mag ? "a magnification filter" : "a minification filter", mag);
+      case Key::MinFilter:
+      case Key::MagFilter: {
+        const bool mag = row.key == Key::MagFilter;
+        std::optional<Filter> f =
+            filter(args, mag ? "a magnification filter" : "a minification filter", mag);
         if (!f) return false;
         (mag ? r.sampler.magFilter : r.sampler.minFilter) = *f;
         return args.end();
       }
-    }
-    if (kind == Kind::Shader) {
-      if (kw == "VS" || kw == "FS") {
-        std::optional<PathRef> p = readPath(args, kw == "VS" ? "a vertex shader path" : "a fragment shader path");
+      case Key::Vs:
+      case Key::Fs: {
+        const bool vs = row.key == Key::Vs;
+        std::optional<PathRef> p =
+            readPath(args, vs ? "a vertex shader path" : "a fragment shader path");
         if (!p) return false;
-        (kw == "VS" ? r.vs : r.fs) = *p;
+        (vs ? r.vs : r.fs) = *p;
         return true;
       }
-      if (kw == "UNIFORM" || kw == "ATTRIBUTE") return readBinding(args, r.bindings);
-      const Token* next = args.peek();
-      const bool countFollows = next && !next->text.empty() &&
-                                std::isdigit(static_cast<unsigned char>(next->text[0]));
-      if (kw == "STATES" || (kw == "STATE" && countFollows)) {
-        Place at = args.keywordPlace();
-        std::optional<long long> n = args.integer("the number of state lines");
-        if (!n) return false;
-        if (*n < 0 || *n > 16) {
-          report_.error(at.line, at.col, at.length,
-                        "STATES " + std::to_string(*n) + " is out of range: expected 0 to 16 state lines");
-          return false;
-        }
-        if (r.statesCount) {
-          report_.warning(at.line, at.col, at.length,
-                          "a second STATES block in shader " + std::to_string(r.head.id) +
-                              " (after its own states): ignored, with its " + std::to_string(*n) +
-                              " state line(s)");
-          r.orphanStates = *n;
-          return args.end();
-        }
-        r.statesCount = *n;
-        r.statesPlace = at;
-        r.statesListed = true;
-        return args.end();
+      case Key::Binding:
+        return readBinding(args, r.bindings);
+      case Key::State: {
+        const Token* next = args.peek();
+        if (next && !next->text.empty() && std::isdigit(static_cast<unsigned char>(next->text[0])))
+          return statesCount(args);
+        return stateLine(args);
       }
-      if (kw == "STATE") {
-        const Token* t = args.peek();
-        ++r.stateLines;  // counted even when malformed, so STATES n is not also reported
-        std::optional<std::string_view> w = args.word("a render state (CULLING, DEPTH_TEST, BLEND, ALPHA or ALPHA_TEST)");
-        if (!w) return false;
-        std::string s = upper(*w);
-        if (s == "CULLING" || s == "CULL_FACE" || s == "CULL") r.states.culling = true;
-        else if (s == "DEPTH_TEST" || s == "DEPTH") r.states.depthTest = true;
-        else if (s == "BLEND" || s == "ALPHA") r.states.blend = true;
-        else if (s == "ALPHA_TEST") r.states.alphaTest = true;
-        else {
-          Place at = args.placeOf(*t);
-          report_.error(at.line, at.col, at.length,
-                        "unknown render state '" + std::string(*w) +
-                            "': expected CULLING, DEPTH_TEST, BLEND, ALPHA or ALPHA_TEST");
-          return false;
-        }
-        if (r.statesPlace.line == 0) r.statesPlace = args.keywordPlace();
-        r.statesListed = true;
-        return args.end();
-      }
-      if (kw == "GL_CULL_FACE" || kw == "GL_DEPTH_TEST" || kw == "GL_BLEND") {
-        const Token* t = args.peek();
-        ++r.stateLines;  // counted even when malformed, so STATES n is not also reported
-        std::optional<long long> on = args.integer("0 or 1");
-        if (!on) return false;
-        if (*on != 0 && *on != 1) {
-          Place at = args.placeOf(*t);
-          report_.error(at.line, at.col, at.length,
-                        "expected 0 or 1 after " + kw + ", found " + std::to_string(*on));
-          return false;
-        }
-        bool v = *on == 1;
-        if (kw == "GL_CULL_FACE") r.states.culling = v;
-        if (kw == "GL_DEPTH_TEST") {
-          r.states.depthTest = v;
-          r.depthTestLine = true;
-        }
-        if (r.statesPlace.line == 0) r.statesPlace = args.keywordPlace();
-        if (kw == "GL_BLEND") {
-          r.states.blend = v;
-          r.blendLine = true;
-        }
-        r.statesListed = true;
-        // The blend factors may follow on the same line.
-        if (args.peek() && iequals(args.peek()->text, "GL_SRC_ALPHA")) return true;
-        return args.end();
-      }
-      if (kw == "GL_SRC_ALPHA" && r.blendLine) {
+      case Key::States:
+        return statesCount(args);
+      case Key::GlState:
+        return glState(args, row);
+      case Key::BlendFactors: {
+        if (!r.blendLine) break;
         // Blend factors after a GL_BLEND line: only the usual pair is supported.
         const Token* dst = args.peek();
         if (!dst || !iequals(dst->text, "GL_ONE_MINUS_SRC_ALPHA")) {
@@ -435,35 +559,146 @@ class RmParser : public SectionReader {
         return args.end();
       }
     }
-    Place at = args.keywordPlace();
+    const Place at = args.keywordPlace();
     report_.error(at.line, at.col, at.length,
                   "unknown keyword '" + std::string(args.keyword().text) + "' in a " +
-                      kindName(kind) + " record: expected " + expectedKeywords(kind));
+                      kindName(section_->kind) + " record: expected " +
+                      expectedKeywords(section_->kind));
     return false;
   }
 
-  bool wrap(Args& args, bool keyword) {
-    std::optional<std::string_view> w;
-    const Token* t = keyword ? args.peek() : &args.keyword();
-    if (keyword) {
-      w = args.word("a wrap mode (REPEAT, CLAMP or MIRROR)");
-      if (!w) return false;
-    } else {
-      w = args.keyword().text;
+  bool heightMap(Args& args) {
+    Pending& r = *current_;
+    Place at = args.keywordPlace();
+    std::optional<PathRef> p = readPath(args, "a height map path (or \"\" for none)");
+    if (!p) return false;
+    if (p->path.empty()) return true;  // HEIGHTMAP "": none
+    if (r.heightMap) {
+      report_.error(at.line, at.col, at.length,
+                    "model " + std::to_string(r.head.id) +
+                        " has a second height map: expected one per model");
+      report_.note(r.heightMap->place.line, r.heightMap->place.col, r.heightMap->place.length,
+                   "the first is here");
+      return false;
     }
-    std::optional<Wrap> mode = wrapFromWord(*w);
+    r.heightMap = *p;
+    return true;
+  }
+
+  bool statesCount(Args& args) {
+    Pending& r = *current_;
+    Place at = args.keywordPlace();
+    std::optional<long long> n = args.integer("the number of state lines");
+    if (!n) return false;
+    if (*n < 0 || *n > 16) {
+      report_.error(
+          at.line, at.col, at.length,
+          "STATES " + std::to_string(*n) + " is out of range: expected 0 to 16 state lines");
+      return false;
+    }
+    if (r.statesCount) {
+      report_.warning(at.line, at.col, at.length,
+                      "a second STATES block in shader " + std::to_string(r.head.id) +
+                          " (after its own states): ignored, with its " + std::to_string(*n) +
+                          " state line(s)");
+      r.orphanStates = *n;
+      return args.end();
+    }
+    r.statesCount = *n;
+    r.statesPlace = at;
+    r.statesListed = true;
+    return args.end();
+  }
+
+  bool stateLine(Args& args) {
+    Pending& r = *current_;
+    const Token* t = args.peek();
+    ++r.stateLines;  // counted even when malformed, so STATES n is not also reported
+    const std::string names =
+        keyList(table(kStates, "RM.txt render state").rows(), [](const WordRow&) { return true; });
+    std::optional<std::string_view> w = args.word(("a render state (" + names + ")").c_str());
+    if (!w) return false;
+    std::optional<int> s = wordValue(table(kStates, "RM.txt render state"), *t, false);
+    if (!s) {
+      Place at = args.placeOf(*t);
+      report_.error(at.line, at.col, at.length,
+                    "unknown render state '" + std::string(*w) + "': expected " + names);
+      return false;
+    }
+    switch (*s) {
+      case kCulling:
+        r.states.culling = true;
+        break;
+      case kDepth:
+        r.states.depthTest = true;
+        break;
+      case kBlending:
+        r.states.blend = true;
+        break;
+      default:
+        r.states.alphaTest = true;
+        break;
+    }
+    if (r.statesPlace.line == 0) r.statesPlace = args.keywordPlace();
+    r.statesListed = true;
+    return args.end();
+  }
+
+  bool glState(Args& args, const KeyRow& row) {
+    Pending& r = *current_;
+    const Token* t = args.peek();
+    ++r.stateLines;  // counted even when malformed, so STATES n is not also reported
+    std::optional<long long> on = args.integer("0 or 1");
+    if (!on) return false;
+    if (*on != 0 && *on != 1) {
+      Place at = args.placeOf(*t);
+      report_.error(
+          at.line, at.col, at.length,
+          "expected 0 or 1 after " + std::string(row.name) + ", found " + std::to_string(*on));
+      return false;
+    }
+    const bool v = *on == 1;
+    if (r.statesPlace.line == 0) r.statesPlace = args.keywordPlace();
+    switch (row.index) {
+      case kCullFace:
+        r.states.culling = v;
+        break;
+      case kDepthTest:
+        r.states.depthTest = v;
+        r.depthTestLine = true;
+        break;
+      default:
+        r.states.blend = v;
+        r.blendLine = true;
+        break;
+    }
+    r.statesListed = true;
+    // The blend factors may follow on the same line.
+    size_t last = 0;
+    if (const KeyRow* next =
+            args.atEnd() ? nullptr : keys().match(args.line(), args.position(), last);
+        next && next->key == Key::BlendFactors)
+      return true;
+    return args.end();
+  }
+
+  bool wrap(Args& args, bool keyword) {
+    const Token* t = keyword ? args.peek() : &args.keyword();
+    if (keyword && !args.word("a wrap mode (REPEAT, CLAMP or MIRROR)")) return false;
+    std::optional<Wrap> mode = wrapFromWord(*t);
     if (!mode) {
       Place at = args.placeOf(*t);
-      if (iequals(*w, "LINEAR") || iequals(*w, "NEAREST")) {
+      if (filterFromWord(*t) == Filter::Linear || filterFromWord(*t) == Filter::Nearest) {
         report_.warning(at.line, at.col, at.length,
-                        upper(args.keyword().text) + " " + upper(*w) +
+                        upper(args.keyword().text) + " " + upper(t->text) +
                             " is a filter, not a wrap mode (expected REPEAT, CLAMP or MIRROR): "
                             "using REPEAT");
         current_->sampler.wrap = Wrap::Repeat;
         return args.end();
       }
-      report_.error(at.line, at.col, at.length,
-                    "unknown wrap mode '" + std::string(*w) + "': expected REPEAT, CLAMP or MIRROR");
+      report_.error(
+          at.line, at.col, at.length,
+          "unknown wrap mode '" + std::string(t->text) + "': expected REPEAT, CLAMP or MIRROR");
       return false;
     }
     current_->sampler.wrap = *mode;
@@ -474,9 +709,9 @@ class RmParser : public SectionReader {
     const Token* t = args.peek();
     std::optional<std::string_view> w = args.word(what);
     if (!w) return std::nullopt;
-    std::optional<Filter> f = filterFromWord(*w);
+    std::optional<Filter> f = filterFromWord(*t);
     if (!f && !mag) {
-      if ((f = joinedFilter(*w))) {
+      if ((f = joinedFilter(*t))) {
         Place at = args.placeOf(*t);
         report_.warning(at.line, at.col, at.length,
                         "'" + std::string(*w) + "' is not a GL filter name: read as " +
@@ -486,15 +721,15 @@ class RmParser : public SectionReader {
     if (!f || (mag && *f != Filter::Nearest && *f != Filter::Linear)) {
       Place at = args.placeOf(*t);
       report_.error(at.line, at.col, at.length,
-                    "unknown " + std::string(what).substr(2) + " '" + std::string(*w) + "': expected " +
+                    "unknown " + std::string(what).substr(2) + " '" + std::string(*w) +
+                        "': expected " +
                         (mag ? "NEAREST or LINEAR"
-                             : "NEAREST, LINEAR, NEAREST_MIPMAP_NEAREST, LINEAR_MIPMAP_NEAREST, "
-                               "NEAREST_MIPMAP_LINEAR or LINEAR_MIPMAP_LINEAR"));
+                             : keyList(table(kFilters, "RM.txt filter").rows(),
+                                       [](const WordRow&) { return true; })));
       return std::nullopt;
     }
     return f;
   }
-
   template <class Desc>
   bool checkUnique(std::vector<Desc>& list, const RecordHead& head) {
     return newId(list, head,
@@ -549,7 +784,8 @@ class RmParser : public SectionReader {
         if (!r.components.empty()) {
           if (r.components.size() != 6) {
             needFile(r, ("six COMPONENT lines: found " + std::to_string(r.components.size()) +
-                         "; expected one per face (+X, -X, +Y, -Y, +Z, -Z)").c_str());
+                         "; expected one per face (+X, -X, +Y, -Y, +Z, -Z)")
+                            .c_str());
             return;
           }
           d.layout = CubeLayout::SixFiles;
@@ -558,13 +794,15 @@ class RmParser : public SectionReader {
           if (named != 6 || !r.files.empty()) {
             std::string missingFaces;
             for (size_t i = 0; i < 6; ++i)
-              if (!r.named[i]) missingFaces += std::string(missingFaces.empty() ? "" : ", ") + kFaceNames[i];
-            needFile(r, (r.files.empty() ? "line for the faces " + missingFaces +
-                                               ": named faces need all six of RIGHT, LEFT, TOP, "
-                                               "BOTTOM, FRONT and BACK"
-                                         : std::string("consistent layout: it mixes FILE lines with "
-                                                       "named faces; expected one or the other"))
-                            .c_str());
+              if (!r.named[i])
+                missingFaces += std::string(missingFaces.empty() ? "" : ", ") + faceName(i);
+            needFile(r,
+                     (r.files.empty() ? "line for the faces " + missingFaces +
+                                            ": named faces need all six of RIGHT, LEFT, TOP, "
+                                            "BOTTOM, FRONT and BACK"
+                                      : std::string("consistent layout: it mixes FILE lines with "
+                                                    "named faces; expected one or the other"))
+                         .c_str());
             return;
           }
           d.layout = CubeLayout::NamedFaces;
@@ -592,8 +830,21 @@ class RmParser : public SectionReader {
         if (r.statesCount && *r.statesCount != r.stateLines) {
           report_.error(r.statesPlace.line, r.statesPlace.col, r.statesPlace.length,
                         "STATES " + std::to_string(*r.statesCount) + " but " +
-                            std::to_string(r.stateLines) + " state line(s) follow in shader " + idText);
+                            std::to_string(r.stateLines) + " state line(s) follow in shader " +
+                            idText);
           return;
+        }
+        if (r.numberedStates > 0) {
+          const bool none = r.numberedStates == r.stateLines;
+          report_.warning(r.statesPlace.line, r.statesPlace.col, r.statesPlace.length,
+                          "STATES " + std::to_string(*r.statesCount) + " in shader " + idText +
+                              " is followed by " + std::to_string(r.numberedStates) +
+                              " bare number(s), render-state codes of the program the file "
+                              "was written for: " +
+                              (none ? "read as no states (phong's defaults: depth test on, "
+                                      "culling and blending off)"
+                                    : "they are skipped"));
+          if (none) r.statesListed = false;
         }
         ShaderDesc d{r.head,
                      *r.vs,
@@ -632,7 +883,8 @@ bool readBinding(Args& args, std::vector<BindingLine>& into) {
   }
   const Line& line = args.line();
   const Token& last = line.tokens.back();
-  into.push_back({attribute, std::string(name->text),
+  into.push_back({attribute,
+                  std::string(name->text),
                   std::string(line.span(args.position(), line.tokens.size() - 1)),
                   args.placeOf(*name),
                   {line.number, first->col, last.col + last.width() - first->col}});
@@ -642,6 +894,17 @@ bool readBinding(Args& args, std::vector<BindingLine>& into) {
 
 RmFile parseRm(std::string_view text, std::string_view file, Diagnostics& out) {
   return RmParser(text, file, out).run();
+}
+
+std::vector<KeyPattern> rmKeyPatterns() {
+  std::vector<KeyPattern> out;
+  addPatterns(out, "RM.txt section", sectionTable().rows());
+  for (Kind k : {Kind::Model, Kind::Texture, Kind::Cube, Kind::Shader, Kind::HeightMap})
+    addPatterns(out, std::string("RM.txt ") + kindName(k), keysOf(k).rows());
+  addPatterns(out, "RM.txt wrap mode", table(kWraps, "RM.txt wrap mode").rows(), true);
+  addPatterns(out, "RM.txt filter", table(kFilters, "RM.txt filter").rows(), true);
+  addPatterns(out, "RM.txt render state", table(kStates, "RM.txt render state").rows(), true);
+  return out;
 }
 
 }  // namespace phong

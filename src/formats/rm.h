@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "formats/diagnostics.h"
+#include "formats/keys.h"
 #include "formats/record.h"
 
 namespace phong {
@@ -124,5 +125,8 @@ struct RmFile {
 };
 
 RmFile parseRm(std::string_view text, std::string_view file, Diagnostics& out);
+
+// The rows of the reader's tables: sections, each record kind's keywords and the words of values.
+std::vector<KeyPattern> rmKeyPatterns();
 
 }  // namespace phong

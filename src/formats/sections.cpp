@@ -50,6 +50,24 @@ std::optional<RecordHead> SectionReader::startRecord(const Line& line, Args& arg
   return head;
 }
 
+bool SectionReader::unknownKey(const Args& args, std::string_view noun, std::string_view where,
+                               std::string_view expected, const std::string& hint) {
+  const Place at = args.keywordPlace();
+  const std::string written(args.keyword().text);
+  if (hint.empty() && looksLikeKey(args.keyword())) {
+    report_.warning(at.line, at.col, at.length,
+                    "unknown " + std::string(noun) + " '" + written + "' in " + std::string(where) +
+                        ", close to none phong reads (" + std::string(expected) +
+                        "): skipped with its values, as a key of the program the file was "
+                        "written for");
+    return true;
+  }
+  report_.error(at.line, at.col, at.length,
+                "unknown " + std::string(noun) + " '" + written + "' in " + std::string(where) +
+                    ": expected " + std::string(expected) + (hint.empty() ? "" : "; " + hint));
+  return false;
+}
+
 std::string SectionReader::labelOf(const Line& line, size_t first) {
   return std::string(first < line.tokens.size() ? line.span(first, line.tokens.size() - 1)
                                                 : line.comment);

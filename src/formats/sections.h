@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "formats/diagnostics.h"
+#include "formats/keys.h"
 #include "formats/record.h"
 #include "formats/rm.h"
 #include "formats/text.h"
@@ -36,17 +37,24 @@ class SectionReader {
   // Lines the format skips wherever they stand, as if blank (EM.txt's "----" separators).
   virtual bool ignored(const Line&) const { return false; }
 
-  // The entry of `sections` (records with an upper-case `name`) that a header line names, its
-  // section now open; nothing when the header is malformed or names no section, both reported
-  // ("unknown <fileName> section '#X': expected <expected>"), and its lines are skipped.
+  // The row of `sections` that a header line names by the spelling rules (keys.h), its section
+  // now open; nothing when the header is malformed or names no section, both reported
+  // ("unknown <fileName> section '#X': expected <expected>", and "did you mean" a close one),
+  // and its lines are skipped.
   template <class Info>
-  const Info* open(const Line& header, std::span<const Info> sections, std::string_view fileName,
+  const Info* open(const Line& header, const KeyTable<Info>& sections, std::string_view fileName,
                    std::string_view expected);
 
   // An "ID n" line, `args` at its ID keyword: the record's ID, place and `purpose` (its label is
   // the caller's: labelOf). It counts as a record even when its ID is malformed, which is
   // reported: then nothing, and its lines are skipped quietly (needRecord).
   std::optional<RecordHead> startRecord(const Line& line, Args& args, Purpose purpose);
+  // A statement whose key, at `args`, no row of its record reads. With `hint` (a "did you mean"
+  // naming close keys) or a word no key could be: an error, "unknown <noun> 'X' in <where>:
+  // expected <expected>; <hint>", and false. Otherwise a key of the author's own program: a
+  // warning saying it is skipped, and true (the caller skips its values).
+  bool unknownKey(const Args& args, std::string_view noun, std::string_view where,
+                  std::string_view expected, const std::string& hint);
   // The label after an ID: the line from token `first` on as written, else its comment.
   static std::string labelOf(const Line& line, size_t first);
   // A line outside any record: "expected 'ID n' to start <what> in #X, found '...'", reported
@@ -90,17 +98,18 @@ class SectionReader {
 };
 
 template <class Info>
-const Info* SectionReader::open(const Line& line, std::span<const Info> sections,
+const Info* SectionReader::open(const Line& line, const KeyTable<Info>& sections,
                                 std::string_view fileName, std::string_view expected) {
   std::optional<SectionHeader> h = parseHeader(line, report_);
   const Info* found = nullptr;
   if (h) {
-    for (const Info& s : sections)
-      if (!found && h->name == s.name) found = &s;
-    if (!found)
+    found = sections.find(h->name);
+    if (!found) {
+      const std::string hint = didYouMean(sections.near(h->name));
       report_.error(line.number, line.tokens[0].col, line.endCol() - line.tokens[0].col,
                     "unknown " + std::string(fileName) + " section '" + h->spelled +
-                        "': expected " + std::string(expected));
+                        "': expected " + std::string(expected) + (hint.empty() ? "" : "; " + hint));
+    }
   }
   skipping_ = !found;
   if (!found) return nullptr;

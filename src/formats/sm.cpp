@@ -10,9 +10,12 @@ namespace phong {
 
 const char* lightTypeName(LightType t) {
   switch (t) {
-    case LightType::Directional: return "DIRECTIONAL";
-    case LightType::Point: return "POINT";
-    case LightType::Spot: return "SPOT";
+    case LightType::Directional:
+      return "DIRECTIONAL";
+    case LightType::Point:
+      return "POINT";
+    case LightType::Spot:
+      return "SPOT";
   }
   return "?";
 }
@@ -81,7 +84,7 @@ class SmParser : public SectionReader {
     if (!opened) return;
     section_ = opened->section;
     purpose_ = opened->purpose;
-    if (section_ == Section::Camera && header().name == "CAMERA") {
+    if (section_ == Section::Camera && normalKey(header().name) == "CAMERA") {
       // A single camera without an ID record.
       sm_.cameras.emplace_back();
       sm_.cameras.back().place = {line.number, line.tokens[0].col, line.tokens[0].width()};
@@ -111,16 +114,23 @@ class SmParser : public SectionReader {
         return;
       }
     switch (section_) {
-      case Section::Objects: objectLine(kw, args, line); break;
-      case Section::Lights: lightLine(kw, args, line); break;
-      case Section::Camera: cameraLine(kw, args, line); break;
+      case Section::Objects:
+        objectLine(kw, args, line);
+        break;
+      case Section::Lights:
+        lightLine(kw, args, line);
+        break;
+      case Section::Camera:
+        cameraLine(kw, args, line);
+        break;
       case Section::Fog:
         if (const SmField* f = findSmKeyword(SmRecord::Fog, kw))
           fogLine(*f, kw, args, sm_.fog.value());
         else
           unknown(args, "#FOG", SmRecord::Fog);
         break;
-      case Section::None: break;
+      case Section::None:
+        break;
     }
   }
 
@@ -164,7 +174,8 @@ class SmParser : public SectionReader {
             line.number, line.tokens[0].col, 2,
             "#FOG takes no ID records: expected " + std::string(smKeywordHint(SmRecord::Fog)));
         break;
-      case Section::None: break;
+      case Section::None:
+        break;
     }
   }
 
@@ -174,9 +185,9 @@ class SmParser : public SectionReader {
     const Place at = args.keywordPlace();
     auto [first, fresh] = once.emplace(group, at);
     if (fresh) return true;
-    report_.error(at.line, at.col, at.length,
-                  "a second " + kw + " line in " + record + ": expected one " + group +
-                      " line per record");
+    report_.error(
+        at.line, at.col, at.length,
+        "a second " + kw + " line in " + record + ": expected one " + group + " line per record");
     report_.note(first->second.line, first->second.col, first->second.length,
                  "the first " + std::string(group) + " line of " + record + " is here");
     return false;
@@ -755,9 +766,9 @@ class SmParser : public SectionReader {
     if (!l.hasType || !l.hasPos || !l.hasColor) {
       report_.error(at.line, at.col, 2,
                     "light " + id + " has no " +
-                        (!l.hasType ? "TYPE line: expected TYPE DIRECTIONAL, POINT or SPOT"
-                                    : !l.hasPos ? "POS/DIR line: expected POS/DIR x, y, z"
-                                                : "COLOR line: expected COLOR r, g, b"));
+                        (!l.hasType  ? "TYPE line: expected TYPE DIRECTIONAL, POINT or SPOT"
+                         : !l.hasPos ? "POS/DIR line: expected POS/DIR x, y, z"
+                                     : "COLOR line: expected COLOR r, g, b"));
       return;
     }
     if (d.type == LightType::Directional && l.posRead && d.posDir == glm::vec3(0.0f)) {
@@ -766,9 +777,10 @@ class SmParser : public SectionReader {
       return;
     }
     if (d.type == LightType::Directional && d.motion == Motion::Circle) {
-      report_.warning(l.motionPlace.line, l.motionPlace.col, l.motionPlace.length,
-                      "directional light " + id +
-                          " has MOVING CIRCLE: a direction has no position to move; it stays fixed");
+      report_.warning(
+          l.motionPlace.line, l.motionPlace.col, l.motionPlace.length,
+          "directional light " + id +
+              " has MOVING CIRCLE: a direction has no position to move; it stays fixed");
       d.motion = Motion::None;
     }
     if (newId(sm_.lights, d.head, "duplicate light ID " + id)) sm_.lights.push_back(std::move(d));

@@ -143,31 +143,24 @@ const char* smRecordName(SmRecord r) {
   return "?";
 }
 
-std::span<const SmSectionInfo> smSections() {
+const KeyTable<SmSectionInfo>& smSections() {
   static constexpr SmSectionInfo kSections[] = {
-      {"OBJECTS", SmSection::Objects, Purpose::General},
-      {"OBJECT", SmSection::Objects, Purpose::General},
-      {"TERRAIN", SmSection::Objects, Purpose::Terrain},
-      {"TERRAINS", SmSection::Objects, Purpose::Terrain},
-      {"SKYBOX", SmSection::Objects, Purpose::Skybox},
-      {"FIRE", SmSection::Objects, Purpose::Fire},
-      {"LIGHTS", SmSection::Lights, Purpose::General},
-      {"LIGHT", SmSection::Lights, Purpose::General},
-      {"CAMERA", SmSection::Camera, Purpose::General},
-      {"CAMERAS", SmSection::Camera, Purpose::General},
-      {"FOG", SmSection::Fog, Purpose::General},
+      {"#Objects", "OBJECT*", SmSection::Objects, Purpose::General},
+      {"#Terrain", "TERRAIN*", SmSection::Objects, Purpose::Terrain},
+      {"#Skybox", "SKYBOX*|SKY BOX*", SmSection::Objects, Purpose::Skybox},
+      {"#Fire", "FIRE*", SmSection::Objects, Purpose::Fire},
+      {"#LIGHTS", "LIGHT*", SmSection::Lights, Purpose::General},
+      {"#CAMERA", "CAMERA*", SmSection::Camera, Purpose::General},
+      {"#FOG", "FOG", SmSection::Fog, Purpose::General},
   };
-  return kSections;
+  static const KeyTable<SmSectionInfo> table{std::span<const SmSectionInfo>(kSections)};
+  return checkedTable(table, "SM.txt section");
 }
 
 SmSection smSectionOf(std::string_view name, Purpose* purpose) {
-  for (const SmSectionInfo& s : smSections())
-    if (name == s.name) {
-      if (purpose) *purpose = s.purpose;
-      return s.section;
-    }
-  if (purpose) *purpose = Purpose::General;
-  return SmSection::None;
+  const SmSectionInfo* s = smSections().find(name);
+  if (purpose) *purpose = s ? s->purpose : Purpose::General;
+  return s ? s->section : SmSection::None;
 }
 
 std::span<const SmField> smKeywords(SmRecord record) {

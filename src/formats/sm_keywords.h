@@ -8,6 +8,7 @@
 #include <string>
 #include <string_view>
 
+#include "formats/keys.h"
 #include "formats/rm.h"
 #include "formats/text.h"
 
@@ -15,14 +16,15 @@ namespace phong {
 
 enum class SmSection { None, Objects, Lights, Camera, Fog };
 
-// The sections a header may name (its upper-case name without blanks, "LIGHTS"), and for an
-// object section what its objects are for (#Skybox).
+// The sections a header may name, spelt by keys.h's rules, and for an object section what its
+// objects are for (#Skybox).
 struct SmSectionInfo {
   const char* name;
+  const char* spellings;
   SmSection section;
   Purpose purpose;
 };
-std::span<const SmSectionInfo> smSections();
+const KeyTable<SmSectionInfo>& smSections();
 // The section `headerName` names, or None.
 SmSection smSectionOf(std::string_view headerName, Purpose* purpose = nullptr);
 
