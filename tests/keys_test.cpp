@@ -14,6 +14,8 @@
 
 #include "formats/em.h"
 #include "formats/rm.h"
+#include "formats/sm.h"
+#include "formats/sm_keywords.h"
 #include "parse_dump.h"
 #include "parsed.h"
 #include "support.h"
@@ -76,6 +78,7 @@ TEST(KeySpelling, EveryReaderTableIsFreeOfConflicts) {
   // Each table is checked where a reader builds it; building them all here runs every check.
   std::vector<KeyPattern> all = rmKeyPatterns();
   for (KeyPattern& p : emKeyPatterns()) all.push_back(p);
+  for (KeyPattern& p : smKeyPatterns()) all.push_back(p);
   std::set<std::string> tables;
   for (const KeyPattern& p : all) tables.insert(p.table);
   for (const std::string& t : tables) {
@@ -129,7 +132,7 @@ std::vector<std::string> habits(const std::string& spelling, bool value) {
   const std::vector<std::string> separators =
       value ? std::vector<std::string>{"", "_", "-"} : std::vector<std::string>{"", "_", "-", " "};
   for (const std::string& sep : separators)
-    for (const std::function<std::string(std::string)> casing :
+    for (const std::function<std::string(std::string)>& casing :
          {std::function<std::string(std::string)>([](std::string s) { return s; }),
           std::function<std::string(std::string)>(lower),
           std::function<std::string(std::string)>(camel)}) {
@@ -186,15 +189,16 @@ Reader reader(const char* key, Parse parse) {
   };
 }
 
-// Every row of `patterns` must be spelt canonically in `fixture` (a clean file); each of its
-// spellings in each habit must read as the canonical one does.
-void expectEverySpellingReads(const std::vector<KeyPattern>& patterns, const std::string& fixture,
+// Every row of `patterns` must be spelt canonically in the fixture of its table (a clean file);
+// each of its spellings in each habit must read as the canonical one does.
+void expectEverySpellingReads(const std::vector<KeyPattern>& patterns,
+                              const std::function<std::string(const std::string&)>& fixtureOf,
                               const Reader& read) {
-  size_t problems = 0;
-  const std::string canonical = read(fixture, problems);
-  ASSERT_EQ(problems, 0u) << canonical;
-  size_t tried = 0;
+  size_t problems = 0, tried = 0;
   for (const KeyPattern& p : patterns) {
+    const std::string fixture = fixtureOf(p.table);
+    const std::string canonical = read(fixture, problems);
+    ASSERT_EQ(problems, 0u) << p.table << ":\n" << canonical;
     const bool section = p.name[0] == '#';
     const std::string name = p.name;
     std::set<std::string> seen;
@@ -328,7 +332,9 @@ FS f.fs
 )";
 
 TEST(KeySpelling, EveryRmRowReadsInEveryHabit) {
-  expectEverySpellingReads(rmKeyPatterns(), kRmFixture, reader<RmFile>("rm", parseRm));
+  expectEverySpellingReads(
+      rmKeyPatterns(), [](const std::string&) { return kRmFixture; },
+      reader<RmFile>("rm", parseRm));
 }
 
 // Every EM.txt key spelt canonically, once at least, where it is valid.
@@ -364,7 +370,51 @@ OtherData 1 2
 )";
 
 TEST(KeySpelling, EveryEmRowReadsInEveryHabit) {
-  expectEverySpellingReads(emKeyPatterns(), kEmFixture, reader<EmFile>("em", parseEm));
+  expectEverySpellingReads(
+      emKeyPatterns(), [](const std::string&) { return kEmFixture; },
+      reader<EmFile>("em", parseEm));
+}
+
+// SM.txt's records share spellings (TYPE, POSITION, SPEED), each with its own rows: a fixture
+// per table, each row spelt canonically in it.
+std::string smFixture(const std::string& table) {
+  if (table == "SM.txt section")
+    return "#Objects 1\nID 0\nMODEL 0\nSHADER 0\n#Terrain 1\nID 1\nMODEL 0\nSHADER 0\n"
+           "#Skybox 1\nID 2\nMODEL 0\nSHADER 0\n#Fire 1\nID 3\nMODEL 0\nSHADER 0\n"
+           "#LIGHTS 1\nID 0\nPOS/DIR 0 1 0\nTYPE POINT\nCOLOR 1 1 1\n#CAMERA\nID 0\nNEAR 0.1\n"
+           "#FOG\nFOG_START 1\n";
+  if (table == "SM.txt object")
+    return "#Objects 1\nID 0\nMODEL 0\nNUM_TEXTURES 1\nTEXTURE 0\nNUM_CUBE_TEXTURES 1\n"
+           "CUBETEX 0\nSHADER 0\nNUM_LIGHTS 1\nLIGHT 0\nNUM_SPECIFIC_PARAMETER 5\n"
+           "SPECULAR_POWER 20\nREFLECTIVITY 0.5\nREFRACTION_INDEX 1.5\nFIRE_DMAX 0.1\n"
+           "HEIGHT_SCALE 2\nPOSITION 1 2 3\nROTATION 0 1 0\nSCALE 1 1 1\nTILING_FACTOR 2\n"
+           "VISIBLE 1\nAMBIENT_WEIGHT 0.5\nCAST_SHADOW 1\nRECEIVE_SHADOW 0\nTYPE rock\n"
+           "HEIGHTMAP 0\nFOG_COLOR 1 1 1\nFOG_START 5\nFOG_RANGE 10\n";
+  if (table == "SM.txt camera")
+    return "#CAMERA\nPOSITION 0 1 5\nTARGET 0 0 0\nUP 0 1 0\nNEAR 0.1\nFAR 100\nFOV 0.8\n"
+           "ASPECT 1.5\nSPEED 10\nSPEED_ROT 1\n";
+  if (table == "SM.txt ambient") return "#LIGHTS\nAMBIENTCOLOR 0.2 0.2 0.2\nAMBIENTWEIGHT 0.5\n";
+  if (table == "SM.txt fog") return "#FOG\nFOG_COLOR 0.5 0.5 0.5\nFOG_START 1\nFOG_RANGE 20\n";
+  // The lights, and the words of their values.
+  return "#LIGHTS\nLIGHTSCOUNT 3\nID 0\nPOS/DIR 0 -1 0\nTYPE DIRECTIONAL\nCOLOR 1 1 1\n"
+         "SPECULAR_COLOR 1 1 1\nID 1\nPOS/DIR 0 2 0\nTYPE POINT\nCOLOR 1 0 0\nMOVING CIRCLE\n"
+         "RADIUS 2\nSPEED 30\nRANGE 10\nSHADOW ON\nSHADOW_SIZE 512\nSHADOW_SOFTNESS 2\n"
+         "OBJECT 0\nID 2\nPOS/DIR 0 3 0\nTYPE SPOT\nCOLOR 0 1 0\nMOVING NONE\n"
+         "SPOT_DIRECTION 0 -1 0\nSPOT_ANGLE 10 20\nSHADOW OFF\n";
+}
+
+TEST(KeySpelling, EverySmRowReadsInEveryHabit) {
+  expectEverySpellingReads(smKeyPatterns(), smFixture, reader<SmFile>("sm", parseSm));
+}
+
+TEST(KeySpelling, EveryRowsCanonicalSpellingIsOneOfItsSpellings) {
+  std::vector<KeyPattern> all = rmKeyPatterns();
+  for (KeyPattern& p : emKeyPatterns()) all.push_back(p);
+  for (KeyPattern& p : smKeyPatterns()) all.push_back(p);
+  for (const KeyPattern& p : all) {
+    const std::string name = normalKey(p.name[0] == '#' ? p.name.substr(1) : p.name);
+    EXPECT_TRUE(has(spellingsOf(p.spellings), name)) << p.table << ": " << p.name;
+  }
 }
 
 // ---- What is not a key ----

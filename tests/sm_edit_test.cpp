@@ -169,14 +169,15 @@ TEST(SmEdit, InsertsAMissingFieldInTheRecordsStyle) {
 }
 
 TEST(SmEdit, ShadowFieldsInsertedReplacedAndRefused) {
-  Edited e = edit(kCourse, {"light.0.SHADOW=ON", "light.0.SHADOW_SIZE=2048",
-                            "light.0.SHADOW_SOFTNESS=0.5", "object.0.CAST_SHADOW=0",
-                            "object.0.receive_shadow=OFF"});
+  Edited e =
+      edit(kCourse, {"light.0.SHADOW=ON", "light.0.SHADOW_SIZE=2048", "light.0.SHADOW_SOFTNESS=0.5",
+                     "object.0.CAST_SHADOW=0", "object.0.receive_shadow=OFF"});
   ASSERT_TRUE(e.text) << phong::format(e.diags);
   const std::string on = replacedOnce(
       replacedOnce(kCourse, "SPEED 0\r\n",
                    "SPEED 0\r\nSHADOW ON\r\nSHADOW_SIZE 2048\r\nSHADOW_SOFTNESS 0.5\r\n"),
-      "SCALE\t1.0,\t1.0,\t1.0\r\n", "SCALE\t1.0,\t1.0,\t1.0\r\nCAST_SHADOW 0\r\nRECEIVE_SHADOW OFF\r\n");
+      "SCALE\t1.0,\t1.0,\t1.0\r\n",
+      "SCALE\t1.0,\t1.0,\t1.0\r\nCAST_SHADOW 0\r\nRECEIVE_SHADOW OFF\r\n");
   EXPECT_EQ(*e.text, on);
   const phong::SmFile sm = parse(*e.text);
   EXPECT_TRUE(sm.lights[0].shadow);
@@ -374,7 +375,7 @@ TEST(SmEdit, EveryFieldKeywordIsRead) {
        {phong::SmRecord::Object, phong::SmRecord::Light, phong::SmRecord::Camera,
         phong::SmRecord::Ambient, phong::SmRecord::Fog})
     for (const phong::SmField& f : phong::smFields(r))
-      for (const char* keyword : f.keywords) {
+      for (const std::string& keyword : phong::spellingsOf(f.spellings, "_")) {
         SCOPED_TRACE(keyword);
         std::string value = f.value == phong::SmValue::LightType ? "POINT"
                             : f.value == phong::SmValue::Motion  ? "NONE"

@@ -35,13 +35,18 @@ TEST(SmFreeText, AfterTheLastCamera) {
 }
 
 TEST(SmFreeText, WithoutABreakItIsAnUnknownKeyword) {
+  // A word close to none is a key of the author's program, skipped; one close to a key is an
+  // error that names it.
   Parsed p = parse(kObjects + "MATERIAL 0\n");
-  expectError(p, 5, {"unknown keyword 'MATERIAL' in an object record"});
+  expectOneWarning(p, 5, {"unknown keyword 'MATERIAL' in an object record", "skipped"});
+  p = parse(kObjects + "MODLE 0\n");
+  expectError(p, 5, {"unknown keyword 'MODLE' in an object record", "did you mean 'MODEL'?"});
 }
 
 TEST(SmFreeText, BeforeTheCountIsReachedItIsAnUnknownKeyword) {
   Parsed p = parse("#Objects: 2\nID 0\nMODEL 0\nSHADER 0\n\nMATERIAL 0\nID 1\nMODEL 0\nSHADER 0\n");
-  expectError(p, 6, {"unknown keyword 'MATERIAL'"});
+  expectOneWarning(p, 6, {"unknown keyword 'MATERIAL'", "skipped"});
+  EXPECT_EQ(p.sm.objects.size(), 2u);
 }
 
 }  // namespace

@@ -258,8 +258,8 @@ TEST(SmKeywords, EverySpellingIsReadIntoTheFieldItNames) {
         ADD_FAILURE() << "no probe for " << smRecordName(record) << " keyword " << f.name;
         continue;
       }
-      for (const char* keyword : f.keywords)
-        for (const std::string& spelled : {std::string(keyword), lower(keyword)}) {
+      for (const std::string& keyword : spellingsOf(f.spellings, "_"))
+        for (const std::string& spelled : {keyword, lower(keyword)}) {
           const std::string text = sceneWith(record, f, spelled + " " + p.values + "\n" + p.after);
           SCOPED_TRACE(text);
           Diagnostics d;
@@ -306,16 +306,14 @@ TEST(SmKeywords, NoSpellingIsListedTwiceWhereALineCouldMeanBoth) {
   auto spellings = [](SmRecord r) {
     std::vector<std::string> out;
     for (const SmField& f : smKeywords(r))
-      for (const char* k : f.keywords) out.push_back(k);
+      for (const std::string& k : spellingsOf(f.spellings)) out.push_back(k);
     return out;
   };
   for (SmRecord record : kRecords) {
     std::set<std::string> seen;
     std::set<std::string> names;
-    for (const std::string& k : spellings(record)) {
+    for (const std::string& k : spellings(record))
       EXPECT_TRUE(seen.insert(k).second) << k << " twice in " << smRecordName(record);
-      EXPECT_EQ(k, upper(k)) << "spellings are upper case";
-    }
     for (const SmField& f : smKeywords(record))
       EXPECT_TRUE(names.insert(f.name).second) << f.name << " names two keywords";
   }
@@ -343,12 +341,10 @@ TEST(SmKeywords, TheWritersFieldsAreTheTablesFields) {
     EXPECT_FALSE(fields.empty());
     for (const SmField& f : smKeywords(record)) {
       EXPECT_EQ(findSmField(record, f.name, true), f.edited() ? &f : nullptr) << f.name;
-      for (const char* k : f.keywords) {
-        const bool twoWords = std::string_view(k).find(' ') != std::string_view::npos;
-        EXPECT_EQ(findSmKeyword(record, k), twoWords ? nullptr : &f) << k;
-        EXPECT_EQ(findSmField(record, lower(k), false), f.edited() && !twoWords ? &f : nullptr)
-            << k;
-        EXPECT_EQ(findSmField(record, k, true), f.edited() && !twoWords ? &f : nullptr) << k;
+      for (const std::string& k : spellingsOf(f.spellings, "_")) {
+        EXPECT_EQ(findSmKeyword(record, k), &f) << k;
+        EXPECT_EQ(findSmField(record, lower(k), false), f.edited() ? &f : nullptr) << k;
+        EXPECT_EQ(findSmField(record, k, true), f.edited() ? &f : nullptr) << k;
       }
     }
   }
@@ -369,20 +365,23 @@ TEST(SmKeywords, TwoWordSpellingsAreALinesFirstTwoWords) {
   EXPECT_EQ(last, 0u);
   EXPECT_EQ(smKeywordOf(SmRecord::Camera, lines[3], last), "SPEED");
   EXPECT_EQ(last, 0u);
-  EXPECT_EQ(smKeywordOf(SmRecord::Camera, lines[4], last), "SPEED");
-  EXPECT_EQ(last, 1u);
+  // A colon ends a keyword: "MOVING:" is one.
+  EXPECT_EQ(smKeywordOf(SmRecord::Camera, lines[4], last), "MOVING");
+  EXPECT_EQ(last, 0u);
   // Only where the record's table has such a spelling.
   EXPECT_EQ(smKeywordOf(SmRecord::Light, lines[0], last), "MOVING");
   EXPECT_EQ(last, 0u);
-  EXPECT_EQ(findSmField(SmRecord::Camera, "MOVING SPEED", true), nullptr);
+  EXPECT_EQ(findSmField(SmRecord::Camera, "MOVING SPEED", true),
+            findSmField(SmRecord::Camera, "SPEED", true));
 }
 
 TEST(SmKeywords, HeaderlessFogIsTheFogsFogSpellings) {
   std::vector<std::string> found;
   for (const SmField& f : smKeywords(SmRecord::Fog))
-    for (const char* k : f.keywords)
+    for (const std::string& k : spellingsOf(f.spellings, "_"))
       if (findHeaderlessFog(k) == &f) found.push_back(k);
-  EXPECT_EQ(found, (std::vector<std::string>{"FOG_COLOR", "FOG_START", "FOG_RANGE", "FOG_LENGTH"}));
+  EXPECT_EQ(found, (std::vector<std::string>{"FOG_COLOR", "FOG_COLOUR", "FOG_START", "FOG_RANGE",
+                                             "FOG_LENGTH"}));
   EXPECT_EQ(findHeaderlessFog("START"), nullptr);
   EXPECT_EQ(findHeaderlessFog("fog_start"), findSmKeyword(SmRecord::Fog, "START"));
   Diagnostics d;

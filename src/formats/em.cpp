@@ -26,10 +26,7 @@ constexpr SectionInfo kSections[] = {
     {"#Effects", "EFFECT*", Section::Effects},
 };
 
-const KeyTable<SectionInfo>& sectionTable() {
-  static const KeyTable<SectionInfo> table{std::span<const SectionInfo>(kSections)};
-  return checkedTable(table, "EM.txt section");
-}
+const KeyTable<SectionInfo>& sectionTable() { return tableOf<kSections>("EM.txt section"); }
 
 enum class Key {
   None,
@@ -87,17 +84,15 @@ constexpr KeyRow kEffectKeys[] = {
 // clang-format on
 
 const KeyTable<KeyRow>& keysOf(Section section) {
-  static const KeyTable<KeyRow> shaders{std::span<const KeyRow>(kShaderKeys)},
-      fbo{std::span<const KeyRow>(kFboKeys)}, effects{std::span<const KeyRow>(kEffectKeys)};
   switch (section) {
     case Section::Shaders:
-      return checkedTable(shaders, "EM.txt #Shaders");
+      return tableOf<kShaderKeys>("EM.txt #Shaders");
     case Section::Fbo:
-      return checkedTable(fbo, "EM.txt #FBO");
+      return tableOf<kFboKeys>("EM.txt #FBO");
     case Section::Effects:
       break;
   }
-  return checkedTable(effects, "EM.txt #Effects");
+  return tableOf<kEffectKeys>("EM.txt #Effects");
 }
 
 std::string expectedKeys(Section section) {

@@ -163,12 +163,7 @@ bool looksLikeKey(const Token& t) {
 void SpellingIndex::add(size_t row, std::string_view name, std::string_view patterns) {
   if (names_.size() <= row) names_.resize(row + 1);
   names_[row] = std::string(name);
-  std::vector<std::string> spellings = spellingsOf(patterns);
-  // The canonical name is always a spelling of its row.
-  if (const std::string n = normalKey(name);
-      std::find(spellings.begin(), spellings.end(), n) == spellings.end())
-    spellings.push_back(n);
-  for (const std::string& s : spellings) {
+  for (const std::string& s : spellingsOf(patterns)) {
     auto [it, fresh] = rows_.emplace(s, row);
     if (!fresh && it->second != row)
       conflicts_.push_back("'" + s + "' spells both " + names_[it->second] + " and " +
@@ -202,17 +197,21 @@ std::optional<size_t> SpellingIndex::match(const Line& line, size_t first, size_
 std::vector<size_t> SpellingIndex::near(std::string_view written) const {
   const std::string w = normalKey(written);
   if (w.empty()) return {};
-  // The best score of each row: 0 for a prefix or an abbreviation, else 1 + its edits.
+  // The best score of each row, the lowest the closest.
   std::vector<std::pair<size_t, size_t>> scored;  // score, row
-  for (const auto& [s, row] : all_) {
+  for (const auto& entry : all_) {
+    const std::string& s = entry.first;
+    const size_t row = entry.second;
+    // A prefix scores 0; a slip, its edits; an abbreviation, the letters it leaves out.
     size_t score = SIZE_MAX;
-    if (w.size() < s.size() &&
-        (s.starts_with(w) ||
-         (w.size() >= 2 && w[0] == s[0] && w.size() * 2 >= s.size() && isSubsequence(w, s))))
+    if (w.size() < s.size() && s.starts_with(w))
       score = 0;
     else if (const size_t d = editDistance(w, s);
              d <= allowedEdits(std::max(w.size(), s.size())) && d < std::min(w.size(), s.size()))
-      score = 1 + d;
+      score = d;
+    else if (w.size() >= 2 && w.size() < s.size() && w[0] == s[0] && w.size() * 2 >= s.size() &&
+             isSubsequence(w, s))
+      score = s.size() - w.size();
     if (score == SIZE_MAX) continue;
     auto same =
         std::find_if(scored.begin(), scored.end(), [&](auto& p) { return p.second == row; });

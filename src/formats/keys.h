@@ -17,6 +17,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <unordered_map>
 #include <vector>
 
@@ -38,7 +39,7 @@ bool looksLikeKey(const Token& t);
 // spelling and pattern, and whether it is a value's word (one token, no colon) or a key.
 struct KeyPattern {
   std::string table;
-  const char* name;
+  std::string name;
   const char* spellings;
   bool value = false;
 };
@@ -64,12 +65,22 @@ class SpellingIndex {
   std::vector<std::string> conflicts_;
 };
 
-// A table of rows (anything with `name`, the canonical spelling, and `spellings`, a pattern).
+// A row's canonical spelling, as messages name it: its `writtenKeyword()` where it has one, else
+// its `name`.
+template <class Row>
+std::string spelt(const Row& r) {
+  if constexpr (requires { r.writtenKeyword(); })
+    return r.writtenKeyword();
+  else
+    return r.name;
+}
+
+// A table of rows (anything with `spellings`, a pattern, and a canonical spelling: spelt).
 template <class Row>
 class KeyTable {
  public:
   explicit KeyTable(std::span<const Row> rows) : rows_(rows) {
-    for (size_t i = 0; i < rows.size(); ++i) index_.add(i, rows[i].name, rows[i].spellings);
+    for (size_t i = 0; i < rows.size(); ++i) index_.add(i, spelt(rows[i]), rows[i].spellings);
   }
 
   std::span<const Row> rows() const { return rows_; }
@@ -99,6 +110,14 @@ const KeyTable<Row>& checkedTable(const KeyTable<Row>& table, const char* name) 
   return table;
 }
 
+// The table of a constant array of rows, built at its first use and checked for conflicts then.
+template <const auto& rows>
+const auto& tableOf(const char* name) {
+  using Row = std::remove_cvref_t<decltype(rows[0])>;
+  static const KeyTable<Row> built{std::span<const Row>(rows)};
+  return checkedTable(built, name);
+}
+
 // "did you mean 'X'?" for the rows `near` found, or "" when it found none.
 template <class Row>
 std::string didYouMean(const std::vector<const Row*>& near) {
@@ -107,7 +126,7 @@ std::string didYouMean(const std::vector<const Row*>& near) {
     out += std::string(i == 0                 ? ""
                        : i + 1 == near.size() ? " or "
                                               : ", ") +
-           "'" + near[i]->name + "'";
+           "'" + spelt(*near[i]) + "'";
   return out.empty() ? out : "did you mean " + out + "?";
 }
 
@@ -115,15 +134,15 @@ std::string didYouMean(const std::vector<const Row*>& near) {
 template <class Row>
 void addPatterns(std::vector<KeyPattern>& out, const std::string& table, std::span<const Row> rows,
                  bool value = false) {
-  for (const Row& r : rows) out.push_back({table, r.name, r.spellings, value});
+  for (const Row& r : rows) out.push_back({table, spelt(r), r.spellings, value});
 }
 
 // "A, B or C": the names of `rows` for which `shown` is true.
 template <class Row, class Shown>
 std::string keyList(std::span<const Row> rows, Shown shown) {
-  std::vector<const char*> names;
+  std::vector<std::string> names;
   for (const Row& r : rows)
-    if (shown(r)) names.push_back(r.name);
+    if (shown(r)) names.push_back(spelt(r));
   std::string out;
   for (size_t i = 0; i < names.size(); ++i)
     out += std::string(i == 0 ? "" : i + 1 == names.size() ? " or " : ", ") + names[i];

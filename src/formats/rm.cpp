@@ -98,10 +98,7 @@ constexpr SectionInfo kSections[] = {
 };
 // clang-format on
 
-const KeyTable<SectionInfo>& sectionTable() {
-  static const KeyTable<SectionInfo> table{std::span<const SectionInfo>(kSections)};
-  return checkedTable(table, "RM.txt section");
-}
+const KeyTable<SectionInfo>& sectionTable() { return tableOf<kSections>("RM.txt section"); }
 
 enum class Key {
   Id,
@@ -232,41 +229,38 @@ constexpr WordRow kStates[] = {
 };
 // clang-format on
 
-template <class Row, size_t N>
-const KeyTable<Row>& table(const Row (&rows)[N], const char* name) {
-  // One table per array: built at its first use, checked for conflicts then.
-  static const KeyTable<Row> built{std::span<const Row>(rows)};
-  return checkedTable(built, name);
-}
-
 const KeyTable<KeyRow>& keysOf(Kind kind) {
   switch (kind) {
     case Kind::Model:
-      return table(kModelKeys, "RM.txt model");
+      return tableOf<kModelKeys>("RM.txt model");
     case Kind::HeightMap:
-      return table(kHeightMapKeys, "RM.txt height map");
+      return tableOf<kHeightMapKeys>("RM.txt height map");
     case Kind::Texture:
-      return table(kTextureKeys, "RM.txt 2D texture");
+      return tableOf<kTextureKeys>("RM.txt 2D texture");
     case Kind::Cube:
-      return table(kCubeKeys, "RM.txt cube texture");
+      return tableOf<kCubeKeys>("RM.txt cube texture");
     case Kind::Shader:
       break;
   }
-  return table(kShaderKeys, "RM.txt shader");
+  return tableOf<kShaderKeys>("RM.txt shader");
 }
 
+const KeyTable<WordRow>& wraps() { return tableOf<kWraps>("RM.txt wrap mode"); }
+const KeyTable<WordRow>& filters() { return tableOf<kFilters>("RM.txt filter"); }
+const KeyTable<WordRow>& renderStates() { return tableOf<kStates>("RM.txt render state"); }
+
 std::optional<Wrap> wrapFromWord(const Token& t) {
-  std::optional<int> w = wordValue(table(kWraps, "RM.txt wrap mode"), t, false);
+  std::optional<int> w = wordValue(wraps(), t, false);
   return w ? std::optional<Wrap>(static_cast<Wrap>(*w)) : std::nullopt;
 }
 
 std::optional<Filter> filterFromWord(const Token& t) {
-  std::optional<int> f = wordValue(table(kFilters, "RM.txt filter"), t, false);
+  std::optional<int> f = wordValue(filters(), t, false);
   return f ? std::optional<Filter>(static_cast<Filter>(*f)) : std::nullopt;
 }
 
 std::optional<Filter> joinedFilter(const Token& t) {
-  std::optional<int> f = wordValue(table(kJoinedFilters, "RM.txt joined filter"), t, false);
+  std::optional<int> f = wordValue(tableOf<kJoinedFilters>("RM.txt joined filter"), t, false);
   return f ? std::optional<Filter>(static_cast<Filter>(*f)) : std::nullopt;
 }
 
@@ -295,8 +289,7 @@ std::string misplaced(Kind kind, const Token& t) {
       return written + "a keyword of " + kindName(other) + " records";
   if (wrapFromWord(t) || filterFromWord(t) || joinedFilter(t))
     return written + "a wrap mode or a filter, which follows TILING, WRAP or FILTER";
-  if (wordValue(table(kStates, "RM.txt render state"), t, false))
-    return written + "a render state, which follows STATE";
+  if (wordValue(renderStates(), t, false)) return written + "a render state, which follows STATE";
   return "";
 }
 
@@ -614,11 +607,10 @@ class RmParser : public SectionReader {
     Pending& r = *current_;
     const Token* t = args.peek();
     ++r.stateLines;  // counted even when malformed, so STATES n is not also reported
-    const std::string names =
-        keyList(table(kStates, "RM.txt render state").rows(), [](const WordRow&) { return true; });
+    const std::string names = keyList(renderStates().rows(), [](const WordRow&) { return true; });
     std::optional<std::string_view> w = args.word(("a render state (" + names + ")").c_str());
     if (!w) return false;
-    std::optional<int> s = wordValue(table(kStates, "RM.txt render state"), *t, false);
+    std::optional<int> s = wordValue(renderStates(), *t, false);
     if (!s) {
       Place at = args.placeOf(*t);
       report_.error(at.line, at.col, at.length,
@@ -724,8 +716,7 @@ class RmParser : public SectionReader {
                     "unknown " + std::string(what).substr(2) + " '" + std::string(*w) +
                         "': expected " +
                         (mag ? "NEAREST or LINEAR"
-                             : keyList(table(kFilters, "RM.txt filter").rows(),
-                                       [](const WordRow&) { return true; })));
+                             : keyList(filters().rows(), [](const WordRow&) { return true; })));
       return std::nullopt;
     }
     return f;
@@ -901,9 +892,9 @@ std::vector<KeyPattern> rmKeyPatterns() {
   addPatterns(out, "RM.txt section", sectionTable().rows());
   for (Kind k : {Kind::Model, Kind::Texture, Kind::Cube, Kind::Shader, Kind::HeightMap})
     addPatterns(out, std::string("RM.txt ") + kindName(k), keysOf(k).rows());
-  addPatterns(out, "RM.txt wrap mode", table(kWraps, "RM.txt wrap mode").rows(), true);
-  addPatterns(out, "RM.txt filter", table(kFilters, "RM.txt filter").rows(), true);
-  addPatterns(out, "RM.txt render state", table(kStates, "RM.txt render state").rows(), true);
+  addPatterns(out, "RM.txt wrap mode", wraps().rows(), true);
+  addPatterns(out, "RM.txt filter", filters().rows(), true);
+  addPatterns(out, "RM.txt render state", renderStates().rows(), true);
   return out;
 }
 

@@ -25,12 +25,6 @@ namespace {
 using Section = SmSection;
 using Key = SmKey;
 
-bool isOneOf(const std::string& k, std::initializer_list<const char*> names) {
-  for (const char* n : names)
-    if (k == n) return true;
-  return false;
-}
-
 // "SPECULAR_POWER, REFLECTIVITY, ...": the specific parameters an object knows.
 std::string parameterNames() {
   std::string out;
@@ -103,7 +97,7 @@ class SmParser : public SectionReader {
   void sectionLine(const Line& line) override {
     size_t kwIndex = 0;
     const std::string kw = smKeywordOf(recordOf(section_), line, kwIndex);
-    Args args(line, kwIndex, report_);
+    Args args(line, 0, kwIndex, report_);
     if (kw == "ID") {
       recordLine(line, args);
       return;
@@ -170,9 +164,8 @@ class SmParser : public SectionReader {
         sm_.cameras.back().place = head->place;
         break;
       case Section::Fog:
-        report_.error(
-            line.number, line.tokens[0].col, 2,
-            "#FOG takes no ID records: expected " + std::string(smKeywordHint(SmRecord::Fog)));
+        report_.error(line.number, line.tokens[0].col, 2,
+                      "#FOG takes no ID records: expected " + smKeywordHint(SmRecord::Fog));
         break;
       case Section::None:
         break;
@@ -194,11 +187,9 @@ class SmParser : public SectionReader {
   }
 
   void unknown(Args& args, const char* where, SmRecord record) {
-    const Place at = args.keywordPlace();
-    if (notes(at)) return;
-    report_.error(at.line, at.col, at.length,
-                  "unknown keyword '" + std::string(args.keyword().text) + "' in " + where +
-                      ": expected " + smKeywordHint(record));
+    if (notes(args.keywordPlace())) return;
+    unknownKey(args, "keyword", where, smKeywordHint(record),
+               smNearKeyword(record, args.keyword()));
   }
 
   std::optional<Count> count(Args& args, const std::string& kw) {
@@ -252,9 +243,7 @@ class SmParser : public SectionReader {
     const Token* t = args.peek();
     std::optional<std::string_view> w = args.word(what);
     if (!w || !args.end()) return std::nullopt;
-    const std::string u = upper(*w);
-    if (isOneOf(u, {"ON", "1"})) return true;
-    if (isOneOf(u, {"OFF", "0"})) return false;
+    if (std::optional<int> on = smWordValue(SmValue::Switch, *t)) return *on == 1;
     const Place at = args.placeOf(*t);
     report_.error(
         at.line, at.col, at.length,
@@ -491,20 +480,16 @@ class SmParser : public SectionReader {
       case Key::LightType: {
         l.hasType = true;
         const Token* t = args.peek();
-        std::optional<std::string_view> w = args.word("a light type (DIRECTIONAL, POINT or SPOT)");
+        const std::string types = smWordList(SmValue::LightType);
+        std::optional<std::string_view> w = args.word(("a light type (" + types + ")").c_str());
         if (!w || !args.end()) return;
-        std::string u = upper(*w);
-        if (isOneOf(u, {"DIRECTIONAL", "DIRECTION", "0"}))
-          d.type = LightType::Directional;
-        else if (isOneOf(u, {"POINT", "1"}))
-          d.type = LightType::Point;
-        else if (isOneOf(u, {"SPOT", "2"}))
-          d.type = LightType::Spot;
-        else {
+        if (std::optional<int> type = smWordValue(SmValue::LightType, *t)) {
+          d.type = static_cast<LightType>(*type);
+        } else {
           Place at = args.placeOf(*t);
-          report_.error(at.line, at.col, at.length,
-                        "unknown light type '" + std::string(*w) +
-                            "': expected DIRECTIONAL, POINT or SPOT (or 0, 1, 2)");
+          report_.error(
+              at.line, at.col, at.length,
+              "unknown light type '" + std::string(*w) + "': expected " + types + " (or 0, 1, 2)");
         }
         break;
       }
@@ -517,18 +502,16 @@ class SmParser : public SectionReader {
         break;
       case Key::Motion: {
         const Token* t = args.peek();
-        std::optional<std::string_view> w = args.word("a motion (NONE or CIRCLE)");
+        const std::string motions = smWordList(SmValue::Motion);
+        std::optional<std::string_view> w = args.word(("a motion (" + motions + ")").c_str());
         if (!w || !args.end()) return;
-        std::string u = upper(*w);
-        if (isOneOf(u, {"NONE", "0"}))
-          d.motion = Motion::None;
-        else if (isOneOf(u, {"CIRCLE", "1"}))
-          d.motion = Motion::Circle;
-        else {
+        if (std::optional<int> motion = smWordValue(SmValue::Motion, *t)) {
+          d.motion = static_cast<Motion>(*motion);
+        } else {
           Place at = args.placeOf(*t);
           report_.error(
               at.line, at.col, at.length,
-              "unknown motion '" + std::string(*w) + "': expected NONE or CIRCLE (or 0, 1)");
+              "unknown motion '" + std::string(*w) + "': expected " + motions + " (or 0, 1)");
           return;
         }
         l.motionGiven = true;

@@ -62,7 +62,8 @@ class Index {
         inNotes = false;
         current = -1;
         if (section == SmSection::Lights && !lightsHeader) lightsHeader = i;
-        if (section == SmSection::Camera && h->name == "CAMERA" && !find(SmRecord::Camera))
+        if (section == SmSection::Camera && normalKey(h->name) == "CAMERA" &&
+            !find(SmRecord::Camera))
           current = open(SmRecord::Camera, 0, spelled, i);
         if (section == SmSection::Fog && !find(SmRecord::Fog))
           current = open(SmRecord::Fog, 0, spelled, i);
@@ -70,9 +71,7 @@ class Index {
       }
       if (inNotes) continue;
       size_t last = 0;
-      const std::string kw = section == SmSection::Camera
-                                 ? smKeywordOf(SmRecord::Camera, line, last)
-                                 : keywordOf(line.tokens[0]);
+      const std::string kw = smKeywordOf(recordIn(section), line, last);
       const size_t value = last + 1;
       if (kw == "ID") ++recordLines;
       if (kw != "ID" && afterABreak && count && recordLines == *count && recordLines > 0 &&
@@ -105,15 +104,13 @@ class Index {
           continue;
         }
       }
-      if ((section == SmSection::Lights || section == SmSection::Camera) &&
-          kw.starts_with("FOG_")) {
+      if (section == SmSection::Lights || section == SmSection::Camera)
         if (const SmField* f = findHeaderlessFog(kw)) {
           const Record* fog = find(SmRecord::Fog);
           add(fog ? static_cast<int>(fog - records.data()) : open(SmRecord::Fog, 0, spelled, i), f,
               i, value);
+          continue;
         }
-        continue;
-      }
       if (current < 0) continue;
       Record& r = records[static_cast<size_t>(current)];
       const SmField* f = findSmKeyword(r.kind, kw);
@@ -126,6 +123,19 @@ class Index {
       } else if (r.kind == SmRecord::Object) {
         r.last = i;  // its counts and lists, which keep it going
       }
+    }
+  }
+
+  static SmRecord recordIn(SmSection section) {
+    switch (section) {
+      case SmSection::Lights:
+        return SmRecord::Light;
+      case SmSection::Camera:
+        return SmRecord::Camera;
+      case SmSection::Fog:
+        return SmRecord::Fog;
+      default:
+        return SmRecord::Object;
     }
   }
 
@@ -173,21 +183,9 @@ class Index {
   std::vector<Line> lines_;
 };
 
-// The meaning of a value word, for comparing an edit with what is written.
+// The meaning of a value word, for comparing an edit with what is written; -1 for none.
 int wordMeaning(SmValue kind, std::string_view w) {
-  const std::string u = upper(w);
-  if (kind == SmValue::LightType) {
-    if (u == "DIRECTIONAL" || u == "DIRECTION" || u == "0") return 0;
-    if (u == "POINT" || u == "1") return 1;
-    if (u == "SPOT" || u == "2") return 2;
-  } else if (kind == SmValue::Switch) {
-    if (u == "OFF" || u == "0") return 0;
-    if (u == "ON" || u == "1") return 1;
-  } else {
-    if (u == "NONE" || u == "0") return 0;
-    if (u == "CIRCLE" || u == "1") return 1;
-  }
-  return -1;
+  return smWordValue(kind, Token{w}).value_or(-1);
 }
 
 bool sameValue(SmValue kind, std::string_view written, std::string_view wanted) {

@@ -1,5 +1,7 @@
 #include "formats/sm_keywords.h"
 
+#include <algorithm>
+
 namespace phong {
 namespace {
 
@@ -12,101 +14,99 @@ using V = SmValue;
 // One line per keyword (two where it is long), out of clang-format's way:
 // clang-format off
 constexpr SmField kObject[] = {
-    {K::Model, "MODEL", {"MODEL"}, FieldOnce, V::Integer, 1, 1, "a model ID"},
-    {K::Shader, "SHADER", {"SHADER"}, FieldOnce, V::Integer, 1, 1, "a shader ID"},
-    {K::HeightMap, "HEIGHTMAP", {"HEIGHTMAP", "HEIGHT_MAP"}, FieldOnce, V::Integer, 1, 1,
-     "a texture ID"},
-    {K::Position, "POSITION", {"POSITION"}, FieldOnce, V::Numbers, 3, 3, "x, y, z"},
-    {K::Rotation, "ROTATION", {"ROTATION"}, FieldOnce, V::Numbers, 3, 3, "x, y, z angles"},
-    {K::Scale, "SCALE", {"SCALE"}, FieldOnce, V::Numbers, 3, 3, "x, y, z"},
-    {K::Tiling, "TILING_FACTOR", {"TILING_FACTOR", "TILING"}, FieldOnce, V::Numbers, 1, 1,
+    {K::Model, "MODEL", "MODEL", FieldOnce, V::Integer, 1, 1, "a model ID"},
+    {K::Shader, "SHADER", "SHADER", FieldOnce, V::Integer, 1, 1, "a shader ID"},
+    {K::HeightMap, "HEIGHTMAP", "HEIGHTMAP|HEIGHT MAP", FieldOnce, V::Integer, 1, 1, "a texture ID"},
+    {K::Position, "POSITION", "POSITION", FieldOnce, V::Numbers, 3, 3, "x, y, z"},
+    {K::Rotation, "ROTATION", "ROTATION", FieldOnce, V::Numbers, 3, 3, "x, y, z angles"},
+    {K::Scale, "SCALE", "SCALE", FieldOnce, V::Numbers, 3, 3, "x, y, z"},
+    {K::Tiling, "TILING_FACTOR", "TILING FACTOR|TILING", FieldOnce, V::Numbers, 1, 1,
      "a tiling factor"},
-    {K::Visible, "VISIBLE", {"VISIBLE"}, FieldOnce, V::Integer, 1, 1, "0 or 1"},
-    {K::AmbientWeight, "AMBIENT_WEIGHT", {"AMBIENT_WEIGHT"}, FieldOnce, V::Numbers, 1, 1,
-     "a weight"},
-    {K::CastShadow, "CAST_SHADOW", {"CAST_SHADOW"}, FieldOnce, V::Switch, 1, 1, "0 or 1"},
-    {K::ReceiveShadow, "RECEIVE_SHADOW", {"RECEIVE_SHADOW"}, FieldOnce, V::Switch, 1, 1, "0 or 1"},
-    {K::Label, "TYPE", {"TYPE"}, FieldOnce, V::Text, 1, 1, "a label"},
-    {K::SpecularPower, "SPECULAR_POWER", {"SPECULAR_POWER", "SPEC_POWER"}, FieldOnce, V::Numbers,
-     1, 1, "a shininess exponent", true},
-    {K::Reflectivity, "REFLECTIVITY", {"REFLECTIVITY"}, FieldOnce, V::Numbers, 1, 1, "a number",
+    {K::Visible, "VISIBLE", "VISIBLE", FieldOnce, V::Integer, 1, 1, "0 or 1"},
+    {K::AmbientWeight, "AMBIENT_WEIGHT", "AMBIENT WEIGHT", FieldOnce, V::Numbers, 1, 1, "a weight"},
+    {K::CastShadow, "CAST_SHADOW", "CAST SHADOW|CAST SHADOWS", FieldOnce, V::Switch, 1, 1, "0 or 1"},
+    {K::ReceiveShadow, "RECEIVE_SHADOW", "RECEIVE SHADOW|RECEIVE SHADOWS", FieldOnce, V::Switch, 1, 1, "0 or 1"},
+    {K::Label, "TYPE", "TYPE", FieldOnce, V::Text, 1, 1, "a label"},
+    {K::SpecularPower, "SPECULAR_POWER", "SPECULAR POWER|SPEC POWER", FieldOnce, V::Numbers, 1, 1,
+     "a shininess exponent", true},
+    {K::Reflectivity, "REFLECTIVITY", "REFLECTIVITY", FieldOnce, V::Numbers, 1, 1, "a number",
      true},
-    {K::RefractionIndex, "REFRACTION_INDEX", {"REFRACTION_INDEX"}, FieldOnce, V::Numbers, 1, 1,
+    {K::RefractionIndex, "REFRACTION_INDEX", "REFRACTION INDEX", FieldOnce, V::Numbers, 1, 1,
      "a number", true},
-    {K::FireDmax, "FIRE_DMAX", {"FIRE_DMAX"}, FieldOnce, V::Numbers, 1, 1, "a number", true},
-    {K::HeightScale, "HEIGHT_SCALE", {"HEIGHT_SCALE"}, FieldOnce, V::Numbers, 1, 1, "a number",
+    {K::FireDmax, "FIRE_DMAX", "FIRE DMAX", FieldOnce, V::Numbers, 1, 1, "a number", true},
+    {K::HeightScale, "HEIGHT_SCALE", "HEIGHT SCALE", FieldOnce, V::Numbers, 1, 1, "a number",
      true},
-    {K::FogColor, "FOG_COLOR", {"FOG_COLOR"}, Field, V::Numbers, 3, 4, "r, g, b[, a]"},
-    {K::FogStart, "FOG_START", {"FOG_START"}, Field, V::Numbers, 1, 1, "a distance"},
-    {K::FogRange, "FOG_RANGE", {"FOG_RANGE", "FOG_LENGTH"}, Field, V::Numbers, 1, 1, "a distance"},
-    {K::TextureCount, "NUM_TEXTURES", {"NUM_TEXTURES", "TEXTURES"}, CountOnce},
-    {K::Texture, "TEXTURE", {"TEXTURE"}, List},
-    {K::CubeCount, "NUM_CUBE_TEXTURES", {"NUM_CUBE_TEXTURES", "CUBETEXTURES", "NUM_CUBETEXTURES"},
+    {K::FogColor, "FOG_COLOR", "FOG COLOR", Field, V::Numbers, 3, 4, "r, g, b[, a]"},
+    {K::FogStart, "FOG_START", "FOG START", Field, V::Numbers, 1, 1, "a distance"},
+    {K::FogRange, "FOG_RANGE", "FOG RANGE|FOG LENGTH", Field, V::Numbers, 1, 1, "a distance"},
+    {K::TextureCount, "NUM_TEXTURES", "NUM TEXTURES|#TEXTURE|TEXTURES", CountOnce},
+    {K::Texture, "TEXTURE", "TEXTURE", List},
+    {K::CubeCount, "NUM_CUBE_TEXTURES", "NUM CUBE TEXTURES|#CUBE TEXTURE|CUBE TEXTURES", CountOnce},
+    {K::Cube, "CUBETEX", "CUBETEX|CUBE TEXTURE", List},
+    {K::LightCount, "NUM_LIGHTS", "NUM LIGHTS|#LIGHT|LIGHTS", CountOnce},
+    {K::Light, "LIGHT", "LIGHT", List},
+    {K::ParameterCount, "NUM_SPECIFIC_PARAMETER", "NUM SPECIFIC PARAMETER|#SPECIFIC PARAMETER",
      CountOnce},
-    {K::Cube, "CUBETEX", {"CUBETEX", "CUBE_TEXTURE", "CUBETEXTURE"}, List},
-    {K::LightCount, "NUM_LIGHTS", {"NUM_LIGHTS", "LIGHTS"}, CountOnce},
-    {K::Light, "LIGHT", {"LIGHT"}, List},
-    {K::ParameterCount, "NUM_SPECIFIC_PARAMETER",
-     {"NUM_SPECIFIC_PARAMETER", "NUM_SPECIFIC_PARAMETERS"}, CountOnce},
 };
 
 constexpr SmField kLight[] = {
-    {K::PosDir, "POS/DIR", {"POS/DIR", "POS_DIR", "POSDIR", "POSITION", "DIRECTION", "POS", "DIR"},
-     FieldOnce, V::Numbers, 3, 3, "x, y, z"},
-    {K::LightType, "TYPE", {"TYPE"}, FieldOnce, V::LightType, 1, 1, "DIRECTIONAL, POINT or SPOT"},
-    {K::Color, "COLOR", {"COLOR", "COLOUR", "DIFFUSE_COLOR"}, FieldOnce, V::Numbers, 3, 4,
-     "r, g, b[, a]"},
-    {K::SpecularColor, "SPECULAR_COLOR", {"SPECULAR_COLOR", "SPECULAR_COLOUR"}, FieldOnce,
-     V::Numbers, 3, 4, "r, g, b[, a]"},
-    {K::Motion, "MOVING", {"MOVING", "MOVE", "MOTION"}, FieldOnce, V::Motion, 1, 1,
-     "NONE or CIRCLE"},
-    {K::Radius, "RADIUS", {"RADIUS"}, FieldOnce, V::Numbers, 1, 1, "a radius"},
-    {K::Speed, "SPEED", {"SPEED"}, FieldOnce, V::Numbers, 1, 1, "a speed in degrees per second"},
-    {K::SpotDirection, "SPOT_DIRECTION", {"SPOT_DIRECTION"}, FieldOnce, V::Numbers, 3, 3,
+    {K::PosDir, "POS/DIR", "POS/DIR|POSITION|DIRECTION|POS|DIR", FieldOnce, V::Numbers, 3, 3,
      "x, y, z"},
-    {K::SpotAngle, "SPOT_ANGLE", {"SPOT_ANGLE"}, FieldOnce, V::Numbers, 2, 2,
+    {K::LightType, "TYPE", "TYPE", FieldOnce, V::LightType, 1, 1, "DIRECTIONAL, POINT or SPOT"},
+    {K::Color, "COLOR", "COLOR|DIFFUSE COLOR", FieldOnce, V::Numbers, 3, 4, "r, g, b[, a]"},
+    {K::SpecularColor, "SPECULAR_COLOR", "SPECULAR COLOR", FieldOnce, V::Numbers, 3, 4,
+     "r, g, b[, a]"},
+    {K::Motion, "MOVING", "MOVING|MOVE|MOTION", FieldOnce, V::Motion, 1, 1, "NONE or CIRCLE"},
+    {K::Radius, "RADIUS", "RADIUS", FieldOnce, V::Numbers, 1, 1, "a radius"},
+    {K::Speed, "SPEED", "SPEED", FieldOnce, V::Numbers, 1, 1, "a speed in degrees per second"},
+    {K::SpotDirection, "SPOT_DIRECTION", "SPOT DIRECTION", FieldOnce, V::Numbers, 3, 3, "x, y, z"},
+    {K::SpotAngle, "SPOT_ANGLE", "SPOT ANGLE", FieldOnce, V::Numbers, 2, 2,
      "inner, outer angles in degrees"},
-    {K::Range, "RANGE", {"RANGE"}, FieldOnce, V::Numbers, 1, 1, "a distance"},
-    {K::Shadow, "SHADOW", {"SHADOW"}, FieldOnce, V::Switch, 1, 1, "ON or OFF"},
-    {K::ShadowSize, "SHADOW_SIZE", {"SHADOW_SIZE"}, FieldOnce, V::Integer, 1, 1,
+    {K::Range, "RANGE", "RANGE", FieldOnce, V::Numbers, 1, 1, "a distance"},
+    {K::Shadow, "SHADOW", "SHADOW|SHADOWS", FieldOnce, V::Switch, 1, 1, "ON or OFF"},
+    {K::ShadowSize, "SHADOW_SIZE", "SHADOW SIZE", FieldOnce, V::Integer, 1, 1,
      "a power of two from 64 to 4096"},
-    {K::ShadowSoftness, "SHADOW_SOFTNESS", {"SHADOW_SOFTNESS"}, FieldOnce, V::Numbers, 1, 1,
+    {K::ShadowSoftness, "SHADOW_SOFTNESS", "SHADOW SOFTNESS", FieldOnce, V::Numbers, 1, 1,
      "a radius in texels from 0 to 8"},
-    {K::Object, "OBJECT", {"OBJECT"}, FieldOnce, V::Integer, 1, 1, "an object ID"},
-    {K::LightsCount, "LIGHTSCOUNT", {"LIGHTSCOUNT", "LIGHTS_COUNT", "NUM_LIGHTS", "LIGHTCOUNT"},
-     Count},
+    {K::Object, "OBJECT", "OBJECT", FieldOnce, V::Integer, 1, 1, "an object ID"},
+    {K::LightsCount, "LIGHTSCOUNT", "LIGHTSCOUNT|#LIGHT", Count},
 };
 
 constexpr SmField kCamera[] = {
-    {K::Position, "POSITION", {"POSITION", "POS"}, Field, V::Numbers, 3, 3, "x, y, z"},
-    {K::Target, "TARGET", {"TARGET"}, Field, V::Numbers, 3, 3, "x, y, z"},
-    {K::Up, "UP", {"UP"}, Field, V::Numbers, 3, 3, "x, y, z"},
-    {K::Near, "NEAR", {"NEAR"}, Field, V::Numbers, 1, 1, "a distance"},
-    {K::Far, "FAR", {"FAR"}, Field, V::Numbers, 1, 1, "a distance"},
-    {K::Fov, "FOV", {"FOV", "FOVY"}, Field, V::Numbers, 1, 1, "an angle"},
-    {K::Aspect, "ASPECT", {"ASPECT"}, Field, V::Numbers, 1, 1, "a width / height ratio"},
-    {K::Speed, "SPEED", {"SPEED", "MOVE_SPEED", "MOVING_SPEED", "MOVING SPEED"}, Field, V::Numbers,
-     1, 1, "a speed"},
-    {K::TurnSpeed, "SPEED_ROT",
-     {"SPEED_ROT", "ROTATE_SPEED", "ROTATION_SPEED", "ROTATING_SPEED", "ROTATING SPEED"}, Field,
+    {K::Position, "POSITION", "POSITION|POS", Field, V::Numbers, 3, 3, "x, y, z"},
+    {K::Target, "TARGET", "TARGET", Field, V::Numbers, 3, 3, "x, y, z"},
+    {K::Up, "UP", "UP", Field, V::Numbers, 3, 3, "x, y, z"},
+    {K::Near, "NEAR", "NEAR", Field, V::Numbers, 1, 1, "a distance"},
+    {K::Far, "FAR", "FAR", Field, V::Numbers, 1, 1, "a distance"},
+    {K::Fov, "FOV", "FOV|FOVY", Field, V::Numbers, 1, 1, "an angle"},
+    {K::Aspect, "ASPECT", "ASPECT", Field, V::Numbers, 1, 1, "a width / height ratio"},
+    {K::Speed, "SPEED", "SPEED|MOVE SPEED|MOVING SPEED", Field, V::Numbers, 1, 1, "a speed"},
+    {K::TurnSpeed, "SPEED_ROT", "SPEED ROT|ROTATE SPEED|ROTATION SPEED|ROTATING SPEED", Field,
      V::Numbers, 1, 1, "a turning speed"},
 };
 
 // In #LIGHTS, beside the lights' own COLOR lines.
 constexpr SmField kAmbient[] = {
-    {K::AmbientColor, "COLOR", {"AMBIENTCOLOR", "AMBIENT_COLOR", "AMBIENTCOLOUR"}, Field,
-     V::Numbers, 3, 4, "r, g, b[, a]", false, "AmbientColor"},
-    {K::AmbientWeight, "WEIGHT", {"AMBIENTWEIGHT", "AMBIENT_WEIGHT"}, Field, V::Numbers, 1, 1,
+    {K::AmbientColor, "COLOR", "AMBIENTCOLOR|AMBIENT COLOR", Field, V::Numbers, 3, 4,
+     "r, g, b[, a]", false, "AmbientColor"},
+    {K::AmbientWeight, "WEIGHT", "AMBIENTWEIGHT|AMBIENT WEIGHT", Field, V::Numbers, 1, 1,
      "a weight", false, "AmbientWeight"},
 };
 
 constexpr SmField kFog[] = {
-    {K::FogColor, "COLOR", {"FOG_COLOR", "COLOR", "COLOUR"}, Field, V::Numbers, 3, 4,
-     "r, g, b[, a]"},
-    {K::FogStart, "START", {"FOG_START", "START"}, Field, V::Numbers, 1, 1, "a distance"},
-    {K::FogRange, "RANGE", {"FOG_RANGE", "RANGE", "FOG_LENGTH", "LENGTH"}, Field, V::Numbers, 1, 1,
-     "a distance"},
+    {K::FogColor, "COLOR", "FOG COLOR|COLOR", Field, V::Numbers, 3, 4, "r, g, b[, a]"},
+    {K::FogStart, "START", "FOG START|START", Field, V::Numbers, 1, 1, "a distance"},
+    {K::FogRange, "RANGE", "FOG RANGE|RANGE|FOG? LENGTH", Field, V::Numbers, 1, 1, "a distance"},
 };
+
+// The words of enumerated values, in the course's order (TYPE 0 is DIRECTIONAL).
+constexpr WordRow kLightTypes[] = {
+    {0, "DIRECTIONAL", "DIRECTIONAL|DIRECTION"},
+    {1, "POINT", "POINT"},
+    {2, "SPOT", "SPOT"},
+};
+constexpr WordRow kMotions[] = {{0, "NONE", "NONE"}, {1, "CIRCLE", "CIRCLE"}};
+constexpr WordRow kSwitches[] = {{0, "OFF", "OFF"}, {1, "ON", "ON"}};
 // clang-format on
 
 // How many fields lead `table`; 0 when a field follows a count or a list (refused below).
@@ -120,10 +120,6 @@ constexpr size_t fieldCount(std::span<const SmField> table) {
 static_assert(fieldCount(kObject) > 0 && fieldCount(kLight) > 0 && fieldCount(kCamera) > 0 &&
                   fieldCount(kAmbient) > 0 && fieldCount(kFog) > 0,
               "a record's fields come before its counts and lists");
-
-bool isTwoWords(const char* spelling) {
-  return std::string_view(spelling).find(' ') != std::string_view::npos;
-}
 
 }  // namespace
 
@@ -163,21 +159,51 @@ SmSection smSectionOf(std::string_view name, Purpose* purpose) {
   return s ? s->section : SmSection::None;
 }
 
-std::span<const SmField> smKeywords(SmRecord record) {
+namespace {
+
+const KeyTable<SmField>& keysOf(SmRecord record) {
   switch (record) {
     case SmRecord::Object:
-      return kObject;
+      return tableOf<kObject>("SM.txt object");
     case SmRecord::Light:
-      return kLight;
+      return tableOf<kLight>("SM.txt light");
     case SmRecord::Camera:
-      return kCamera;
+      return tableOf<kCamera>("SM.txt camera");
     case SmRecord::Ambient:
-      return kAmbient;
+      return tableOf<kAmbient>("SM.txt ambient");
     case SmRecord::Fog:
-      return kFog;
+      break;
   }
-  return {};
+  return tableOf<kFog>("SM.txt fog");
 }
+
+const KeyTable<WordRow>& wordsOf(SmValue kind) {
+  switch (kind) {
+    case SmValue::LightType:
+      return tableOf<kLightTypes>("SM.txt light type");
+    case SmValue::Motion:
+      return tableOf<kMotions>("SM.txt motion");
+    default:
+      break;
+  }
+  return tableOf<kSwitches>("SM.txt switch");
+}
+
+// The records whose keywords a line in a section of `record`s may hold, `record` first.
+std::vector<SmRecord> readIn(SmRecord record) {
+  switch (record) {
+    case SmRecord::Light:
+      return {SmRecord::Light, SmRecord::Ambient, SmRecord::Fog};
+    case SmRecord::Camera:
+      return {SmRecord::Camera, SmRecord::Fog};
+    default:
+      return {record};
+  }
+}
+
+}  // namespace
+
+std::span<const SmField> smKeywords(SmRecord record) { return keysOf(record).rows(); }
 
 std::span<const SmField> smFields(SmRecord record) {
   const std::span<const SmField> all = smKeywords(record);
@@ -185,58 +211,79 @@ std::span<const SmField> smFields(SmRecord record) {
 }
 
 const SmField* findSmKeyword(SmRecord record, std::string_view keyword) {
-  for (const SmField& f : smKeywords(record))
-    for (const char* k : f.keywords)
-      if (iequals(keyword, k) && !isTwoWords(k)) return &f;
-  return nullptr;
+  return keysOf(record).find(keyword);
 }
 
 const SmField* findSmField(SmRecord record, std::string_view keyword, bool asKey) {
-  for (const SmField& f : smFields(record)) {
-    if (asKey && iequals(keyword, f.name)) return &f;
-    for (const char* k : f.keywords)
-      if (iequals(keyword, k) && !isTwoWords(k)) return &f;
-  }
-  return nullptr;
+  const SmField* f = findSmKeyword(record, keyword);
+  if (!f && asKey)
+    for (const SmField& field : smKeywords(record))
+      if (iequals(keyword, field.name)) f = &field;
+  return f && f->edited() ? f : nullptr;
 }
 
 const SmField* findHeaderlessFog(std::string_view keyword) {
   const SmField* f = findSmKeyword(SmRecord::Fog, keyword);
-  return f && upper(keyword).starts_with("FOG_") ? f : nullptr;
+  return f && normalKey(keyword).starts_with("FOG") ? f : nullptr;
 }
 
 std::string smKeywordOf(SmRecord record, const Line& line, size_t& last) {
   last = 0;
-  std::string first = keywordOf(line.tokens[0]);
-  if (line.tokens.size() < 2) return first;
-  const std::string two = first + " " + upper(line.tokens[1].text);
-  for (const SmField& f : smKeywords(record))
-    for (const char* k : f.keywords)
-      if (two == k) {
-        last = 1;
-        return f.name;
-      }
-  return first;
+  for (SmRecord r : readIn(record)) {
+    size_t end = 0;
+    if (const SmField* f = keysOf(r).match(line, 0, end); f && end > 0) {
+      last = end;
+      return std::string(f->writtenKeyword());
+    }
+  }
+  return keywordOf(line.tokens[0]);
 }
 
-const char* smKeywordHint(SmRecord record) {
-  switch (record) {
-    case SmRecord::Object:
-      return "MODEL, NUM_TEXTURES, TEXTURE, NUM_CUBE_TEXTURES, CUBETEX, SHADER, NUM_LIGHTS, LIGHT, "
-             "NUM_SPECIFIC_PARAMETER, SPECULAR_POWER, AMBIENT_WEIGHT, POSITION, ROTATION, SCALE, "
-             "TILING_FACTOR, TYPE, HEIGHTMAP, VISIBLE, CAST_SHADOW, RECEIVE_SHADOW, FOG_START, "
-             "FOG_LENGTH or FOG_COLOR";
-    case SmRecord::Light:
-      return "POS/DIR, TYPE, COLOR, MOVING, RADIUS, SPEED, SPECULAR_COLOR, SPOT_DIRECTION, "
-             "SPOT_ANGLE, RANGE, SHADOW, SHADOW_SIZE, SHADOW_SOFTNESS or OBJECT";
-    case SmRecord::Camera:
-      return "POSITION, TARGET, UP, NEAR, FAR, FOV, ASPECT, SPEED or SPEED_ROT";
-    case SmRecord::Fog:
-      return "FOG_COLOR, FOG_START or FOG_RANGE";
-    case SmRecord::Ambient:
-      break;
-  }
+std::string smKeywordHint(SmRecord record) {
+  return keyList(smKeywords(record), [](const SmField& f) { return f.use != SmUse::Count; });
+}
+
+std::string smNearKeyword(SmRecord record, const Token& keyword) {
+  const std::vector<SmRecord> here = readIn(record);
+  for (SmRecord r : here)
+    if (std::string hint = didYouMean(keysOf(r).near(keyword.text)); !hint.empty()) return hint;
+  const std::string written = "'" + std::string(keyword.text) + "' is ";
+  for (SmRecord other :
+       {SmRecord::Object, SmRecord::Light, SmRecord::Camera, SmRecord::Ambient, SmRecord::Fog})
+    if (std::find(here.begin(), here.end(), other) == here.end() && keysOf(other).find(keyword))
+      switch (other) {
+        case SmRecord::Camera:
+          return written + "a keyword of the camera";
+        case SmRecord::Ambient:
+          return written + "the ambient light's, a line of #LIGHTS outside its lights";
+        case SmRecord::Fog:
+          return written + "a keyword of #FOG";
+        default:
+          return written + "a keyword of " + smRecordName(other) + " records";
+      }
+  for (SmValue kind : {SmValue::LightType, SmValue::Motion, SmValue::Switch})
+    if (wordsOf(kind).find(keyword)) return written + "a value, which follows its keyword";
   return "";
+}
+
+std::optional<int> smWordValue(SmValue kind, const Token& t) {
+  return wordValue(wordsOf(kind), t, true);
+}
+
+std::string smWordList(SmValue kind) {
+  return keyList(wordsOf(kind).rows(), [](const WordRow&) { return true; });
+}
+
+std::vector<KeyPattern> smKeyPatterns() {
+  std::vector<KeyPattern> out;
+  addPatterns(out, "SM.txt section", smSections().rows());
+  for (SmRecord r :
+       {SmRecord::Object, SmRecord::Light, SmRecord::Camera, SmRecord::Ambient, SmRecord::Fog})
+    addPatterns(out, std::string("SM.txt ") + smRecordName(r), smKeywords(r));
+  addPatterns(out, "SM.txt light type", wordsOf(SmValue::LightType).rows(), true);
+  addPatterns(out, "SM.txt motion", wordsOf(SmValue::Motion).rows(), true);
+  addPatterns(out, "SM.txt switch", wordsOf(SmValue::Switch).rows(), true);
+  return out;
 }
 
 }  // namespace phong

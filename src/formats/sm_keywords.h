@@ -3,10 +3,11 @@
 // edits fields by.
 #pragma once
 
-#include <initializer_list>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "formats/keys.h"
 #include "formats/rm.h"
@@ -65,22 +66,20 @@ enum class SmUse {
 enum class SmValue {
   Numbers,    // minCount..maxCount numbers
   Integer,    // an ID, or 0 / 1 for VISIBLE
-  LightType,  // DIRECTIONAL, DIRECTION, POINT, SPOT or 0, 1, 2
+  LightType,  // DIRECTIONAL, POINT, SPOT or 0, 1, 2 (smWordValue)
   Motion,     // NONE, CIRCLE or 0, 1
-  Switch,     // ON, OFF or 1, 0
+  Switch,     // OFF, ON or 0, 1
   Text,       // the rest of the line (an object's TYPE label)
 };
 
-// One keyword of a record. Only the tables of sm_keywords.cpp make these: `keywords` lives as
-// long as they do.
+// One keyword of a record.
 struct SmField {
   SmKey key;
   // As keys name a field (light.1.COLOR) and as messages name the keyword: upper case.
   const char* name;
-  // Its spellings in a file, upper case; the first is the one written when a record lacks the
-  // field. Keys may use these too. A spelling of two words ("MOVING SPEED") is the first two
-  // words of a line (smKeywordOf), never a key.
-  std::initializer_list<const char*> keywords;
+  // Its spellings in a file: keys.h's patterns, of which the first is plain words, the spelling
+  // written when a record lacks the field. Keys may use these too.
+  const char* spellings;
   SmUse use = SmUse::Field;
   // The rest describes a field's values, for the writer.
   SmValue value = SmValue::Numbers;
@@ -91,28 +90,47 @@ struct SmField {
 
   constexpr bool edited() const { return use == SmUse::Field || use == SmUse::FieldOnce; }
   constexpr bool once() const { return use == SmUse::FieldOnce || use == SmUse::CountOnce; }
-  constexpr const char* writtenKeyword() const { return *keywords.begin(); }
+  // The first spelling, its words joined by '_': NUM TEXTURES is written NUM_TEXTURES.
+  std::string writtenKeyword() const {
+    std::string s(std::string_view(spellings).substr(0, std::string_view(spellings).find('|')));
+    for (char& c : s)
+      if (c == ' ') c = '_';
+    return s;
+  }
 };
 
 // Every keyword of `record`: its fields (what the writer edits) first, then its counts and lists.
 std::span<const SmField> smKeywords(SmRecord record);
 // The fields of `record`.
 std::span<const SmField> smFields(SmRecord record);
-// The keyword of `record` that `keyword` (one word, any case) spells, or nullptr.
+// The keyword of `record` that `keyword` (as written in a file) spells, or nullptr.
 const SmField* findSmKeyword(SmRecord record, std::string_view keyword);
-// The field of `record` that `keyword` (any case) names in a file, or with `asKey` in a key
-// (light.1.COLOR), which may also use the field's name.
+// The field of `record` that `keyword` names in a file, or with `asKey` in a key (light.1.COLOR),
+// which may also use the field's name.
 const SmField* findSmField(SmRecord record, std::string_view keyword, bool asKey);
 // The fog field a line outside #FOG gives (FOG_START 10 in #CAMERA or #LIGHTS), or nullptr.
 const SmField* findHeaderlessFog(std::string_view keyword);
 
 // The keyword a line in a section of `record`s starts with: its first word as keywordOf reads it,
-// or the name of the keyword its first two words spell ("MOVING SPEED 10": SPEED). `last` is set
-// to the index of the keyword's last token.
+// or, for a keyword written in several words ("MOVING SPEED 10", "NUM TEXTURES 2"), the way
+// the table writes it (SPEED, NUM_TEXTURES). `last` is set to the index of its last token.
+// #LIGHTS lines may hold the ambient light's keywords and fog's; #CAMERA lines fog's.
 std::string smKeywordOf(SmRecord record, const Line& line, size_t& last);
 
 // The keywords an unknown keyword's message suggests for an object, light, camera or fog line:
 // "POS/DIR, TYPE, ... or OBJECT".
-const char* smKeywordHint(SmRecord record);
+std::string smKeywordHint(SmRecord record);
+// For an unknown keyword of `record`: "did you mean 'X'?" when it is close to one, or the record
+// that reads it when it is another record's; else "".
+std::string smNearKeyword(SmRecord record, const Token& keyword);
+
+// The meaning of an enumerated value (a light's TYPE, MOVING, a SHADOW switch): its place in
+// `words(kind)`, also when written as that number; nothing when `t` is none of them.
+std::optional<int> smWordValue(SmValue kind, const Token& t);
+// "DIRECTIONAL, POINT or SPOT" (the light types; for Switch "OFF or ON").
+std::string smWordList(SmValue kind);
+
+// The rows of the tables, for the spelling test: sections, each record's keywords, the words.
+std::vector<KeyPattern> smKeyPatterns();
 
 }  // namespace phong
