@@ -178,7 +178,8 @@ class EmParser : public SectionReader {
   bool ignored(const Line& line) const override { return isSeparator(line); }
 
   void startSection(const Line& line) override {
-    section_ = open(line, sectionTable(), "EM.txt", "#Shaders, #FBO or #Effects");
+    section_ = open(line, sectionTable(), "EM.txt",
+                    keyList(sectionTable().rows(), [](const SectionInfo&) { return true; }));
     if (!section_ || section_->kind != Section::Fbo) return;
     fboHeader_ = Place{line.number, line.tokens[0].col, line.endCol() - line.tokens[0].col};
     if (header().count) {

@@ -1,9 +1,10 @@
 // Reading the arguments of one "KEYWORD args..." statement, with precise messages.
 #pragma once
 
-#include <glm/vec4.hpp>
 #include <optional>
 #include <string>
+
+#include <glm/vec4.hpp>
 
 #include "formats/text.h"
 

@@ -328,11 +328,14 @@ class RmParser : public SectionReader {
 
  private:
   void startSection(const Line& line) override {
-    section_ = open(line, sectionTable(), "RM.txt",
-                    "#Models, #2D Textures, #Cube Textures, #Shaders or #Height Map "
-                    "(or a per-purpose list: #Terrain, #Terrain2DTextures, "
-                    "#TerrainShaders, #Skybox, #CubeMap, #CubeMapShaders, #Fire, "
-                    "#FireTextures, #FireShaders)");
+    static const std::string expected =
+        keyList(sectionTable().rows(),
+                [](const SectionInfo& s) { return s.purpose == Purpose::General; }) +
+        " (or a per-purpose list: " +
+        keyList(sectionTable().rows(),
+                [](const SectionInfo& s) { return s.purpose != Purpose::General; }) +
+        ")";
+    section_ = open(line, sectionTable(), "RM.txt", expected);
   }
 
   const KeyTable<KeyRow>& keys() const { return keysOf(section_->kind); }

@@ -72,9 +72,14 @@ class SmParser : public SectionReader {
 
  private:
   void startSection(const Line& line) override {
-    const SmSectionInfo* opened = open(line, smSections(), "SM.txt",
-                                       "#Objects, #LIGHTS, #CAMERA, #Cameras or #FOG (or #Terrain, "
-                                       "#Skybox, #Fire object lists)");
+    static const std::string expected =
+        keyList(smSections().rows(),
+                [](const SmSectionInfo& s) { return s.purpose == Purpose::General; }) +
+        " (or " +
+        keyList(smSections().rows(),
+                [](const SmSectionInfo& s) { return s.purpose != Purpose::General; }) +
+        " object lists)";
+    const SmSectionInfo* opened = open(line, smSections(), "SM.txt", expected);
     if (!opened) return;
     section_ = opened->section;
     purpose_ = opened->purpose;
