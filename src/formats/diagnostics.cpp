@@ -5,18 +5,6 @@
 
 namespace phong {
 
-size_t Diagnostics::errorCount() const {
-  return static_cast<size_t>(std::count_if(items_.begin(), items_.end(), [](const Diagnostic& d) {
-    return d.severity == Severity::Error;
-  }));
-}
-
-size_t Diagnostics::warningCount() const {
-  return static_cast<size_t>(std::count_if(items_.begin(), items_.end(), [](const Diagnostic& d) {
-    return d.severity == Severity::Warning;
-  }));
-}
-
 std::string_view lineOf(std::string_view text, int line) {
   if (line < 1) return {};
   size_t pos = 0;
@@ -26,7 +14,8 @@ std::string_view lineOf(std::string_view text, int line) {
     pos = nl + 1;
   }
   size_t end = text.find('\n', pos);
-  std::string_view l = text.substr(pos, end == std::string_view::npos ? text.size() - pos : end - pos);
+  std::string_view l =
+      text.substr(pos, end == std::string_view::npos ? text.size() - pos : end - pos);
   if (!l.empty() && l.back() == '\r') l.remove_suffix(1);
   return l;
 }
@@ -107,6 +96,16 @@ std::string tidy(std::string_view m) {
 
 }  // namespace
 
+std::string_view SourceReporter::sourceLine(int line) {
+  if (line < walkedLine_) walkedLine_ = 1, walkedStart_ = 0;
+  for (; walkedLine_ < line; ++walkedLine_) {
+    const size_t nl = text_.find('\n', walkedStart_);
+    if (nl == std::string_view::npos) return {};
+    walkedStart_ = nl + 1;
+  }
+  return lineOf(text_.substr(walkedStart_), 1);
+}
+
 void SourceReporter::report(Severity s, int line, int col, int length, std::string message) {
   if (s == Severity::Error && tooManyErrors()) return;
   Diagnostic d;
@@ -117,8 +116,9 @@ void SourceReporter::report(Severity s, int line, int col, int length, std::stri
   d.length = length;
   d.message = tidy(message);
   if (line > 0) {
-    std::string_view src = lineOf(text_, line);
-    // Binary garbage makes a useless excerpt: keep it printable. Long lines are cut to a window around the column, marked with "...".
+    std::string_view src = sourceLine(line);
+    // Binary garbage makes a useless excerpt: keep it printable. Long lines are cut to a window
+    // around the column, marked with "...".
     constexpr size_t kWidth = 120;
     size_t from = 0;
     if (src.size() > kWidth && col > 80) {

@@ -15,7 +15,7 @@ struct Diagnostic {
   std::string file;
   int line = 0;
   int col = 0;
-  int length = 1;       // characters the caret underlines
+  int length = 1;  // characters the caret underlines
   std::string message;
   // The source line (or a window of a long one), without its line ending, as a terminal shows
   // it: bytes that are neither printable ASCII, a tab nor part of well-formed UTF-8 are written
@@ -28,16 +28,21 @@ struct Diagnostic {
 // Every message of a load, in the order found.
 class Diagnostics {
  public:
-  void add(Diagnostic d) { items_.push_back(std::move(d)); }
+  void add(Diagnostic d) {
+    errors_ += d.severity == Severity::Error;
+    warnings_ += d.severity == Severity::Warning;
+    items_.push_back(std::move(d));
+  }
   const std::vector<Diagnostic>& items() const { return items_; }
-  size_t errorCount() const;
-  size_t warningCount() const;
+  size_t errorCount() const { return errors_; }
+  size_t warningCount() const { return warnings_; }
   bool hasErrors() const { return errorCount() > 0; }
   // Messages at or past this many are dropped: a garbage file stays readable.
   static constexpr size_t kMaxErrors = 50;
 
  private:
   std::vector<Diagnostic> items_;
+  size_t errors_ = 0, warnings_ = 0;
 };
 
 // Reports against one text file, filling in its name and source lines.
@@ -60,9 +65,13 @@ class SourceReporter {
 
  private:
   void report(Severity s, int line, int col, int length, std::string message);
+  // lineOf, walking on from the line asked for last (messages mostly come in line order).
+  std::string_view sourceLine(int line);
   Diagnostics& sink_;
   std::string file_;
   std::string_view text_;
+  int walkedLine_ = 1;  // the line starting at walkedStart_
+  size_t walkedStart_ = 0;
 };
 
 // The text of line `line` (1-based), without its line ending; empty when out of range.

@@ -1,6 +1,7 @@
 #include "formats/keys.h"
 
 #include <algorithm>
+#include <array>
 #include <cstdio>
 #include <cstdlib>
 
@@ -9,6 +10,9 @@ namespace {
 
 constexpr const char* kCountBefore[] = {"NO", "NUM", "NR", "NUMBER", "NUMBEROF", "COUNT"};
 constexpr const char* kCountAfter[] = {"COUNT", "NUM", "NO", "NR", "NUMBER"};
+
+// No key is longer: a longer word is no slip of one.
+constexpr size_t kLongestKey = 64;
 
 bool isLetter(char c) { return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z'); }
 
@@ -135,20 +139,28 @@ std::vector<std::string> spellingsOf(std::string_view pattern, std::string_view 
   return out;
 }
 
-size_t editDistance(std::string_view a, std::string_view b) {
+size_t editDistance(std::string_view a, std::string_view b, size_t limit) {
   const size_t n = a.size(), m = b.size();
-  std::vector<size_t> d((n + 1) * (m + 1));
-  auto at = [&](size_t i, size_t j) -> size_t& { return d[i * (m + 1) + j]; };
-  for (size_t i = 0; i <= n; ++i) at(i, 0) = i;
-  for (size_t j = 0; j <= m; ++j) at(0, j) = j;
-  for (size_t i = 1; i <= n; ++i)
+  if ((n > m ? n - m : m - n) > limit) return limit + 1;
+  if (n > kLongestKey || m > kLongestKey) return limit + 1;
+  // Three rows of the table: i - 2, i - 1 and i.
+  std::array<size_t, kLongestKey + 1> before{}, last{}, row{};
+  for (size_t j = 0; j <= m; ++j) last[j] = j;
+  for (size_t i = 1; i <= n; ++i) {
+    row[0] = i;
+    size_t best = row[0];
     for (size_t j = 1; j <= m; ++j) {
       const size_t cost = a[i - 1] == b[j - 1] ? 0 : 1;
-      at(i, j) = std::min({at(i - 1, j) + 1, at(i, j - 1) + 1, at(i - 1, j - 1) + cost});
+      row[j] = std::min({last[j] + 1, row[j - 1] + 1, last[j - 1] + cost});
       if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
-        at(i, j) = std::min(at(i, j), at(i - 2, j - 2) + 1);
+        row[j] = std::min(row[j], before[j - 2] + 1);
+      best = std::min(best, row[j]);
     }
-  return at(n, m);
+    if (best > limit) return limit + 1;
+    before = last;
+    last = row;
+  }
+  return std::min(last[m], limit + 1);
 }
 
 bool looksLikeKey(const Token& t) {
@@ -202,11 +214,13 @@ std::vector<size_t> SpellingIndex::near(std::string_view written) const {
   for (const auto& entry : all_) {
     const std::string& s = entry.first;
     const size_t row = entry.second;
+    // Neither a slip nor a shortening of s: too long for one, too short for the other.
+    if (w.size() > s.size() + 3 || (w.size() + 3 < s.size() && w.size() * 2 < s.size())) continue;
     // A prefix scores 0; a slip, its edits; an abbreviation, the letters it leaves out.
     size_t score = SIZE_MAX;
     if (w.size() < s.size() && s.starts_with(w))
       score = 0;
-    else if (const size_t d = editDistance(w, s);
+    else if (const size_t d = editDistance(w, s, allowedEdits(std::max(w.size(), s.size())));
              d <= allowedEdits(std::max(w.size(), s.size())) && d < std::min(w.size(), s.size()))
       score = d;
     else if (w.size() >= 2 && w.size() < s.size() && w[0] == s[0] && w.size() * 2 >= s.size() &&

@@ -29,8 +29,8 @@ namespace phong {
 std::string normalKey(std::string_view written);
 // Every normalised spelling `pattern` allows, with `between` between its words.
 std::vector<std::string> spellingsOf(std::string_view pattern, std::string_view between = "");
-// Edit distance with transpositions (optimal string alignment).
-size_t editDistance(std::string_view a, std::string_view b);
+// Edit distance with transpositions (optimal string alignment), or limit + 1 when it is more.
+size_t editDistance(std::string_view a, std::string_view b, size_t limit);
 // Whether a token could be a key: unquoted, a letter first, then letters, digits, '_', '-', '/'
 // and at most a final ':'.
 bool looksLikeKey(const Token& t);
