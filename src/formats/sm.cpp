@@ -101,7 +101,7 @@ class SmParser : public SectionReader {
 
   void sectionLine(const Line& line) override {
     size_t kwIndex = 0;
-    const std::string kw = smKeywordOf(recordOf(section_), line, kwIndex);
+    const std::string kw = smKeywordOf(smRecordIn(section_), line, kwIndex);
     Args args(line, 0, kwIndex, report_);
     if (kw == "ID") {
       recordLine(line, args);
@@ -131,21 +131,6 @@ class SmParser : public SectionReader {
       case Section::None:
         break;
     }
-  }
-
-  static SmRecord recordOf(Section s) {
-    switch (s) {
-      case Section::Lights:
-        return SmRecord::Light;
-      case Section::Camera:
-        return SmRecord::Camera;
-      case Section::Fog:
-        return SmRecord::Fog;
-      case Section::Objects:
-      case Section::None:
-        break;
-    }
-    return SmRecord::Object;
   }
 
   void recordLine(const Line& line, Args& args) {

@@ -71,7 +71,7 @@ class Index {
       }
       if (inNotes) continue;
       size_t last = 0;
-      const std::string kw = smKeywordOf(recordIn(section), line, last);
+      const std::string kw = smKeywordOf(smRecordIn(section), line, last);
       const size_t value = last + 1;
       if (kw == "ID") ++recordLines;
       if (kw != "ID" && afterABreak && count && recordLines == *count && recordLines > 0 &&
@@ -123,19 +123,6 @@ class Index {
       } else if (r.kind == SmRecord::Object) {
         r.last = i;  // its counts and lists, which keep it going
       }
-    }
-  }
-
-  static SmRecord recordIn(SmSection section) {
-    switch (section) {
-      case SmSection::Lights:
-        return SmRecord::Light;
-      case SmSection::Camera:
-        return SmRecord::Camera;
-      case SmSection::Fog:
-        return SmRecord::Fog;
-      default:
-        return SmRecord::Object;
     }
   }
 

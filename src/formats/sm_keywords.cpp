@@ -139,6 +139,21 @@ const char* smRecordName(SmRecord r) {
   return "?";
 }
 
+SmRecord smRecordIn(SmSection section) {
+  switch (section) {
+    case SmSection::Lights:
+      return SmRecord::Light;
+    case SmSection::Camera:
+      return SmRecord::Camera;
+    case SmSection::Fog:
+      return SmRecord::Fog;
+    case SmSection::Objects:
+    case SmSection::None:
+      break;
+  }
+  return SmRecord::Object;
+}
+
 const KeyTable<SmSectionInfo>& smSections() {
   static constexpr SmSectionInfo kSections[] = {
       {"#Objects", "OBJECT*", SmSection::Objects, Purpose::General},

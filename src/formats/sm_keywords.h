@@ -34,6 +34,8 @@ SmSection smSectionOf(std::string_view headerName, Purpose* purpose = nullptr);
 enum class SmRecord { Object, Light, Camera, Ambient, Fog };
 // As keys name it: "object", "light", "camera", "ambient", "fog".
 const char* smRecordName(SmRecord record);
+// What a section's lines are about (objects in an object list, and outside any section).
+SmRecord smRecordIn(SmSection section);
 
 // What a keyword's line gives: the reader stores each in its own place. In groups:
 // clang-format off
