@@ -264,12 +264,6 @@ std::optional<Filter> joinedFilter(const Token& t) {
   return f ? std::optional<Filter>(static_cast<Filter>(*f)) : std::nullopt;
 }
 
-// Keywords of each record kind; a path stops at any of them, and at a wrap mode.
-bool isKeyword(Kind kind, const Token& t) {
-  if (keysOf(kind).find(t)) return true;
-  return (kind == Kind::Texture || kind == Kind::Cube) && wrapFromWord(t).has_value();
-}
-
 const char* faceName(size_t index) {
   for (const KeyRow& r : kCubeKeys)
     if (r.key == Key::Face && r.index == static_cast<int>(index)) return r.name;
@@ -340,10 +334,13 @@ class RmParser : public SectionReader {
 
   const KeyTable<KeyRow>& keys() const { return keysOf(section_->kind); }
 
-  // Whether a statement starts at token `k`: a key, in as many words as it is written in.
+  // Whether a statement starts at token `k`: a key, in as many words as it is written in, or a
+  // texture's wrap mode (a path stops at either).
   bool keyStartsAt(const Line& line, size_t k) const {
     size_t last = k;
-    return keys().match(line, k, last) || isKeyword(section_->kind, line.tokens[k]);
+    const Kind kind = section_->kind;
+    return keys().match(line, k, last) ||
+           ((kind == Kind::Texture || kind == Kind::Cube) && wrapFromWord(line.tokens[k]));
   }
 
   static bool allIntegers(const Line& line) {

@@ -99,6 +99,16 @@ constexpr SmField kFog[] = {
     {K::FogRange, "RANGE", "FOG RANGE|RANGE|FOG? LENGTH", Field, V::Numbers, 1, 1, "a distance"},
 };
 
+constexpr SmSectionInfo kSections[] = {
+    {"#Objects", "OBJECT*", SmSection::Objects, Purpose::General},
+    {"#Terrain", "TERRAIN*", SmSection::Objects, Purpose::Terrain},
+    {"#Skybox", "SKYBOX*|SKY BOX*", SmSection::Objects, Purpose::Skybox},
+    {"#Fire", "FIRE*", SmSection::Objects, Purpose::Fire},
+    {"#LIGHTS", "LIGHT*", SmSection::Lights, Purpose::General},
+    {"#CAMERA", "CAMERA*", SmSection::Camera, Purpose::General},
+    {"#FOG", "FOG", SmSection::Fog, Purpose::General},
+};
+
 // The words of enumerated values, in the course's order (TYPE 0 is DIRECTIONAL).
 constexpr WordRow kLightTypes[] = {
     {0, "DIRECTIONAL", "DIRECTIONAL|DIRECTION"},
@@ -154,19 +164,7 @@ SmRecord smRecordIn(SmSection section) {
   return SmRecord::Object;
 }
 
-const KeyTable<SmSectionInfo>& smSections() {
-  static constexpr SmSectionInfo kSections[] = {
-      {"#Objects", "OBJECT*", SmSection::Objects, Purpose::General},
-      {"#Terrain", "TERRAIN*", SmSection::Objects, Purpose::Terrain},
-      {"#Skybox", "SKYBOX*|SKY BOX*", SmSection::Objects, Purpose::Skybox},
-      {"#Fire", "FIRE*", SmSection::Objects, Purpose::Fire},
-      {"#LIGHTS", "LIGHT*", SmSection::Lights, Purpose::General},
-      {"#CAMERA", "CAMERA*", SmSection::Camera, Purpose::General},
-      {"#FOG", "FOG", SmSection::Fog, Purpose::General},
-  };
-  static const KeyTable<SmSectionInfo> table{std::span<const SmSectionInfo>(kSections)};
-  return checkedTable(table, "SM.txt section");
-}
+const KeyTable<SmSectionInfo>& smSections() { return tableOf<kSections>("SM.txt section"); }
 
 SmSection smSectionOf(std::string_view name, Purpose* purpose) {
   const SmSectionInfo* s = smSections().find(name);
@@ -205,14 +203,18 @@ const KeyTable<WordRow>& wordsOf(SmValue kind) {
 }
 
 // The records whose keywords a line in a section of `record`s may hold, `record` first.
-std::vector<SmRecord> readIn(SmRecord record) {
+std::span<const SmRecord> readIn(SmRecord record) {
+  static constexpr SmRecord kLights[] = {SmRecord::Light, SmRecord::Ambient, SmRecord::Fog};
+  static constexpr SmRecord kCameras[] = {SmRecord::Camera, SmRecord::Fog};
+  static constexpr SmRecord kEach[] = {SmRecord::Object, SmRecord::Light, SmRecord::Camera,
+                                       SmRecord::Ambient, SmRecord::Fog};
   switch (record) {
     case SmRecord::Light:
-      return {SmRecord::Light, SmRecord::Ambient, SmRecord::Fog};
+      return kLights;
     case SmRecord::Camera:
-      return {SmRecord::Camera, SmRecord::Fog};
+      return kCameras;
     default:
-      return {record};
+      return std::span<const SmRecord>(kEach).subspan(static_cast<size_t>(record), 1);
   }
 }
 
@@ -248,7 +250,7 @@ std::string smKeywordOf(SmRecord record, const Line& line, size_t& last) {
     size_t end = 0;
     if (const SmField* f = keysOf(r).match(line, 0, end); f && end > 0) {
       last = end;
-      return std::string(f->writtenKeyword());
+      return f->writtenKeyword();
     }
   }
   return keywordOf(line.tokens[0]);
@@ -259,7 +261,7 @@ std::string smKeywordHint(SmRecord record) {
 }
 
 std::string smNearKeyword(SmRecord record, const Token& keyword) {
-  const std::vector<SmRecord> here = readIn(record);
+  const std::span<const SmRecord> here = readIn(record);
   for (SmRecord r : here)
     if (std::string hint = didYouMean(keysOf(r).near(keyword.text)); !hint.empty()) return hint;
   const std::string written = "'" + std::string(keyword.text) + "' is ";
