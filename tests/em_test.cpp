@@ -461,7 +461,8 @@ TEST(EmErrors, AWordWhereANumberBelongs) {
   expectBad({withPass("Target: 0", "Target: screen"),
              17,
              9,
-             {"expected a target (0 for the screen", "after TARGET", "found 'screen'"}});
+             {"expected a target (0 is the screen, 1 and up an FBO) from 0 to 16", "after TARGET",
+              "found 'screen'"}});
   expectBad({withPass("OtherData: 1.0", "OtherData: 1.0, step"),
              18,
              17,

@@ -503,7 +503,7 @@ TEST(RmShaders, GlStyleStates) {
 
 TEST(RmShaders, GlStateValueMustBeZeroOrOne) {
   Parsed p = parse("#Shaders: 1\nID 0\nVS a.vs\nFS a.fs\nSTATES 1\nGL_CULL_FACE 2\n");
-  expectError(p, 6, {"0 or 1", "GL_CULL_FACE"});
+  expectError(p, 6, {"'2' after GL_CULL_FACE", "expected OFF or ON (or 0, 1)"});
 }
 
 TEST(RmShaders, GlBlendWithFactors) {

@@ -201,13 +201,13 @@ TEST(SmEdit, ShadowFieldsInsertedReplacedAndRefused) {
     for (const std::string& w : words)
       EXPECT_NE(message.find(w), std::string::npos) << "'" << w << "' not in: " << message;
   };
-  failsWith("light.0.SHADOW=maybe", {"light SHADOW expects ON or OFF, found 'maybe'"});
-  failsWith("object.0.CAST_SHADOW=2", {"object CAST_SHADOW expects 0 or 1, found '2'"});
+  failsWith("light.0.SHADOW=maybe", {"light SHADOW expects an on/off switch (OFF or ON, or 0, 1), found 'maybe'"});
+  failsWith("object.0.CAST_SHADOW=2", {"object CAST_SHADOW expects an on/off switch (OFF or ON, or 0, 1), found '2'"});
   // These read back as errors.
   failsWith("light.0.SHADOW_SIZE=100", {"SHADOW_SIZE 100 is not a power of two from 64 to 4096"});
-  failsWith("light.0.SHADOW_SIZE=0", {"SHADOW_SIZE 0 is not a power of two"});
-  failsWith("light.0.SHADOW_SOFTNESS=-1", {"SHADOW_SOFTNESS -1 is out of range"});
-  failsWith("light.0.SHADOW_SOFTNESS=8.01", {"SHADOW_SOFTNESS 8.01 is out of range"});
+  failsWith("light.0.SHADOW_SIZE=0", {"SHADOW_SIZE expects a power of two from 64 to 4096, found '0'"});
+  failsWith("light.0.SHADOW_SOFTNESS=-1", {"SHADOW_SOFTNESS expects a radius in texels from 0 to 8, found '-1'"});
+  failsWith("light.0.SHADOW_SOFTNESS=8.01", {"SHADOW_SOFTNESS expects a radius in texels from 0 to 8, found '8.01'"});
 }
 
 TEST(SmEdit, InsertsAtTheEndOfAFileWithoutAFinalNewline) {
@@ -369,6 +369,28 @@ TEST(SmEdit, RoundTripOnEveryBundledAndCorpusScene) {
   }
 }
 
+// A value `spec` takes: its first word, or numbers at the low end of its range.
+static std::string validValue(const phong::ValueSpec& spec) {
+  using phong::ValueKind;
+  switch (spec.kind) {
+    case ValueKind::Word:
+      return spec.words().rows()[0].name;
+    case ValueKind::Text:
+      return "label";
+    case ValueKind::Id:
+      return "1";
+    default:
+      break;
+  }
+  const phong::Range& r = spec.range;
+  const double low = r.any() ? 1 : r.lowOpen ? r.low + (r.high == r.kNone ? 1 : (r.high - r.low) / 2)
+                                             : r.low;
+  if (spec.kind != ValueKind::Numbers) return std::to_string(static_cast<long long>(low));
+  std::string out;
+  for (int k = 0; k < spec.minCount; ++k) out += (k ? ", " : "") + std::to_string(low + k);
+  return out;
+}
+
 // Every keyword the writer knows for a field is one the reader takes in that record.
 TEST(SmEdit, EveryFieldKeywordIsRead) {
   for (const phong::SmRecord r :
@@ -377,15 +399,7 @@ TEST(SmEdit, EveryFieldKeywordIsRead) {
     for (const phong::SmField& f : phong::smFields(r))
       for (const std::string& keyword : phong::spellingsOf(f.spellings, "_")) {
         SCOPED_TRACE(keyword);
-        std::string value = f.value == phong::SmValue::LightType ? "POINT"
-                            : f.value == phong::SmValue::Motion  ? "NONE"
-                            : f.value == phong::SmValue::Switch  ? "ON"
-                            : f.value == phong::SmValue::Text    ? "label"
-                            : f.key == phong::SmKey::ShadowSize  ? "256"
-                            : f.value == phong::SmValue::Integer ? "1"
-                                                                 : "";
-        if (value.empty())
-          for (int k = 0; k < f.minCount; ++k) value += (k ? ", " : "") + std::to_string(k + 1);
+        const std::string value = validValue(f.value);
         const std::string line = std::string(keyword) + " " + value + "\n";
         std::string text;
         switch (r) {

@@ -269,12 +269,12 @@ TEST(SmObjects, TypeHeightMapVisible) {
 
 TEST(SmObjects, TypeWithoutAWordIsAnError) {
   Parsed p = parse("#Objects: 1\n" + object("TYPE\n"));
-  expectError(p, 5, {"expected a word after TYPE"});
+  expectError(p, 5, {"expected a label after TYPE"});
 }
 
 TEST(SmObjects, VisibleMustBeZeroOrOne) {
   Parsed p = parse("#Objects: 1\n" + object("VISIBLE 2\n"));
-  expectError(p, 5, {"0 or 1", "VISIBLE"});
+  expectError(p, 5, {"'2' after VISIBLE", "expected OFF or ON (or 0, 1)"});
 }
 
 TEST(SmObjects, PerObjectFog) {
@@ -519,11 +519,11 @@ TEST(SmShadows, SizeAndSoftness) {
 
 TEST(SmShadows, AnUnknownShadowWordIsAnErrorAtTheWord) {
   Parsed p = parse(light("SHADOW  yes\n"));
-  expectErrorAt(p, 6, 9, {"expected ON or OFF (or 1, 0) after SHADOW, found 'yes'"});
+  expectErrorAt(p, 6, 9, {"unknown on/off switch 'yes' after SHADOW: expected OFF or ON (or 0, 1)"});
   Parsed two = parse(light("SHADOW 2\n"));
-  expectErrorAt(two, 6, 8, {"ON or OFF", "'2'"});
+  expectErrorAt(two, 6, 8, {"OFF or ON", "'2'"});
   Parsed none = parse(light("SHADOW\n"));
-  expectErrorAt(none, 6, 7, {"ON or OFF", "end of line"});
+  expectErrorAt(none, 6, 7, {"OFF or ON", "end of line"});
   Parsed more = parse(light("SHADOW ON OFF\n"));
   ASSERT_GE(more.diags.errorCount(), 1u) << format(more.diags);
 }
@@ -533,8 +533,7 @@ TEST(SmShadows, SizeMustBeAPowerOfTwoFrom64To4096) {
     SCOPED_TRACE(size);
     Parsed p = parse(light("SHADOW_SIZE " + std::string(size) + "\n"));
     expectErrorAt(p, 6, 13,
-                  {"SHADOW_SIZE " + std::string(size) + " is not a power of two from 64 to 4096",
-                   "expected 64, 128, 256, 512, 1024, 2048 or 4096"});
+                  {"SHADOW_SIZE " + std::string(size) + " is ", "a power of two from 64 to 4096"});
     ASSERT_EQ(p.sm.lights.size(), 1u);
     EXPECT_EQ(p.sm.lights[0].shadowSize, 0);
   }
@@ -572,9 +571,9 @@ TEST(SmShadows, ObjectsOptOutAnywhereAmongTheirFields) {
 
 TEST(SmShadows, CastShadowTwoIsAnErrorAtTheValue) {
   Parsed p = parse("#Objects: 1\n" + object("CAST_SHADOW 2\n"));
-  expectErrorAt(p, 5, 13, {"expected 0 or 1 (or OFF, ON) after CAST_SHADOW, found '2'"});
+  expectErrorAt(p, 5, 13, {"unknown on/off switch '2' after CAST_SHADOW: expected OFF or ON (or 0, 1)"});
   Parsed r = parse("#Objects: 1\n" + object("RECEIVE_SHADOW maybe\n"));
-  expectErrorAt(r, 5, 16, {"after RECEIVE_SHADOW, found 'maybe'"});
+  expectErrorAt(r, 5, 16, {"'maybe' after RECEIVE_SHADOW"});
 }
 
 TEST(SmShadows, ASecondLineIsAnError) {

@@ -8,6 +8,7 @@
 #include "formats/keys.h"
 #include "formats/sections.h"
 #include "formats/text.h"
+#include "formats/values.h"
 
 namespace phong {
 namespace {
@@ -47,39 +48,44 @@ enum class Key {
   DataCount
 };
 
-// One key of a section: what it is, its canonical spelling, its spellings (keys.h's patterns).
+// One key of a section: what it is, its canonical spelling, its spellings (keys.h's patterns),
+// its value.
 struct KeyRow {
   Key key;
   const char* name;
   const char* spellings;
+  ValueSpec value;
   bool listed = true;  // named in the message about an unknown key
 };
 
+using namespace value;
+
 // clang-format off
 constexpr KeyRow kShaderKeys[] = {
-    {Key::Id, "ID", "ID", false},
-    {Key::Vs, "VSFile", "VS FILE?|VERTEX SHADER? FILE?"},
-    {Key::Fs, "FSFile", "FS FILE?|FRAGMENT SHADER? FILE?"},
-    {Key::Binding, "UNIFORM", "UNIFORM"},
-    {Key::Binding, "ATTRIBUTE", "ATTRIBUTE"},
+    {Key::Id, "ID", "ID", id(), false},
+    {Key::Vs, "VSFile", "VS FILE?|VERTEX SHADER? FILE?", path("a vertex shader path")},
+    {Key::Fs, "FSFile", "FS FILE?|FRAGMENT SHADER? FILE?", path("a fragment shader path")},
+    {Key::Binding, "UNIFORM", "UNIFORM", own("a uniform name and its meaning")},
+    {Key::Binding, "ATTRIBUTE", "ATTRIBUTE", own("an attribute name and its meaning")},
 };
 
 constexpr KeyRow kFboKeys[] = {
-    {Key::NoFbo, "NoFBO", "#FBO"},
+    {Key::NoFbo, "NoFBO", "#FBO", count("the number of FBOs")},
 };
 
 constexpr KeyRow kEffectKeys[] = {
-    {Key::Id, "ID", "ID", false},
-    {Key::Name, "Name", "EFFECT? NAME"},
-    {Key::NoPasses, "NoPasses", "#PASS"},
-    {Key::PassId, "PassID", "PASS ID"},
-    {Key::PassName, "PassName", "PASS NAME"},
-    {Key::ShaderId, "ShaderID", "SHADER ID"},
-    {Key::Colours, "Textures", "TEXTURE*|COLOR ~ TEXTURE*"},
-    {Key::Depths, "DepthTextures", "DEPTH ~ TEXTURE*|DEPTH*"},
-    {Key::Target, "Target", "TARGET"},
-    {Key::OtherData, "OtherData", "OTHER DATA"},
-    {Key::DataCount, "NoOtherData", "#OTHER DATA", false},
+    {Key::Id, "ID", "ID", id(), false},
+    {Key::Name, "Name", "EFFECT? NAME", path("an effect name")},
+    {Key::NoPasses, "NoPasses", "#PASS", count("the number of passes")},
+    {Key::PassId, "PassID", "PASS ID", id("a pass ID")},
+    {Key::PassName, "PassName", "PASS NAME", path("a pass name")},
+    {Key::ShaderId, "ShaderID", "SHADER ID", id("a shader ID")},
+    {Key::Colours, "Textures", "TEXTURE*|COLOR ~ TEXTURE*", own("input textures")},
+    {Key::Depths, "DepthTextures", "DEPTH ~ TEXTURE*|DEPTH*", own("input depth textures")},
+    {Key::Target, "Target", "TARGET",
+     integer("a target (0 is the screen, 1 and up an FBO)", Range::from(0, kMaxFbos))},
+    {Key::OtherData, "OtherData", "OTHER DATA", own("one or more numbers")},
+    {Key::DataCount, "NoOtherData", "#OTHER DATA", count("the number of OtherData values"), false},
 };
 // clang-format on
 
@@ -263,7 +269,7 @@ class EmParser : public SectionReader {
       }
       // "Target : 2": a colon written apart.
       if (args.peek() && !args.peek()->quoted && args.peek()->text == ":") args.word("");
-      if (!(this->*statement)(args, row->key)) return;
+      if (!(this->*statement)(args, *row)) return;
       k = args.position();
     }
   }
@@ -293,20 +299,19 @@ class EmParser : public SectionReader {
     return SectionReader::unknownKey(args, "key", where, expectedKeys(section_->kind), hint);
   }
 
-  // The rest of the line as written: a name may hold key words ("Depth Texture View").
-  static std::optional<PathRef> readName(Args& args, const char* what) {
-    const Token* t = args.peek();
-    std::optional<std::string> name = args.path(what, [](size_t) { return false; });
-    if (!name) return std::nullopt;
-    return PathRef{*name, args.placeOf(*t)};
+  // The value of `row`'s statement, read as the row says (values.h); nothing when it is
+  // malformed, which is reported. A file path ends at the next key; a name is the rest of the
+  // line as written, as it may hold key words ("Depth Texture View"). The line goes on to its
+  // end or to the next key (endOrKey).
+  std::optional<Value> valueOf(Args& args, const KeyRow& row) {
+    ReadOptions options;
+    options.toEnd = false;
+    if (row.key == Key::Vs || row.key == Key::Fs)
+      options.stopsAt = [&](size_t k) { return keyAt(args.line(), k); };
+    return readValue(args, row.value, keywordOf(args.keyword()), options);
   }
 
-  std::optional<PathRef> readPath(Args& args, const char* what) {
-    const Token* t = args.peek();
-    std::optional<std::string> p = args.path(what, [&](size_t k) { return keyAt(args.line(), k); });
-    if (!p) return std::nullopt;
-    return PathRef{*p, args.placeOf(*t)};
-  }
+  static PathRef pathOf(const Value& v) { return PathRef{v.text, v.at}; }
 
   // A key the record takes once: false (reported, with a note at the first) when it is a second.
   bool once(std::optional<Place>& seen, const Args& args, const std::string& record) {
@@ -344,13 +349,13 @@ class EmParser : public SectionReader {
     statements(line, first, &EmParser::shaderStatement);
   }
 
-  bool shaderStatement(Args& args, Key key) {
+  bool shaderStatement(Args& args, const KeyRow& row) {
     PendingShader& s = *shader_;
     const std::string record = "shader " + std::to_string(s.head.id);
-    switch (key) {
+    switch (row.key) {
       case Key::Vs:
       case Key::Fs: {
-        const bool vs = key == Key::Vs;
+        const bool vs = row.key == Key::Vs;
         std::optional<PathRef>& into = vs ? s.vs : s.fs;
         if (into) {
           const Place at = args.keywordPlace();
@@ -360,8 +365,9 @@ class EmParser : public SectionReader {
           report_.note(into->place.line, into->place.col, into->place.length, "the first is here");
           return false;
         }
-        into = readPath(args, vs ? "a vertex shader path" : "a fragment shader path");
-        return into.has_value();
+        std::optional<Value> v = valueOf(args, row);
+        if (v) into = pathOf(*v);
+        return v.has_value();
       }
       case Key::Binding:
         return readBinding(args, s.bindings);
@@ -429,17 +435,9 @@ class EmParser : public SectionReader {
       return;
     }
     if (args.peek() && !args.peek()->quoted && args.peek()->text == ":") args.word("");
-    const Token* t = args.peek();
-    std::optional<long long> n = args.integer("the number of FBOs");
+    std::optional<Value> n = valueOf(args, *row);
     if (!n) return;
-    const Place at = args.placeOf(*t);
-    if (*n < 0) {
-      report_.error(at.line, at.col, at.length,
-                    "expected the number of FBOs (0 or more) after " + keywordOf(args.keyword()) +
-                        ", found '" + std::string(t->text) + "'");
-      return;
-    }
-    setFboCount(*n, at, std::string(args.keyword().text) + " ");
+    setFboCount(n->integer, n->at, std::string(args.keyword().text) + " ");
     args.end();
   }
 
@@ -480,28 +478,21 @@ class EmParser : public SectionReader {
     statements(line, first, &EmParser::effectStatement);
   }
 
-  bool effectStatement(Args& args, Key key) {
+  bool effectStatement(Args& args, const KeyRow& row) {
     PendingEffect& e = *effect_;
-    switch (key) {
+    switch (row.key) {
       case Key::Name: {
         if (!once(e.nameLine, args, effectName(e.effect))) return false;
-        std::optional<PathRef> name = readName(args, "an effect name");
+        std::optional<Value> name = valueOf(args, row);
         if (!name) return false;
-        e.effect.name = name->path;
-        e.effect.namePlace = name->place;
+        e.effect.name = name->text;
+        e.effect.namePlace = name->at;
         return true;
       }
       case Key::NoPasses: {
-        const Token* t = args.peek();
-        std::optional<long long> n = args.integer("the number of passes");
-        if (!n) return false;
-        const Place at = args.placeOf(*t);
-        if (*n < 0) {
-          report_.error(at.line, at.col, at.length,
-                        "expected the number of passes (0 or more) after NOPASSES, found '" +
-                            std::string(t->text) + "'");
-          return false;
-        }
+        std::optional<Value> v = valueOf(args, row);
+        if (!v) return false;
+        const Place at = v->at;
         if (e.noPasses) {
           report_.error(at.line, at.col, at.length,
                         "a second NoPasses line in " + effectName(e.effect) + ": expected one");
@@ -509,12 +500,12 @@ class EmParser : public SectionReader {
                        "the first is here");
           return false;
         }
-        e.noPasses = *n;
+        e.noPasses = v->integer;
         e.noPassesAt = at;
         return endOrKey(args);
       }
       case Key::PassId:
-        return startPass(args);
+        return startPass(args, row);
       case Key::PassName:
       case Key::ShaderId:
       case Key::Colours:
@@ -532,23 +523,24 @@ class EmParser : public SectionReader {
           e.reportedNoPass = true;
           return false;
         }
-        return passStatement(args, key);
+        return passStatement(args, row);
       default:
         return unexpected(args);
     }
   }
 
-  bool startPass(Args& args) {
+  bool startPass(Args& args, const KeyRow& row) {
     PendingEffect& e = *effect_;
     endPass();
     ++e.passLines;  // a pass, even when its ID is malformed: NoPasses stays quiet
-    std::optional<IdRef> id = args.id("a pass ID");
-    e.skipPass = !id;
+    std::optional<Value> v = valueOf(args, row);
+    e.skipPass = !v;
     e.reportedNoPass = false;
-    if (!id) return false;
+    if (!v) return false;
+    const IdRef& id = v->id;
     e.pass.emplace();
     EmPass& p = e.pass->pass;
-    p.id = id->id;
+    p.id = id.id;
     const Place kw = args.keywordPlace();
     p.place = {kw.line, kw.col, args.line().endCol() - kw.col};
     if (args.atEnd() || !keyNext(args)) {
@@ -557,7 +549,7 @@ class EmParser : public SectionReader {
     }
     for (const EmPass& before : e.effect.passes)
       if (before.id == p.id) {
-        report_.warning(id->place.line, id->place.col, id->place.length,
+        report_.warning(id.place.line, id.place.col, id.place.length,
                         "pass ID " + std::to_string(p.id) + " repeats in " + effectName(e.effect) +
                             " (first at line " + std::to_string(before.place.line) +
                             "): read as another pass; passes run in the order written");
@@ -566,56 +558,41 @@ class EmParser : public SectionReader {
     return true;
   }
 
-  bool passStatement(Args& args, Key key) {
+  bool passStatement(Args& args, const KeyRow& row) {
     PendingPass& pp = *effect_->pass;
     EmPass& p = pp.pass;
-    switch (key) {
+    switch (row.key) {
       case Key::PassName: {
         if (!once(pp.nameLine, args, passName(p))) return false;
-        std::optional<PathRef> name = readName(args, "a pass name");
+        std::optional<Value> name = valueOf(args, row);
         if (!name) return false;
-        p.name = name->path;
+        p.name = name->text;
         return true;
       }
       case Key::ShaderId: {
         if (!once(pp.shaderLine, args, passName(p))) return false;
-        std::optional<IdRef> id = args.id("a shader ID");
-        if (!id) return false;
-        p.shader = id->id;
-        p.shaderPlace = id->place;
+        std::optional<Value> v = valueOf(args, row);
+        if (!v) return false;
+        p.shader = v->id.id;
+        p.shaderPlace = v->at;
         return endOrKey(args);
       }
       case Key::Colours:
       case Key::Depths:
-        return readInputs(args, key == Key::Depths);
+        return readInputs(args, row.key == Key::Depths);
       case Key::Target: {
         if (!once(pp.targetLine, args, passName(p))) return false;
-        const Token* t = args.peek();
-        long long n = -1;
-        if (!t || t->quoted || !parseInteger(t->text, n) || n < 0 || n > kMaxFbos) {
-          args.missing(
-              ("a target (0 for the screen, or an FBO from 1 to " + std::to_string(kMaxFbos) + ")")
-                  .c_str());
-          return false;
-        }
-        args.word("");
-        p.target = static_cast<int>(n);
-        p.targetPlace = args.placeOf(*t);
+        std::optional<Value> v = valueOf(args, row);
+        if (!v) return false;
+        p.target = static_cast<int>(v->integer);
+        p.targetPlace = v->at;
         return endOrKey(args);
       }
       case Key::DataCount: {
         if (!once(pp.dataCountLine, args, passName(p))) return false;
-        const Token* t = args.peek();
-        std::optional<long long> n = args.integer("the number of OtherData values");
-        if (!n) return false;
-        const Place at = args.placeOf(*t);
-        if (*n < 0) {
-          report_.error(at.line, at.col, at.length,
-                        "expected the number of OtherData values (0 or more) after " +
-                            keywordOf(args.keyword()) + ", found '" + std::string(t->text) + "'");
-          return false;
-        }
-        pp.dataDeclared = DataCount{*n, at};
+        std::optional<Value> v = valueOf(args, row);
+        if (!v) return false;
+        pp.dataDeclared = DataCount{v->integer, v->at};
         pp.dataCountKey = keyAsWritten(args.keyword());
         return endOrKey(args);
       }

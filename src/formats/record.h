@@ -40,6 +40,7 @@ class Args {
   const Token* peek() const { return atEnd() ? nullptr : &line_.tokens[next_]; }
   const Token& keyword() const { return keyword_; }
   const Line& line() const { return line_; }
+  SourceReporter& report() const { return report_; }
   Place placeOf(const Token& t) const { return {line_.number, t.col, t.width()}; }
   Place keywordPlace() const { return placeOf(keyword_); }
 

@@ -6,6 +6,7 @@
 #include "formats/keys.h"
 #include "formats/sections.h"
 #include "formats/text.h"
+#include "formats/values.h"
 
 namespace phong {
 
@@ -124,74 +125,90 @@ enum class Key {
   Binding,
 };
 
-// One keyword of a record kind: what it is, its canonical spelling, its spellings.
+// One keyword of a record kind: what it is, its canonical spelling, its spellings, its value.
 struct KeyRow {
   Key key;
   const char* name;
   const char* spellings;
+  ValueSpec value;
   bool listed = true;  // named in the message about an unknown keyword
   int index = 0;       // a cube face (+X, -X, +Y, -Y, +Z, -Z) or a GL state
 };
 
 enum GlState { kCullFace, kDepthTest, kBlend };
 
+const KeyTable<WordRow>& wraps();
+const KeyTable<WordRow>& filters();
+const KeyTable<WordRow>& magFilters();
+const KeyTable<WordRow>& renderStates();
+const KeyTable<WordRow>& blendFactors();
+
+using namespace value;
+constexpr ValueSpec kWrap = words(wraps, "a wrap mode");
+constexpr ValueSpec kMinFilter = words(filters, "a minification filter");
+constexpr ValueSpec kMagFilter = words(magFilters, "a magnification filter");
+constexpr ValueSpec kFace = path("a face image path");
+constexpr ValueSpec kStatesCount{ValueKind::Count, "the number of state lines", 1, 1,
+                                 Range::from(0, 16)};
+
 // clang-format off
 constexpr KeyRow kModelKeys[] = {
-    {Key::Id, "ID", "ID", false},
-    {Key::File, "FILE", "FILE"},
-    {Key::TerrainFile, "TERRAIN_FILE", "TERRAIN FILE"},
-    {Key::HeightMap, "HEIGHTMAP", "HEIGHT MAP"},
-    {Key::Scale, "SCALE", "SCALE"},
-    {Key::Offset, "OFFSET", "OFFSET"},
+    {Key::Id, "ID", "ID", id(), false},
+    {Key::File, "FILE", "FILE", path("a file path")},
+    {Key::TerrainFile, "TERRAIN_FILE", "TERRAIN FILE", path("a file path")},
+    {Key::HeightMap, "HEIGHTMAP", "HEIGHT MAP", path("a height map path (or \"\" for none)")},
+    {Key::Scale, "SCALE", "SCALE", number("a height per byte value")},
+    {Key::Offset, "OFFSET", "OFFSET", number("a height")},
 };
 
 constexpr KeyRow kHeightMapKeys[] = {
-    {Key::Id, "ID", "ID", false},
-    {Key::File, "FILE", "FILE"},
+    {Key::Id, "ID", "ID", id(), false},
+    {Key::File, "FILE", "FILE", path("a file path")},
 };
 
-#define PHONG_SAMPLER_KEYS(faceFilters)                                         \
-  {Key::Tiling, "TILING", "TILING"},                                          \
-  {Key::Wrap, "WRAP", "WRAP"},                                                \
-  {Key::Filter, "FILTER", "FILTER"},                                          \
-  {Key::MinFilter, "MINFILTER", "MIN FILTER", faceFilters},                   \
-  {Key::MagFilter, "MAGFILTER", "MAG FILTER", faceFilters},                   \
-  {Key::GlWrap, "GL_REPEAT", "GL REPEAT", false},                             \
-  {Key::GlWrap, "GL_CLAMP_TO_EDGE", "GL CLAMP|GL CLAMP TO EDGE", false},      \
-  {Key::GlWrap, "GL_MIRRORED_REPEAT", "GL MIRROR|GL MIRRORED REPEAT?", false}
+#define PHONG_SAMPLER_KEYS(faceFilters)                                                       \
+  {Key::Tiling, "TILING", "TILING", kWrap},                                                   \
+  {Key::Wrap, "WRAP", "WRAP", kWrap},                                                         \
+  {Key::Filter, "FILTER", "FILTER", own("a minification and a magnification filter")},      \
+  {Key::MinFilter, "MINFILTER", "MIN FILTER", kMinFilter, faceFilters},                       \
+  {Key::MagFilter, "MAGFILTER", "MAG FILTER", kMagFilter, faceFilters},                       \
+  {Key::GlWrap, "GL_REPEAT", "GL REPEAT", none(), false},                                     \
+  {Key::GlWrap, "GL_CLAMP_TO_EDGE", "GL CLAMP|GL CLAMP TO EDGE", none(), false},              \
+  {Key::GlWrap, "GL_MIRRORED_REPEAT", "GL MIRROR|GL MIRRORED REPEAT?", none(), false}
 
 constexpr KeyRow kTextureKeys[] = {
-    {Key::Id, "ID", "ID", false},
-    {Key::File, "FILE", "FILE"},
+    {Key::Id, "ID", "ID", id(), false},
+    {Key::File, "FILE", "FILE", path("a file path")},
     PHONG_SAMPLER_KEYS(true),
 };
 
 constexpr KeyRow kCubeKeys[] = {
-    {Key::Id, "ID", "ID", false},
-    {Key::File, "FILE", "FILE"},
-    {Key::Component, "COMPONENT", "COMPONENT"},
-    {Key::Face, "RIGHT", "RIGHT", true, 0},
-    {Key::Face, "LEFT", "LEFT", true, 1},
-    {Key::Face, "TOP", "TOP", true, 2},
-    {Key::Face, "BOTTOM", "BOTTOM", true, 3},
-    {Key::Face, "FRONT", "FRONT", true, 4},
-    {Key::Face, "BACK", "BACK", true, 5},
+    {Key::Id, "ID", "ID", id(), false},
+    {Key::File, "FILE", "FILE", path("a file path")},
+    {Key::Component, "COMPONENT", "COMPONENT", kFace},
+    {Key::Face, "RIGHT", "RIGHT", kFace, true, 0},
+    {Key::Face, "LEFT", "LEFT", kFace, true, 1},
+    {Key::Face, "TOP", "TOP", kFace, true, 2},
+    {Key::Face, "BOTTOM", "BOTTOM", kFace, true, 3},
+    {Key::Face, "FRONT", "FRONT", kFace, true, 4},
+    {Key::Face, "BACK", "BACK", kFace, true, 5},
     PHONG_SAMPLER_KEYS(false),
 };
 #undef PHONG_SAMPLER_KEYS
 
 constexpr KeyRow kShaderKeys[] = {
-    {Key::Id, "ID", "ID", false},
-    {Key::Vs, "VS", "VS FILE?|VERTEX SHADER? FILE?"},
-    {Key::Fs, "FS", "FS FILE?|FRAGMENT SHADER? FILE?"},
-    {Key::States, "STATES", "STATES|#STATE"},
-    {Key::State, "STATE", "STATE"},
-    {Key::Binding, "UNIFORM", "UNIFORM"},
-    {Key::Binding, "ATTRIBUTE", "ATTRIBUTE"},
-    {Key::GlState, "GL_CULL_FACE", "GL CULL FACE", false, kCullFace},
-    {Key::GlState, "GL_DEPTH_TEST", "GL DEPTH TEST", false, kDepthTest},
-    {Key::GlState, "GL_BLEND", "GL BLEND", false, kBlend},
-    {Key::BlendFactors, "GL_SRC_ALPHA", "GL SRC ALPHA", false},
+    {Key::Id, "ID", "ID", id(), false},
+    {Key::Vs, "VS", "VS FILE?|VERTEX SHADER? FILE?", path("a vertex shader path")},
+    {Key::Fs, "FS", "FS FILE?|FRAGMENT SHADER? FILE?", path("a fragment shader path")},
+    {Key::States, "STATES", "STATES|#STATE", kStatesCount},
+    {Key::State, "STATE", "STATE", words(renderStates, "a render state")},
+    {Key::Binding, "UNIFORM", "UNIFORM", own("a uniform name and its meaning")},
+    {Key::Binding, "ATTRIBUTE", "ATTRIBUTE", own("an attribute name and its meaning")},
+    {Key::GlState, "GL_CULL_FACE", "GL CULL FACE", onOff(), false, kCullFace},
+    {Key::GlState, "GL_DEPTH_TEST", "GL DEPTH TEST", onOff(), false, kDepthTest},
+    {Key::GlState, "GL_BLEND", "GL BLEND", onOff(), false, kBlend},
+    {Key::BlendFactors, "GL_SRC_ALPHA", "GL SRC ALPHA",
+     words(blendFactors, "a destination blend factor (the only pair supported)"), false},
 };
 
 // The words of values.
@@ -209,6 +226,7 @@ constexpr WordRow kFilters[] = {
     {static_cast<int>(Filter::NearestMipmapLinear), "NEAREST_MIPMAP_LINEAR", "GL? NEAREST MIPMAP LINEAR"},
     {static_cast<int>(Filter::LinearMipmapLinear), "LINEAR_MIPMAP_LINEAR", "GL? LINEAR MIPMAP LINEAR"},
 };
+constexpr WordRow kMagFilters[] = {kFilters[0], kFilters[1]};
 
 // "LINEAR_LINEAR" and the like: two filter names joined without MIPMAP, read as A_MIPMAP_B
 // (filtering within a level, then between levels), the only mipmap filter they name.
@@ -227,6 +245,8 @@ constexpr WordRow kStates[] = {
     {kBlending, "ALPHA", "ALPHA"},
     {kAlphaTest, "ALPHA_TEST", "ALPHA TEST"},
 };
+
+constexpr WordRow kBlendFactors[] = {{0, "GL_ONE_MINUS_SRC_ALPHA", "GL ONE MINUS SRC ALPHA"}};
 // clang-format on
 
 const KeyTable<KeyRow>& keysOf(Kind kind) {
@@ -247,7 +267,9 @@ const KeyTable<KeyRow>& keysOf(Kind kind) {
 
 const KeyTable<WordRow>& wraps() { return tableOf<kWraps>("RM.txt wrap mode"); }
 const KeyTable<WordRow>& filters() { return tableOf<kFilters>("RM.txt filter"); }
+const KeyTable<WordRow>& magFilters() { return tableOf<kMagFilters>("RM.txt mag filter"); }
 const KeyTable<WordRow>& renderStates() { return tableOf<kStates>("RM.txt render state"); }
+const KeyTable<WordRow>& blendFactors() { return tableOf<kBlendFactors>("RM.txt blend factor"); }
 
 std::optional<Wrap> wrapFromWord(const Token& t) {
   std::optional<int> w = wordValue(wraps(), t, false);
@@ -432,126 +454,19 @@ class RmParser : public SectionReader {
     }
   }
 
-  std::optional<PathRef> readPath(Args& args, const char* what) {
-    const Token* t = args.peek();
-    std::optional<std::string> p =
-        args.path(what, [&](size_t k) { return keyStartsAt(args.line(), k); });
-    if (!p) return std::nullopt;
-    return PathRef{*p, args.placeOf(*t)};
+  // The value of `row`'s statement, read as the row says (values.h); nothing when it is
+  // malformed, which is reported. A path ends where another statement starts.
+  std::optional<Value> valueOf(Args& args, const ValueSpec& spec, std::string_view keyword,
+                               bool toEnd = true) {
+    ReadOptions options;
+    options.toEnd = toEnd;
+    options.stopsAt = [&](size_t k) { return keyStartsAt(args.line(), k); };
+    return readValue(args, spec, keyword, options);
   }
 
-  // Reads one statement; false stops the line (after an error).
-  bool statement(Args& args, const KeyRow& row) {
-    Pending& r = *current_;
-    switch (row.key) {
-      case Key::Id: {  // past a record's start: an ID starts a line
-        const Place at = args.keywordPlace();
-        report_.error(at.line, at.col, at.length,
-                      "unknown keyword '" + std::string(args.keyword().text) + "' in a " +
-                          kindName(section_->kind) + " record: expected " +
-                          expectedKeywords(section_->kind));
-        return false;
-      }
-      case Key::File:
-      case Key::TerrainFile: {
-        std::optional<PathRef> p = readPath(args, "a file path");
-        if (!p) return false;
-        r.files.push_back(*p);
-        r.expectBarePath = row.key == Key::TerrainFile;
-        return true;
-      }
-      case Key::HeightMap:
-        return heightMap(args);
-      case Key::Scale:
-      case Key::Offset: {
-        const bool scale = row.key == Key::Scale;
-        Place at = args.keywordPlace();
-        std::optional<float> v = args.number(scale ? "a height per byte value" : "a height");
-        if (!v) return false;
-        std::optional<NumberRef>& into = scale ? r.heightScale : r.heightOffset;
-        if (into) {
-          report_.error(at.line, at.col, at.length,
-                        "a second " + std::string(row.name) + " line in model " +
-                            std::to_string(r.head.id) + ": expected one");
-          return false;
-        }
-        into = NumberRef{*v, at};
-        return args.end();
-      }
-      case Key::Component: {
-        std::optional<PathRef> p = readPath(args, "a face image path");
-        if (!p) return false;
-        r.components.push_back(*p);
-        return true;
-      }
-      case Key::Face: {
-        Place at = args.keywordPlace();
-        std::optional<PathRef> p = readPath(args, "a face image path");
-        if (!p) return false;
-        std::optional<PathRef>& face = r.named[static_cast<size_t>(row.index)];
-        if (face)
-          report_.error(at.line, at.col, at.length,
-                        "face " + std::string(row.name) + " given twice in cube texture " +
-                            std::to_string(r.head.id));
-        face = *p;
-        return true;
-      }
-      case Key::Tiling:
-      case Key::Wrap:
-        return wrap(args, true);
-      case Key::GlWrap:
-        return wrap(args, false);
-      case Key::Filter: {
-        std::optional<Filter> mn = filter(args, "a minification filter");
-        if (!mn) return false;
-        std::optional<Filter> mg = filter(args, "a magnification filter", true);
-        if (!mg) return false;
-        r.sampler.minFilter = *mn;
-        r.sampler.magFilter = *mg;
-        return args.end();
-      }
-      case Key::MinFilter:
-      case Key::MagFilter: {
-        const bool mag = row.key == Key::MagFilter;
-        std::optional<Filter> f =
-            filter(args, mag ? "a magnification filter" : "a minification filter", mag);
-        if (!f) return false;
-        (mag ? r.sampler.magFilter : r.sampler.minFilter) = *f;
-        return args.end();
-      }
-      case Key::Vs:
-      case Key::Fs: {
-        const bool vs = row.key == Key::Vs;
-        std::optional<PathRef> p =
-            readPath(args, vs ? "a vertex shader path" : "a fragment shader path");
-        if (!p) return false;
-        (vs ? r.vs : r.fs) = *p;
-        return true;
-      }
-      case Key::Binding:
-        return readBinding(args, r.bindings);
-      case Key::State: {
-        const Token* next = args.peek();
-        if (next && !next->text.empty() && std::isdigit(static_cast<unsigned char>(next->text[0])))
-          return statesCount(args);
-        return stateLine(args);
-      }
-      case Key::States:
-        return statesCount(args);
-      case Key::GlState:
-        return glState(args, row);
-      case Key::BlendFactors: {
-        if (!r.blendLine) break;
-        // Blend factors after a GL_BLEND line: only the usual pair is supported.
-        const Token* dst = args.peek();
-        if (!dst || !iequals(dst->text, "GL_ONE_MINUS_SRC_ALPHA")) {
-          args.missing("GL_ONE_MINUS_SRC_ALPHA (the only blend factors supported)");
-          return false;
-        }
-        args.word("");
-        return args.end();
-      }
-    }
+  static PathRef pathOf(const Value& v) { return PathRef{v.text, v.at}; }
+
+  bool misplacedKey(const Args& args) {
     const Place at = args.keywordPlace();
     report_.error(at.line, at.col, at.length,
                   "unknown keyword '" + std::string(args.keyword().text) + "' in a " +
@@ -560,12 +475,92 @@ class RmParser : public SectionReader {
     return false;
   }
 
-  bool heightMap(Args& args) {
+  // Reads one statement; false stops the line (after an error).
+  bool statement(Args& args, const KeyRow& row) {
     Pending& r = *current_;
-    Place at = args.keywordPlace();
-    std::optional<PathRef> p = readPath(args, "a height map path (or \"\" for none)");
-    if (!p) return false;
-    if (p->path.empty()) return true;  // HEIGHTMAP "": none
+    // An ID past a record's start (an ID starts a line); blend factors with no GL_BLEND line.
+    if (row.key == Key::Id || (row.key == Key::BlendFactors && !r.blendLine))
+      return misplacedKey(args);
+    const Token* next = args.peek();
+    // STATE n is STATES n.
+    const bool stateCount = row.key == Key::States ||
+                            (row.key == Key::State && next && !next->text.empty() &&
+                             std::isdigit(static_cast<unsigned char>(next->text[0])));
+    if (stateCount) return statesCount(args);
+    if (row.key == Key::State || row.key == Key::GlState)
+      ++r.stateLines;  // counted even when malformed, so STATES n is not also reported
+    if (row.key == Key::Binding) return readBinding(args, r.bindings);
+    if (row.key == Key::Filter) return filterPair(args);
+    if ((row.key == Key::Tiling || row.key == Key::Wrap) && filterAsWrap(args)) return true;
+    if (row.key == Key::MinFilter && joinedFilter(args, r.sampler.minFilter)) return args.end();
+    const Place at = args.keywordPlace();
+    std::optional<Value> v =
+        valueOf(args, row.value, row.name,
+                row.value.kind != ValueKind::Path && row.key != Key::GlState);
+    if (!v) return false;
+    switch (row.key) {
+      case Key::File:
+      case Key::TerrainFile:
+        r.files.push_back(pathOf(*v));
+        r.expectBarePath = row.key == Key::TerrainFile;
+        return true;
+      case Key::HeightMap:
+        return heightMap(pathOf(*v), at);
+      case Key::Scale:
+      case Key::Offset: {
+        std::optional<NumberRef>& into = row.key == Key::Scale ? r.heightScale : r.heightOffset;
+        if (into) {
+          report_.error(at.line, at.col, at.length,
+                        "a second " + std::string(row.name) + " line in model " +
+                            std::to_string(r.head.id) + ": expected one");
+          return false;
+        }
+        into = NumberRef{v->number(), at};
+        return true;
+      }
+      case Key::Component:
+        r.components.push_back(pathOf(*v));
+        return true;
+      case Key::Face: {
+        std::optional<PathRef>& face = r.named[static_cast<size_t>(row.index)];
+        if (face)
+          report_.error(at.line, at.col, at.length,
+                        "face " + std::string(row.name) + " given twice in cube texture " +
+                            std::to_string(r.head.id));
+        face = pathOf(*v);
+        return true;
+      }
+      case Key::Tiling:
+      case Key::Wrap:
+        r.sampler.wrap = static_cast<Wrap>(v->integer);
+        return true;
+      case Key::GlWrap:
+        r.sampler.wrap = *wrapFromWord(args.keyword());
+        return true;
+      case Key::MinFilter:
+        r.sampler.minFilter = static_cast<Filter>(v->integer);
+        return true;
+      case Key::MagFilter:
+        r.sampler.magFilter = static_cast<Filter>(v->integer);
+        return true;
+      case Key::Vs:
+        r.vs = pathOf(*v);
+        return true;
+      case Key::Fs:
+        r.fs = pathOf(*v);
+        return true;
+      case Key::State:
+        return renderState(static_cast<RenderState>(v->integer), at);
+      case Key::GlState:
+        return glState(args, row, v->integer == 1, at);
+      default:  // BlendFactors after GL_BLEND: the usual pair, the only one supported
+        return true;
+    }
+  }
+
+  bool heightMap(const PathRef& p, const Place& at) {
+    Pending& r = *current_;
+    if (p.path.empty()) return true;  // HEIGHTMAP "": none
     if (r.heightMap) {
       report_.error(at.line, at.col, at.length,
                     "model " + std::to_string(r.head.id) +
@@ -574,50 +569,33 @@ class RmParser : public SectionReader {
                    "the first is here");
       return false;
     }
-    r.heightMap = *p;
+    r.heightMap = p;
     return true;
   }
 
   bool statesCount(Args& args) {
     Pending& r = *current_;
     Place at = args.keywordPlace();
-    std::optional<long long> n = args.integer("the number of state lines");
-    if (!n) return false;
-    if (*n < 0 || *n > 16) {
-      report_.error(
-          at.line, at.col, at.length,
-          "STATES " + std::to_string(*n) + " is out of range: expected 0 to 16 state lines");
-      return false;
-    }
+    std::optional<Value> v = valueOf(args, kStatesCount, "STATES");
+    if (!v) return false;
+    const long long n = v->integer;
     if (r.statesCount) {
       report_.warning(at.line, at.col, at.length,
                       "a second STATES block in shader " + std::to_string(r.head.id) +
-                          " (after its own states): ignored, with its " + std::to_string(*n) +
+                          " (after its own states): ignored, with its " + std::to_string(n) +
                           " state line(s)");
-      r.orphanStates = *n;
-      return args.end();
+      r.orphanStates = n;
+      return true;
     }
-    r.statesCount = *n;
+    r.statesCount = n;
     r.statesPlace = at;
     r.statesListed = true;
-    return args.end();
+    return true;
   }
 
-  bool stateLine(Args& args) {
+  bool renderState(RenderState s, const Place& at) {
     Pending& r = *current_;
-    const Token* t = args.peek();
-    ++r.stateLines;  // counted even when malformed, so STATES n is not also reported
-    const std::string names = keyList(renderStates().rows(), [](const WordRow&) { return true; });
-    std::optional<std::string_view> w = args.word(("a render state (" + names + ")").c_str());
-    if (!w) return false;
-    std::optional<int> s = wordValue(renderStates(), *t, false);
-    if (!s) {
-      Place at = args.placeOf(*t);
-      report_.error(at.line, at.col, at.length,
-                    "unknown render state '" + std::string(*w) + "': expected " + names);
-      return false;
-    }
-    switch (*s) {
+    switch (s) {
       case kCulling:
         r.states.culling = true;
         break;
@@ -631,36 +609,24 @@ class RmParser : public SectionReader {
         r.states.alphaTest = true;
         break;
     }
-    if (r.statesPlace.line == 0) r.statesPlace = args.keywordPlace();
+    if (r.statesPlace.line == 0) r.statesPlace = at;
     r.statesListed = true;
-    return args.end();
+    return true;
   }
 
-  bool glState(Args& args, const KeyRow& row) {
+  bool glState(Args& args, const KeyRow& row, bool on, const Place& at) {
     Pending& r = *current_;
-    const Token* t = args.peek();
-    ++r.stateLines;  // counted even when malformed, so STATES n is not also reported
-    std::optional<long long> on = args.integer("0 or 1");
-    if (!on) return false;
-    if (*on != 0 && *on != 1) {
-      Place at = args.placeOf(*t);
-      report_.error(
-          at.line, at.col, at.length,
-          "expected 0 or 1 after " + std::string(row.name) + ", found " + std::to_string(*on));
-      return false;
-    }
-    const bool v = *on == 1;
-    if (r.statesPlace.line == 0) r.statesPlace = args.keywordPlace();
+    if (r.statesPlace.line == 0) r.statesPlace = at;
     switch (row.index) {
       case kCullFace:
-        r.states.culling = v;
+        r.states.culling = on;
         break;
       case kDepthTest:
-        r.states.depthTest = v;
+        r.states.depthTest = on;
         r.depthTestLine = true;
         break;
       default:
-        r.states.blend = v;
+        r.states.blend = on;
         r.blendLine = true;
         break;
     }
@@ -674,53 +640,50 @@ class RmParser : public SectionReader {
     return args.end();
   }
 
-  bool wrap(Args& args, bool keyword) {
-    const Token* t = keyword ? args.peek() : &args.keyword();
-    if (keyword && !args.word("a wrap mode (REPEAT, CLAMP or MIRROR)")) return false;
-    std::optional<Wrap> mode = wrapFromWord(*t);
-    if (!mode) {
-      Place at = args.placeOf(*t);
-      if (filterFromWord(*t) == Filter::Linear || filterFromWord(*t) == Filter::Nearest) {
-        report_.warning(at.line, at.col, at.length,
-                        upper(args.keyword().text) + " " + upper(t->text) +
-                            " is a filter, not a wrap mode (expected REPEAT, CLAMP or MIRROR): "
-                            "using REPEAT");
-        current_->sampler.wrap = Wrap::Repeat;
-        return args.end();
-      }
-      report_.error(
-          at.line, at.col, at.length,
-          "unknown wrap mode '" + std::string(t->text) + "': expected REPEAT, CLAMP or MIRROR");
-      return false;
-    }
-    current_->sampler.wrap = *mode;
+  // WRAP LINEAR and the like: a filter where a wrap mode belongs, read as REPEAT with a warning.
+  bool filterAsWrap(Args& args) {
+    const Token* t = args.peek();
+    std::optional<Filter> f = t ? filterFromWord(*t) : std::nullopt;
+    if (!f || (*f != Filter::Linear && *f != Filter::Nearest)) return false;
+    const Place at = args.placeOf(*t);
+    report_.warning(at.line, at.col, at.length,
+                    upper(args.keyword().text) + " " + upper(t->text) +
+                        " is a filter, not a wrap mode (expected REPEAT, CLAMP or MIRROR): "
+                        "using REPEAT");
+    current_->sampler.wrap = Wrap::Repeat;
+    args.word("");
     return args.end();
   }
 
-  std::optional<Filter> filter(Args& args, const char* what, bool mag = false) {
+  // A minification filter written as two joined names (LINEAR_LINEAR): read, with a warning.
+  bool joinedFilter(Args& args, Filter& into) {
     const Token* t = args.peek();
-    std::optional<std::string_view> w = args.word(what);
-    if (!w) return std::nullopt;
-    std::optional<Filter> f = filterFromWord(*t);
-    if (!f && !mag) {
-      if ((f = joinedFilter(*t))) {
-        Place at = args.placeOf(*t);
-        report_.warning(at.line, at.col, at.length,
-                        "'" + std::string(*w) + "' is not a GL filter name: read as " +
-                            filterName(*f) + " (write that)");
-      }
-    }
-    if (!f || (mag && *f != Filter::Nearest && *f != Filter::Linear)) {
-      Place at = args.placeOf(*t);
-      report_.error(at.line, at.col, at.length,
-                    "unknown " + std::string(what).substr(2) + " '" + std::string(*w) +
-                        "': expected " +
-                        (mag ? "NEAREST or LINEAR"
-                             : keyList(filters().rows(), [](const WordRow&) { return true; })));
-      return std::nullopt;
-    }
-    return f;
+    std::optional<Filter> f = t ? phong::joinedFilter(*t) : std::nullopt;
+    if (!f) return false;
+    const Place at = args.placeOf(*t);
+    report_.warning(at.line, at.col, at.length,
+                    "'" + std::string(t->text) + "' is not a GL filter name: read as " +
+                        filterName(*f) + " (write that)");
+    into = *f;
+    args.word("");
+    return true;
   }
+
+  // FILTER min mag.
+  bool filterPair(Args& args) {
+    Filter mn{};
+    if (!joinedFilter(args, mn)) {
+      std::optional<Value> v = valueOf(args, kMinFilter, "FILTER", false);
+      if (!v) return false;
+      mn = static_cast<Filter>(v->integer);
+    }
+    std::optional<Value> mg = valueOf(args, kMagFilter, "FILTER");
+    if (!mg) return false;
+    current_->sampler.minFilter = mn;
+    current_->sampler.magFilter = static_cast<Filter>(mg->integer);
+    return true;
+  }
+
   template <class Desc>
   bool checkUnique(std::vector<Desc>& list, const RecordHead& head) {
     return newId(list, head,

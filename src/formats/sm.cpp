@@ -5,6 +5,7 @@
 #include "formats/sections.h"
 #include "formats/sm_keywords.h"
 #include "formats/text.h"
+#include "formats/values.h"
 
 namespace phong {
 
@@ -182,64 +183,15 @@ class SmParser : public SectionReader {
                smNearKeyword(record, args.keyword()));
   }
 
-  std::optional<Count> count(Args& args, const std::string& kw) {
-    Place at = args.keywordPlace();
-    if (const Token* t = args.peek()) at = args.placeOf(*t);
-    std::optional<long long> n = args.integer("a count");
-    if (!n || !args.end()) return std::nullopt;
-    if (*n < 0) {
-      report_.error(at.line, at.col, at.length,
-                    kw + " " + std::to_string(*n) + " is negative: expected a count of 0 or more");
-      return std::nullopt;
-    }
-    return Count{*n, at, kw};
+  // The value of `f`'s line, read as its row says (values.h); nothing when it is malformed or
+  // out of range, which is reported. `kw` is the keyword as messages spell it.
+  std::optional<Value> valueOf(const SmField& f, Args& args, const std::string& kw) {
+    ReadOptions options;
+    options.fallback = glm::vec4(1.0f);
+    return readValue(args, f.value, kw, options);
   }
 
-  std::optional<IdRef> idLine(Args& args) {
-    std::optional<IdRef> id = args.id();
-    if (!id || !args.end()) return std::nullopt;
-    return id;
-  }
-
-  // A line of one of an object's lists of IDs (TEXTURE 0): a malformed one, already reported,
-  // still counts against the list's count.
-  void idListLine(Args& args, std::vector<IdRef>& list, int& malformed) {
-    if (auto id = idLine(args))
-      list.push_back(*id);
-    else
-      ++malformed;
-  }
-
-  std::optional<glm::vec3> vec3Line(Args& args, const char* what) {
-    std::optional<glm::vec4> v = args.vector(3, 3, what);
-    if (!v || !args.end()) return std::nullopt;
-    return glm::vec3(*v);
-  }
-
-  std::optional<glm::vec4> colorLine(Args& args) {
-    std::optional<glm::vec4> v = args.vector(3, 4, "r, g, b[, a]", glm::vec4(1.0f));
-    if (!v || !args.end()) return std::nullopt;
-    return v;
-  }
-
-  std::optional<float> numberLine(Args& args, const char* what) {
-    std::optional<float> v = args.number(what);
-    if (!v || !args.end()) return std::nullopt;
-    return v;
-  }
-
-  // ON, OFF, 1 or 0 (any case) after `kw`; `what` lists them for the message.
-  std::optional<bool> switchLine(Args& args, const std::string& kw, const char* what) {
-    const Token* t = args.peek();
-    std::optional<std::string_view> w = args.word(what);
-    if (!w || !args.end()) return std::nullopt;
-    if (std::optional<int> on = smWordValue(SmValue::Switch, *t)) return *on == 1;
-    const Place at = args.placeOf(*t);
-    report_.error(
-        at.line, at.col, at.length,
-        "expected " + std::string(what) + " after " + kw + ", found '" + std::string(*w) + "'");
-    return std::nullopt;
-  }
+  static Count countOf(const Value& v, const std::string& kw) { return Count{v.integer, v.at, kw}; }
 
   void objectLine(const std::string& kw, Args& args, const Line& line) {
     if (!object_) {
@@ -255,12 +207,12 @@ class SmParser : public SectionReader {
       if (!known && args.peek() && args.position() + 1 == line.tokens.size()) {
         Place at = args.keywordPlace();
         ++o.parameterLines;
-        std::optional<float> v = numberLine(args, "the parameter's value");
+        std::optional<Value> v = readValue(args, value::number("the parameter's value"), kw);
         if (!v) return;
         report_.warning(at.line, at.col, at.length,
                         "unknown specific parameter '" + std::string(args.keyword().text) +
                             "' (known: " + parameterNames() + "): kept, but nothing reads it");
-        d.parameters[kw] = *v;
+        d.parameters[kw] = v->number();
         return;
       }
       if (!known) o.parameterLinesLeft = 0;  // the block ended early: the count check reports it
@@ -273,105 +225,81 @@ class SmParser : public SectionReader {
     const std::string said = f->parameter ? f->name : kw;
     if (f->once() && !firstOf(o.once, f->name, args, said, "object " + std::to_string(d.head.id)))
       return;
+    // What a line says even when its value is malformed (so that it is not also missing).
+    if (f->parameter) ++o.parameterLines;
+    if (f->key == Key::Model) o.modelLine = true;
+    if (f->key == Key::Shader) o.shaderLine = true;
+    if (f->key == Key::Rotation) d.rotationPlace = args.keywordPlace();
+    std::optional<Value> v = valueOf(*f, args, said);
+    if (!v) {
+      // A malformed line of a list still counts against the list's count.
+      o.badTextureLines += f->key == Key::Texture;
+      o.badCubeLines += f->key == Key::Cube;
+      o.badLightLines += f->key == Key::Light;
+      return;
+    }
+    if (f->parameter) {
+      d.parameters[f->name] = v->number();
+      return;
+    }
     switch (f->key) {
       case Key::Model:
-        o.modelLine = true;
-        if (auto id = idLine(args)) d.model = id;
-        break;
-      case Key::TextureCount:
-        o.textures = count(args, kw);
-        break;
-      case Key::Texture:
-        idListLine(args, d.textures, o.badTextureLines);
-        break;
-      case Key::CubeCount:
-        o.cubes = count(args, kw);
-        break;
-      case Key::Cube:
-        idListLine(args, d.cubeTextures, o.badCubeLines);
+        d.model = v->id;
         break;
       case Key::Shader:
-        o.shaderLine = true;
-        if (auto id = idLine(args)) d.shader = id;
-        break;
-      case Key::LightCount:
-        o.lights = count(args, kw);
-        break;
-      case Key::Light:
-        idListLine(args, d.lights, o.badLightLines);
-        break;
-      case Key::ParameterCount:
-        o.parameters = count(args, kw);
-        if (o.parameters) o.parameterLinesLeft = o.parameters->value;
-        break;
-      case Key::SpecularPower:
-      case Key::Reflectivity:
-      case Key::RefractionIndex:
-      case Key::FireDmax:
-      case Key::HeightScale: {
-        ++o.parameterLines;
-        const Token* t = args.peek();
-        if (auto v = numberLine(args, "a value")) {
-          if (f->key == Key::SpecularPower && *v <= 0) {
-            const Place at = args.placeOf(*t);
-            report_.error(at.line, at.col, at.length,
-                          "SPECULAR_POWER " + std::string(t->text) +
-                              " is out of range: expected a shininess exponent greater than 0");
-          }
-          d.parameters[f->name] = *v;
-        }
-        break;
-      }
-      case Key::AmbientWeight: {
-        const Token* t = args.peek();
-        if (auto w = numberLine(args, "a weight")) {
-          const Place at = args.placeOf(*t);
-          if (*w < 0 || *w > 1)
-            report_.error(at.line, at.col, at.length,
-                          "AMBIENT_WEIGHT " + std::string(t->text) +
-                              " is out of range: expected a weight from 0 to 1");
-          d.ambientWeight = *w;
-        }
-        break;
-      }
-      case Key::Position:
-        if (auto v = vec3Line(args, "x, y, z")) d.position = *v;
-        break;
-      case Key::Rotation:
-        d.rotationPlace = args.keywordPlace();
-        if (auto v = vec3Line(args, "x, y, z angles")) d.rotation = *v;
-        break;
-      case Key::Scale:
-        if (auto v = vec3Line(args, "x, y, z")) d.scale = *v;
-        break;
-      case Key::Tiling:
-        if (auto v = numberLine(args, "a tiling factor")) d.tiling = *v;
-        break;
-      case Key::Label:
-        if (line.tokens.size() < 2)
-          args.missing("a word");
-        else
-          d.type = std::string(line.span(1, line.tokens.size() - 1));
+        d.shader = v->id;
         break;
       case Key::HeightMap:
-        if (auto id = idLine(args)) d.heightMap = id;
+        d.heightMap = v->id;
         break;
-      case Key::Visible: {
-        Place at = args.keywordPlace();
-        std::optional<long long> v = args.integer("0 or 1");
-        if (v && args.end()) {
-          if (*v != 0 && *v != 1)
-            report_.error(at.line, at.col, at.length,
-                          "expected 0 or 1 after VISIBLE, found " + std::to_string(*v));
-          d.visible = *v == 1;
-        }
+      case Key::TextureCount:
+        o.textures = countOf(*v, kw);
         break;
-      }
+      case Key::Texture:
+        d.textures.push_back(v->id);
+        break;
+      case Key::CubeCount:
+        o.cubes = countOf(*v, kw);
+        break;
+      case Key::Cube:
+        d.cubeTextures.push_back(v->id);
+        break;
+      case Key::LightCount:
+        o.lights = countOf(*v, kw);
+        break;
+      case Key::Light:
+        d.lights.push_back(v->id);
+        break;
+      case Key::ParameterCount:
+        o.parameters = countOf(*v, kw);
+        o.parameterLinesLeft = v->integer;
+        break;
+      case Key::AmbientWeight:
+        d.ambientWeight = v->number();
+        break;
+      case Key::Position:
+        d.position = glm::vec3(v->numbers);
+        break;
+      case Key::Rotation:
+        d.rotation = glm::vec3(v->numbers);
+        break;
+      case Key::Scale:
+        d.scale = glm::vec3(v->numbers);
+        break;
+      case Key::Tiling:
+        d.tiling = v->number();
+        break;
+      case Key::Label:
+        d.type = v->text;
+        break;
+      case Key::Visible:
+        d.visible = v->integer == 1;
+        break;
       case Key::CastShadow:
-        if (auto on = switchLine(args, kw, "0 or 1 (or OFF, ON)")) d.castShadow = *on;
+        d.castShadow = v->integer == 1;
         break;
       case Key::ReceiveShadow:
-        if (auto on = switchLine(args, kw, "0 or 1 (or OFF, ON)")) d.receiveShadow = *on;
+        d.receiveShadow = v->integer == 1;
         break;
       case Key::FogColor:
       case Key::FogStart:
@@ -380,7 +308,7 @@ class SmParser : public SectionReader {
           d.fog = FogDesc{};
           d.fog->place = args.keywordPlace();
         }
-        fogLine(*f, kw, args, *d.fog);
+        storeFog(*f, *v, *d.fog);
         break;
       default:
         break;  // the keys of other records
@@ -413,36 +341,33 @@ class SmParser : public SectionReader {
 
   // A fog line (`f` a fog field of an object or of the fog), spelt `kw`.
   void fogLine(const SmField& f, const std::string& kw, Args& args, FogDesc& fog) {
-    if (f.key == Key::FogColor) {
-      if (auto c = colorLine(args)) fog.color = *c;
-    } else if (f.key == Key::FogStart) {
-      if (auto v = numberLine(args, "a distance")) fog.start = *v;
-    } else {
-      Place at = args.keywordPlace();
-      if (auto v = numberLine(args, "a distance")) {
-        if (*v <= 0)
-          report_.error(at.line, at.col, at.length,
-                        kw + " must be greater than 0 (the distance over which fog thickens)");
-        fog.range = *v;
-      }
-    }
+    if (std::optional<Value> v = valueOf(f, args, kw)) storeFog(f, *v, fog);
+  }
+
+  static void storeFog(const SmField& f, const Value& v, FogDesc& fog) {
+    if (f.key == Key::FogColor)
+      fog.color = v.numbers;
+    else if (f.key == Key::FogStart)
+      fog.start = v.number();
+    else
+      fog.range = v.number();
   }
 
   void lightLine(const std::string& kw, Args& args, const Line& line) {
     if (const SmField* ambient = findSmKeyword(SmRecord::Ambient, kw)) {
-      ambientLine(*ambient, args);
+      ambientLine(*ambient, kw, args);
       return;
     }
     const SmField* f = findSmKeyword(SmRecord::Light, kw);
     if (f && f->key == Key::LightsCount) {
-      if (auto c = count(args, kw)) {
-        if (header().count && *header().count != c->value) {
-          report_.error(c->place.line, c->place.col, c->place.length,
-                        kw + " " + std::to_string(c->value) +
+      if (std::optional<Value> v = valueOf(*f, args, kw)) {
+        if (header().count && *header().count != v->integer) {
+          report_.error(v->at.line, v->at.col, v->at.length,
+                        kw + " " + std::to_string(v->integer) +
                             " disagrees with the header's count " +
                             std::to_string(*header().count));
         }
-        recount(c->value, c->place, std::string(line.tokens[0].text));
+        recount(v->integer, v->at, std::string(line.tokens[0].text));
       }
       return;
     }
@@ -458,123 +383,73 @@ class SmParser : public SectionReader {
     LightDesc& d = l.desc;
     if (f->once() && !firstOf(l.once, f->name, args, kw, "light " + std::to_string(d.head.id)))
       return;
+    // What a line says even when its value is malformed (so that it is not also missing).
+    l.hasPos |= f->key == Key::PosDir;
+    l.hasType |= f->key == Key::LightType;
+    l.hasColor |= f->key == Key::Color;
+    if (f->key == Key::PosDir)
+      l.posPlace = {line.number, line.tokens[0].col, line.endCol() - line.tokens[0].col};
+    const Place at = args.keywordPlace();
+    std::optional<Value> v = valueOf(*f, args, kw);
+    if (!v) return;
     switch (f->key) {
       case Key::PosDir:
-        l.hasPos = true;
-        l.posPlace = {line.number, line.tokens[0].col, line.endCol() - line.tokens[0].col};
-        if (auto v = vec3Line(args, "x, y, z")) {
-          d.posDir = *v;
-          l.posRead = true;
-        }
+        d.posDir = glm::vec3(v->numbers);
+        l.posRead = true;
         break;
-      case Key::LightType: {
-        l.hasType = true;
-        const Token* t = args.peek();
-        const std::string types = smWordList(SmValue::LightType);
-        std::optional<std::string_view> w = args.word(("a light type (" + types + ")").c_str());
-        if (!w || !args.end()) return;
-        if (std::optional<int> type = smWordValue(SmValue::LightType, *t)) {
-          d.type = static_cast<LightType>(*type);
-        } else {
-          Place at = args.placeOf(*t);
-          report_.error(
-              at.line, at.col, at.length,
-              "unknown light type '" + std::string(*w) + "': expected " + types + " (or 0, 1, 2)");
-        }
+      case Key::LightType:
+        d.type = static_cast<LightType>(v->integer);
         break;
-      }
       case Key::Color:
-        l.hasColor = true;
-        if (auto c = colorLine(args)) d.color = *c;
+        d.color = v->numbers;
         break;
       case Key::SpecularColor:
-        if (auto c = colorLine(args)) d.specularColor = glm::vec3(*c);
+        d.specularColor = glm::vec3(v->numbers);
         break;
-      case Key::Motion: {
-        const Token* t = args.peek();
-        const std::string motions = smWordList(SmValue::Motion);
-        std::optional<std::string_view> w = args.word(("a motion (" + motions + ")").c_str());
-        if (!w || !args.end()) return;
-        if (std::optional<int> motion = smWordValue(SmValue::Motion, *t)) {
-          d.motion = static_cast<Motion>(*motion);
-        } else {
-          Place at = args.placeOf(*t);
-          report_.error(
-              at.line, at.col, at.length,
-              "unknown motion '" + std::string(*w) + "': expected " + motions + " (or 0, 1)");
-          return;
-        }
+      case Key::Motion:
+        d.motion = static_cast<Motion>(v->integer);
         l.motionGiven = true;
-        l.motionPlace = args.keywordPlace();
+        l.motionPlace = at;
         break;
-      }
       case Key::Radius:
-        if (auto v = numberLine(args, "a radius")) d.radius = *v;
+        d.radius = v->number();
         break;
       case Key::Speed:
-        if (auto v = numberLine(args, "a speed in degrees per second")) d.speed = *v;
+        d.speed = v->number();
         break;
-      case Key::SpotDirection: {
-        Place at = args.keywordPlace();
-        if (auto v = vec3Line(args, "x, y, z")) {
-          if (*v == glm::vec3(0.0f))
-            report_.error(at.line, at.col, at.length,
-                          "SPOT_DIRECTION is zero: expected a direction");
-          d.spotDirection = *v;
-        }
+      case Key::SpotDirection:
+        if (glm::vec3(v->numbers) == glm::vec3(0.0f))
+          report_.error(at.line, at.col, at.length, "SPOT_DIRECTION is zero: expected a direction");
+        d.spotDirection = glm::vec3(v->numbers);
         break;
-      }
-      case Key::SpotAngle: {
-        Place at = args.keywordPlace();
-        std::optional<glm::vec4> v = args.vector(2, 2, "inner, outer angles in degrees");
-        if (!v || !args.end()) return;
-        if (!((*v)[0] >= 0 && (*v)[0] <= (*v)[1] && (*v)[1] < 180))
+      case Key::SpotAngle:
+        if (!(v->numbers[0] >= 0 && v->numbers[0] <= v->numbers[1] && v->numbers[1] < 180))
           report_.error(at.line, at.col, at.length,
                         "SPOT_ANGLE inner, outer: expected 0 <= inner <= outer < 180 degrees");
-        d.spotInner = (*v)[0];
-        d.spotOuter = (*v)[1];
+        d.spotInner = v->numbers[0];
+        d.spotOuter = v->numbers[1];
         break;
-      }
-      case Key::Range: {
-        Place at = args.keywordPlace();
-        if (auto v = numberLine(args, "a distance")) {
-          if (*v <= 0) report_.error(at.line, at.col, at.length, "RANGE must be greater than 0");
-          d.range = *v;
-        }
+      case Key::Range:
+        d.range = v->number();
         break;
-      }
       case Key::Shadow:
-        if (auto on = switchLine(args, kw, "ON or OFF (or 1, 0)")) d.shadow = *on;
+        d.shadow = v->integer == 1;
         break;
-      case Key::ShadowSize: {
-        const Token* t = args.peek();
-        std::optional<long long> n = args.integer("a power of two from 64 to 4096");
-        if (!n || !args.end()) break;
-        if (*n < 64 || *n > 4096 || (*n & (*n - 1)) != 0) {
-          const Place at = args.placeOf(*t);
-          report_.error(at.line, at.col, at.length,
-                        kw + " " + std::string(t->text) +
+      case Key::ShadowSize:
+        if ((v->integer & (v->integer - 1)) != 0) {
+          report_.error(v->at.line, v->at.col, v->at.length,
+                        kw + " " + v->written +
                             " is not a power of two from 64 to 4096: expected 64, 128, 256, 512, "
                             "1024, 2048 or 4096");
           break;
         }
-        d.shadowSize = static_cast<int>(*n);
+        d.shadowSize = static_cast<int>(v->integer);
         break;
-      }
-      case Key::ShadowSoftness: {
-        const Token* t = args.peek();
-        if (auto r = numberLine(args, "a radius in texels")) {
-          const Place at = args.placeOf(*t);
-          if (!(*r >= 0 && *r <= 8))
-            report_.error(at.line, at.col, at.length,
-                          kw + " " + std::string(t->text) +
-                              " is out of range: expected a radius in texels from 0 to 8");
-          d.shadowSoftness = *r;
-        }
+      case Key::ShadowSoftness:
+        d.shadowSoftness = v->number();
         break;
-      }
       case Key::Object:
-        if (auto id = idLine(args)) d.object = id->id;
+        d.object = v->id.id;
         break;
       default:
         break;  // the keys of other records
@@ -582,20 +457,13 @@ class SmParser : public SectionReader {
   }
 
   // AMBIENTCOLOR / AMBIENTWEIGHT in #LIGHTS: the scene's ambient light.
-  void ambientLine(const SmField& f, Args& args) {
-    if (f.key == Key::AmbientColor) {
-      if (auto c = colorLine(args)) sm_.ambientColor = glm::vec3(*c);
-      return;
-    }
-    const Token* t = args.peek();
-    if (auto w = numberLine(args, "a weight")) {
-      const Place at = args.placeOf(*t);
-      if (*w < 0 || *w > 1)
-        report_.error(at.line, at.col, at.length,
-                      "AMBIENTWEIGHT " + std::string(t->text) +
-                          " is out of range: expected a weight from 0 to 1");
-      sm_.ambientWeight = *w;
-    }
+  void ambientLine(const SmField& f, const std::string& kw, Args& args) {
+    std::optional<Value> v = valueOf(f, args, kw);
+    if (!v) return;
+    if (f.key == Key::AmbientColor)
+      sm_.ambientColor = glm::vec3(v->numbers);
+    else
+      sm_.ambientWeight = v->number();
   }
 
   void cameraLine(const std::string& kw, Args& args, const Line& line) {
@@ -609,76 +477,67 @@ class SmParser : public SectionReader {
       return;
     }
     CameraDesc& c = sm_.cameras.back();
-    Place at = args.keywordPlace();
-    // Out-of-range values are reported at the value, as written.
-    const Token* value = args.peek();
-    const Place valueAt = value ? args.placeOf(*value) : at;
-    const std::string written = kw + " " + (value ? std::string(value->text) : "");
-    auto positive = [&](const char* what, float& into) {
-      if (auto v = numberLine(args, what)) {
-        if (*v <= 0)
-          report_.error(valueAt.line, valueAt.col, valueAt.length,
-                        written + " is out of range: expected " + what + " greater than 0");
-        into = *v;
-      }
-    };
+    const Place at = args.keywordPlace();
+    const Place valueAt = args.peek() ? args.placeOf(*args.peek()) : at;
+    // Where each was given, even when malformed.
+    if (f->key == Key::Position) c.positionPlace = at;
+    if (f->key == Key::Target) c.targetPlace = at;
+    if (f->key == Key::Up) c.upPlace = at;
+    if (f->key == Key::Near) c.nearPlace = valueAt;
+    if (f->key == Key::Far) c.farPlace = valueAt;
+    std::optional<Value> v = valueOf(*f, args, kw);
+    if (!v) return;
     switch (f->key) {
       case Key::Position:
-        c.positionPlace = at;
-        if (auto v = vec3Line(args, "x, y, z")) c.position = *v;
+        c.position = glm::vec3(v->numbers);
         break;
       case Key::Target:
-        c.targetPlace = at;
-        if (auto v = vec3Line(args, "x, y, z")) c.target = *v;
+        c.target = glm::vec3(v->numbers);
         break;
       case Key::Up:
-        c.upPlace = at;
-        if (auto v = vec3Line(args, "x, y, z")) c.up = *v;
+        c.up = glm::vec3(v->numbers);
         break;
       case Key::Near:
-        c.nearPlace = valueAt;
-        positive("a distance", c.nearPlane);
+        c.nearPlane = v->number();
         break;
       case Key::Far:
-        c.farPlace = valueAt;
-        positive("a distance", c.farPlane);
+        c.farPlane = v->number();
         break;
       case Key::Fov:
-        if (auto v = numberLine(args, "an angle")) {
-          float fov = *v;
-          if (fov > 3.14159265f && fov < 180.0f) {
-            report_.warning(at.line, at.col, at.length,
-                            kw + " " + std::string(line.tokens[1].text) +
-                                " is above pi: read as degrees (" +
-                                // Rounded, not cut: 45 degrees is 0.7854 radians.
-                                std::to_string(std::round(fov * 3.14159265f / 180.0f * 1e4f) / 1e4f)
-                                    .substr(0, 6) +
-                                " radians)");
-            fov = fov * 3.14159265f / 180.0f;
-          }
-          if (!(fov > 0 && fov < 3.14159265f))
-            report_.error(valueAt.line, valueAt.col, valueAt.length,
-                          written +
-                              " is out of range: expected a vertical field of view between 0 "
-                              "and pi radians (or, above pi, below 180 degrees)");
-          c.fovY = fov;
-        }
+        c.fovY = fieldOfView(*v, kw, at);
         break;
-      case Key::Aspect: {
-        float a = 0;
-        positive("a width / height ratio", a);
-        c.aspect = a;
+      case Key::Aspect:
+        c.aspect = v->number();
         break;
-      }
       case Key::Speed:
-        positive("a speed", c.speed);
+        c.speed = v->number();
         break;
       case Key::TurnSpeed:
-        positive("a turning speed", c.rotationSpeed);
+        c.rotationSpeed = v->number();
         break;
       default:
         break;  // the keys of other records
     }
+  }
+
+  // FOV in radians, or above pi in degrees (read as such, with a warning).
+  float fieldOfView(const Value& v, const std::string& kw, const Place& at) {
+    float fov = v.number();
+    if (fov > 3.14159265f && fov < 180.0f) {
+      report_.warning(at.line, at.col, at.length,
+                      kw + " " + v.written + " is above pi: read as degrees (" +
+                          // Rounded, not cut: 45 degrees is 0.7854 radians.
+                          std::to_string(std::round(fov * 3.14159265f / 180.0f * 1e4f) / 1e4f)
+                              .substr(0, 6) +
+                          " radians)");
+      fov = fov * 3.14159265f / 180.0f;
+    }
+    if (!(fov > 0 && fov < 3.14159265f))
+      report_.error(v.at.line, v.at.col, v.at.length,
+                    kw + " " + v.written +
+                        " is out of range: expected a vertical field of view between 0 and pi "
+                        "radians (or, above pi, below 180 degrees)");
+    return fov;
   }
 
   void checkListCount(const std::optional<Count>& c, size_t found, const char* lines, int id) {

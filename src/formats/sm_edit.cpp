@@ -170,31 +170,29 @@ class Index {
   std::vector<Line> lines_;
 };
 
-// The meaning of a value word, for comparing an edit with what is written; -1 for none.
-int wordMeaning(SmValue kind, std::string_view w) {
-  return smWordValue(kind, Token{w}).value_or(-1);
-}
-
-bool sameValue(SmValue kind, std::string_view written, std::string_view wanted) {
-  switch (kind) {
-    case SmValue::Numbers: {
+bool sameValue(const ValueSpec& spec, std::string_view written, std::string_view wanted) {
+  switch (spec.kind) {
+    case ValueKind::Numbers: {
       double a = 0, b = 0;
       return parseDouble(written, a) == NumberStatus::Ok &&
              parseDouble(wanted, b) == NumberStatus::Ok &&
              static_cast<float>(a) == static_cast<float>(b);
     }
-    case SmValue::Integer: {
+    case ValueKind::Integer:
+    case ValueKind::Count:
+    case ValueKind::Id: {
       long long a = 0, b = 0;
       return parseInteger(written, a) && parseInteger(wanted, b) && a == b;
     }
-    case SmValue::LightType:
-    case SmValue::Motion:
-    case SmValue::Switch:
-      return wordMeaning(kind, written) == wordMeaning(kind, wanted);
-    case SmValue::Text:
+    case ValueKind::Word: {
+      const auto meaning = [&](std::string_view w) {
+        return wordValue(spec.words(), Token{w}, spec.numbered).value_or(-1);
+      };
+      return meaning(written) == meaning(wanted);
+    }
+    default:
       return written == wanted;
   }
-  return false;
 }
 
 std::vector<std::string> splitValues(std::string_view v) {
@@ -305,7 +303,8 @@ class Editor {
       return r || (e.record != SmRecord::Object && e.record != SmRecord::Light);
     }
     std::vector<std::string> values;
-    if (f.value == SmValue::Text) {
+    const ValueSpec& spec = f.value;
+    if (spec.kind == ValueKind::Text) {
       const size_t from = e.value.find_first_not_of(" \t"), to = e.value.find_last_not_of(" \t");
       if (from != std::string::npos) values.push_back(e.value.substr(from, to - from + 1));
     } else {
@@ -313,22 +312,18 @@ class Editor {
     }
     const std::string field = std::string(smRecordName(e.record)) + " " + f.name;
     const int n = static_cast<int>(values.size());
-    if (n < f.minCount || n > f.maxCount) {
-      const std::string counts = f.minCount == f.maxCount ? std::to_string(f.minCount)
-                                                          : std::to_string(f.minCount) + " to " +
-                                                                std::to_string(f.maxCount);
-      return fail(e, field + " takes " + counts + " value" + (f.maxCount > 1 ? "s" : "") + " (" +
-                         f.what + "), given " + std::to_string(n));
+    const std::string expected = expectedValue(spec);
+    if (n < spec.minCount || n > spec.maxCount) {
+      const std::string counts = spec.minCount == spec.maxCount
+                                     ? std::to_string(spec.minCount)
+                                     : std::to_string(spec.minCount) + " to " +
+                                           std::to_string(spec.maxCount);
+      return fail(e, field + " takes " + counts + " value" + (spec.maxCount > 1 ? "s" : "") +
+                         " (" + expected + "), given " + std::to_string(n));
     }
     for (const std::string& v : values) {
-      if (v == "*" && f.value == SmValue::Numbers) continue;
-      double d = 0;
-      long long i = 0;
-      const bool fits = f.value == SmValue::Numbers   ? parseDouble(v, d) == NumberStatus::Ok
-                        : f.value == SmValue::Integer ? parseInteger(v, i) && i >= 0
-                        : f.value == SmValue::Text    ? true
-                                                      : wordMeaning(f.value, v) >= 0;
-      if (!fits) return fail(e, field + " expects " + f.what + ", found '" + v + "'");
+      if (v == "*" && spec.kind == ValueKind::Numbers) continue;
+      if (!acceptsValue(spec, v)) return fail(e, field + " expects " + expected + ", found '" + v + "'");
     }
 
     const Record* r = record(e);
@@ -384,7 +379,7 @@ class Editor {
   void replace(const SmField& f, const Site& site, const std::vector<std::string>& values) {
     const Line& l = index_.lines()[site.line];
     const size_t written = l.tokens.size() - std::min(site.value, l.tokens.size());
-    if (f.value == SmValue::Text) {
+    if (f.value.kind == ValueKind::Text) {
       const std::string_view old =
           written ? l.span(site.value, l.tokens.size() - 1) : std::string_view();
       if (old == values[0]) return;

@@ -7,96 +7,98 @@ namespace {
 
 using enum SmUse;
 using K = SmKey;
-using V = SmValue;
+using namespace value;
+
+const KeyTable<WordRow>& lightTypes();
+const KeyTable<WordRow>& motions();
+
+constexpr ValueSpec kSwitch = onOff();
+constexpr ValueSpec kDistance = number("a distance", Range::above(0));
+constexpr ValueSpec kWeight = number("a weight", Range::from(0, 1));
 
 // Each record's keywords: its fields first (what the writer edits, in the order messages list
 // them), then its counts and lists. A new keyword is a line here and its case in the reader.
 // One line per keyword (two where it is long), out of clang-format's way:
 // clang-format off
 constexpr SmField kObject[] = {
-    {K::Model, "MODEL", "MODEL", FieldOnce, V::Integer, 1, 1, "a model ID"},
-    {K::Shader, "SHADER", "SHADER", FieldOnce, V::Integer, 1, 1, "a shader ID"},
-    {K::HeightMap, "HEIGHTMAP", "HEIGHTMAP|HEIGHT MAP", FieldOnce, V::Integer, 1, 1, "a texture ID"},
-    {K::Position, "POSITION", "POSITION", FieldOnce, V::Numbers, 3, 3, "x, y, z"},
-    {K::Rotation, "ROTATION", "ROTATION", FieldOnce, V::Numbers, 3, 3, "x, y, z angles"},
-    {K::Scale, "SCALE", "SCALE", FieldOnce, V::Numbers, 3, 3, "x, y, z"},
-    {K::Tiling, "TILING_FACTOR", "TILING FACTOR|TILING", FieldOnce, V::Numbers, 1, 1,
-     "a tiling factor"},
-    {K::Visible, "VISIBLE", "VISIBLE", FieldOnce, V::Integer, 1, 1, "0 or 1"},
-    {K::AmbientWeight, "AMBIENT_WEIGHT", "AMBIENT WEIGHT", FieldOnce, V::Numbers, 1, 1, "a weight"},
-    {K::CastShadow, "CAST_SHADOW", "CAST SHADOW|CAST SHADOWS", FieldOnce, V::Switch, 1, 1, "0 or 1"},
-    {K::ReceiveShadow, "RECEIVE_SHADOW", "RECEIVE SHADOW|RECEIVE SHADOWS", FieldOnce, V::Switch, 1, 1, "0 or 1"},
-    {K::Label, "TYPE", "TYPE", FieldOnce, V::Text, 1, 1, "a label"},
-    {K::SpecularPower, "SPECULAR_POWER", "SPECULAR POWER|SPEC POWER", FieldOnce, V::Numbers, 1, 1,
-     "a shininess exponent", true},
-    {K::Reflectivity, "REFLECTIVITY", "REFLECTIVITY", FieldOnce, V::Numbers, 1, 1, "a number",
-     true},
-    {K::RefractionIndex, "REFRACTION_INDEX", "REFRACTION INDEX", FieldOnce, V::Numbers, 1, 1,
-     "a number", true},
-    {K::FireDmax, "FIRE_DMAX", "FIRE DMAX", FieldOnce, V::Numbers, 1, 1, "a number", true},
-    {K::HeightScale, "HEIGHT_SCALE", "HEIGHT SCALE", FieldOnce, V::Numbers, 1, 1, "a number",
-     true},
-    {K::FogColor, "FOG_COLOR", "FOG COLOR", Field, V::Numbers, 3, 4, "r, g, b[, a]"},
-    {K::FogStart, "FOG_START", "FOG START", Field, V::Numbers, 1, 1, "a distance"},
-    {K::FogRange, "FOG_RANGE", "FOG RANGE|FOG LENGTH", Field, V::Numbers, 1, 1, "a distance"},
-    {K::TextureCount, "NUM_TEXTURES", "NUM TEXTURES|#TEXTURE|TEXTURES", CountOnce},
-    {K::Texture, "TEXTURE", "TEXTURE", List},
-    {K::CubeCount, "NUM_CUBE_TEXTURES", "NUM CUBE TEXTURES|#CUBE TEXTURE|CUBE TEXTURES", CountOnce},
-    {K::Cube, "CUBETEX", "CUBETEX|CUBE TEXTURE", List},
-    {K::LightCount, "NUM_LIGHTS", "NUM LIGHTS|#LIGHT|LIGHTS", CountOnce},
-    {K::Light, "LIGHT", "LIGHT", List},
+    {K::Model, "MODEL", "MODEL", FieldOnce, id("a model ID")},
+    {K::Shader, "SHADER", "SHADER", FieldOnce, id("a shader ID")},
+    {K::HeightMap, "HEIGHTMAP", "HEIGHTMAP|HEIGHT MAP", FieldOnce, id("a texture ID")},
+    {K::Position, "POSITION", "POSITION", FieldOnce, vec3()},
+    {K::Rotation, "ROTATION", "ROTATION", FieldOnce, vec3("x, y, z angles")},
+    {K::Scale, "SCALE", "SCALE", FieldOnce, vec3()},
+    {K::Tiling, "TILING_FACTOR", "TILING FACTOR|TILING", FieldOnce, number("a tiling factor")},
+    {K::Visible, "VISIBLE", "VISIBLE", FieldOnce, kSwitch},
+    {K::AmbientWeight, "AMBIENT_WEIGHT", "AMBIENT WEIGHT", FieldOnce, kWeight},
+    {K::CastShadow, "CAST_SHADOW", "CAST SHADOW|CAST SHADOWS", FieldOnce, kSwitch},
+    {K::ReceiveShadow, "RECEIVE_SHADOW", "RECEIVE SHADOW|RECEIVE SHADOWS", FieldOnce, kSwitch},
+    {K::Label, "TYPE", "TYPE", FieldOnce, text("a label")},
+    {K::SpecularPower, "SPECULAR_POWER", "SPECULAR POWER|SPEC POWER", FieldOnce,
+     number("a shininess exponent", Range::above(0)), true},
+    {K::Reflectivity, "REFLECTIVITY", "REFLECTIVITY", FieldOnce, number("a value"), true},
+    {K::RefractionIndex, "REFRACTION_INDEX", "REFRACTION INDEX", FieldOnce, number("a value"), true},
+    {K::FireDmax, "FIRE_DMAX", "FIRE DMAX", FieldOnce, number("a value"), true},
+    {K::HeightScale, "HEIGHT_SCALE", "HEIGHT SCALE", FieldOnce, number("a value"), true},
+    {K::FogColor, "FOG_COLOR", "FOG COLOR", Field, color()},
+    {K::FogStart, "FOG_START", "FOG START", Field, number("a distance")},
+    {K::FogRange, "FOG_RANGE", "FOG RANGE|FOG LENGTH", Field, kDistance},
+    {K::TextureCount, "NUM_TEXTURES", "NUM TEXTURES|#TEXTURE|TEXTURES", CountOnce, count()},
+    {K::Texture, "TEXTURE", "TEXTURE", List, id("a texture ID")},
+    {K::CubeCount, "NUM_CUBE_TEXTURES", "NUM CUBE TEXTURES|#CUBE TEXTURE|CUBE TEXTURES", CountOnce,
+     count()},
+    {K::Cube, "CUBETEX", "CUBETEX|CUBE TEXTURE", List, id("a cube texture ID")},
+    {K::LightCount, "NUM_LIGHTS", "NUM LIGHTS|#LIGHT|LIGHTS", CountOnce, count()},
+    {K::Light, "LIGHT", "LIGHT", List, id("a light ID")},
     {K::ParameterCount, "NUM_SPECIFIC_PARAMETER", "NUM SPECIFIC PARAMETER|#SPECIFIC PARAMETER",
-     CountOnce},
+     CountOnce, count()},
 };
 
 constexpr SmField kLight[] = {
-    {K::PosDir, "POS/DIR", "POS/DIR|POSITION|DIRECTION|POS|DIR", FieldOnce, V::Numbers, 3, 3,
-     "x, y, z"},
-    {K::LightType, "TYPE", "TYPE", FieldOnce, V::LightType, 1, 1, "DIRECTIONAL, POINT or SPOT"},
-    {K::Color, "COLOR", "COLOR|DIFFUSE COLOR", FieldOnce, V::Numbers, 3, 4, "r, g, b[, a]"},
-    {K::SpecularColor, "SPECULAR_COLOR", "SPECULAR COLOR", FieldOnce, V::Numbers, 3, 4,
-     "r, g, b[, a]"},
-    {K::Motion, "MOVING", "MOVING|MOVE|MOTION", FieldOnce, V::Motion, 1, 1, "NONE or CIRCLE"},
-    {K::Radius, "RADIUS", "RADIUS", FieldOnce, V::Numbers, 1, 1, "a radius"},
-    {K::Speed, "SPEED", "SPEED", FieldOnce, V::Numbers, 1, 1, "a speed in degrees per second"},
-    {K::SpotDirection, "SPOT_DIRECTION", "SPOT DIRECTION", FieldOnce, V::Numbers, 3, 3, "x, y, z"},
-    {K::SpotAngle, "SPOT_ANGLE", "SPOT ANGLE", FieldOnce, V::Numbers, 2, 2,
-     "inner, outer angles in degrees"},
-    {K::Range, "RANGE", "RANGE", FieldOnce, V::Numbers, 1, 1, "a distance"},
-    {K::Shadow, "SHADOW", "SHADOW|SHADOWS", FieldOnce, V::Switch, 1, 1, "ON or OFF"},
-    {K::ShadowSize, "SHADOW_SIZE", "SHADOW SIZE", FieldOnce, V::Integer, 1, 1,
-     "a power of two from 64 to 4096"},
-    {K::ShadowSoftness, "SHADOW_SOFTNESS", "SHADOW SOFTNESS", FieldOnce, V::Numbers, 1, 1,
-     "a radius in texels from 0 to 8"},
-    {K::Object, "OBJECT", "OBJECT", FieldOnce, V::Integer, 1, 1, "an object ID"},
-    {K::LightsCount, "LIGHTSCOUNT", "LIGHTSCOUNT|#LIGHT", Count},
+    {K::PosDir, "POS/DIR", "POS/DIR|POSITION|DIRECTION|POS|DIR", FieldOnce, vec3()},
+    {K::LightType, "TYPE", "TYPE", FieldOnce, words(lightTypes, "a light type", true)},
+    {K::Color, "COLOR", "COLOR|DIFFUSE COLOR", FieldOnce, color()},
+    {K::SpecularColor, "SPECULAR_COLOR", "SPECULAR COLOR", FieldOnce, color()},
+    {K::Motion, "MOVING", "MOVING|MOVE|MOTION", FieldOnce, words(motions, "a motion", true)},
+    {K::Radius, "RADIUS", "RADIUS", FieldOnce, number("a radius")},
+    {K::Speed, "SPEED", "SPEED", FieldOnce, number("a speed in degrees per second")},
+    {K::SpotDirection, "SPOT_DIRECTION", "SPOT DIRECTION", FieldOnce, vec3()},
+    {K::SpotAngle, "SPOT_ANGLE", "SPOT ANGLE", FieldOnce,
+     numbers(2, 2, "inner, outer angles in degrees")},
+    {K::Range, "RANGE", "RANGE", FieldOnce, kDistance},
+    {K::Shadow, "SHADOW", "SHADOW|SHADOWS", FieldOnce, kSwitch},
+    {K::ShadowSize, "SHADOW_SIZE", "SHADOW SIZE", FieldOnce,
+     integer("a power of two", Range::from(64, 4096))},
+    {K::ShadowSoftness, "SHADOW_SOFTNESS", "SHADOW SOFTNESS", FieldOnce,
+     number("a radius in texels", Range::from(0, 8))},
+    {K::Object, "OBJECT", "OBJECT", FieldOnce, id("an object ID")},
+    {K::LightsCount, "LIGHTSCOUNT", "LIGHTSCOUNT|#LIGHT", Count, count()},
 };
 
 constexpr SmField kCamera[] = {
-    {K::Position, "POSITION", "POSITION|POS", Field, V::Numbers, 3, 3, "x, y, z"},
-    {K::Target, "TARGET", "TARGET", Field, V::Numbers, 3, 3, "x, y, z"},
-    {K::Up, "UP", "UP", Field, V::Numbers, 3, 3, "x, y, z"},
-    {K::Near, "NEAR", "NEAR", Field, V::Numbers, 1, 1, "a distance"},
-    {K::Far, "FAR", "FAR", Field, V::Numbers, 1, 1, "a distance"},
-    {K::Fov, "FOV", "FOV|FOVY", Field, V::Numbers, 1, 1, "an angle"},
-    {K::Aspect, "ASPECT", "ASPECT", Field, V::Numbers, 1, 1, "a width / height ratio"},
-    {K::Speed, "SPEED", "SPEED|MOVE SPEED|MOVING SPEED", Field, V::Numbers, 1, 1, "a speed"},
+    {K::Position, "POSITION", "POSITION|POS", Field, vec3()},
+    {K::Target, "TARGET", "TARGET", Field, vec3()},
+    {K::Up, "UP", "UP", Field, vec3()},
+    {K::Near, "NEAR", "NEAR", Field, kDistance},
+    {K::Far, "FAR", "FAR", Field, kDistance},
+    {K::Fov, "FOV", "FOV|FOVY", Field, number("an angle")},  // radians, or degrees above pi
+    {K::Aspect, "ASPECT", "ASPECT", Field, number("a width / height ratio", Range::above(0))},
+    {K::Speed, "SPEED", "SPEED|MOVE SPEED|MOVING SPEED", Field,
+     number("a speed", Range::above(0))},
     {K::TurnSpeed, "SPEED_ROT", "SPEED ROT|ROTATE SPEED|ROTATION SPEED|ROTATING SPEED", Field,
-     V::Numbers, 1, 1, "a turning speed"},
+     number("a turning speed", Range::above(0))},
 };
 
 // In #LIGHTS, beside the lights' own COLOR lines.
 constexpr SmField kAmbient[] = {
-    {K::AmbientColor, "COLOR", "AMBIENTCOLOR|AMBIENT COLOR", Field, V::Numbers, 3, 4,
-     "r, g, b[, a]", false, "AmbientColor"},
-    {K::AmbientWeight, "WEIGHT", "AMBIENTWEIGHT|AMBIENT WEIGHT", Field, V::Numbers, 1, 1,
-     "a weight", false, "AmbientWeight"},
+    {K::AmbientColor, "COLOR", "AMBIENTCOLOR|AMBIENT COLOR", Field, color(), false, "AmbientColor"},
+    {K::AmbientWeight, "WEIGHT", "AMBIENTWEIGHT|AMBIENT WEIGHT", Field, kWeight, false,
+     "AmbientWeight"},
 };
 
 constexpr SmField kFog[] = {
-    {K::FogColor, "COLOR", "FOG COLOR|COLOR", Field, V::Numbers, 3, 4, "r, g, b[, a]"},
-    {K::FogStart, "START", "FOG START|START", Field, V::Numbers, 1, 1, "a distance"},
-    {K::FogRange, "RANGE", "FOG RANGE|RANGE|FOG? LENGTH", Field, V::Numbers, 1, 1, "a distance"},
+    {K::FogColor, "COLOR", "FOG COLOR|COLOR", Field, color()},
+    {K::FogStart, "START", "FOG START|START", Field, number("a distance")},
+    {K::FogRange, "RANGE", "FOG RANGE|RANGE|FOG? LENGTH", Field, kDistance},
 };
 
 constexpr SmSectionInfo kSections[] = {
@@ -116,7 +118,6 @@ constexpr WordRow kLightTypes[] = {
     {2, "SPOT", "SPOT"},
 };
 constexpr WordRow kMotions[] = {{0, "NONE", "NONE"}, {1, "CIRCLE", "CIRCLE"}};
-constexpr WordRow kSwitches[] = {{0, "OFF", "OFF"}, {1, "ON", "ON"}};
 // clang-format on
 
 // How many fields lead `table`; 0 when a field follows a count or a list (refused below).
@@ -190,17 +191,8 @@ const KeyTable<SmField>& keysOf(SmRecord record) {
   return tableOf<kFog>("SM.txt fog");
 }
 
-const KeyTable<WordRow>& wordsOf(SmValue kind) {
-  switch (kind) {
-    case SmValue::LightType:
-      return tableOf<kLightTypes>("SM.txt light type");
-    case SmValue::Motion:
-      return tableOf<kMotions>("SM.txt motion");
-    default:
-      break;
-  }
-  return tableOf<kSwitches>("SM.txt switch");
-}
+const KeyTable<WordRow>& lightTypes() { return tableOf<kLightTypes>("SM.txt light type"); }
+const KeyTable<WordRow>& motions() { return tableOf<kMotions>("SM.txt motion"); }
 
 // The records whose keywords a line in a section of `record`s may hold, `record` first.
 std::span<const SmRecord> readIn(SmRecord record) {
@@ -278,17 +270,10 @@ std::string smNearKeyword(SmRecord record, const Token& keyword) {
         default:
           return written + "a keyword of " + smRecordName(other) + " records";
       }
-  for (SmValue kind : {SmValue::LightType, SmValue::Motion, SmValue::Switch})
-    if (wordsOf(kind).find(keyword)) return written + "a value, which follows its keyword";
+  using Words = const KeyTable<WordRow>& (*)();
+  for (Words words : {Words(lightTypes), Words(motions), Words(switchWords)})
+    if (words().find(keyword)) return written + "a value, which follows its keyword";
   return "";
-}
-
-std::optional<int> smWordValue(SmValue kind, const Token& t) {
-  return wordValue(wordsOf(kind), t, true);
-}
-
-std::string smWordList(SmValue kind) {
-  return keyList(wordsOf(kind).rows(), [](const WordRow&) { return true; });
 }
 
 std::vector<KeyPattern> smKeyPatterns() {
@@ -297,9 +282,9 @@ std::vector<KeyPattern> smKeyPatterns() {
   for (SmRecord r :
        {SmRecord::Object, SmRecord::Light, SmRecord::Camera, SmRecord::Ambient, SmRecord::Fog})
     addPatterns(out, std::string("SM.txt ") + smRecordName(r), smKeywords(r));
-  addPatterns(out, "SM.txt light type", wordsOf(SmValue::LightType).rows(), true);
-  addPatterns(out, "SM.txt motion", wordsOf(SmValue::Motion).rows(), true);
-  addPatterns(out, "SM.txt switch", wordsOf(SmValue::Switch).rows(), true);
+  addPatterns(out, "SM.txt light type", lightTypes().rows(), true);
+  addPatterns(out, "SM.txt motion", motions().rows(), true);
+  addPatterns(out, "on/off switch", switchWords().rows(), true);
   return out;
 }
 

@@ -12,6 +12,7 @@
 #include "formats/keys.h"
 #include "formats/rm.h"
 #include "formats/text.h"
+#include "formats/values.h"
 
 namespace phong {
 
@@ -65,15 +66,6 @@ enum class SmUse {
   List,       // one line of a list (TEXTURE 0)
 };
 
-enum class SmValue {
-  Numbers,    // minCount..maxCount numbers
-  Integer,    // an ID, or 0 / 1 for VISIBLE
-  LightType,  // DIRECTIONAL, POINT, SPOT or 0, 1, 2 (smWordValue)
-  Motion,     // NONE, CIRCLE or 0, 1
-  Switch,     // OFF, ON or 0, 1
-  Text,       // the rest of the line (an object's TYPE label)
-};
-
 // One keyword of a record.
 struct SmField {
   SmKey key;
@@ -83,10 +75,8 @@ struct SmField {
   // written when a record lacks the field. Keys may use these too.
   const char* spellings;
   SmUse use = SmUse::Field;
-  // The rest describes a field's values, for the writer.
-  SmValue value = SmValue::Numbers;
-  int minCount = 1, maxCount = 1;
-  const char* what = "a number";    // for messages
+  // What its line gives, as the reader reads it and the writer checks an edit.
+  ValueSpec value = value::number("a number");
   bool parameter = false;           // an object's specific parameter (NUM_SPECIFIC_PARAMETER)
   const char* mixedCase = nullptr;  // written in a file whose keywords are such: AmbientColor
 
@@ -125,12 +115,6 @@ std::string smKeywordHint(SmRecord record);
 // For an unknown keyword of `record`: "did you mean 'X'?" when it is close to one, or the record
 // that reads it when it is another record's; else "".
 std::string smNearKeyword(SmRecord record, const Token& keyword);
-
-// The meaning of an enumerated value (a light's TYPE, MOVING, a SHADOW switch): its place in
-// `words(kind)`, also when written as that number; nothing when `t` is none of them.
-std::optional<int> smWordValue(SmValue kind, const Token& t);
-// "DIRECTIONAL, POINT or SPOT" (the light types; for Switch "OFF or ON").
-std::string smWordList(SmValue kind);
 
 // The rows of the tables, for the spelling test: sections, each record's keywords, the words.
 std::vector<KeyPattern> smKeyPatterns();
