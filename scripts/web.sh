@@ -1,11 +1,13 @@
 #!/usr/bin/env bash
 # The web build: Emscripten (WebGL2 = OpenGL ES 3.0) into build-web/.
-# Usage: scripts/web.sh          installs what it needs and builds
+# Usage: scripts/web.sh          installs what it needs and builds the site and phong.html, the
+#                                page as one file that opens from file://
 #        scripts/web.sh test     builds, runs the parser tests under node and the page in
 #                                headless Chromium (compared with the golden image and with
 #                                the native build's renders of every bundled scene)
-#        scripts/web.sh bench    builds, prints the download sizes (gzip) and the default scene's
-#                                frame time in headless Chromium
+#        scripts/web.sh bench    builds, prints the download sizes (gzip), phong.html's size, the
+#                                default scene's frame time in headless Chromium and its first
+#                                frame from file:// (phong.html) beside the served page's
 #        scripts/web.sh serve    serves build-web/ on 127.0.0.1:8080
 # Idempotent: packages already present are left alone; apt-get update runs at most once.
 set -euo pipefail
@@ -85,6 +87,8 @@ if ((${#need[@]})); then
   PUPPETEER_SKIP_DOWNLOAD=1 npm install --no-audit --no-fund --prefix "$dir/npm" "${need[@]}"
 fi
 cp "$dir/npm/node_modules/fflate/umd/index.js" "$dir/fflate.js"
+# The page as one file beside the site: phong.html, which opens from file://.
+NODE_PATH=$PWD/$dir/npm/node_modules:$NODE_PATH node web/single.cjs "$dir"
 
 if [[ $mode == test ]]; then
   ctest --test-dir "$dir" --output-on-failure
@@ -105,5 +109,7 @@ if [[ $mode == bench ]]; then
     printf '%-11s %9d bytes, %9d gzip -9\n' "$f" "$raw" "$gz"
   done
   printf 'download   %9s        %9d gzip -9\n' "" "$total"
+  printf 'phong.html %9d bytes, %9d gzip -9 (the page as one file)\n' "$(stat -c %s "$dir/phong.html")" \
+    "$(gzip -9 -c "$dir/phong.html" | wc -c)"
   NODE_PATH=$PWD/$dir/npm/node_modules:$NODE_PATH PHONG_WEB_DIR=$PWD/$dir node web/page_bench.cjs tarea10 5
 fi

@@ -1,13 +1,30 @@
 // The page's frame time in headless Chromium (SwiftShader's WebGL2): a bundled scene, moving, with
 // the panel closed; the intervals between the browser's animation frames, in which phong draws
-// one frame each. Usage: node web/page_bench.cjs [SCENE] [SECONDS], with PHONG_WEB_DIR as for
-// page_test.cjs.
+// one frame each. Then the time from opening to the first frame drawn, the served page's beside
+// phong.html's from file://, in turns. Usage: node web/page_bench.cjs [SCENE] [SECONDS] [TURNS],
+// with PHONG_WEB_DIR as for page_test.cjs.
 const { join, resolve } = require('node:path');
 const { launchBrowser, serveSite } = require('./site.cjs');
 
 const site = resolve(process.env.PHONG_WEB_DIR ?? join(__dirname, '..', 'build-web'));
 const scene = process.argv[2] ?? 'tarea10';
 const seconds = Number(process.argv[3] ?? 5);
+const turns = Number(process.argv[4] ?? 5);
+
+// Milliseconds from asking for `url` to phong's first frame (the title 'phong: ready'), in a new
+// page.
+async function firstFrame(browser, url) {
+  const page = await browser.newPage();
+  await page.setViewport({ width: 960, height: 720 });
+  const start = Date.now();
+  await page.goto(url);
+  await page.waitForFunction(() => document.title.startsWith('phong: '), { timeout: 120000 });
+  const ms = Date.now() - start;
+  if ((await page.title()) !== 'phong: ready') throw new Error(await page.$eval('#diagnostics', (e) => e.textContent));
+  await page.close();
+  return ms;
+}
+const median = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
 
 (async () => {
   const server = await serveSite(site);
@@ -31,11 +48,21 @@ const seconds = Number(process.argv[3] ?? 5);
       setTimeout(() => requestAnimationFrame(step), 1000);
     }), seconds);
     intervals.sort((a, b) => a - b);
-    const median = intervals[Math.floor(intervals.length / 2)];
+    const middle = intervals[Math.floor(intervals.length / 2)];
     const mean = intervals.reduce((a, b) => a + b, 0) / intervals.length;
     console.log(`page ${scene}, 960x720, headless Chromium (SwiftShader): ready after ${ready} ms; ` +
-                `${intervals.length} frames in ${seconds} s: median ${median.toFixed(1)} ms ` +
-                `(${(1000 / median).toFixed(1)} fps), mean ${mean.toFixed(1)} ms, fastest ${intervals[0].toFixed(1)} ms`);
+                `${intervals.length} frames in ${seconds} s: median ${middle.toFixed(1)} ms ` +
+                `(${(1000 / middle).toFixed(1)} fps), mean ${mean.toFixed(1)} ms, fastest ${intervals[0].toFixed(1)} ms`);
+    await page.close();
+    const query = `?scene=${scene}&size=960x720&panel=0`;
+    const served = [], single = [];
+    for (let i = 0; i < turns; ++i) {
+      served.push(await firstFrame(browser, server.base + 'index.html' + query));
+      single.push(await firstFrame(browser, 'file://' + join(site, 'phong.html') + query));
+    }
+    console.log(`first frame, ${turns} turns each: served page median ${median(served)} ms ` +
+                `(${served.join(', ')}), phong.html from file:// median ${median(single)} ms ` +
+                `(${single.join(', ')}): ${(median(single) / median(served)).toFixed(2)}x`);
   } finally {
     await browser.close();
     server.close();

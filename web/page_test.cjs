@@ -33,11 +33,13 @@ after(async () => {
   rmSync(work, { recursive: true, force: true });
 });
 
-// Opens `query` and waits for phong to say how it went; returns the title and the diagnostics.
-async function open(query, width, height) {
+// Opens `query` on the served page (or the page at `url`) and waits for phong to say how it went;
+// returns the title and the diagnostics. `requests` collects every address the page asks for.
+async function open(query, width, height, url = base + 'index.html', requests = []) {
   const page = await browser.newPage();
+  page.on('request', (r) => requests.push(r.url()));
   await page.setViewport({ width, height });
-  await page.goto(base + 'index.html' + query);
+  await page.goto(url + query);
   await page.waitForFunction(() => document.title.startsWith('phong: '), { timeout: 120000 });
   const title = await page.title();
   const diagnostics = await page.$eval('#diagnostics', (e) => e.textContent);
@@ -252,8 +254,8 @@ test('every bundled scene matches its native render', async () => {
 
 // The page at 480x360 with folder `dir` opened through the folder input: its first scene loads
 // and matches the native render `png` (shot `shot`).
-async function openFolder(dir, png, shot) {
-  const { page, title } = await open('?scene=tarea10&size=480x360&panel=0&paused=1', 480, 360);
+async function openFolder(dir, png, shot, url = undefined) {
+  const { page, title } = await open('?scene=tarea10&size=480x360&panel=0&paused=1', 480, 360, url);
   assert.equal(title, 'phong: ready');
   const input = await page.$('#folder');
   await page.evaluate(() => { document.title = 'phong: opening'; });
@@ -579,4 +581,49 @@ test('the screenshot button downloads the frame as a PNG', async () => {
   const result = await compareWithGolden(page, shot);
   assert.equal(result.farShare, 0);
   await page.close();
+});
+
+// ---- phong.html: the page as one file, opened from file:// as a double-click opens it.
+
+const single = 'file://' + join(site, 'phong.html');
+
+test('phong.html from file:// draws the golden image and asks for nothing but its own data', async () => {
+  const requests = [];
+  const { page, title, diagnostics } =
+    await open('?scene=tarea10&time=2.5&size=960x720&panel=0&paused=1', 960, 720, single, requests);
+  assert.equal(title, 'phong: ready', diagnostics);
+  await expectMatch(page, 'tests/golden/tarea10_t2.5.png', 'tarea10_t2.5_single');
+  const names = await page.$$eval('#scenes option', (os) => os.map((o) => o.value));
+  assert.deepEqual(names, gallery);
+  await page.close();
+  const elsewhere = requests.filter((u) => !/^(data|blob):/.test(u) && !u.startsWith(single));
+  assert.deepEqual(elsewhere, []);
+  assert.ok(requests.some((u) => u.startsWith(single)), requests.join(' '));
+});
+
+test('phong.html from file:// opens a course folder through its folder input', async () => {
+  const dir = writeCourseFolder();
+  const png = join(out, 'course_native.png');
+  mkdirSync(out, { recursive: true });
+  nativeRender(['Resources/SM.txt', '--size', '480x360'], png, dir);
+  const page = await openFolder(dir, png, 'course_single', single);
+  await page.close();
+});
+
+test('a damaged phong.html says so on the page', async () => {
+  const html = readFileSync(join(site, 'phong.html'), 'utf8');
+  const start = html.indexOf('id="phong-data"');
+  assert.ok(start > 0);
+  const end = html.indexOf('</script>', start);
+  for (const [name, damaged] of [
+    ['cut', html.slice(0, start) + html.slice(start, end).slice(0, (end - start) / 2) + html.slice(end)],
+    ['altered', html.slice(0, start + 5000) + 'AAAA' + html.slice(start + 5004)],
+  ]) {
+    const file = join(work, `phong_${name}.html`);
+    writeFileSync(file, damaged);
+    const { page, title, diagnostics } = await open('?scene=tarea10&paused=1', 480, 360, 'file://' + file);
+    assert.equal(title, 'phong: error', `${name}: ${diagnostics}`);
+    assert.match(diagnostics, /this file is damaged/, name);
+    await page.close();
+  }
 });
