@@ -87,12 +87,14 @@ target_link_libraries(phong_gpu PUBLIC phong_scene phong_shading PkgConfig::PHON
 # libavfilter from the frames); spng: PNG frames at a fast level.
 pkg_check_modules(PHONG_AV REQUIRED IMPORTED_TARGET libavformat libavcodec libavfilter libswscale
   libavutil spng)
+# libarchive: phong share packs a scene's files as a .zip.
+pkg_check_modules(PHONG_ARCHIVE REQUIRED IMPORTED_TARGET libarchive)
 find_package(Threads REQUIRED)
 file(GLOB PHONG_APP_SOURCES CONFIGURE_DEPENDS src/app/*.cpp)
 add_executable(phong ${PHONG_APP_SOURCES})
 target_include_directories(phong PRIVATE src)
 target_link_libraries(phong PRIVATE phong_gpu phong_scene CLI11::CLI11 PkgConfig::PHONG_AV
-  Threads::Threads phong_warnings)
+  PkgConfig::PHONG_ARCHIVE Threads::Threads phong_warnings)
 
 # The engine's shaders and bundled scenes travel beside the binary in the build tree.
 add_custom_target(phong_data ALL

@@ -11,6 +11,7 @@ packages=(
   libegl-dev libgles-dev libegl-mesa0 libgl1-mesa-dri libglfw3-dev libimgui-dev
   libspng-dev                         # fast PNG frames
   libavformat-dev libavcodec-dev libavfilter-dev libswscale-dev libavutil-dev  # MP4, WebM, GIF
+  libarchive-dev                      # phong share: a scene's files as a .zip
   xvfb xauth xdotool                  # the viewer under a virtual display, keys sent to it
 )
 

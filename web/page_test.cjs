@@ -627,3 +627,44 @@ test('a damaged phong.html says so on the page', async () => {
     await page.close();
   }
 });
+
+// ---- phong share: a scene as one file.
+
+// `phong share ARGS -o NAME.html` into the test's folder, written into the site's phong.html.
+function share(args, name, cwd = source) {
+  const file = join(work, name);
+  const r = phong(['share', ...args, '--page', join(site, 'phong.html'), '-o', file], cwd);
+  assert.equal(r.status, 0, `phong share ${args.join(' ')}: ${r.stderr}`);
+  return { file, listed: r.stdout };
+}
+
+test('a shared scene opens from file:// as phong render draws it, asking for nothing else', async () => {
+  const { file, listed } = share(['scenes/tarea10/SM.txt', '--time', '2.5', '--size', '960x720', '--paused'],
+                                 'tarea10.html');
+  assert.match(listed, /models\/torus\.nfg/);
+  const bytes = readFileSync(file).length;
+  console.log(`shared tarea10: ${bytes} bytes`);
+  assert.ok(bytes <= 4 * 1024 * 1024, `${bytes} bytes`);
+  const requests = [];
+  const url = 'file://' + file;
+  const { page, title, diagnostics } = await open('?panel=0', 960, 720, url, requests);
+  assert.equal(title, 'phong: ready', diagnostics);
+  await expectMatch(page, 'tests/golden/tarea10_t2.5.png', 'tarea10_shared');
+  assert.equal(await page.$eval('#scenes', (s) => s.parentElement.hidden), true);
+  await page.close();
+  assert.deepEqual(requests.filter((u) => !/^(data|blob):/.test(u) && !u.startsWith(url)), []);
+});
+
+test('a shared course folder opens at its time and effect as phong render draws them', async () => {
+  const dir = writeCourseFolder();
+  const png = join(out, 'course_blur_native.png');
+  mkdirSync(out, { recursive: true });
+  nativeRender(['Resources/SM.txt', '--size', '480x360', '--time', '1', '--effect', 'blur'], png, dir);
+  const { file } = share(['Resources/SM.txt', '--size', '480x360', '--time', '1', '--effect', 'blur', '--paused'],
+                         'course.html', dir);
+  const { page, title, diagnostics } = await open('?panel=0', 480, 360, 'file://' + file);
+  assert.equal(title, 'phong: ready', diagnostics);
+  await frames(page);
+  await expectMatch(page, png, 'course_blur_shared');
+  await page.close();
+});

@@ -27,10 +27,35 @@ const hashSource = `(bytes) => {
 const hash = eval(hashSource);
 
 // A block of bytes, deflated (zlib) and base64: data for the page, never run.
-function dataBlock(id, bytes) {
+function dataBlock(id, bytes, attributes = '') {
   const packed = Buffer.from(fflate.zlibSync(bytes, { level: 9 })).toString('base64');
   return `<script type="application/octet-stream" id="${id}" data-size="${bytes.length}" ` +
-         `data-hash="${hash(bytes)}">${packed}</script>\n`;
+         `data-hash="${hash(bytes)}"${attributes}>${packed}</script>\n`;
+}
+
+// The file packager's table of phong.data (in phong.js): { files: [{ filename, start, end }] }.
+function packageOf(program) {
+  const start = program.indexOf('loadPackage({');
+  if (start < 0) throw new Error('phong.js has no loadPackage({...}): not the build expected');
+  let depth = 0, end = start + 'loadPackage('.length;
+  for (; end < program.length; ++end) {
+    if (program[end] === '{') ++depth;
+    else if (program[end] === '}' && --depth === 0) break;
+  }
+  return JSON.parse(program.slice(start + 'loadPackage('.length, end + 1));
+}
+
+// phong.data as two blocks: the bundled scenes' bytes in one (phong-scenes, which phong share
+// leaves out: a shared page needs only its own scene) and the rest, with the scenes' ranges
+// zeroed, in the other.
+function dataBlocks(data, program) {
+  const ranges = packageOf(program).files.filter((f) => f.filename.startsWith('/scenes/'))
+    .map((f) => [f.start, f.end]).sort((a, b) => a[0] - b[0]);
+  const rest = Buffer.from(data);
+  const scenes = Buffer.concat(ranges.map(([a, b]) => data.subarray(a, b)));
+  for (const [a, b] of ranges) rest.fill(0, a, b);
+  return dataBlock('phong-data', rest) +
+    dataBlock('phong-scenes', scenes, ` data-ranges="${ranges.map((r) => r.join('-')).join(',')}"`);
 }
 
 // Unpacks the blocks into Module before phong.js reads it; a damaged file says so on the page.
@@ -53,6 +78,15 @@ const unpack = `<script>
     try {
       Module.wasmBinary = unpack('phong-wasm');
       const data = unpack('phong-data');
+      if (document.getElementById('phong-scenes')) {
+        const ranges = document.getElementById('phong-scenes').dataset.ranges;
+        const scenes = unpack('phong-scenes');
+        let at = 0;
+        for (const [a, b] of ranges.split(',').map((r) => r.split('-').map(Number))) {
+          data.set(scenes.subarray(at, at + b - a), a);
+          at += b - a;
+        }
+      }
       Module.getPreloadedPackage = () => data.buffer;
       program = new TextDecoder('utf-8', { fatal: true }).decode(unpack('phong-js'));
     } catch (e) {
@@ -71,7 +105,8 @@ const phongTag = '<script async src="phong.js"></script>';
 for (const tag of [fflateTag, phongTag])
   if (!html.includes(tag)) throw new Error(`index.html has no ${tag}`);
 html = html.replace(fflateTag, () => `<script>${inlineScript('fflate.js', read('fflate.js').toString())}</script>`);
+const program = read('phong.js');
 html = html.replace(phongTag, () => dataBlock('phong-wasm', read('phong.wasm')) +
-  dataBlock('phong-data', read('phong.data')) + dataBlock('phong-js', read('phong.js')) + unpack);
+  dataBlocks(read('phong.data'), program.toString()) + dataBlock('phong-js', program) + unpack);
 writeFileSync(join(site, 'phong.html'), html);
 console.log(`phong.html: ${html.length} bytes`);

@@ -2,31 +2,12 @@
 
 #include <set>
 
+#include "scene/scene_files.h"
+
 namespace phong {
 namespace fs = std::filesystem;
 
 namespace {
-
-std::vector<fs::path> filesOf(const Scene& s) {
-  std::vector<fs::path> files{s.smPath, s.rmPath};
-  for (const Model& m : s.models) {
-    files.emplace_back(m.path);
-    files.insert(files.end(), m.besideFiles.begin(), m.besideFiles.end());
-  }
-  for (const Texture& t : s.textures) files.emplace_back(t.path);
-  for (const CubeTexture& c : s.cubeTextures)
-    files.insert(files.end(), c.paths.begin(), c.paths.end());
-  for (const HeightMap& h : s.heightMaps) files.emplace_back(h.path);
-  if (!s.emPath.empty()) files.push_back(s.emPath);
-  for (const std::vector<Shader>* list : {&s.shaders, &s.effectShaders})
-    for (const Shader& sh : *list) {
-      files.emplace_back(sh.vsPath);
-      files.emplace_back(sh.fsPath);
-      for (const SourceMap* map : {&sh.vsMap, &sh.fsMap})
-        for (const SourceMap::File& f : map->files) files.emplace_back(f.path);
-    }
-  return files;
-}
 
 fs::file_time_type timeOf(const fs::path& p) {
   std::error_code ec;
@@ -117,9 +98,9 @@ fs::path LiveScene::changedFile() const {
 void LiveScene::noteFileTimes(const Scene* attempted) {
   // What is shown, what a failed attempt read, and the files its messages name.
   std::vector<fs::path> files;
-  if (scene_) files = filesOf(*scene_);
+  if (scene_) files = sceneFiles(*scene_);
   if (attempted) {
-    const std::vector<fs::path> more = filesOf(*attempted);
+    const std::vector<fs::path> more = sceneFiles(*attempted);
     files.insert(files.end(), more.begin(), more.end());
   }
   files.push_back(options_.sm);

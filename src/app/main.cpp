@@ -11,6 +11,7 @@
 #include "app/exit_status.h"
 #include "app/render_cmd.h"
 #include "app/set_cmd.h"
+#include "app/share_cmd.h"
 #include "app/summary.h"
 #include "app/view_cmd.h"
 #include "gpu/context.h"
@@ -152,6 +153,12 @@ int main(int argc, char** argv) {
       app.add_subcommand("bench", "time loading the scene and drawing frames, lit and unlit");
   addSceneOptions(benchCmd, benchScene);
   phong::addBenchOptions(benchCmd, benchArgs);
+  SceneArgs shareScene;
+  phong::ShareArgs shareArgs;
+  CLI::App* shareCmd = app.add_subcommand(
+      "share", "write the scene as one HTML file (the page and the scene's files) that opens anywhere");
+  addSceneOptions(shareCmd, shareScene);
+  phong::addShareOptions(shareCmd, shareArgs);
   phong::SetArgs setArgs;
   CLI::App* setCmd =
       app.add_subcommand("set", "write values into an SM.txt, changing nothing else");
@@ -171,6 +178,7 @@ int main(int argc, char** argv) {
   if (*renderCmd) return phong::runRender(loadOptions(renderScene), renderArgs);
   if (*viewCmd) return phong::runView(loadOptions(viewScene), viewArgs);
   if (*benchCmd) return phong::runBench(loadOptions(benchScene), benchArgs);
+  if (*shareCmd) return phong::runShare(loadOptions(shareScene), shareArgs);
   if (*convertCmd) return phong::runConvert(convertArgs);
   if (*setCmd) return phong::runSet(setArgs);
   return kUsage;

@@ -447,10 +447,12 @@ class Loader {
       }
     } else {
       for (size_t f = 0; f < 6; ++f) {
-        std::optional<Image> img = loadImage(c.files[f], "cube face", report);
+        const std::optional<fs::path> p = find(c.files[f], "cube face", report);
+        if (!p) return;
+        std::optional<Image> img = loadImage(c.files[f], "cube face", report, &*p);
         if (!img) return;
         cube.faces[f] = std::move(*img);
-        cube.paths.push_back(c.files[f].path);
+        cube.paths.push_back(p->string());  // the file read, as the others are
       }
     }
     if ((c.layout != CubeLayout::Single || cube.folder) && sideFacesLookUpsideDown(cube.faces)) {

@@ -2,6 +2,7 @@
 // the page's memory file system by index.html), drawn by the native renderer on WebGL2 through
 // Emscripten's GLFW. The page's address picks what to show first:
 //   ?scene=NAME&time=T&size=WxH&paused=1&panel=0   (panel=0: start with the panel closed)
+// or, in a page phong share wrote, its scene (with its settings, under the address's).
 // document.title becomes "phong: ready" once a scene's first frame is drawn, "phong: error" when
 // it cannot be shown; diagnostics go to the page (index.html shows stdout and stderr).
 #include <emscripten.h>
@@ -207,7 +208,8 @@ std::unique_ptr<Page> page;
 void onFrame() { page->frame(); }
 
 int run() {
-  const char* query = emscripten_run_script_string("location.search");
+  // The address's parameters, over a shared scene's settings (index.html).
+  const char* query = emscripten_run_script_string("phongQuery()");
   std::optional<PageOptions> options = readOptions(query ? query : "");
   const std::vector<std::string> names = listScenes(options ? options->scene : "");
   if (!options) return 1;
@@ -226,6 +228,11 @@ int run() {
   }
   page = std::make_unique<Page>(*options, std::move(*window), std::move(*markers));
   std::cerr << page->viewer->keyList();
+  // A scene phong share wrote into the page: opened as a folder, with its settings.
+  if (emscripten_run_script_int("phongShared()")) {
+    emscripten_run_script("phongOpenShared()");
+    return 0;
+  }
   // A name, not a path: only the bundled scenes.
   if (std::find(names.begin(), names.end(), options->scene) == names.end()) {
     std::cerr << "phong: no bundled scene '" << options->scene << "'\n";
@@ -256,9 +263,9 @@ std::vector<std::filesystem::path> linesOf(std::string_view text) {
 // Called by index.html once it has written an opened folder under `root`: loads `sm` with `rm`
 // (empty: RM.txt beside it), `em` (empty: EM.txt beside the RM.txt, if any) and the --base
 // folders `bases` (one a line), all relative to `root`, which becomes the current folder (as
-// `phong check` run there). 1 when the scene is shown.
+// `phong check` run there), shown from `time` seconds. 1 when the scene is shown.
 extern "C" EMSCRIPTEN_KEEPALIVE int phong_open(const char* root, const char* sm, const char* rm,
-                                               const char* em, const char* bases) {
+                                               const char* em, const char* bases, double time) {
   if (!phong::page) {
     std::cerr << "phong: there is no canvas to draw on (see above)\n";
     phong::setTitle("phong: error");
@@ -277,7 +284,7 @@ extern "C" EMSCRIPTEN_KEEPALIVE int phong_open(const char* root, const char* sm,
   load.em = em;
   load.bases = phong::linesOf(bases);
   load.engineShaders = phong::kShaders;
-  return phong::page->open(load, 0) ? 1 : 0;
+  return phong::page->open(load, time) ? 1 : 0;
 }
 
 // The shown scene's post effects, one name a line, and which is shown (-1: none), for the page's

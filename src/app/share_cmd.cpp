@@ -1,0 +1,287 @@
+#include "app/share_cmd.h"
+
+#include <archive.h>
+#include <archive_entry.h>
+
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "app/engine_paths.h"
+#include "app/exit_status.h"
+#include "app/render_cmd.h"
+#include "formats/sm_edit.h"
+#include "scene/post_effects.h"
+#include "scene/scene_files.h"
+
+namespace phong {
+namespace fs = std::filesystem;
+
+namespace {
+
+// The page's empty block that a shared scene fills (web/index.html).
+constexpr std::string_view kSlot = R"(<script type="application/octet-stream" id="phong-scene"></script>)";
+
+// The block of the bundled scenes' bytes (web/single.cjs).
+constexpr std::string_view kBundledScenes = R"(<script type="application/octet-stream" id="phong-scenes")";
+
+std::optional<std::string> readBytes(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  if (!in) return std::nullopt;
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Whether `p` is folder `dir` or lies under it (both absolute and normal).
+bool under(const fs::path& p, const fs::path& dir) {
+  const fs::path rel = p.lexically_relative(dir);
+  return !rel.empty() && *rel.begin() != "..";
+}
+
+fs::path absoluteNormal(const fs::path& p) { return fs::absolute(p).lexically_normal(); }
+
+struct Entry {
+  std::string name;  // in the archive: the folder's name, then the path from the folder
+  std::string bytes;
+};
+
+// The entries as a .zip (deflated); empty with `error` set when libarchive fails.
+std::string zipOf(const std::vector<Entry>& entries, std::string& error) {
+  std::string out;
+  std::unique_ptr<archive, decltype(&archive_write_free)> a(archive_write_new(), archive_write_free);
+  const auto write = [](archive*, void* into, const void* bytes, size_t n) -> la_ssize_t {
+    static_cast<std::string*>(into)->append(static_cast<const char*>(bytes), n);
+    return static_cast<la_ssize_t>(n);
+  };
+  if (archive_write_set_format_zip(a.get()) != ARCHIVE_OK ||
+      archive_write_open(a.get(), &out, nullptr, write, nullptr) != ARCHIVE_OK) {
+    error = archive_error_string(a.get());
+    return {};
+  }
+  for (const Entry& e : entries) {
+    std::unique_ptr<archive_entry, decltype(&archive_entry_free)> entry(archive_entry_new(),
+                                                                        archive_entry_free);
+    archive_entry_set_pathname(entry.get(), e.name.c_str());
+    archive_entry_set_size(entry.get(), static_cast<la_int64_t>(e.bytes.size()));
+    archive_entry_set_filetype(entry.get(), AE_IFREG);
+    archive_entry_set_perm(entry.get(), 0644);
+    if (archive_write_header(a.get(), entry.get()) != ARCHIVE_OK ||
+        archive_write_data(a.get(), e.bytes.data(), e.bytes.size()) !=
+            static_cast<la_ssize_t>(e.bytes.size())) {
+      error = archive_error_string(a.get());
+      return {};
+    }
+  }
+  if (archive_write_close(a.get()) != ARCHIVE_OK) {
+    error = archive_error_string(a.get());
+    return {};
+  }
+  return out;
+}
+
+std::string jsonString(std::string_view s) {
+  std::string out = "\"";
+  for (unsigned char c : s) {
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += static_cast<char>(c);
+    } else if (c < 0x20) {
+      char b[8];
+      std::snprintf(b, sizeof b, "\\u%04x", c);
+      out += b;
+    } else {
+      out += static_cast<char>(c);
+    }
+  }
+  return out + "\"";
+}
+
+std::string sizeText(size_t bytes) {
+  char b[32];
+  if (bytes < 10 * 1024)
+    std::snprintf(b, sizeof b, "%zu bytes", bytes);
+  else
+    std::snprintf(b, sizeof b, "%.1f KB", static_cast<double>(bytes) / 1024.0);
+  return b;
+}
+
+}  // namespace
+
+std::string escapeHtml(std::string_view text) {
+  std::string out;
+  for (char c : text) switch (c) {
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&#39;";
+        break;
+      default:
+        out += c;
+    }
+  return out;
+}
+
+std::string base64(std::string_view bytes) {
+  static constexpr char kDigits[] =
+      "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  out.reserve((bytes.size() + 2) / 3 * 4);
+  for (size_t i = 0; i < bytes.size(); i += 3) {
+    const size_t n = std::min<size_t>(3, bytes.size() - i);
+    uint32_t v = 0;
+    for (size_t k = 0; k < 3; ++k)
+      v = v << 8 | (k < n ? static_cast<unsigned char>(bytes[i + k]) : 0u);
+    for (size_t k = 0; k < 4; ++k) out += k <= n ? kDigits[(v >> (18 - 6 * k)) & 63] : '=';
+  }
+  return out;
+}
+
+fs::path sharePage() {
+  const fs::path dir = executableDir();
+  for (const fs::path& p : {dir / "phong.html", dir / ".." / "build-web" / "phong.html",
+                            dir / ".." / "share" / "phong" / "phong.html"}) {
+    std::error_code ec;
+    if (fs::is_regular_file(p, ec)) return p.lexically_normal();
+  }
+  return {};
+}
+
+void addShareOptions(CLI::App* cmd, ShareArgs& args) {
+  cmd->add_option("-o,--output", args.output, "the HTML file to write (NAME.html)")->required();
+  cmd->add_option("--page", args.page,
+                  "the page to write the scene into (default: build-web/phong.html as "
+                  "scripts/web.sh builds it, or the installed one)");
+  addSizeOption(cmd, args.size);
+  cmd->add_option("--time", args.time, "the time it opens at, in seconds");
+  cmd->add_flag("--paused", args.paused, "open paused (default: playing)");
+}
+
+int runShare(const LoadOptions& options, const ShareArgs& args) {
+  const std::optional<Size> size = sizeOrComplain(args.size, "share");
+  if (!size) return kUsage;
+  if (fs::path(args.output).extension() != ".html") {
+    std::cerr << "phong share: -o " << args.output << ": expected a name ending in .html\n";
+    return kUsage;
+  }
+  const fs::path pagePath = args.page.empty() ? sharePage() : fs::path(args.page);
+  if (pagePath.empty()) {
+    std::cerr << "phong share: no page to write the scene into: build it with "
+                 "'bash scripts/web.sh' (it writes build-web/phong.html), or give one with --page\n";
+    return kUsage;
+  }
+  const std::optional<std::string> page = readBytes(pagePath);
+  const size_t slot = page ? page->find(kSlot) : std::string::npos;
+  if (slot == std::string::npos) {
+    std::cerr << "phong share: " << pagePath.string()
+              << (page ? " is not phong's page (it has no place for a scene): expected the "
+                         "phong.html scripts/web.sh writes"
+                       : ": cannot read it")
+              << "\n";
+    return kUsage;
+  }
+
+  Diagnostics diags;
+  std::optional<Scene> scene = loadScene(options, diags);
+  std::cerr << format(diags);
+  if (!scene || diags.hasErrors()) {
+    std::cerr << "phong share: the scene is not valid\n";
+    return kBadInput;
+  }
+  std::optional<size_t> effect;
+  if (!options.effect.empty()) {
+    effect = findEffect(scene->effects, options.effect);
+    if (!effect) {
+      std::cerr << "phong share: no effect '" << options.effect
+                << "': expected one of " << effectList(scene->effects) << "\n";
+      return kUsage;
+    }
+  }
+
+  // The scene's own files (the page has the engine's shaders), under the folder holding them all.
+  const fs::path engine = options.engineShaders.empty() ? fs::path() : absoluteNormal(options.engineShaders);
+  std::vector<fs::path> files;
+  for (const fs::path& f : sceneFiles(*scene))
+    if (fs::path p = absoluteNormal(f); engine.empty() || !under(p, engine)) files.push_back(p);
+  fs::path root = files.front().parent_path();
+  for (const fs::path& f : files)
+    while (!under(f, root)) root = root.parent_path();
+  const std::string name =
+      root.filename().empty() ? std::string("scene") : root.filename().string();
+  const auto inRoot = [&](const fs::path& p) { return absoluteNormal(p).lexically_relative(root).generic_string(); };
+
+  std::vector<Entry> entries;
+  size_t bytes = 0;
+  const fs::path sm = absoluteNormal(scene->smPath);
+  for (const fs::path& f : files) {
+    std::optional<std::string> data = readBytes(f);
+    if (!data) {
+      std::cerr << "phong share: cannot read " << f.string() << "\n";
+      return kBadInput;
+    }
+    if (f == sm && !options.edits.empty()) {
+      Diagnostics edited;
+      std::optional<std::string> text = editSm(*data, scene->smPath.string(), options.edits, edited);
+      if (!text) {
+        std::cerr << format(edited);
+        return kBadInput;
+      }
+      *data = std::move(*text);
+    }
+    bytes += data->size();
+    std::cout << "  " << inRoot(f) << "  " << sizeText(data->size()) << "\n";
+    entries.push_back({name + "/" + inRoot(f), std::move(*data)});
+  }
+  std::string error;
+  const std::string zip = zipOf(entries, error);
+  if (zip.empty()) {
+    std::cerr << "phong share: cannot pack the files: " << error << "\n";
+    return kGraphics;
+  }
+
+  std::string bases = "[";
+  for (const fs::path& b : options.bases)
+    if (under(absoluteNormal(b), root))
+      bases += (bases.size() > 1 ? "," : "") + jsonString(inRoot(b));
+  bases += "]";
+  const std::string settings =
+      "{\"name\":" + jsonString(name) + ",\"sm\":" + jsonString(inRoot(scene->smPath)) +
+      ",\"rm\":" + jsonString(inRoot(scene->rmPath)) +
+      ",\"em\":" + jsonString(scene->emPath.empty() ? "" : inRoot(scene->emPath)) +
+      ",\"bases\":" + bases + ",\"effect\":" + std::to_string(effect ? static_cast<long>(*effect) : -1L) +
+      ",\"time\":" + std::to_string(args.time) + ",\"paused\":" + (args.paused ? "true" : "false") +
+      ",\"size\":" + jsonString(std::to_string(size->width) + "x" + std::to_string(size->height)) +
+      "}";
+  std::string html = page->substr(0, slot) +
+                     R"(<script type="application/octet-stream" id="phong-scene" data-scene=")" +
+                     escapeHtml(settings) + "\">" + base64(zip) + "</script>" +
+                     page->substr(slot + kSlot.size());
+  // The bundled scenes' block: a shared page shows its own scene only.
+  if (const size_t from = html.find(kBundledScenes); from != std::string::npos)
+    if (const size_t to = html.find("</script>\n", from); to != std::string::npos)
+      html.erase(from, to + std::string_view("</script>\n").size() - from);
+  std::ofstream out(args.output, std::ios::binary);
+  out << html;
+  out.close();
+  if (!out) {
+    std::cerr << "phong share: cannot write " << args.output << "\n";
+    return kUsage;
+  }
+  std::cout << "phong share: " << args.output << ": " << sizeText(html.size()) << ", "
+            << entries.size() << " files of " << sizeText(bytes) << " (" << name << "/)\n";
+  return kOk;
+}
+
+}  // namespace phong
