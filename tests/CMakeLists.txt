@@ -13,7 +13,7 @@ target_sources(phong_tests PRIVATE ${CMAKE_SOURCE_DIR}/src/app/error_overlay.cpp
                                    ${CMAKE_SOURCE_DIR}/src/app/viewer.cpp)
 # libavformat decodes the videos render writes; forkpty (libutil) gives render a terminal.
 target_link_libraries(phong_tests PRIVATE phong_gpu phong_shading phong_scene GTest::gtest
-  GTest::gtest_main PkgConfig::PHONG_AV util phong_warnings)
+  GTest::gtest_main PkgConfig::PHONG_AV PkgConfig::PHONG_ARCHIVE util phong_warnings)
 # GCC 12 at -O3 warns falsely inside libstdc++ when a test fills an empty std::vector by insert
 # (-Wstringop-overflow, -Warray-bounds on memmove/memset of a zero-sized region).
 target_compile_options(phong_tests PRIVATE

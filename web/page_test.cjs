@@ -668,3 +668,22 @@ test('a shared course folder opens at its time and effect as phong render draws 
   await expectMatch(page, png, 'course_blur_shared');
   await page.close();
 });
+
+test('a shared scene whose folder name is markup opens as that name and runs nothing', async () => {
+  const markup = `x" onload="alert(1)' <img src=x onerror=alert(2)>`;
+  const dir = join(work, markup);
+  cpSync(join(source, 'scenes/spot'), dir, { recursive: true });
+  const { file } = share(['SM.txt', '--size', '480x360'], 'markup.html', dir);
+  const page = await browser.newPage();
+  const dialogs = [];
+  page.on('dialog', (d) => { dialogs.push(d.message()); d.dismiss(); });
+  await page.setViewport({ width: 480, height: 360 });
+  await page.goto('file://' + file + '?panel=0');
+  const r = await settled(page);
+  assert.equal(r.title, 'phong: ready', r.diagnostics);
+  assert.ok(r.diagnostics.includes(`phong: ${markup}: phong check SM.txt`), r.diagnostics);
+  assert.equal(await page.$$eval('img', (is) => is.length), 0);
+  await frames(page);
+  assert.deepEqual(dialogs, []);
+  await page.close();
+});
