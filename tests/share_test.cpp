@@ -24,7 +24,8 @@ using test::writeFile;
 constexpr const char* kPage =
     "<!doctype html><title>phong</title>\n"
     "<script type=\"application/octet-stream\" id=\"phong-scene\"></script>\n"
-    "<script type=\"application/octet-stream\" id=\"phong-scenes\" data-size=\"3\">AAAA</script>\n"
+    "<script type=\"application/octet-stream\" id=\"phong-bundled-a\" data-size=\"3\">AAAA</script>\n"
+    "<script type=\"application/octet-stream\" id=\"phong-bundled-b\" data-size=\"3\">AAAA</script>\n"
     "<script>let page = 1;</script>\n";
 
 struct Shared {
@@ -123,7 +124,7 @@ TEST(Share, HoldsTheFilesTheSceneReadAndNoOther) {
   EXPECT_NE(s.settings.find("&quot;time&quot;:2"), std::string::npos) << s.settings;
   EXPECT_EQ(s.settings.find("&quot;effect&quot;:-1"), std::string::npos) << s.settings;
   // The bundled scenes' block is left out; the rest of the page is as it was.
-  EXPECT_EQ(s.html.find("phong-scenes"), std::string::npos);
+  EXPECT_EQ(s.html.find("phong-bundled"), std::string::npos);
   EXPECT_NE(s.html.find("<script>let page = 1;</script>"), std::string::npos);
 }
 

@@ -612,12 +612,17 @@ test('phong.html from file:// opens a course folder through its folder input', a
 
 test('a damaged phong.html says so on the page', async () => {
   const html = readFileSync(join(site, 'phong.html'), 'utf8');
-  const start = html.indexOf('id="phong-data"');
-  assert.ok(start > 0);
-  const end = html.indexOf('</script>', start);
+  const blockAt = (id) => {
+    const start = html.indexOf(`id="${id}"`);
+    assert.ok(start > 0, id);
+    return [start, html.indexOf('</script>', start)];
+  };
+  const [wasm, wasmEnd] = blockAt('phong-wasm');
+  const [scene, sceneEnd] = blockAt('phong-bundled-tarea10');
+  assert.ok(sceneEnd - scene > 10000);
   for (const [name, damaged] of [
-    ['cut', html.slice(0, start) + html.slice(start, end).slice(0, (end - start) / 2) + html.slice(end)],
-    ['altered', html.slice(0, start + 5000) + 'AAAA' + html.slice(start + 5004)],
+    ['cut', html.slice(0, wasm) + html.slice(wasm, wasmEnd).slice(0, (wasmEnd - wasm) / 2) + html.slice(wasmEnd)],
+    ['altered', html.slice(0, scene + 5000) + 'AAAA' + html.slice(scene + 5004)],
   ]) {
     const file = join(work, `phong_${name}.html`);
     writeFileSync(file, damaged);

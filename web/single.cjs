@@ -45,50 +45,70 @@ function packageOf(program) {
   return JSON.parse(program.slice(start + 'loadPackage('.length, end + 1));
 }
 
-// phong.data as two blocks: the bundled scenes' bytes in one (phong-scenes, which phong share
-// leaves out: a shared page needs only its own scene) and the rest, with the scenes' ranges
-// zeroed, in the other.
+// phong.data as blocks of the byte ranges of its files: each bundled scene's in one of its own
+// (phong-bundled-NAME; phong share leaves them out, and the page unpacks only the scene it
+// shows), the rest (the engine's shaders) in phong-data, whose data-size is the whole package's.
 function dataBlocks(data, program) {
-  const ranges = packageOf(program).files.filter((f) => f.filename.startsWith('/scenes/'))
-    .map((f) => [f.start, f.end]).sort((a, b) => a[0] - b[0]);
-  const rest = Buffer.from(data);
-  const scenes = Buffer.concat(ranges.map(([a, b]) => data.subarray(a, b)));
-  for (const [a, b] of ranges) rest.fill(0, a, b);
-  return dataBlock('phong-data', rest) +
-    dataBlock('phong-scenes', scenes, ` data-ranges="${ranges.map((r) => r.join('-')).join(',')}"`);
+  const groups = new Map();
+  for (const f of packageOf(program).files) {
+    const name = f.filename.match(/^\/scenes\/([^/]+)\//)?.[1];
+    if (name && !/^[A-Za-z0-9_-]+$/.test(name)) throw new Error(`a bundled scene named ${name}: expected a plain name`);
+    const id = name ? `phong-bundled-${name}` : 'phong-data';
+    groups.set(id, [...(groups.get(id) ?? []), [f.start, f.end]]);
+  }
+  let blocks = '';
+  for (const [id, ranges] of [...groups].sort()) {
+    const bytes = Buffer.concat(ranges.map(([a, b]) => data.subarray(a, b)));
+    blocks += dataBlock(id, bytes, ` data-ranges="${ranges.map((r) => r.join('-')).join(',')}"` +
+                                   (id === 'phong-data' ? ` data-package="${data.length}"` : ''));
+  }
+  return blocks;
 }
 
-// Unpacks the blocks into Module before phong.js reads it; a damaged file says so on the page.
+// Unpacks the blocks into Module, then runs phong.js; a damaged file says so on the page. The
+// browser's own inflate (DecompressionStream, which checks zlib's checksum) where it has one,
+// else fflate's and the hash.
 const unpack = `<script>
-  (() => {
+  (async () => {
     const hash = ${hashSource};
-    const unpack = (id) => {
-      const block = document.getElementById(id);
+    const unpack = async (block) => {
       const size = Number(block.dataset.size);
       const text = atob(block.textContent);
       const packed = new Uint8Array(text.length);
       for (let i = 0; i < text.length; ++i) packed[i] = text.charCodeAt(i);
-      const bytes = fflate.unzlibSync(packed, { out: new Uint8Array(size) });
-      if (bytes.length !== size || hash(bytes) !== Number(block.dataset.hash))
-        throw new Error(id + ' is not what was packed');
+      let bytes;
+      if (typeof DecompressionStream === 'function') {
+        const stream = new Blob([packed]).stream().pipeThrough(new DecompressionStream('deflate'));
+        bytes = new Uint8Array(await new Response(stream).arrayBuffer());
+      } else {
+        bytes = fflate.unzlibSync(packed);
+        if (hash(bytes) !== Number(block.dataset.hash)) bytes = null;
+      }
+      if (!bytes || bytes.length !== size) throw new Error(block.id + ' is not what was packed');
       block.remove();
       return bytes;
     };
+    const block = (id) => document.getElementById(id);
+    // The bundled scene the address names (main.cpp's default), when it is one.
+    const scene = block('phong-bundled-' + (new URLSearchParams(location.search).get('scene') || 'tarea10'));
     let program;
     try {
-      Module.wasmBinary = unpack('phong-wasm');
-      const data = unpack('phong-data');
-      if (document.getElementById('phong-scenes')) {
-        const ranges = document.getElementById('phong-scenes').dataset.ranges;
-        const scenes = unpack('phong-scenes');
+      const shaders = block('phong-data');
+      const [wasm, data, bundled, js] = await Promise.all(
+        [block('phong-wasm'), shaders, scene, block('phong-js')].map((b) => b && unpack(b)));
+      // The package as phong.js expects it, the files of the scenes not shown left as zeros.
+      const pack = new Uint8Array(Number(shaders.dataset.package));
+      for (const [b, bytes] of [[shaders, data], [scene, bundled]]) {
+        if (!b) continue;
         let at = 0;
-        for (const [a, b] of ranges.split(',').map((r) => r.split('-').map(Number))) {
-          data.set(scenes.subarray(at, at + b - a), a);
-          at += b - a;
+        for (const [from, to] of b.dataset.ranges.split(',').map((r) => r.split('-').map(Number))) {
+          pack.set(bytes.subarray(at, at + to - from), from);
+          at += to - from;
         }
       }
-      Module.getPreloadedPackage = () => data.buffer;
-      program = new TextDecoder('utf-8', { fatal: true }).decode(unpack('phong-js'));
+      Module.wasmBinary = wasm;
+      Module.getPreloadedPackage = () => pack.buffer;
+      program = new TextDecoder('utf-8', { fatal: true }).decode(js);
     } catch (e) {
       return failed('phong: this file is damaged (' + (e && e.message ? e.message : e) + '): get it again');
     }

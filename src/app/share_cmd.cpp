@@ -24,8 +24,8 @@ namespace {
 // The page's empty block that a shared scene fills (web/index.html).
 constexpr std::string_view kSlot = R"(<script type="application/octet-stream" id="phong-scene"></script>)";
 
-// The block of the bundled scenes' bytes (web/single.cjs).
-constexpr std::string_view kBundledScenes = R"(<script type="application/octet-stream" id="phong-scenes")";
+// The blocks of the bundled scenes' bytes, one a scene (web/single.cjs).
+constexpr std::string_view kBundledScene = R"(<script type="application/octet-stream" id="phong-bundled-)";
 
 std::optional<std::string> readBytes(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -268,10 +268,12 @@ int runShare(const LoadOptions& options, const ShareArgs& args) {
                      R"(<script type="application/octet-stream" id="phong-scene" data-scene=")" +
                      escapeHtml(settings) + "\">" + base64(zip) + "</script>" +
                      page->substr(slot + kSlot.size());
-  // The bundled scenes' block: a shared page shows its own scene only.
-  if (const size_t from = html.find(kBundledScenes); from != std::string::npos)
-    if (const size_t to = html.find("</script>\n", from); to != std::string::npos)
-      html.erase(from, to + std::string_view("</script>\n").size() - from);
+  // The bundled scenes' blocks: a shared page shows its own scene only.
+  for (size_t from; (from = html.find(kBundledScene)) != std::string::npos;) {
+    const size_t to = html.find("</script>\n", from);
+    if (to == std::string::npos) break;
+    html.erase(from, to + std::string_view("</script>\n").size() - from);
+  }
   std::ofstream out(args.output, std::ios::binary);
   out << html;
   out.close();
