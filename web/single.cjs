@@ -73,9 +73,7 @@ const unpack = `<script>
     const hash = ${hashSource};
     const unpack = async (block) => {
       const size = Number(block.dataset.size);
-      const text = atob(block.textContent);
-      const packed = new Uint8Array(text.length);
-      for (let i = 0; i < text.length; ++i) packed[i] = text.charCodeAt(i);
+      const packed = bytesOf(block.textContent);  // index.html's
       let bytes;
       if (typeof DecompressionStream === 'function') {
         const stream = new Blob([packed]).stream().pipeThrough(new DecompressionStream('deflate'));

@@ -19,7 +19,8 @@ struct ShareArgs {
 
 void addShareOptions(CLI::App* cmd, ShareArgs& args);
 
-// Exit status: 0 ok, 1 usage (no page, -o not .html or not writable), 2 bad scene.
+// Exit status: 0 ok, 1 usage (no page, -o not .html or not writable, an unknown --effect), 2 bad
+// scene, 3 when the files cannot be packed.
 int runShare(const LoadOptions& scene, const ShareArgs& args);
 
 // The page `phong share` writes into when --page is not given: beside the binary, in the
