@@ -11,16 +11,27 @@ const scene = process.argv[2] ?? 'tarea10';
 const seconds = Number(process.argv[3] ?? 5);
 const turns = Number(process.argv[4] ?? 5);
 
-// Milliseconds from asking for `url` to phong's first frame (the title 'phong: ready'), in a new
-// page.
+// Milliseconds from the start of the navigation to `url` to phong's first frame: the moment the
+// page's title becomes 'phong: ready', taken in the page (waiting for the load event instead
+// would count phong's start-up twice where it runs before that event, as in phong.html).
 async function firstFrame(browser, url) {
   const page = await browser.newPage();
+  await page.evaluateOnNewDocument(() => {
+    const title = Object.getOwnPropertyDescriptor(Document.prototype, 'title');
+    Object.defineProperty(Document.prototype, 'title', {
+      configurable: true,
+      get: title.get,
+      set(value) {
+        if (value === 'phong: ready' && window.readyAt === undefined) window.readyAt = performance.now();
+        title.set.call(this, value);
+      },
+    });
+  });
   await page.setViewport({ width: 960, height: 720 });
-  const start = Date.now();
-  await page.goto(url);
+  await page.goto(url, { waitUntil: 'domcontentloaded' });
   await page.waitForFunction(() => document.title.startsWith('phong: '), { timeout: 120000 });
-  const ms = Date.now() - start;
   if ((await page.title()) !== 'phong: ready') throw new Error(await page.$eval('#diagnostics', (e) => e.textContent));
+  const ms = Math.round(await page.evaluate(() => window.readyAt));
   await page.close();
   return ms;
 }

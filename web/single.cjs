@@ -1,8 +1,8 @@
 // Writes phong.html: the page as one file that opens from file:// with no request at all. It is
 // the site's index.html with fflate.js inline, and phong.js, the wasm and the bundled scenes
 // (phong.data) deflated, as base64 in blocks that the page unpacks before it runs phong.js: the
-// wasm as Module.wasmBinary, the scenes through the file packager's getPreloadedPackage hook
-// (docs/WEB.md).
+// wasm compiled while the rest unpacks and handed over by Module.instantiateWasm, the package
+// through the file packager's getPreloadedPackage hook (docs/WEB.md).
 // Usage: node web/single.cjs [SITE] (default build-web), with NODE_PATH finding fflate.
 const { readFileSync, writeFileSync } = require('node:fs');
 const { join, resolve } = require('node:path');
@@ -45,6 +45,9 @@ function packageOf(program) {
   return JSON.parse(program.slice(start + 'loadPackage('.length, end + 1));
 }
 
+// The scene the page shows when its address names none (src/web/main.cpp's PageOptions).
+const defaultScene = 'tarea10';
+
 // phong.data as blocks of the byte ranges of its files: each bundled scene's in one of its own
 // (phong-bundled-NAME; phong share leaves them out, and the page unpacks only the scene it
 // shows), the rest (the engine's shaders) in phong-data, whose data-size is the whole package's.
@@ -56,11 +59,13 @@ function dataBlocks(data, program) {
     const id = name ? `phong-bundled-${name}` : 'phong-data';
     groups.set(id, [...(groups.get(id) ?? []), [f.start, f.end]]);
   }
-  let blocks = '';
-  for (const [id, ranges] of [...groups].sort()) {
+  const blocks = { shaders: '', scenes: '' };
+  const first = (id) => (id === `phong-bundled-${defaultScene}` ? 0 : 1);
+  for (const [id, ranges] of [...groups].sort((a, b) => first(a[0]) - first(b[0]) || (a[0] < b[0] ? -1 : 1))) {
     const bytes = Buffer.concat(ranges.map(([a, b]) => data.subarray(a, b)));
-    blocks += dataBlock(id, bytes, ` data-ranges="${ranges.map((r) => r.join('-')).join(',')}"` +
-                                   (id === 'phong-data' ? ` data-package="${data.length}"` : ''));
+    blocks[id === 'phong-data' ? 'shaders' : 'scenes'] +=
+      dataBlock(id, bytes, ` data-ranges="${ranges.map((r) => r.join('-')).join(',')}"` +
+                           (id === 'phong-data' ? ` data-package="${data.length}"` : ''));
   }
   return blocks;
 }
@@ -87,13 +92,28 @@ const unpack = `<script>
       return bytes;
     };
     const block = (id) => document.getElementById(id);
-    // The bundled scene the address names (main.cpp's default), when it is one.
-    const scene = block('phong-bundled-' + (new URLSearchParams(location.search).get('scene') || 'tarea10'));
+    // The bundled scenes' blocks follow this script (the default scene's first): the page reads
+    // on while these unpack, and the scene the address names (main.cpp's default) is taken once
+    // its block is read whole (something follows it), or when the page is, if it has none.
+    const sceneId = 'phong-bundled-' + (new URLSearchParams(location.search).get('scene') || '${defaultScene}');
+    const sceneBlock = new Promise((ok) => {
+      const look = () => {
+        const b = block(sceneId);
+        if (b && b.nextSibling) return ok(b);
+        if (document.readyState !== 'loading') return ok(b);
+        setTimeout(look, 4);
+      };
+      look();
+    });
     let program;
     try {
       const shaders = block('phong-data');
-      const [wasm, data, bundled, js] = await Promise.all(
-        [block('phong-wasm'), shaders, scene, block('phong-js')].map((b) => b && unpack(b)));
+      // The wasm compiles while the rest unpacks; phong.js instantiates it (instantiateWasm).
+      const compiled = unpack(block('phong-wasm')).then((wasm) => WebAssembly.compile(wasm));
+      compiled.catch(() => {});  // reported where it is awaited
+      const [data, js, scene] = await Promise.all([unpack(shaders), unpack(block('phong-js')), sceneBlock]);
+      const bundled = scene && await unpack(scene);
+      const module = await compiled;
       // The package as phong.js expects it, the files of the scenes not shown left as zeros.
       const pack = new Uint8Array(Number(shaders.dataset.package));
       for (const [b, bytes] of [[shaders, data], [scene, bundled]]) {
@@ -104,7 +124,11 @@ const unpack = `<script>
           at += to - from;
         }
       }
-      Module.wasmBinary = wasm;
+      Module.instantiateWasm = (imports, receive) => {
+        WebAssembly.instantiate(module, imports).then((instance) => receive(instance, module),
+                                                      (e) => failed('phong: cannot start: ' + e));
+        return {};
+      };
       Module.getPreloadedPackage = () => pack.buffer;
       program = new TextDecoder('utf-8', { fatal: true }).decode(js);
     } catch (e) {
@@ -124,7 +148,8 @@ for (const tag of [fflateTag, phongTag])
   if (!html.includes(tag)) throw new Error(`index.html has no ${tag}`);
 html = html.replace(fflateTag, () => `<script>${inlineScript('fflate.js', read('fflate.js').toString())}</script>`);
 const program = read('phong.js');
-html = html.replace(phongTag, () => dataBlock('phong-wasm', read('phong.wasm')) +
-  dataBlocks(read('phong.data'), program.toString()) + dataBlock('phong-js', program) + unpack);
+const { shaders, scenes } = dataBlocks(read('phong.data'), program.toString());
+html = html.replace(phongTag, () => dataBlock('phong-wasm', read('phong.wasm')) + dataBlock('phong-js', program) +
+  shaders + unpack + scenes);
 writeFileSync(join(site, 'phong.html'), html);
 console.log(`phong.html: ${html.length} bytes`);
