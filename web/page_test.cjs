@@ -502,21 +502,13 @@ test('F keys and the picker show the post effects as phong render --effect draws
   await page.close();
 });
 
-test('the panel edits a light; undo, redo and Save (a download of the SM.txt) work', async () => {
-  const { page, title, diagnostics } = await open('?scene=tarea10&time=2.5&size=960x720&paused=1', 960, 720);
-  assert.equal(title, 'phong: ready', diagnostics);
-  const downloads = join(work, 'downloads');
-  mkdirSync(downloads, { recursive: true });
-  const cdp = await page.createCDPSession();
-  await cdp.send('Browser.setDownloadBehavior', { behavior: 'allow', downloadPath: downloads });
-  // The panel's layout (as in tests/../test-out/panel_*.png): Light 0's header, then its COLOR's
-  // B field, dragged to the left (blue 148 down to 0), the pointer inside the canvas.
+// In the panel (960x720, as in test-out/panel_*.png): Light 0's header opened, then its COLOR's
+// B field dragged to the left (blue 148 down to 0), the pointer inside the canvas.
+async function editLightZero(page) {
   await page.mouse.move(100, 160);
   await frames(page);
   await page.mouse.click(100, 160);
   await frames(page);
-  const fromX = 380;  // right of the panel's window
-  await keepPicture(page);
   await page.mouse.move(192, 199);
   await frames(page);
   await page.mouse.down();
@@ -526,6 +518,18 @@ test('the panel edits a light; undo, redo and Save (a download of the SM.txt) wo
   }
   await page.mouse.up();
   await frames(page);
+}
+
+test('the panel edits a light; undo, redo and Save (a download of the SM.txt) work', async () => {
+  const { page, title, diagnostics } = await open('?scene=tarea10&time=2.5&size=960x720&paused=1', 960, 720);
+  assert.equal(title, 'phong: ready', diagnostics);
+  const downloads = join(work, 'downloads');
+  mkdirSync(downloads, { recursive: true });
+  const cdp = await page.createCDPSession();
+  await cdp.send('Browser.setDownloadBehavior', { behavior: 'allow', downloadPath: downloads });
+  const fromX = 380;  // right of the panel's window
+  await keepPicture(page);
+  await editLightZero(page);
   const edited = await changedShare(page, fromX);
   saveShot(await compareWithGolden(page, 'tests/golden/tarea10_t2.5.png'), 'panel_edited.png');
   assert.ok(edited > 0.05, `the light's edit changed only ${100 * edited}% of pixels`);
@@ -691,4 +695,35 @@ test('a shared scene whose folder name is markup opens as that name and runs not
   await frames(page);
   assert.deepEqual(dialogs, []);
   await page.close();
+});
+
+test('Save as page writes the scene shown, with the panel\'s edits, as a file that opens at it', async () => {
+  const { page, title, diagnostics } = await open('?scene=tarea10&time=2.5&size=960x720&paused=1', 960, 720, single);
+  assert.equal(title, 'phong: ready', diagnostics);
+  const downloads = join(work, 'saved-pages');
+  mkdirSync(downloads, { recursive: true });
+  const cdp = await page.createCDPSession();
+  await cdp.send('Browser.setDownloadBehavior', { behavior: 'allow', downloadPath: downloads });
+  await keepPicture(page);
+  await editLightZero(page);
+  assert.ok(await changedShare(page, 380) > 0.05, 'the edit changed nothing');
+  // The panel closed (Tab): the picture the saved page must show.
+  await page.mouse.move(700, 600);
+  await frames(page);
+  await page.mouse.click(700, 600);
+  await page.keyboard.press('Tab');
+  await frames(page);
+  const edited = join(out, 'save_as_page_edited.png');
+  saveShot(await compareWithGolden(page, 'tests/golden/tarea10_t2.5.png'), 'save_as_page_edited.png');
+  await page.click('#save-page');
+  const saved = join(downloads, 'tarea10.html');
+  for (let i = 0; i < 100 && !existsSync(saved); ++i) await sleep(100);
+  assert.ok(existsSync(saved), 'no tarea10.html downloaded');
+  await page.close();
+  const html = readFileSync(saved, 'utf8');
+  assert.doesNotMatch(html, /id="phong-bundled-/);
+  const reopened = await open('?panel=0', 960, 720, 'file://' + saved);
+  assert.equal(reopened.title, 'phong: ready', reopened.diagnostics);
+  await expectMatch(reopened.page, edited, 'save_as_page_reopened');
+  await reopened.page.close();
 });

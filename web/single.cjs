@@ -70,10 +70,19 @@ function dataBlocks(data, program) {
   return blocks;
 }
 
+// The page made of index.html (`shell`) and its parts: fflate's script, the scene's block (empty
+// in phong.html) and the blocks and script in phong.js's place. Run here to write phong.html, and
+// in the page to write it again with a scene (Save as page).
+const assembleSource = `(shell, parts) => shell
+  .replace('<script src="fflate.js"><\\/script>', () => parts.fflate)
+  .replace('<script type="application/octet-stream" id="phong-scene"><\\/script>', () => parts.scene)
+  .replace('<script async src="phong.js"><\\/script>', () => parts.tail)`;
+const assemble = eval(assembleSource);
+
 // Unpacks the blocks into Module, then runs phong.js; a damaged file says so on the page. The
 // browser's own inflate (DecompressionStream, which checks zlib's checksum) where it has one,
-// else fflate's and the hash.
-const unpack = `<script>
+// else fflate's and the hash. The blocks stay: Save as page (phongPage) writes them again.
+const unpack = `<script id="phong-unpack">
   (async () => {
     const hash = ${hashSource};
     const unpack = async (block) => {
@@ -88,10 +97,24 @@ const unpack = `<script>
         if (hash(bytes) !== Number(block.dataset.hash)) bytes = null;
       }
       if (!bytes || bytes.length !== size) throw new Error(block.id + ' is not what was packed');
-      block.remove();
       return bytes;
     };
     const block = (id) => document.getElementById(id);
+    const assemble = ${assembleSource};
+    // Save as page: this page again, with \`zip\` (base64) as its scene, opened with \`settings\`
+    // (JSON), and none of the bundled scenes.
+    window.phongPage = (zip, settings) => {
+      const shell = new TextDecoder().decode(bytesOf(block('phong-shell').textContent));
+      const attribute = settings.replace(/[&<>"']/g, (c) => '&#' + c.charCodeAt(0) + ';');
+      return assemble(shell, {
+        fflate: block('phong-fflate').outerHTML,
+        scene: '<script type="application/octet-stream" id="phong-scene" data-scene="' + attribute + '">' +
+               zip + '<\\/script>',
+        tail: ['phong-wasm', 'phong-js', 'phong-data', 'phong-shell', 'phong-unpack']
+          .map((id) => block(id).outerHTML + '\\n').join(''),
+      });
+    };
+    document.getElementById('save-page').hidden = false;
     // The bundled scenes' blocks follow this script (the default scene's first): the page reads
     // on while these unpack, and the scene the address names (main.cpp's default) is taken once
     // its block is read whole (something follows it), or when the page is, if it has none.
@@ -141,15 +164,18 @@ const unpack = `<script>
 </script>
 `;
 
-let html = read('index.html').toString();
-const fflateTag = '<script src="fflate.js"></script>';
-const phongTag = '<script async src="phong.js"></script>';
-for (const tag of [fflateTag, phongTag])
-  if (!html.includes(tag)) throw new Error(`index.html has no ${tag}`);
-html = html.replace(fflateTag, () => `<script>${inlineScript('fflate.js', read('fflate.js').toString())}</script>`);
+const shell = read('index.html').toString();
+for (const tag of ['<script src="fflate.js"></script>', '<script async src="phong.js"></script>',
+                   '<script type="application/octet-stream" id="phong-scene"></script>'])
+  if (!shell.includes(tag)) throw new Error(`index.html has no ${tag}`);
 const program = read('phong.js');
 const { shaders, scenes } = dataBlocks(read('phong.data'), program.toString());
-html = html.replace(phongTag, () => dataBlock('phong-wasm', read('phong.wasm')) + dataBlock('phong-js', program) +
-  shaders + unpack + scenes);
+const shellBlock = `<script type="text/plain" id="phong-shell">${Buffer.from(shell).toString('base64')}</script>\n`;
+const html = assemble(shell, {
+  fflate: `<script id="phong-fflate">${inlineScript('fflate.js', read('fflate.js').toString())}</script>`,
+  scene: '<script type="application/octet-stream" id="phong-scene"></script>',
+  tail: dataBlock('phong-wasm', read('phong.wasm')) + dataBlock('phong-js', program) + shaders + shellBlock +
+        unpack + scenes,
+});
 writeFileSync(join(site, 'phong.html'), html);
 console.log(`phong.html: ${html.length} bytes`);

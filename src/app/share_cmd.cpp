@@ -14,7 +14,7 @@
 #include "app/render_cmd.h"
 #include "formats/sm_edit.h"
 #include "scene/post_effects.h"
-#include "scene/scene_files.h"
+#include "scene/scene_package.h"
 
 namespace phong {
 namespace fs = std::filesystem;
@@ -34,14 +34,6 @@ std::optional<std::string> readBytes(const fs::path& p) {
   s << in.rdbuf();
   return s.str();
 }
-
-// Whether `p` is folder `dir` or lies under it (both absolute and normal).
-bool under(const fs::path& p, const fs::path& dir) {
-  const fs::path rel = p.lexically_relative(dir);
-  return !rel.empty() && *rel.begin() != "..";
-}
-
-fs::path absoluteNormal(const fs::path& p) { return fs::absolute(p).lexically_normal(); }
 
 struct Entry {
   std::string name;  // in the archive: the folder's name, then the path from the folder
@@ -80,23 +72,6 @@ std::string zipOf(const std::vector<Entry>& entries, std::string& error) {
     return {};
   }
   return out;
-}
-
-std::string jsonString(std::string_view s) {
-  std::string out = "\"";
-  for (unsigned char c : s) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += static_cast<char>(c);
-    } else if (c < 0x20) {
-      char b[8];
-      std::snprintf(b, sizeof b, "\\u%04x", c);
-      out += b;
-    } else {
-      out += static_cast<char>(c);
-    }
-  }
-  return out + "\"";
 }
 
 std::string sizeText(size_t bytes) {
@@ -211,21 +186,12 @@ int runShare(const LoadOptions& options, const ShareArgs& args) {
   }
 
   // The scene's own files (the page has the engine's shaders), under the folder holding them all.
-  const fs::path engine = options.engineShaders.empty() ? fs::path() : absoluteNormal(options.engineShaders);
-  std::vector<fs::path> files;
-  for (const fs::path& f : sceneFiles(*scene))
-    if (fs::path p = absoluteNormal(f); engine.empty() || !under(p, engine)) files.push_back(p);
-  fs::path root = files.front().parent_path();
-  for (const fs::path& f : files)
-    while (!under(f, root)) root = root.parent_path();
-  const std::string name =
-      root.filename().empty() ? std::string("scene") : root.filename().string();
-  const auto inRoot = [&](const fs::path& p) { return absoluteNormal(p).lexically_relative(root).generic_string(); };
+  const ScenePackage package = scenePackage(*scene, options.engineShaders);
 
   std::vector<Entry> entries;
   size_t bytes = 0;
-  const fs::path sm = absoluteNormal(scene->smPath);
-  for (const fs::path& f : files) {
+  const fs::path sm = fs::absolute(scene->smPath).lexically_normal();
+  for (const fs::path& f : package.files) {
     std::optional<std::string> data = readBytes(f);
     if (!data) {
       std::cerr << "phong share: cannot read " << f.string() << "\n";
@@ -241,8 +207,8 @@ int runShare(const LoadOptions& options, const ShareArgs& args) {
       *data = std::move(*text);
     }
     bytes += data->size();
-    std::cout << "  " << inRoot(f) << "  " << sizeText(data->size()) << "\n";
-    entries.push_back({name + "/" + inRoot(f), std::move(*data)});
+    std::cout << "  " << package.relative(f) << "  " << sizeText(data->size()) << "\n";
+    entries.push_back({package.name + "/" + package.relative(f), std::move(*data)});
   }
   std::string error;
   const std::string zip = zipOf(entries, error);
@@ -251,19 +217,10 @@ int runShare(const LoadOptions& options, const ShareArgs& args) {
     return kGraphics;
   }
 
-  std::string bases = "[";
-  for (const fs::path& b : options.bases)
-    if (under(absoluteNormal(b), root))
-      bases += (bases.size() > 1 ? "," : "") + jsonString(inRoot(b));
-  bases += "]";
-  const std::string settings =
-      "{\"name\":" + jsonString(name) + ",\"sm\":" + jsonString(inRoot(scene->smPath)) +
-      ",\"rm\":" + jsonString(inRoot(scene->rmPath)) +
-      ",\"em\":" + jsonString(scene->emPath.empty() ? "" : inRoot(scene->emPath)) +
-      ",\"bases\":" + bases + ",\"effect\":" + std::to_string(effect ? static_cast<long>(*effect) : -1L) +
-      ",\"time\":" + std::to_string(args.time) + ",\"paused\":" + (args.paused ? "true" : "false") +
-      ",\"size\":" + jsonString(std::to_string(size->width) + "x" + std::to_string(size->height)) +
-      "}";
+  const std::string settings = pageSettingsJson(
+      package, *scene,
+      {options.bases, effect ? static_cast<int>(*effect) : -1, args.time, args.paused, size->width,
+       size->height});
   std::string html = page->substr(0, slot) +
                      R"(<script type="application/octet-stream" id="phong-scene" data-scene=")" +
                      escapeHtml(settings) + "\">" + base64(zip) + "</script>" +
@@ -282,7 +239,7 @@ int runShare(const LoadOptions& options, const ShareArgs& args) {
     return kUsage;
   }
   std::cout << "phong share: " << args.output << ": " << sizeText(html.size()) << ", "
-            << entries.size() << " files of " << sizeText(bytes) << " (" << name << "/)\n";
+            << entries.size() << " files of " << sizeText(bytes) << " (" << package.name << "/)\n";
   return kOk;
 }
 

@@ -122,6 +122,9 @@ class Viewer {
   int effect() const { return effect_; }
   // Shows effect `index` of the scene's (-1: none), as F1, F2... do; says which.
   void chooseEffect(int index);
+  // Writes the panel's edits into the SM file as Save does, without the saved hook; false when
+  // that failed (the messages on the viewer's stream).
+  bool saveEdits() { return !editor_ || editor_->save(out_); }
 
  private:
   bool bound(ViewerAction a) const;

@@ -27,6 +27,7 @@
 #include "gpu/renderer.h"
 #include "gpu/window.h"
 #include "scene/scene.h"
+#include "scene/scene_package.h"
 
 namespace phong {
 namespace {
@@ -162,10 +163,12 @@ struct Page {
   std::optional<Panel> panel;
   std::optional<Viewer> viewer;
   bool announce = false;  // "phong: ready" once the next frame is drawn
+  LoadOptions shown;      // what open() loaded last
 
   // Loads `load` (its paths relative to the current folder) and shows it from `time`; false,
   // with its messages on the page, when it cannot be shown.
   bool open(const LoadOptions& load, double time) {
+    shown = load;
     Diagnostics diags;
     std::optional<Scene> scene = loadScene(load, diags);
     std::optional<Renderer> renderer;
@@ -285,6 +288,26 @@ extern "C" EMSCRIPTEN_KEEPALIVE int phong_open(const char* root, const char* sm,
   load.bases = phong::linesOf(bases);
   load.engineShaders = phong::kShaders;
   return phong::page->open(load, time) ? 1 : 0;
+}
+
+// Save as page (index.html): the scene shown, its panel's edits written into its SM file first,
+// as a package: the settings a page opens it with (JSON), the folder holding its files, then each
+// file's path, a line each; "" when no scene is shown or the edits could not be written.
+extern "C" EMSCRIPTEN_KEEPALIVE const char* phong_page_scene() {
+  static std::string out;
+  out.clear();
+  if (!phong::page || !phong::page->viewer || !phong::page->viewer->scene()) return "";
+  phong::Viewer& viewer = *phong::page->viewer;
+  if (viewer.unsaved() && !viewer.saveEdits()) return "";
+  const phong::Scene& scene = *viewer.scene();
+  const phong::ScenePackage package = phong::scenePackage(scene, phong::kShaders);
+  const phong::PageOptions& o = phong::page->options;
+  out = phong::pageSettingsJson(package, scene,
+                                {phong::page->shown.bases, viewer.effect(), viewer.sceneTime(),
+                                 viewer.paused(), o.width, o.height});
+  out += "\n" + package.root.string();
+  for (const std::filesystem::path& f : package.files) out += "\n" + f.string();
+  return out.c_str();
 }
 
 // The shown scene's post effects, one name a line, and which is shown (-1: none), for the page's
