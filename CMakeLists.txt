@@ -95,6 +95,7 @@ add_executable(phong ${PHONG_APP_SOURCES})
 target_include_directories(phong PRIVATE src)
 target_link_libraries(phong PRIVATE phong_gpu phong_scene CLI11::CLI11 PkgConfig::PHONG_AV
   PkgConfig::PHONG_ARCHIVE Threads::Threads phong_warnings)
+target_compile_definitions(phong PRIVATE PHONG_VERSION="${PROJECT_VERSION}")
 
 # The engine's shaders and bundled scenes travel beside the binary in the build tree.
 add_custom_target(phong_data ALL

@@ -18,6 +18,7 @@
 #include "gpu/post_effects.h"
 #include "gpu/renderer.h"
 #include "scene/scene.h"
+#include "scene/scene_finder.h"
 
 namespace {
 
@@ -62,6 +63,36 @@ void addSceneOptions(CLI::App* cmd, SceneArgs& a, bool effect = true) {
                   "KEY=VALUE: a value of the SM.txt changed for this run only, as phong set "
                   "would write it (repeatable)")
       ->check(phong::checkEditArgument);
+}
+
+// A folder where the SM file belongs: the scene found in it (scene/scene_finder.h), said as the
+// command it amounts to. False, with why or the choices printed, when it holds none or several.
+bool sceneInFolder(SceneArgs& a, const char* verb) {
+  std::error_code ec;
+  if (a.sm.empty() || !std::filesystem::is_directory(a.sm, ec)) return true;
+  const std::vector<phong::FoundScene> found = phong::findScenes(a.sm);
+  const std::string say = std::string("phong ") + verb;
+  if (found.empty()) {
+    std::cerr << say << ": " << a.sm
+              << " is a folder with no SM file in it (a .txt file with SM in its name, such as "
+                 "SM.txt): give the scene's SM file\n";
+    return false;
+  }
+  if (found.size() > 1) {
+    std::cerr << say << ": " << a.sm << " holds " << found.size() << " scenes; name one:\n";
+    for (const phong::FoundScene& f : found) std::cerr << "  " << say << " " << f.arguments() << "\n";
+    return false;
+  }
+  phong::FoundScene chosen = found[0];
+  if (!a.rm.empty()) chosen.rm = a.rm;
+  if (!a.bases.empty()) chosen.bases.assign(a.bases.begin(), a.bases.end());
+  a.sm = chosen.sm.string();
+  a.rm = chosen.rm.string();
+  a.bases.clear();
+  for (const std::filesystem::path& b : chosen.bases) a.bases.push_back(b.string());
+  std::cerr << say << ": the scene in " << found[0].sm.parent_path().string() << ": " << say << " "
+            << chosen.arguments() << "\n";
+  return true;
 }
 
 phong::LoadOptions loadOptions(const SceneArgs& a) {
@@ -139,7 +170,7 @@ int main(int argc, char** argv) {
   SceneArgs renderScene;
   phong::RenderArgs renderArgs;
   CLI::App* renderCmd =
-      app.add_subcommand("render", "render a frame (or --frames) headless to PNG");
+      app.add_subcommand("render", "render a frame (or --frames) headless to a PNG or JPEG (or a video)");
   addSceneOptions(renderCmd, renderScene);
   phong::addRenderOptions(renderCmd, renderArgs);
   SceneArgs viewScene;
@@ -166,14 +197,32 @@ int main(int argc, char** argv) {
   phong::ConvertArgs convertArgs;
   CLI::App* convertCmd = app.add_subcommand("convert", "write an OBJ or glTF model as an NFG mesh");
   phong::addConvertOptions(convertCmd, convertArgs);
+  app.set_version_flag("--version", "phong " PHONG_VERSION);
+  // `phong` alone: the commands, a line each, as git says them.
+  if (argc == 1) {
+    std::cout << app.get_description() << "\n\nusage: phong COMMAND [SCENE] [OPTIONS]  (SCENE: an SM.txt, "
+                 "or the folder that holds one)\n\n";
+    for (const CLI::App* cmd : app.get_subcommands([](const CLI::App*) { return true; })) {
+      std::string name = cmd->get_name();
+      name.resize(std::max<size_t>(name.size(), 9), ' ');
+      std::cout << "  " << name << cmd->get_description() << "\n";
+    }
+    std::cout << "\nphong COMMAND --help lists a command's options; docs/CLI.md has them all.\n";
+    return kUsage;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     app.exit(e);
     return kUsage;
   }
+  for (auto [cmd, scene] : {std::pair{checkCmd, &checkArgs}, {renderCmd, &renderScene},
+                            {viewCmd, &viewScene}, {benchCmd, &benchScene}, {shareCmd, &shareScene}})
+    if (*cmd && !sceneInFolder(*scene, cmd->get_name().c_str())) return kUsage;
   if (*checkCmd) return check(checkArgs, !noCompile);
   if (*renderCmd) return phong::runRender(loadOptions(renderScene), renderArgs);
   if (*viewCmd) return phong::runView(loadOptions(viewScene), viewArgs);

@@ -50,7 +50,7 @@ int writeFrame(Renderer& renderer, const EffectChoice& effect, const Scene& scen
   std::error_code ec;
   const std::filesystem::path parent = std::filesystem::path(args.output).parent_path();
   if (!parent.empty()) std::filesystem::create_directories(parent, ec);
-  if (!writePng(args.output, pixels, error)) {
+  if (!writeImage(args.output, pixels, error)) {
     std::cerr << "phong render: " << error << "\n";
     return kUsage;
   }
@@ -75,6 +75,9 @@ std::optional<OutputKind> outputKind(const RenderArgs& args) {
     return std::nullopt;
   };
   if (args.frames.empty()) {
+    if (!video && !imageFormatOf(args.output))
+      return fail("-o '" + args.output + "' names no format phong writes: a picture is .png or .jpg " +
+                  "(.jpeg), and with --frames a video .mp4, .webm or .gif or PNG frames");
     if (video)
       return fail("-o '" + args.output + "' is a " + videoFormatName(*video) +
                   " video: give --frames A:B:STEP");

@@ -3,6 +3,7 @@
 #include <stb_image.h>
 #include <stb_image_write.h>
 
+#include <cctype>
 #include <cstring>
 
 #include "gpu/gl.h"
@@ -33,6 +34,30 @@ bool writePng(const std::filesystem::path& path, const Pixels& pixels, std::stri
   }
   if (stbi_write_png(path.string().c_str(), pixels.width, pixels.height, 4, pixels.rgba.data(),
                      pixels.width * 4) == 0) {
+    error = "cannot write '" + path.string() + "'";
+    return false;
+  }
+  return true;
+}
+
+std::optional<ImageFormat> imageFormatOf(const std::filesystem::path& path) {
+  std::string ext = path.extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (ext == ".png") return ImageFormat::Png;
+  if (ext == ".jpg" || ext == ".jpeg") return ImageFormat::Jpeg;
+  return std::nullopt;
+}
+
+bool writeImage(const std::filesystem::path& path, const Pixels& pixels, std::string& error) {
+  if (imageFormatOf(path) != ImageFormat::Jpeg) return writePng(path, pixels, error);
+  if (pixels.width <= 0 || pixels.height <= 0 ||
+      pixels.rgba.size() !=
+          static_cast<size_t>(pixels.width) * static_cast<size_t>(pixels.height) * 4) {
+    error = "no picture to write";
+    return false;
+  }
+  if (stbi_write_jpg(path.string().c_str(), pixels.width, pixels.height, 4, pixels.rgba.data(),
+                     95) == 0) {
     error = "cannot write '" + path.string() + "'";
     return false;
   }

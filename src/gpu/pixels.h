@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,13 @@ Pixels readFramebuffer(int width, int height);
 
 // Writes an 8-bit RGBA PNG. On failure `error` says why.
 bool writePng(const std::filesystem::path& path, const Pixels& pixels, std::string& error);
+
+// The picture formats a file name asks for by its extension (any case): .png, .jpg or .jpeg.
+enum class ImageFormat { Png, Jpeg };
+std::optional<ImageFormat> imageFormatOf(const std::filesystem::path& path);
+// Writes `pixels` in the format `path` names (a PNG when it names none; JPEG at quality 95,
+// without alpha). On failure `error` says why.
+bool writeImage(const std::filesystem::path& path, const Pixels& pixels, std::string& error);
 // Reads a PNG as RGBA8 (for golden images and tests). On failure the result is empty and `error`
 // says why.
 Pixels readPng(const std::filesystem::path& path, std::string& error);
