@@ -352,7 +352,7 @@ test('a course shader reads its light-space matrix and shadow map in the page as
   await page.close();
 });
 
-test('a course .zip dropped on the page loads with the --base picked', async () => {
+test('a course .zip dropped on the page loads with the --base phong\'s finder picks', async () => {
   const original = join(corpus, 'precision19__Kien_3D_Training');
   assert.ok(existsSync(original), `no corpus at ${corpus}`);
   // Its terrain's vertex shader lifts each vertex by the height map read with LINEAR filtering:
@@ -381,18 +381,21 @@ test('a course .zip dropped on the page loads with the --base picked', async () 
   assert.equal(title, 'phong: ready');
   await page.evaluate(() => { document.title = 'phong: opening'; });
   await dropFiles(page, [{ name: 'kien.zip', base64: zip.toString('base64') }]);
-  // Without --base its models are not found, as phong check finds them.
+  // phong's finder picks --base ResourcesPacket, as `phong check FOLDER` does.
   let r = await settled(page);
+  assert.equal(r.title, 'phong: ready', r.diagnostics);
+  assert.equal(await page.$eval('#base', (b) => b.value), 'ResourcesPacket');
+  assert.match(r.diagnostics, /phong check Resources\/SM\.txt --base ResourcesPacket/);
+  await frames(page);
+  await expectMatch(page, png, 'kien_page');
+  // Without --base its models are not found, as phong check finds them.
+  await page.select('#base', '');
+  r = await settled(page);
   assert.equal(r.title, 'phong: error', r.diagnostics);
   const check = phong(['check', '--no-compile', 'Resources/SM.txt'], entry);
   const messages = check.stderr.split('\n').filter((l) => !l.startsWith('phong check:')).join('\n');
   assert.match(messages, /Woman1\.nfg/);
   assert.ok(r.diagnostics.includes(messages), `the page says:\n${r.diagnostics}\nphong check says:\n${messages}`);
-  await page.select('#base', 'ResourcesPacket');
-  r = await settled(page);
-  assert.equal(r.title, 'phong: ready', r.diagnostics);
-  await frames(page);
-  await expectMatch(page, png, 'kien_page');
   await page.close();
 });
 

@@ -27,6 +27,7 @@
 #include "gpu/renderer.h"
 #include "gpu/window.h"
 #include "scene/scene.h"
+#include "scene/scene_finder.h"
 #include "scene/scene_package.h"
 
 namespace phong {
@@ -288,6 +289,26 @@ extern "C" EMSCRIPTEN_KEEPALIVE int phong_open(const char* root, const char* sm,
   load.bases = phong::linesOf(bases);
   load.engineShaders = phong::kShaders;
   return phong::page->open(load, time) ? 1 : 0;
+}
+
+// The page's finder of the scene in an opened folder is phong's own (scene/scene_finder.h): the
+// kind of a file by its name ("SM", "RM", "EM" or ""), and the scenes under `root`, the
+// likeliest first, a line each: the SM file, the RM file ("" for RM.txt beside it) and the
+// --base folder ("" for none), tab-separated and relative to `root`.
+extern "C" EMSCRIPTEN_KEEPALIVE const char* phong_file_kind(const char* path) {
+  for (const char* kind : {"SM", "RM", "EM"})
+    if (phong::isSceneFile(std::filesystem::path(path).filename(), kind)) return kind;
+  return "";
+}
+extern "C" EMSCRIPTEN_KEEPALIVE const char* phong_find_scenes(const char* root) {
+  static std::string out;
+  out.clear();
+  const auto rel = [&](const std::filesystem::path& p) {
+    return p.empty() ? std::string() : p.lexically_relative(root).generic_string();
+  };
+  for (const phong::FoundScene& f : phong::findScenes(root))
+    out += rel(f.sm) + "\t" + rel(f.rm) + "\t" + (f.bases.empty() ? "" : rel(f.bases[0])) + "\n";
+  return out.c_str();
 }
 
 // Save as page (index.html): the scene shown, its panel's edits written into its SM file first,
