@@ -730,3 +730,19 @@ test('Save as page writes the scene shown, with the panel\'s edits, as a file th
   await expectMatch(reopened.page, edited, 'save_as_page_reopened');
   await reopened.page.close();
 });
+
+test('phong share of every bundled scene and of course folders draws what phong render draws', async () => {
+  mkdirSync(out, { recursive: true });
+  const scenes = gallery.map((name) => ({ label: name, cwd: source, args: [`scenes/${name}/SM.txt`] }));
+  for (const entry of ['Nhan1989__SimpleOpenGLESFramework', 'precision19__Game-GL'])
+    if (existsSync(join(corpus, entry))) scenes.push({ label: entry, cwd: join(corpus, entry), args: [entry === 'precision19__Game-GL' ? 'TrainingFramework/Managers/SM.txt' : 'Resources/SM.txt'] });
+  for (const { label, cwd, args } of scenes) {
+    const png = join(out, `${label}_share_native.png`);
+    nativeRender([...args, '--time', '1.5', '--size', '480x360'], png, cwd);
+    const { file } = share([...args, '--time', '1.5', '--size', '480x360', '--paused'], `${label}.html`, cwd);
+    const { page, title, diagnostics } = await open('?panel=0', 480, 360, 'file://' + file);
+    assert.equal(title, 'phong: ready', `${label}: ${diagnostics}`);
+    await expectMatch(page, png, `${label}_share_page`);
+    await page.close();
+  }
+});

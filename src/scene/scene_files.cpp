@@ -8,6 +8,7 @@ std::vector<std::filesystem::path> sceneFiles(const Scene& s) {
   std::vector<std::filesystem::path> files{s.smPath, s.rmPath};
   for (const Model& m : s.models) {
     files.emplace_back(m.path);
+    if (m.heightMap) files.emplace_back(m.heightMap->path);  // TERRAIN_FILE's
     files.insert(files.end(), m.besideFiles.begin(), m.besideFiles.end());
   }
   for (const Texture& t : s.textures) files.emplace_back(t.path);

@@ -8,8 +8,8 @@
 
 namespace phong {
 
-// SM.txt, RM.txt, EM.txt, each mesh (and the files read beside it), image and shader, and the
-// files the shaders include; each once, in that order, as the loader named them.
+// SM.txt, RM.txt, EM.txt, each mesh (and the files read beside it and its height map), image and
+// shader, and the files the shaders include; each once, in that order, as the loader found them.
 std::vector<std::filesystem::path> sceneFiles(const Scene& scene);
 
 }  // namespace phong
