@@ -107,6 +107,8 @@ add_dependencies(phong phong_data)
 install(TARGETS phong RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY shaders/ DESTINATION ${CMAKE_INSTALL_DATADIR}/phong/shaders)
 install(DIRECTORY scenes/ DESTINATION ${CMAKE_INSTALL_DATADIR}/phong/scenes)
+# The page as one file, where scripts/web.sh has built it: phong share writes scenes into it.
+install(FILES ${CMAKE_SOURCE_DIR}/build-web/phong.html DESTINATION ${CMAKE_INSTALL_DATADIR}/phong OPTIONAL)
 
 # Generator of the bundled scenes' meshes and textures.
 file(GLOB PHONG_TOOL_SOURCES CONFIGURE_DEPENDS tools/*.cpp)

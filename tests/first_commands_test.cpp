@@ -89,6 +89,7 @@ TEST(FirstCommands, SceneFilesAreNamedByAWord) {
 // lists it), and the scene found loads as the README's command loads it.
 TEST(FirstCommands, EveryCorpusEntryAsAFolder) {
   REQUIRE_CORPUS("omyto__tbod");
+  TempDir dir;
   const struct {
     const char* entry;
     const char* said;  // in the output
@@ -116,6 +117,15 @@ TEST(FirstCommands, EveryCorpusEntryAsAFolder) {
     const CommandResult readme =
         phongIn(PHONG_CORPUS_DIR, "check --no-compile " + std::string(e.said).substr(12));
     EXPECT_EQ(r.exitCode, readme.exitCode) << r.output << readme.output;
+    // Every command that takes a scene finds the same one.
+    for (const std::string verb : {"render", "share"}) {
+      const std::string more = verb == "render"
+                                   ? " --size 32x24 -o " + shellQuote((dir / "x.png").string())
+                                   : " --page /nonexistent.html -o " + shellQuote((dir / "x.html").string());
+      const CommandResult v = phongIn(PHONG_CORPUS_DIR, verb + " " + e.entry + more);
+      EXPECT_TRUE(v.has("phong " + verb + ": the scene in ")) << verb << "\n" << v.output;
+      EXPECT_TRUE(v.has("phong " + verb + std::string(e.said).substr(11))) << verb << "\n" << v.output;
+    }
   }
 }
 

@@ -615,6 +615,16 @@ test('phong.html from file:// opens a course folder through its folder input', a
   nativeRender(['Resources/SM.txt', '--size', '480x360'], png, dir);
   const page = await openFolder(dir, png, 'course_single', single);
   await page.close();
+  // A course folder from the corpus, as its author keeps it.
+  const entry = join(corpus, 'Nhan1989__SimpleOpenGLESFramework');
+  if (existsSync(entry)) {
+    const corpusPng = join(out, 'nhan_native.png');
+    nativeRender(['Resources/SM.txt', '--size', '480x360'], corpusPng, entry);
+    const corpusPage = await openFolder(entry, corpusPng, 'nhan_single', single);
+    await corpusPage.close();
+  } else {
+    assert.ok(!process.env.CI, `CI is set but there is no corpus at ${corpus}`);
+  }
 });
 
 test('a damaged phong.html says so on the page', async () => {
@@ -679,6 +689,25 @@ test('a shared course folder opens at its time and effect as phong render draws 
   await frames(page);
   await expectMatch(page, png, 'course_blur_shared');
   await page.close();
+});
+
+test('a shared file whose scene is cut short or altered says so on the page', async () => {
+  const { file } = share(['scenes/spot/SM.txt', '--size', '480x360'], 'spot.html');
+  const html = readFileSync(file, 'utf8');
+  const start = html.indexOf('id="phong-scene"');
+  const body = html.indexOf('>', start) + 1, end = html.indexOf('</script>', body);
+  assert.ok(end - body > 10000);
+  for (const [name, damaged] of [
+    ['cut', html.slice(0, body) + html.slice(body, (body + end) >> 1) + html.slice(end)],
+    ['altered', html.slice(0, body + 8000) + '!!!!' + html.slice(body + 8004)],
+  ]) {
+    const broken = join(work, `spot_${name}.html`);
+    writeFileSync(broken, damaged);
+    const { page, title, diagnostics } = await open('?panel=0', 480, 360, 'file://' + broken);
+    assert.equal(title, 'phong: error', `${name}: ${diagnostics}`);
+    assert.match(diagnostics, /the scene in this file is damaged/, name);
+    await page.close();
+  }
 });
 
 test('a shared scene whose folder name is markup opens as that name and runs nothing', async () => {
