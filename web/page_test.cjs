@@ -763,8 +763,14 @@ test('Save as page writes the scene shown, with the panel\'s edits, as a file th
 test('phong share of every bundled scene and of course folders draws what phong render draws', async () => {
   mkdirSync(out, { recursive: true });
   const scenes = gallery.map((name) => ({ label: name, cwd: source, args: [`scenes/${name}/SM.txt`] }));
-  for (const entry of ['Nhan1989__SimpleOpenGLESFramework', 'precision19__Game-GL'])
-    if (existsSync(join(corpus, entry))) scenes.push({ label: entry, cwd: join(corpus, entry), args: [entry === 'precision19__Game-GL' ? 'TrainingFramework/Managers/SM.txt' : 'Resources/SM.txt'] });
+  // The corpus's scenes that load (Kien_3D_Training's too, but its terrain's LINEAR height map
+  // differs between GPUs: see the .zip test).
+  for (const [entry, args] of [['Nhan1989__SimpleOpenGLESFramework', ['Resources/SM.txt']],
+                               ['precision19__Game-GL', ['TrainingFramework/Managers/SM.txt']],
+                               ['hungnguyenmanhGL__3DTrainingFramework', ['Resources/SM1.txt', '--rm', 'Resources/RM1.txt']]]) {
+    assert.ok(existsSync(join(corpus, entry)) || !process.env.CI, `CI is set but there is no ${entry} in ${corpus}`);
+    if (existsSync(join(corpus, entry))) scenes.push({ label: entry, cwd: join(corpus, entry), args });
+  }
   for (const { label, cwd, args } of scenes) {
     const png = join(out, `${label}_share_native.png`);
     nativeRender([...args, '--time', '1.5', '--size', '480x360'], png, cwd);
