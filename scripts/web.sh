@@ -20,8 +20,9 @@ if [[ $mode == serve ]]; then
 fi
 
 # ---- Packages: emscripten 3.1.6 and binaryen from Debian, GoogleTest's sources, the header-only
-# libraries the shared code includes; chromium and python3 for the page and its test.
-packages=(emscripten binaryen chromium googletest python3
+# libraries the shared code includes; chromium, firefox-esr (in a window on Xvfb: headless it has
+# no WebGL2 here) and python3 for the page and its test.
+packages=(emscripten binaryen chromium firefox-esr xvfb xauth googletest python3
   libglm-dev libstb-dev libtinygltf-dev libtinyobjloader-dev nlohmann-json3-dev)
 missing=()
 for p in "${packages[@]}"; do
@@ -97,7 +98,7 @@ if [[ $mode == test ]]; then
   [[ -f build/CMakeCache.txt ]] || bash scripts/build.sh build
   cmake --build build --target phong
   NODE_PATH=$PWD/$dir/npm/node_modules:$NODE_PATH PHONG_WEB_DIR=$PWD/$dir PHONG_NATIVE=$PWD/build/phong \
-    node --test web/page_test.cjs
+    xvfb-run -a -s "-screen 0 1280x1024x24" node --test web/page_test.cjs
 fi
 
 if [[ $mode == bench ]]; then

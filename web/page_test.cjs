@@ -10,7 +10,7 @@ const { cpSync, existsSync, mkdirSync, mkdtempSync, readFileSync, readdirSync, r
 const { tmpdir } = require('node:os');
 const { join, resolve } = require('node:path');
 const { after, before, test } = require('node:test');
-const { launchBrowser, serveSite } = require('./site.cjs');
+const { launchBrowser, launchFirefox, serveSite } = require('./site.cjs');
 
 const source = resolve(__dirname, '..');
 const site = resolve(process.env.PHONG_WEB_DIR ?? join(source, 'build-web'));
@@ -779,5 +779,24 @@ test('phong share of every bundled scene and of course folders draws what phong 
     assert.equal(title, 'phong: ready', `${label}: ${diagnostics}`);
     await expectMatch(page, png, `${label}_share_page`);
     await page.close();
+  }
+});
+
+test('phong.html and a shared file open from file:// in Firefox as in Chromium', async () => {
+  const firefox = await launchFirefox();
+  try {
+    const { file } = share(['scenes/tarea10/SM.txt', '--time', '2.5', '--size', '960x720', '--paused'], 'tarea10_firefox.html');
+    for (const [label, url] of [['phong.html', single + '?scene=tarea10&time=2.5&size=960x720&panel=0&paused=1'],
+                                ['shared', 'file://' + file + '?panel=0']]) {
+      const page = await firefox.newPage();
+      await page.setViewport({ width: 960, height: 720 });
+      await page.goto(url, { waitUntil: 'domcontentloaded' });
+      const r = await settled(page);
+      assert.equal(r.title, 'phong: ready', `${label}: ${r.diagnostics}`);
+      await expectMatch(page, 'tests/golden/tarea10_t2.5.png', `tarea10_firefox_${label}`);
+      await page.close();
+    }
+  } finally {
+    await firefox.close();
   }
 });

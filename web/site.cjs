@@ -30,4 +30,15 @@ function launchBrowser() {
   });
 }
 
-module.exports = { serveSite, launchBrowser };
+// The machine's Firefox (PHONG_FIREFOX, default /usr/bin/firefox-esr) in a window on the display
+// (scripts/web.sh runs the tests under Xvfb): headless, it gives no WebGL2 on this machine.
+function launchFirefox() {
+  return puppeteer.launch({
+    browser: 'firefox',
+    executablePath: process.env.PHONG_FIREFOX ?? '/usr/bin/firefox-esr',
+    headless: false,
+    extraPrefsFirefox: { 'webgl.force-enabled': true },
+  });
+}
+
+module.exports = { serveSite, launchBrowser, launchFirefox };
