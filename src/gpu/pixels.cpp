@@ -25,13 +25,21 @@ Pixels readFramebuffer(int width, int height) {
   return p;
 }
 
+namespace {
+
+bool hasPicture(const Pixels& pixels, std::string& error) {
+  if (pixels.width > 0 && pixels.height > 0 &&
+      pixels.rgba.size() ==
+          static_cast<size_t>(pixels.width) * static_cast<size_t>(pixels.height) * 4)
+    return true;
+  error = "no picture to write";
+  return false;
+}
+
+}  // namespace
+
 bool writePng(const std::filesystem::path& path, const Pixels& pixels, std::string& error) {
-  if (pixels.width <= 0 || pixels.height <= 0 ||
-      pixels.rgba.size() !=
-          static_cast<size_t>(pixels.width) * static_cast<size_t>(pixels.height) * 4) {
-    error = "no picture to write";
-    return false;
-  }
+  if (!hasPicture(pixels, error)) return false;
   if (stbi_write_png(path.string().c_str(), pixels.width, pixels.height, 4, pixels.rgba.data(),
                      pixels.width * 4) == 0) {
     error = "cannot write '" + path.string() + "'";
@@ -50,12 +58,7 @@ std::optional<ImageFormat> imageFormatOf(const std::filesystem::path& path) {
 
 bool writeImage(const std::filesystem::path& path, const Pixels& pixels, std::string& error) {
   if (imageFormatOf(path) != ImageFormat::Jpeg) return writePng(path, pixels, error);
-  if (pixels.width <= 0 || pixels.height <= 0 ||
-      pixels.rgba.size() !=
-          static_cast<size_t>(pixels.width) * static_cast<size_t>(pixels.height) * 4) {
-    error = "no picture to write";
-    return false;
-  }
+  if (!hasPicture(pixels, error)) return false;
   if (stbi_write_jpg(path.string().c_str(), pixels.width, pixels.height, 4, pixels.rgba.data(),
                      95) == 0) {
     error = "cannot write '" + path.string() + "'";
