@@ -50,7 +50,8 @@ const defaultScene = 'tarea10';
 
 // phong.data as blocks of the byte ranges of its files: each bundled scene's in one of its own
 // (phong-bundled-NAME; phong share leaves them out, and the page unpacks only the scene it
-// shows), the rest (the engine's shaders) in phong-data, whose data-size is the whole package's.
+// shows), the rest (the engine's shaders) in phong-data, whose data-package is the whole package's
+// size.
 function dataBlocks(data, program) {
   const groups = new Map();
   for (const f of packageOf(program).files) {
