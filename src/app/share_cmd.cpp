@@ -7,12 +7,12 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
-#include <sstream>
 
 #include "app/engine_paths.h"
 #include "app/exit_status.h"
 #include "app/render_cmd.h"
 #include "formats/sm_edit.h"
+#include "scene/paths.h"
 #include "scene/post_effects.h"
 #include "scene/scene_package.h"
 
@@ -27,13 +27,9 @@ constexpr std::string_view kSlot = R"(<script type="application/octet-stream" id
 // The blocks of the bundled scenes' bytes, one a scene (web/single.cjs).
 constexpr std::string_view kBundledScene = R"(<script type="application/octet-stream" id="phong-bundled-)";
 
-std::optional<std::string> readBytes(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  if (!in) return std::nullopt;
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+// The largest file read: the loader has read each of the scene's within its own, smaller limits
+// (a mesh at most 1 GiB), and the page is some megabytes.
+constexpr size_t kMaxFile = size_t(1) << 30;
 
 struct Entry {
   std::string name;  // in the archive: the folder's name, then the path from the folder
@@ -157,13 +153,14 @@ int runShare(const LoadOptions& options, const ShareArgs& args) {
                  "'bash scripts/web.sh' (it writes build-web/phong.html), or give one with --page\n";
     return kUsage;
   }
-  const std::optional<std::string> page = readBytes(pagePath);
+  std::string why;
+  const std::optional<std::string> page = readFile(pagePath, kMaxFile, why);
   const size_t slot = page ? page->find(kSlot) : std::string::npos;
   if (slot == std::string::npos) {
     std::cerr << "phong share: " << pagePath.string()
               << (page ? " is not phong's page (it has no place for a scene): expected the "
                          "phong.html scripts/web.sh writes"
-                       : ": cannot read it")
+                       : ": cannot read it: " + why)
               << "\n";
     return kUsage;
   }
@@ -192,9 +189,9 @@ int runShare(const LoadOptions& options, const ShareArgs& args) {
   size_t bytes = 0;
   const fs::path sm = fs::absolute(scene->smPath).lexically_normal();
   for (const fs::path& f : package.files) {
-    std::optional<std::string> data = readBytes(f);
+    std::optional<std::string> data = readFile(f, kMaxFile, why);
     if (!data) {
-      std::cerr << "phong share: cannot read " << f.string() << "\n";
+      std::cerr << "phong share: cannot read " << f.string() << ": " << why << "\n";
       return kBadInput;
     }
     if (f == sm && !options.edits.empty()) {

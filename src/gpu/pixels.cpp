@@ -3,9 +3,9 @@
 #include <stb_image.h>
 #include <stb_image_write.h>
 
-#include <cctype>
 #include <cstring>
 
+#include "formats/text.h"
 #include "gpu/gl.h"
 
 namespace phong {
@@ -49,10 +49,9 @@ bool writePng(const std::filesystem::path& path, const Pixels& pixels, std::stri
 }
 
 std::optional<ImageFormat> imageFormatOf(const std::filesystem::path& path) {
-  std::string ext = path.extension().string();
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  if (ext == ".png") return ImageFormat::Png;
-  if (ext == ".jpg" || ext == ".jpeg") return ImageFormat::Jpeg;
+  const std::string ext = path.extension().string();
+  if (iequals(ext, ".png")) return ImageFormat::Png;
+  if (iequals(ext, ".jpg") || iequals(ext, ".jpeg")) return ImageFormat::Jpeg;
   return std::nullopt;
 }
 

@@ -5,6 +5,7 @@
 
 #include "formats/diagnostics.h"
 #include "formats/rm.h"
+#include "formats/text.h"
 #include "scene/paths.h"
 
 namespace phong {
@@ -15,12 +16,7 @@ namespace {
 constexpr int kDepth = 4;           // folders below the one opened that are searched
 constexpr size_t kMaxEntries = 20000;  // entries looked at, at most
 
-std::string lower(std::string s) {
-  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
-
-// Where `kind` stands as a word in `stem` (lower case), or npos.
+// Where `kind` stands as a word in `stem` (both upper case), or npos.
 size_t wordAt(const std::string& stem, const std::string& kind) {
   for (size_t at = stem.find(kind); at != std::string::npos; at = stem.find(kind, at + 1)) {
     const bool before = at == 0 || !std::isalpha(static_cast<unsigned char>(stem[at - 1]));
@@ -64,8 +60,8 @@ std::string FoundScene::arguments() const {
 }
 
 bool isSceneFile(const fs::path& name, std::string_view kind) {
-  return lower(name.extension().string()) == ".txt" &&
-         wordAt(lower(name.stem().string()), lower(std::string(kind))) != std::string::npos;
+  return iequals(name.extension().string(), ".txt") &&
+         wordAt(upper(name.stem().string()), upper(kind)) != std::string::npos;
 }
 
 std::vector<FoundScene> findScenes(const fs::path& folder) {
@@ -95,7 +91,7 @@ std::vector<FoundScene> findScenes(const fs::path& folder) {
     s.sm = sm;
     // The RM file named as the SM file (SM1.txt: RM1.txt), else the loader's RM.txt beside it.
     std::string name = sm.filename().string();
-    const size_t at = wordAt(lower(fs::path(name).stem().string()), "sm");
+    const size_t at = wordAt(upper(fs::path(name).stem().string()), "SM");
     name.replace(at, 2, name[at] == 's' ? "rm" : name[at + 1] == 'm' ? "Rm" : "RM");
     fs::path rmPath = sm.parent_path() / "RM.txt";
     if (name != "RM.txt" && fs::is_regular_file(sm.parent_path() / name, ec)) {
